@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.10)
+project(object_recognition_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation)
+add_message_files(FILES ObjectType.msg)
+generate_messages()
+catkin_package(CATKIN_DEPENDS message_runtime)

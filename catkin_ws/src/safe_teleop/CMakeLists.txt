@@ -1,0 +1,11 @@
+cmake_minimum_required(VERSION 3.10)
+project(safe_teleop)
+find_package(catkin REQUIRED COMPONENTS rospy safe_teleop_msgs)
+catkin_python_setup()
+catkin_package(CATKIN_DEPENDS rospy safe_teleop_msgs)
+file(GLOB NODE_SCRIPTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*)
+if(NODE_SCRIPTS)
+catkin_install_python(PROGRAMS ${NODE_SCRIPTS}
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
