@@ -17,7 +17,10 @@ VENV="$ROOT/.venv"
 mkdir -p "$LOGS"
 START=$(date +%s)
 
-say() { echo "setup: $*"; }
+# A warm re-run (setup done before) prints one line; a first run says what it does.
+WARM=0
+[ -f "$VENV/.setup-done" ] && WARM=1
+say() { [ "$WARM" = 1 ] || echo "setup: $*"; }
 fail() {
   echo "setup: FAILED: $1" >&2
   if [ -n "${2:-}" ] && [ -f "$2" ]; then
@@ -78,7 +81,7 @@ if [ "${#missing[@]}" -gt 0 ]; then
   fi
   SUDO=""
   [ "$(id -u)" -ne 0 ] && SUDO="sudo"
-  say "installing ${#missing[@]} system packages with apt"
+  echo "setup: installing ${#missing[@]} system packages with apt"
   run apt-update $SUDO apt-get update
   run apt-install env DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
 fi
@@ -100,7 +103,7 @@ REQS="$ROOT/requirements.txt"
 REQ_STAMP="$VENV/.requirements.sha256"
 REQ_SHA=$(cat "$REQS" "$ROOT"/requirements/*.txt | sha256sum | cut -d' ' -f1)
 if [ ! -f "$REQ_STAMP" ] || [ "$(cat "$REQ_STAMP")" != "$REQ_SHA" ]; then
-  say "installing Python requirements ($(basename "$REQS"))"
+  echo "setup: installing Python requirements ($(basename "$REQS"))"
   run pip "$VENV/bin/python" -m pip install --disable-pip-version-check -r "$REQS"
   echo "$REQ_SHA" >"$REQ_STAMP"
 fi
@@ -157,4 +160,8 @@ exec python -m safe_teleop.cli "\$@"
 EOF
 chmod +x "$VENV/bin/safe-teleop"
 touch "$VENV/.setup-done"
-say "done in $(( $(date +%s) - START )) s ($PLATFORM). Try: .venv/bin/safe-teleop doctor"
+if [ "$WARM" = 1 ]; then
+  echo "setup: up to date ($(( $(date +%s) - START )) s, $PLATFORM)"
+else
+  echo "setup: done in $(( $(date +%s) - START )) s ($PLATFORM). Try: .venv/bin/safe-teleop doctor"
+fi
