@@ -28,6 +28,7 @@ source "$ROOT/scripts/env.sh"
 OUT="$ROOT/test-results"
 rm -rf "$OUT"; mkdir -p "$OUT"
 export ROS_HOME="$OUT/ros_home"
+export SAFE_TELEOP_TEST_RESULTS="$OUT"  # screenshots and reports written by tests
 PASSED=0; FAILED=0; FAILED_SUITES=()
 SUMMARIES=()
 
@@ -76,7 +77,9 @@ echo "== rostest (nodes against a real roscore)"
 RT_PASSED=0; RT_FAILED=0; RT_RC=0
 for test_file in tests/rostest/*.test; do
   name=$(basename "$test_file" .test)
-  rostest --text --pkgdir="$ROOT/catkin_ws/src/safe_teleop" --package=safe_teleop \
+  # Under a virtual X server: the rviz tests render for real and take screenshots.
+  xvfb-run -a -s "-screen 0 1024x768x24" \
+    rostest --text --pkgdir="$ROOT/catkin_ws/src/safe_teleop" --package=safe_teleop \
     "$test_file" >"$OUT/rostest-$name.log" 2>&1
   rc=$?
   tests=$(grep -E '^ \* TESTS: ' "$OUT/rostest-$name.log" | grep -oE '[0-9]+' | tail -1)
