@@ -1,0 +1,254 @@
+"""The pybullet twin: scene files, kinematics against pinocchio, camera, contacts."""
+
+import math
+
+import numpy as np
+import pytest
+
+from safe_teleop.errors import BadInput
+from safe_teleop.sim.camera import Camera, CameraParams, depth_to_cloud
+from safe_teleop.sim.ik_baseline import DLSBaseline, PinocchioKinematics, base_matrix
+from safe_teleop.sim.scene import Reference, load_scene, parse_scene, reference_at, save_scene
+from safe_teleop.sim.transforms import pose_matrix, quat_to_matrix
+from safe_teleop.sim.twin import Twin
+
+SCENE = {
+    "robot": {"model": "tiago_dual", "base": [0.1, -0.05, 0.2],
+              "joints": {"torso_lift_joint": 0.25, "head_2_joint": -0.7, "head_1_joint": 0.2}},
+    "objects": [
+        {"name": "table", "shape": "box", "size": [0.6, 1.0, 0.74],
+         "pose": [0.95, 0.1, 0.37, 0, 0, 0, 1], "color": [0.6, 0.4, 0.2, 1]},
+        {"name": "ketchup", "description": "red sauce bottle", "shape": "cylinder",
+         "size": [0.03, 0.2], "pose": [0.8, 0.25, 0.84, 0, 0, 0, 1], "color": [0.8, 0.1, 0.1, 1]},
+        {"name": "ball", "shape": "sphere", "size": [0.05],
+         "pose": [0.78, 0.0, 0.79, 0, 0, 0, 1], "color": [0.1, 0.8, 0.1, 1]},
+        {"name": "crate", "shape": "box", "size": [0.08, 0.12, 0.1],
+         "pose": [0.85, -0.15, 0.79, 0, 0, 0.3826834, 0.9238795], "color": [0.9, 0.8, 0.1, 1]},
+    ],
+    "speech": [{"t": 0.5, "text": "avoid the red sauce"}],
+    "operator": {"rate_hz": 50, "right": [
+        {"t": 0.0, "pose": [0.5, -0.3, 0.9, 0, 0, 0, 1], "engaged": True, "gripper": "open"},
+        {"t": 1.0, "pose": [0.7, -0.3, 1.0, 0, 0, 0, 1], "engaged": True, "gripper": "closed"}]},
+}
+
+
+@pytest.fixture(scope="module")
+def scene():
+    return parse_scene(SCENE, source="test.yaml")
+
+
+@pytest.fixture(scope="module")
+def twin(scene):
+    with Twin(scene) as tw:
+        yield tw
+
+
+def test_scene_parses_and_round_trips(scene, tmp_path):
+    assert [o.name for o in scene.objects] == ["table", "ketchup", "ball", "crate"]
+    assert scene.object("ketchup").description == "red sauce bottle"
+    assert scene.speech[0].text == "avoid the red sauce"
+    assert scene.operator.duration() == pytest.approx(1.0)
+    path = save_scene(scene, tmp_path / "s.yaml")
+    again = load_scene(path)
+    assert [o.name for o in again.objects] == [o.name for o in scene.objects]
+    assert again.objects[3].pose == pytest.approx(scene.objects[3].pose, abs=1e-4)
+    assert again.operator.right[1].gripper == "closed"
+
+
+def test_reference_interpolates(scene):
+    ref = reference_at(scene.operator.right, 0.5)
+    assert ref.position == pytest.approx([0.6, -0.3, 0.95])
+    assert ref.linear_velocity == pytest.approx([0.2, 0.0, 0.1])
+    assert reference_at(scene.operator.right, 5.0).gripper == "closed"
+    assert reference_at(scene.operator.left, 0.5) is None
+
+
+def _bad(path, value):
+    import copy
+
+    data = copy.deepcopy(SCENE)
+    node = data
+    keys = path.split(".")
+    for key in keys[:-1]:
+        node = node[int(key)] if key.isdigit() else node[key]
+    last = keys[-1]
+    if value is KeyError:
+        del node[last]
+    else:
+        node[int(last) if last.isdigit() else last] = value
+    return data
+
+
+@pytest.mark.parametrize("path,value,message", [
+    ("objects.1.pose", [0, 0, 0, 0, 0, 1], r"objects\[1\]\.pose: expected 7 numbers, got 6"),
+    ("objects.1.pose", [0, 0, 0, 0, 0, 0, 0], r"objects\[1\]\.pose: quaternion"),
+    ("objects.2.size", [float("nan")], r"objects\[2\]\.size\[0\]: must be finite"),
+    ("objects.0.shape", "cone", r"objects\[0\]\.shape: must be one of"),
+    ("objects.3.size", [0.1, -0.1, 0.1], r"objects\[3\]\.size\[1\]: must be > 0"),
+    ("objects.3.color", [2, 0, 0, 1], r"objects\[3\]\.color"),
+    ("objects.2.name", "table", r"objects\[2\]\.name: duplicate"),
+    ("objects.1.radius", 3, r"objects\[1\]: unknown field\(s\) radius"),
+    ("robot.base", [0, 0], r"robot\.base: expected 3 numbers"),
+    ("robot.joints", {"arm_left_1_joint": "x"}, r"robot\.joints\.arm_left_1_joint"),
+    ("robot", KeyError, r"robot: missing"),
+    ("speech.0", {"t": 1.0}, r"speech\[0\]: give exactly one of text or wav"),
+    ("operator.right.1.t", 0.0, r"operator\.right\[1\]\.t: times must increase"),
+    ("operator.right.0.gripper", "half", r"operator\.right\[0\]\.gripper"),
+    ("operator.right.0.engaged", "yes", r"operator\.right\[0\]\.engaged"),
+])
+def test_bad_scene_names_the_field(path, value, message):
+    with pytest.raises(BadInput, match="test.yaml: " + message):
+        parse_scene(_bad(path, value), source="test.yaml")
+
+
+def test_bad_scene_files(tmp_path):
+    with pytest.raises(BadInput, match="not found"):
+        load_scene(tmp_path / "missing.yaml")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("robot: [unclosed\n")
+    with pytest.raises(BadInput, match="not valid YAML"):
+        load_scene(bad)
+    bad.write_text("- just a list\n")
+    with pytest.raises(BadInput, match="must be a YAML mapping"):
+        load_scene(bad)
+    with pytest.raises(BadInput, match="mesh: file not found"):
+        parse_scene({"robot": {}, "objects": [{"name": "m", "shape": "mesh", "mesh": "no.obj",
+                                               "pose": [0, 0, 0, 0, 0, 0, 1]}]}, "x.yaml")
+
+
+def test_unknown_joint_in_scene_is_bad_input():
+    with pytest.raises(BadInput, match="unknown joint"):
+        Twin(parse_scene({"robot": {"joints": {"elbow_of_nobody": 0.1}}}))
+
+
+def test_twin_links_match_pinocchio_fk(scene, twin):
+    kin = PinocchioKinematics()
+    T_world_base = base_matrix(scene.robot.base)
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        q = {n: rng.uniform(j.lower, j.upper) for n, j in twin.joints.items()
+             if n.startswith(("arm_", "torso", "head_"))}
+        twin.set_joint_positions(q)
+        kin.set_positions(q)
+        for frame in ("arm_left_tool_link", "arm_right_tool_link", "hand_left_grasping_frame",
+                      "xtion_rgb_optical_frame", "arm_right_4_link"):
+            pos, quat = twin.link_pose(frame)
+            T = kin.frame_pose(frame, T_world_base)
+            assert np.abs(pos - T[:3, 3]).max() < 1e-6, frame
+            assert np.abs(quat_to_matrix(quat) - T[:3, :3]).max() < 1e-5, frame
+    twin.set_joint_positions(scene.robot.joints)
+
+
+def _surface_distance(obj, points_world):
+    """Unsigned distance (m) of world points to the surface of a box/cylinder/sphere."""
+    T = pose_matrix(obj.pose[:3], obj.pose[3:])
+    local = (points_world - T[:3, 3]) @ T[:3, :3]
+    if obj.shape == "sphere":
+        return np.abs(np.linalg.norm(local, axis=1) - obj.size[0])
+    if obj.shape == "box":
+        half = np.array(obj.size) / 2.0
+        q = np.abs(local) - half
+        outside = np.linalg.norm(np.maximum(q, 0.0), axis=1)
+        inside = np.minimum(q.max(axis=1), 0.0)
+        return np.abs(outside + inside)
+    radius, height = obj.size
+    dr = np.linalg.norm(local[:, :2], axis=1) - radius
+    dz = np.abs(local[:, 2]) - height / 2.0
+    q = np.stack([dr, dz], axis=1)
+    return np.abs(np.linalg.norm(np.maximum(q, 0.0), axis=1) + np.minimum(q.max(axis=1), 0.0))
+
+
+def test_camera_cloud_lies_on_the_rendered_objects(scene, twin):
+    twin.set_joint_positions(scene.robot.joints)
+    camera = Camera(twin, CameraParams(width=160, height=120))
+    frame = camera.render()
+    assert frame.rgb.shape == (120, 160, 3) and frame.cloud.shape == (120, 160, 3)
+    seen = 0
+    for name, body in twin.object_ids.items():
+        mask = frame.segmentation == body
+        if mask.sum() < 20:
+            continue
+        seen += 1
+        pts = frame.cloud[mask].astype(float)
+        world = pts @ frame.T_world_camera[:3, :3].T + frame.T_world_camera[:3, 3]
+        dist = _surface_distance(scene.object(name), world)
+        assert np.percentile(dist, 99) < 0.01, (name, np.percentile(dist, 99))
+        # the segment's colour is the object's colour (lit, so only roughly)
+        mean = frame.rgb[mask].mean(axis=0) / 255.0
+        assert np.argmax(mean) == np.argmax(scene.object(name).color[:3]) or name == "table"
+    assert seen >= 3
+    # organized and registered: each point projects back onto its own pixel
+    v, u = np.nonzero(np.isfinite(frame.depth_m))
+    pts = frame.cloud[v, u].astype(float)
+    proj = pts @ frame.K.T
+    assert np.abs(proj[:, 0] / proj[:, 2] - u).max() < 1e-3
+    assert np.abs(proj[:, 1] / proj[:, 2] - v).max() < 1e-3
+    assert np.all(np.isnan(frame.cloud[frame.segmentation == -1]))
+
+
+def test_depth_to_cloud_pinhole():
+    K = np.array([[100.0, 0, 1.5], [0, 100.0, 0.5], [0, 0, 1]])
+    cloud = depth_to_cloud(np.full((2, 4), 2.0), K)
+    assert cloud[0, 0] == pytest.approx([-0.03, -0.01, 2.0])
+    assert cloud[1, 3] == pytest.approx([0.03, 0.01, 2.0])
+
+
+def test_camera_params_are_validated(twin):
+    with pytest.raises(BadInput, match="hfov"):
+        CameraParams(hfov_deg=0.0).validate()
+    with pytest.raises(BadInput, match="not a robot link"):
+        Camera(twin, CameraParams(frame="no_such_frame"))
+    assert CameraParams(width=640, height=480).fx == pytest.approx(577.0, abs=5.0)
+
+
+def test_hand_pushed_into_a_box_reports_contact():
+    q = {"torso_lift_joint": 0.2, "arm_right_1_joint": 0.2, "arm_right_2_joint": -0.3,
+         "arm_right_4_joint": 1.6}
+    with Twin(parse_scene({"robot": {"joints": q}})) as probe:
+        hand, _ = probe.link_pose("hand_right_grasping_frame")
+    box_far = {"name": "box", "shape": "box", "size": [0.1, 0.1, 0.1],
+               "pose": [float(hand[0]) + 0.25, float(hand[1]), float(hand[2]), 0, 0, 0, 1]}
+    with Twin(parse_scene({"robot": {"joints": q}, "objects": [box_far]})) as tw:
+        assert tw.contacts() == []
+        clearance, _ = tw.closest()["box"]
+        assert 0.0 < clearance < 0.3
+        # push the hand into the box: DLS IK drives the grasping frame to the box centre
+        kin = PinocchioKinematics()
+        limits = {n: (j.lower, j.upper, j.velocity) for n, j in tw.joints.items()}
+        ik = DLSBaseline(kin, (0.0, 0.0, 0.0), {"right": "hand_right_grasping_frame"}, limits)
+        target = Reference(np.array(box_far["pose"][:3]), np.array(tw.link_pose(
+            "hand_right_grasping_frame")[1]), True, "open", np.zeros(3))
+        contacts = []
+        for _ in range(100):
+            tw.command_joints(ik.step(dict(tw.positions), {"right": target}, tw.dt))
+            tw.step()
+            contacts = tw.contacts()
+            if contacts:
+                break
+        assert contacts, "the hand never touched the box"
+        assert contacts[0].object == "box"
+        assert contacts[0].link.startswith(("hand_right", "arm_right", "wrist_right"))
+        assert contacts[0].distance_m <= 0.0
+
+
+def test_commands_are_checked_and_velocity_limited(twin):
+    start = twin.positions["arm_left_1_joint"]
+    with pytest.raises(BadInput, match="finite"):
+        twin.command_joints({"arm_left_1_joint": float("nan")})
+    assert twin.command_joints({"no_such_joint": 1.0}) == ["no_such_joint"]
+    twin.command_joints({"arm_left_1_joint": start + 1.0})
+    twin.step()
+    vmax = twin.joints["arm_left_1_joint"].velocity
+    assert twin.positions["arm_left_1_joint"] == pytest.approx(start + vmax * twin.dt)
+    with pytest.raises(BadInput):
+        twin.command_base_twist(float("inf"), 0, 0)
+    x0 = twin.base.copy()
+    twin.command_base_twist(0.5, 0.0, 0.0)
+    twin.step()
+    twin.command_base_twist(0.0, 0.0, 0.0)
+    yaw = x0[2]
+    assert twin.base[:2] == pytest.approx(x0[:2] + 0.5 * twin.dt * np.array([math.cos(yaw),
+                                                                              math.sin(yaw)]))
+    twin.set_base(x0)
+    twin.set_joint_positions({"arm_left_1_joint": start})
+    twin.command_joints({"arm_left_1_joint": start})
