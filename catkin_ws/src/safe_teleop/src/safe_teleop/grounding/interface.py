@@ -1,0 +1,111 @@
+"""The one interface of the grounding stage: ``ground(rgb, cloud_camera, phrases, ...)``.
+
+    from safe_teleop.grounding import ground, make_backend, GroundingParams
+    backend = make_backend(GroundingParams(backend="transformers"))     # loads + warms up once
+    result = ground(rgb, cloud_camera, ["red box", "mug"], backend)
+    result.detections[0].points      # (N, 3) float32, camera optical frame, m
+    result.not_found                 # phrases not grounded
+
+rgb: (H, W, 3) uint8. cloud_camera: (H, W, 3) float, organized and registered to the image
+(``cloud[v, u]`` is pixel (u, v)'s point, camera optical frame, m, NaN invalid). The oracle
+backend also needs ``segmentation`` (H, W) int body ids and the object table.
+"""
+
+import time
+from typing import Any, Iterable, Optional, Sequence, Union
+
+import numpy as np
+
+from safe_teleop.errors import BadInput
+from safe_teleop.grounding import phrases as phrase_utils
+from safe_teleop.grounding.oracle import OracleBackend, OracleObject, objects_from_config
+from safe_teleop.grounding.params import GroundingParams
+from safe_teleop.grounding.projection import check_organized_cloud, points_from_mask
+from safe_teleop.grounding.types import Detection, GroundingResult
+
+
+def make_backend(params: GroundingParams, objects: Optional[Iterable[Any]] = None) -> Any:
+    """The backend ``params.backend`` names, loaded (and warmed up when ``params.warm_up``).
+
+    objects: the oracle's object table (``OracleObject`` or dicts {id, name, description}).
+    Raises BadInput (``WeightsMissing`` for absent model weights, with how to get them).
+    """
+    if params.backend == "oracle":
+        table = None
+        if objects is not None:
+            table = [o if isinstance(o, OracleObject) else None for o in objects]
+            if any(o is None for o in table):
+                table = objects_from_config(list(objects))
+        return OracleBackend(table, min_pixels=params.oracle_min_pixels)
+    from safe_teleop.grounding.transformers_backend import TransformersBackend
+
+    backend = TransformersBackend(params)
+    backend.load()
+    return backend
+
+
+def check_image(rgb: Any) -> np.ndarray:
+    """(H, W, 3) uint8 or raise BadInput."""
+    img = np.asarray(rgb)
+    if img.ndim != 3 or img.shape[2] != 3 or img.shape[0] == 0 or img.shape[1] == 0:
+        raise BadInput("RGB image must be (H, W, 3), got shape %s" % (img.shape,))
+    if img.dtype != np.uint8:
+        raise BadInput("RGB image must be uint8, got %s" % img.dtype)
+    return img
+
+
+def ground(rgb: Any, cloud_camera: Any, phrases: Sequence[str],
+           backend: Union[str, Any] = "oracle", segmentation: Optional[Any] = None,
+           objects: Optional[Iterable[Any]] = None, min_points: int = 10,
+           params: Optional[GroundingParams] = None) -> GroundingResult:
+    """Ground every phrase of one command in one frame: best detection per phrase, its mask's
+    valid points of the organized cloud, and the phrases not found.
+
+    backend: a loaded backend (``make_backend``) or a backend name (loaded here with ``params``
+    or the defaults: fine for the oracle, slow for transformers: load once and pass it).
+    segmentation / objects: for the oracle (body id per pixel; {id, name, description} table).
+    min_points: detections with fewer valid points than this go to ``not_found``.
+    Raises BadInput for malformed inputs (shapes, dtypes, no phrase).
+    """
+    t0 = time.perf_counter()
+    img = check_image(rgb)
+    cloud = check_organized_cloud(cloud_camera)
+    if cloud.shape[:2] != img.shape[:2]:
+        raise BadInput("image is %dx%d px but the organized cloud is %dx%d: they must be "
+                       "registered pixel for pixel" % (img.shape[1], img.shape[0],
+                                                       cloud.shape[1], cloud.shape[0]))
+    wanted = phrase_utils.check_phrases(phrases)
+    if isinstance(backend, str):
+        p = params or GroundingParams(backend=backend)
+        if p.backend != backend:
+            p = GroundingParams.from_dict(dict(p.as_dict(), backend=backend))
+        backend = make_backend(p, objects)
+    kwargs = {}
+    if getattr(backend, "name", "") == "oracle":
+        kwargs = {"segmentation": segmentation}
+        if objects is not None:
+            kwargs["objects"] = [o if isinstance(o, OracleObject) else None for o in objects]
+            if any(o is None for o in kwargs["objects"]):
+                kwargs["objects"] = objects_from_config(list(objects))
+    t1 = time.perf_counter()
+    found = backend.detect(img, wanted, **kwargs)
+    t2 = time.perf_counter()
+    result = GroundingResult(backend=getattr(backend, "name", type(backend).__name__))
+    by_phrase = {d.phrase: d for d in found}
+    for phrase in wanted:
+        det = by_phrase.get(phrase)
+        if det is None:
+            result.not_found.append(phrase)
+            continue
+        points = points_from_mask(cloud, det.mask)
+        if points.shape[0] < max(1, int(min_points)):
+            result.not_found.append(phrase)
+            result.notes.append("%r: detected (%s, score %.2f) but only %d valid 3-D points"
+                                % (phrase, det.label, det.score, points.shape[0]))
+            continue
+        result.detections.append(Detection(phrase=phrase, score=det.score, box=det.box,
+                                           mask=det.mask, points=points, label=det.label))
+    t3 = time.perf_counter()
+    result.timings = {"setup": t1 - t0, "detect": t2 - t1, "project": t3 - t2}
+    result.seconds = t3 - t0
+    return result
