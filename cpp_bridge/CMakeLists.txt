@@ -14,13 +14,49 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
+find_package(fcl REQUIRED)  # Debian libfcl-dev 0.7
+
+# eiquadprog (dense QP, Goldfarb-Idnani) from the cmeel wheel in the project's .venv
+# (requirements/controller.txt). Only its include/ and lib/ are used: the whole cmeel.prefix must
+# not go on CMAKE_PREFIX_PATH (its Boost 1.90 would shadow Debian's Boost, which roscpp uses).
+get_filename_component(_bridge_real_dir "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+file(GLOB _cmeel_candidates
+  "$ENV{VIRTUAL_ENV}/lib/python3*/site-packages/cmeel.prefix"
+  "${_bridge_real_dir}/../.venv/lib/python3*/site-packages/cmeel.prefix")
+set(SAFE_TELEOP_CMEEL_PREFIX "" CACHE PATH "cmeel.prefix that holds eiquadprog (auto when empty)")
+set(_cmeel_hints ${SAFE_TELEOP_CMEEL_PREFIX} ${_cmeel_candidates})
+find_path(EIQUADPROG_INCLUDE_DIR eiquadprog/eiquadprog-fast.hpp
+  HINTS ${_cmeel_hints} PATH_SUFFIXES include NO_DEFAULT_PATH)
+find_library(EIQUADPROG_LIBRARY eiquadprog
+  HINTS ${_cmeel_hints} PATH_SUFFIXES lib NO_DEFAULT_PATH)
+if(NOT EIQUADPROG_INCLUDE_DIR OR NOT EIQUADPROG_LIBRARY)
+  message(FATAL_ERROR "eiquadprog not found: pip install -r requirements/controller.txt into "
+                      ".venv, or set SAFE_TELEOP_CMEEL_PREFIX")
+endif()
+get_filename_component(EIQUADPROG_LIBRARY_DIR "${EIQUADPROG_LIBRARY}" DIRECTORY)
+# Copy just eiquadprog's headers: the cmeel include/ also holds Boost and urdfdom headers that
+# must not shadow Debian's.
+set(_eiq_include "${CMAKE_CURRENT_BINARY_DIR}/eiquadprog_include")
+file(COPY "${EIQUADPROG_INCLUDE_DIR}/eiquadprog" DESTINATION "${_eiq_include}")
+add_library(safe_teleop_eiquadprog SHARED IMPORTED)
+set_target_properties(safe_teleop_eiquadprog PROPERTIES
+  IMPORTED_LOCATION "${EIQUADPROG_LIBRARY}")
+# Executables and the module find libeiquadprog.so at run time through their RPATH.
+set(CMAKE_BUILD_RPATH "${EIQUADPROG_LIBRARY_DIR}")
+set(CMAKE_INSTALL_RPATH "${EIQUADPROG_LIBRARY_DIR}")
 
 # --- the ROS-free core -------------------------------------------------------------------
 add_library(safe_teleop_core STATIC
-  src/urdf_joints.cpp)
+  src/urdf_joints.cpp
+  src/kinematics.cpp
+  src/collision.cpp
+  src/qp.cpp
+  src/controller.cpp)
 target_include_directories(safe_teleop_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(safe_teleop_core PUBLIC ${urdfdom_LIBRARIES} Eigen3::Eigen)
+target_include_directories(safe_teleop_core PRIVATE ${_eiq_include})
+target_link_libraries(safe_teleop_core PUBLIC ${urdfdom_LIBRARIES} Eigen3::Eigen fcl
+  safe_teleop_eiquadprog)
 target_compile_options(safe_teleop_core PRIVATE -Wall -Wextra)
 
 if(CATKIN_DEVEL_PREFIX)
@@ -42,7 +78,16 @@ else()
   if(NOT PYTHON_EXECUTABLE)
     set(PYTHON_EXECUTABLE /usr/bin/python3)
   endif()
-  find_package(pybind11 CONFIG REQUIRED)
+  # pybind11 >= 2.12 is needed for numpy 2 (Debian's 2.10 crashes on numpy 2 arrays): the pinned
+  # wheel in .venv (requirements/controller.txt) comes first, the system one is the fallback.
+  file(GLOB _pybind11_candidates
+    "$ENV{VIRTUAL_ENV}/lib/python3*/site-packages/pybind11/share/cmake/pybind11"
+    "${_bridge_real_dir}/../.venv/lib/python3*/site-packages/pybind11/share/cmake/pybind11")
+  find_package(pybind11 2.12 CONFIG QUIET PATHS ${_pybind11_candidates} NO_DEFAULT_PATH)
+  if(NOT pybind11_FOUND)
+    find_package(pybind11 CONFIG REQUIRED)
+  endif()
+  message(STATUS "pybind11 ${pybind11_VERSION} from ${pybind11_DIR}")
   pybind11_add_module(safe_teleop_core_py python/safe_teleop_core_module.cpp)
   set_target_properties(safe_teleop_core_py PROPERTIES
     OUTPUT_NAME safe_teleop_core

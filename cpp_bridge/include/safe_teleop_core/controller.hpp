@@ -1,0 +1,191 @@
+// Whole-body velocity controller of the TIAGo++ (ROS-free core).
+//
+// Stack (OpenSoT style, two levels, each a dense QP in qdot):
+//   level 1: two soft-priority 6-DoF end-effector velocity tasks
+//            xdot* = [v_r; w_r] + K_C e (position + quaternion orientation error), weights per
+//            arm, plus a small damping lambda_1 ||qdot||^2;
+//   level 2: a postural task toward q_nominal solved in the null space of level 1
+//            (qdot = qdot_1 + N z, N an orthonormal basis of ker A_1), so it cannot change the
+//            level-1 task velocities, plus damping lambda_2.
+//   constraints on both levels: joint position limits as velocity bounds over dt, joint
+//            velocity limits, and velocity damping for self- and obstacle pairs with d < d_i:
+//            n^T (J_a - J_b) qdot <= eps (d - d_s) / dt   (J_b = 0 for obstacles).
+// Failure (bad input, NaN, infeasible QP) => qdot = 0 and a status saying why.
+#pragma once
+
+#include "safe_teleop_core/collision.hpp"
+#include "safe_teleop_core/kinematics.hpp"
+#include "safe_teleop_core/qp.hpp"
+
+#include <Eigen/Dense>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace safe_teleop {
+
+struct ControllerParams {
+  // Model.
+  std::vector<std::string> controlled_joints;  // after the 3 base dofs; defaults: TIAGo++
+  bool use_base = false;        // the planar virtual base moves (else its velocity is 0)
+  bool use_head = false;        // head_1/head_2 move (else held)
+  std::string left_ee_link = "hand_left_grasping_frame";
+  std::string right_ee_link = "hand_right_grasping_frame";
+  // Level 1.
+  double weight_left = 1.0;            // task weight (-)
+  double weight_right = 1.0;           // task weight (-)
+  double orientation_weight = 0.5;     // relative weight of the angular rows (m^2 -> -)
+  double gain_position = 5.0;          // K_C position (1/s)
+  double gain_orientation = 5.0;       // K_C orientation (1/s)
+  double max_position_error_m = 0.10;  // feedback error is saturated to this norm (m)
+  double max_orientation_error_rad = 0.5;  // (rad)
+  double damping_level1 = 1e-3;        // lambda_1 (-)
+  // Level 2.
+  double posture_gain = 1.0;           // (1/s)
+  double posture_weight = 1.0;         // weight of the postural rows of the arms/torso/head (-)
+  double posture_weight_base = 0.0;    // weight of the postural rows of the base (-)
+  double damping_level2 = 1e-2;        // lambda_2 (-)
+  std::map<std::string, double> q_nominal;  // joint -> rad or m; missing joints: mid-range
+  // Limits.
+  double velocity_scale = 1.0;         // fraction of the URDF velocity limits used (-)
+  double position_margin = 0.02;       // keep this far inside the position limits (rad or m)
+  double base_linear_velocity_max = 0.5;    // (m/s), per world axis
+  double base_angular_velocity_max = 1.0;   // (rad/s)
+  // Collision avoidance (velocity damping).
+  bool avoidance = true;
+  double d_influence_m = 0.15;         // d_i: pairs closer than this enter the QP (m)
+  double d_safety_m = 0.03;            // d_s: the distance never to cross (m)
+  double epsilon = 0.5;                // damping gain eps (-), in (0, 1]
+  int max_pairs = 40;                  // most constraint rows kept (closest first)
+
+  static ControllerParams tiagoDefaults();
+  // Throws std::invalid_argument naming the first bad value.
+  void validate() const;
+};
+
+struct ArmReference {
+  Eigen::Isometry3d T_world_ee = Eigen::Isometry3d::Identity();
+  Eigen::Matrix<double, 6, 1> twist = Eigen::Matrix<double, 6, 1>::Zero();  // [v (m/s); w (rad/s)]
+  bool engaged = false;
+  bool valid = false;
+};
+
+struct PairInfo {
+  std::string a;  // capsule name
+  std::string b;  // capsule name, or "obstacle:<id>"
+  bool obstacle = false;
+  double distance = 0.0;  // m, signed
+  Eigen::Vector3d point_a = Eigen::Vector3d::Zero();  // world (m)
+  Eigen::Vector3d point_b = Eigen::Vector3d::Zero();
+  bool in_qp = false;     // d < d_i and kept: a constraint row
+  bool active = false;    // the row is tight at the solution (within 1e-6)
+};
+
+struct StepResult {
+  Eigen::VectorXd qdot;     // size dof(): rad/s or m/s; base part in the world frame
+  std::string status;       // "ok", "idle", "bad_input", "qp_infeasible", "qp_failed", "nan"
+  std::string message;      // human-readable reason when not ok
+  std::string qp_status;    // the solver's word for level 1 (and level 2 if it differs)
+  double step_time_us = 0;  // whole step: kinematics, distances, both QPs
+  double kinematics_us = 0, distances_us = 0, qp1_us = 0, qp2_us = 0;
+  double min_self_distance_m = 0;      // smallest capsule-capsule distance (m)
+  double min_obstacle_distance_m = 0;  // smallest capsule-obstacle distance (m); inf if none;
+                                       // exact below d_i, a lower bound above it
+  int constraint_rows = 0;
+  std::vector<std::string> active_pairs;  // "a|b" of the rows in the QP
+  std::vector<PairInfo> pairs;            // every pair evaluated this step
+};
+
+// The last QP of a level, for inspection and for checking against another solver.
+struct QpProblem {
+  Eigen::MatrixXd H;
+  Eigen::VectorXd g;
+  Eigen::MatrixXd G;
+  Eigen::VectorXd h;
+  Eigen::VectorXd x;
+  std::string status;
+};
+
+class Controller {
+ public:
+  Controller(const std::string& urdf_xml, const ControllerParams& params,
+             const std::vector<CapsuleSpec>& capsules,
+             const std::vector<std::pair<std::string, std::string>>& self_pairs);
+
+  const KinematicModel& model() const { return model_; }
+  std::vector<std::string> jointNames() const { return model_.dofNames(); }
+  int dof() const { return model_.dof(); }
+  const ControllerParams& params() const { return params_; }
+  // Position / velocity bounds used for each dof (after margin and scale).
+  Eigen::VectorXd lowerLimits() const { return q_lower_; }
+  Eigen::VectorXd upperLimits() const { return q_upper_; }
+  Eigen::VectorXd velocityLimits() const { return v_max_; }
+  Eigen::VectorXd nominalPosture() const { return q_nominal_; }
+  // Dofs that move ("active"): base when use_base, head when use_head, all controlled joints.
+  std::vector<bool> activeMask() const;
+
+  // arm: "left" or "right". Throws std::invalid_argument on a bad arm or non-finite input.
+  void setReference(const std::string& arm, const ArmReference& reference);
+  void clearReferences();
+  void setObstacle(const std::string& id, const std::vector<Eigen::Vector3d>& vertices_world,
+                   const std::vector<Eigen::Vector3i>& triangles);
+  bool removeObstacle(const std::string& id);
+  void clearObstacles();
+  std::vector<std::string> obstacleIds() const;
+  const ConvexObstacle* obstacle(const std::string& id) const;
+  void setAvoidance(bool on) { params_.avoidance = on; }
+  bool avoidance() const { return params_.avoidance; }
+  void setUseBase(bool on);
+
+  StepResult step(const Eigen::VectorXd& q, double dt);
+
+  // Geometry at q (world): capsules as (name, a, b, radius).
+  struct CapsuleWorld {
+    std::string name;
+    std::string link;
+    Eigen::Vector3d a, b;
+    double radius;
+  };
+  std::vector<CapsuleWorld> capsulesAt(const Eigen::VectorXd& q);
+  Eigen::Isometry3d linkPose(const Eigen::VectorXd& q, const std::string& link);
+  Matrix6Xd linkJacobian(const Eigen::VectorXd& q, const std::string& link);
+  const QpProblem& lastQp(int level) const { return level == 1 ? qp1_ : qp2_; }
+  const std::vector<CapsuleSpec>& capsules() const { return capsules_; }
+  std::vector<std::pair<std::string, std::string>> selfPairs() const;
+
+ private:
+  struct Capsule {
+    CapsuleSpec spec;
+    int link;
+    Eigen::Vector3d a, b;  // world, updated each step
+  };
+  struct Row {
+    double distance;
+    int capsule_a;
+    int capsule_b;  // -1 for an obstacle
+    Eigen::Vector3d point_a, point_b, normal;
+    size_t pair_index;
+  };
+  void updateCapsules();
+  void latchHeldArms();
+
+  KinematicModel model_;
+  ControllerParams params_;
+  std::vector<Capsule> caps_;
+  std::vector<CapsuleSpec> capsules_;
+  std::vector<std::pair<int, int>> self_pairs_;
+  std::map<std::string, std::unique_ptr<ConvexObstacle>> obstacles_;
+  ArmReference ref_[2];
+  bool latched_[2] = {false, false};
+  int ee_link_[2] = {-1, -1};
+  Eigen::VectorXd q_lower_, q_upper_, v_max_, q_nominal_;
+  std::vector<int> active_;  // dof indices that are QP variables
+  Eigen::VectorXd q_;        // last q
+  DenseQpSolver solver1_, solver2_;
+  QpProblem qp1_, qp2_;
+};
+
+}  // namespace safe_teleop

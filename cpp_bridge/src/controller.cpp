@@ -1,0 +1,523 @@
+#include "safe_teleop_core/controller.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+namespace safe_teleop {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double microsSince(const Clock::time_point& start) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("controller parameter " + what);
+}
+
+int armIndex(const std::string& arm) {
+  if (arm == "left") return 0;
+  if (arm == "right") return 1;
+  throw std::invalid_argument("arm must be 'left' or 'right', got '" + arm + "'");
+}
+
+// Orientation error (rad, world frame) that rotates R_current toward R_target.
+Eigen::Vector3d orientationError(const Eigen::Matrix3d& R_target, const Eigen::Matrix3d& R_current) {
+  Eigen::Quaterniond qe(R_target * R_current.transpose());
+  qe.normalize();
+  if (qe.w() < 0) qe.coeffs() *= -1.0;
+  return 2.0 * qe.vec();
+}
+
+Eigen::Vector3d saturate(const Eigen::Vector3d& v, double max_norm) {
+  const double n = v.norm();
+  return n > max_norm && n > 0 ? Eigen::Vector3d(v * (max_norm / n)) : v;
+}
+
+}  // namespace
+
+ControllerParams ControllerParams::tiagoDefaults() {
+  ControllerParams p;
+  p.controlled_joints = {"torso_lift_joint"};
+  for (const char* side : {"left", "right"}) {
+    for (int i = 1; i <= 7; ++i) {
+      p.controlled_joints.push_back(std::string("arm_") + side + "_" + std::to_string(i) +
+                                    "_joint");
+    }
+  }
+  p.controlled_joints.push_back("head_1_joint");
+  p.controlled_joints.push_back("head_2_joint");
+  return p;
+}
+
+void ControllerParams::validate() const {
+  require(!controlled_joints.empty(), "controlled_joints must not be empty");
+  require(!left_ee_link.empty() && !right_ee_link.empty(), "ee links must be named");
+  auto finite_nonneg = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  require(finite_nonneg(weight_left) && finite_nonneg(weight_right), "weights must be >= 0");
+  require(finite_nonneg(orientation_weight), "orientation_weight must be >= 0");
+  require(finite_nonneg(gain_position) && finite_nonneg(gain_orientation), "gains must be >= 0");
+  require(max_position_error_m > 0 && std::isfinite(max_position_error_m),
+          "max_position_error_m must be > 0");
+  require(max_orientation_error_rad > 0 && std::isfinite(max_orientation_error_rad),
+          "max_orientation_error_rad must be > 0");
+  require(damping_level1 > 0 && std::isfinite(damping_level1), "damping_level1 must be > 0");
+  require(damping_level2 > 0 && std::isfinite(damping_level2), "damping_level2 must be > 0");
+  require(finite_nonneg(posture_gain), "posture_gain must be >= 0");
+  require(finite_nonneg(posture_weight) && finite_nonneg(posture_weight_base),
+          "posture weights must be >= 0");
+  require(velocity_scale > 0 && velocity_scale <= 1.0, "velocity_scale must be in (0, 1]");
+  require(finite_nonneg(position_margin), "position_margin must be >= 0");
+  require(base_linear_velocity_max > 0 && std::isfinite(base_linear_velocity_max),
+          "base_linear_velocity_max must be > 0");
+  require(base_angular_velocity_max > 0 && std::isfinite(base_angular_velocity_max),
+          "base_angular_velocity_max must be > 0");
+  require(std::isfinite(d_safety_m) && d_safety_m >= 0, "d_safety_m must be >= 0");
+  require(std::isfinite(d_influence_m) && d_influence_m > d_safety_m,
+          "d_influence_m must be > d_safety_m");
+  require(epsilon > 0 && epsilon <= 1.0, "epsilon must be in (0, 1]");
+  require(max_pairs >= 0, "max_pairs must be >= 0");
+  for (const auto& kv : q_nominal) {
+    require(std::isfinite(kv.second), "q_nominal[" + kv.first + "] must be finite");
+  }
+}
+
+Controller::Controller(const std::string& urdf_xml, const ControllerParams& params,
+                       const std::vector<CapsuleSpec>& capsules,
+                       const std::vector<std::pair<std::string, std::string>>& self_pairs)
+    : model_(urdf_xml, params.controlled_joints), params_(params), capsules_(capsules) {
+  params_.validate();
+  const int n = model_.dof();
+  ee_link_[0] = model_.linkIndex(params_.left_ee_link);
+  ee_link_[1] = model_.linkIndex(params_.right_ee_link);
+  if (ee_link_[0] < 0) throw std::invalid_argument("unknown link " + params_.left_ee_link);
+  if (ee_link_[1] < 0) throw std::invalid_argument("unknown link " + params_.right_ee_link);
+  std::map<std::string, int> by_name;
+  for (const auto& spec : capsules) {
+    const int link = model_.linkIndex(spec.link);
+    if (link < 0) throw std::invalid_argument("capsule " + spec.name + ": unknown link " + spec.link);
+    if (!(spec.radius > 0) || !std::isfinite(spec.radius) || !spec.p0.allFinite() ||
+        !spec.p1.allFinite()) {
+      throw std::invalid_argument("capsule " + spec.name + ": bad geometry");
+    }
+    if (by_name.count(spec.name)) throw std::invalid_argument("capsule named twice: " + spec.name);
+    by_name[spec.name] = static_cast<int>(caps_.size());
+    caps_.push_back({spec, link, spec.p0, spec.p1});
+  }
+  std::set<std::pair<int, int>> seen;
+  for (const auto& pr : self_pairs) {
+    auto ia = by_name.find(pr.first);
+    auto ib = by_name.find(pr.second);
+    if (ia == by_name.end() || ib == by_name.end()) {
+      throw std::invalid_argument("self-collision pair names an unknown capsule: " + pr.first +
+                                  "|" + pr.second);
+    }
+    if (ia->second == ib->second) continue;
+    const auto key = std::make_pair(std::min(ia->second, ib->second),
+                                    std::max(ia->second, ib->second));
+    if (seen.insert(key).second) self_pairs_.push_back(std::make_pair(ia->second, ib->second));
+  }
+  const auto& dofs = model_.dofs();
+  q_lower_.resize(n);
+  q_upper_.resize(n);
+  v_max_.resize(n);
+  q_nominal_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    q_lower_[i] = dofs[i].lower + params_.position_margin;
+    q_upper_[i] = dofs[i].upper - params_.position_margin;
+    if (std::isfinite(dofs[i].lower) && q_lower_[i] > q_upper_[i]) {
+      q_lower_[i] = q_upper_[i] = 0.5 * (dofs[i].lower + dofs[i].upper);
+    }
+    if (i < 2) {
+      v_max_[i] = params_.base_linear_velocity_max;
+    } else if (i == 2) {
+      v_max_[i] = params_.base_angular_velocity_max;
+    } else {
+      v_max_[i] = (dofs[i].velocity > 0 ? dofs[i].velocity : 1.0) * params_.velocity_scale;
+    }
+    auto it = params_.q_nominal.find(dofs[i].name);
+    if (it != params_.q_nominal.end()) {
+      q_nominal_[i] = it->second;
+    } else if (std::isfinite(dofs[i].lower) && std::isfinite(dofs[i].upper)) {
+      q_nominal_[i] = 0.5 * (dofs[i].lower + dofs[i].upper);
+    } else {
+      q_nominal_[i] = 0.0;
+    }
+  }
+  for (const auto& kv : params_.q_nominal) {
+    bool known = false;
+    for (const auto& d : dofs) known = known || d.name == kv.first;
+    if (!known) throw std::invalid_argument("q_nominal names an unknown joint: " + kv.first);
+  }
+  setUseBase(params_.use_base);
+  q_ = Eigen::VectorXd::Zero(n);
+}
+
+std::vector<bool> Controller::activeMask() const {
+  std::vector<bool> mask(model_.dof(), false);
+  for (int d : active_) mask[d] = true;
+  return mask;
+}
+
+void Controller::setUseBase(bool on) {
+  params_.use_base = on;
+  active_.clear();
+  const auto& dofs = model_.dofs();
+  for (int i = 0; i < model_.dof(); ++i) {
+    if (i < KinematicModel::kBaseDofs && !params_.use_base) continue;
+    if (!params_.use_head && (dofs[i].name == "head_1_joint" || dofs[i].name == "head_2_joint")) {
+      continue;
+    }
+    active_.push_back(i);
+  }
+}
+
+std::vector<std::pair<std::string, std::string>> Controller::selfPairs() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& p : self_pairs_) out.emplace_back(caps_[p.first].spec.name, caps_[p.second].spec.name);
+  return out;
+}
+
+void Controller::setReference(const std::string& arm, const ArmReference& reference) {
+  const int k = armIndex(arm);
+  if (!reference.T_world_ee.matrix().allFinite() || !reference.twist.allFinite()) {
+    throw std::invalid_argument("reference for the " + arm + " arm is not finite");
+  }
+  const Eigen::Matrix3d R = reference.T_world_ee.linear();
+  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-6 ||
+      std::abs(R.determinant() - 1.0) > 1e-6) {
+    throw std::invalid_argument("reference for the " + arm + " arm is not a rigid transform");
+  }
+  ref_[k] = reference;
+  ref_[k].valid = true;
+  if (reference.engaged) latched_[k] = false;
+}
+
+void Controller::clearReferences() {
+  for (int k = 0; k < 2; ++k) {
+    ref_[k] = ArmReference();
+    latched_[k] = false;
+  }
+}
+
+void Controller::setObstacle(const std::string& id,
+                             const std::vector<Eigen::Vector3d>& vertices_world,
+                             const std::vector<Eigen::Vector3i>& triangles) {
+  if (id.empty()) throw std::invalid_argument("obstacle id must not be empty");
+  std::unique_ptr<ConvexObstacle> ob(new ConvexObstacle(vertices_world, triangles));
+  obstacles_[id] = std::move(ob);
+}
+
+bool Controller::removeObstacle(const std::string& id) { return obstacles_.erase(id) > 0; }
+void Controller::clearObstacles() { obstacles_.clear(); }
+
+std::vector<std::string> Controller::obstacleIds() const {
+  std::vector<std::string> ids;
+  for (const auto& kv : obstacles_) ids.push_back(kv.first);
+  return ids;
+}
+
+const ConvexObstacle* Controller::obstacle(const std::string& id) const {
+  auto it = obstacles_.find(id);
+  return it == obstacles_.end() ? nullptr : it->second.get();
+}
+
+void Controller::updateCapsules() {
+  for (auto& c : caps_) {
+    const Eigen::Isometry3d& T = model_.linkPose(c.link);
+    c.a = T * c.spec.p0;
+    c.b = T * c.spec.p1;
+  }
+}
+
+void Controller::latchHeldArms() {
+  for (int k = 0; k < 2; ++k) {
+    const bool engaged = ref_[k].valid && ref_[k].engaged;
+    if (!engaged && !latched_[k]) {
+      ref_[k].T_world_ee = model_.linkPose(ee_link_[k]);
+      ref_[k].twist.setZero();
+      ref_[k].valid = true;
+      ref_[k].engaged = false;
+      latched_[k] = true;
+    }
+  }
+}
+
+std::vector<Controller::CapsuleWorld> Controller::capsulesAt(const Eigen::VectorXd& q) {
+  model_.update(q);
+  updateCapsules();
+  std::vector<CapsuleWorld> out;
+  for (const auto& c : caps_) out.push_back({c.spec.name, c.spec.link, c.a, c.b, c.spec.radius});
+  return out;
+}
+
+Eigen::Isometry3d Controller::linkPose(const Eigen::VectorXd& q, const std::string& link) {
+  const int li = model_.linkIndex(link);
+  if (li < 0) throw std::invalid_argument("unknown link " + link);
+  model_.update(q);
+  return model_.linkPose(li);
+}
+
+Matrix6Xd Controller::linkJacobian(const Eigen::VectorXd& q, const std::string& link) {
+  const int li = model_.linkIndex(link);
+  if (li < 0) throw std::invalid_argument("unknown link " + link);
+  model_.update(q);
+  Matrix6Xd J;
+  model_.pointJacobian(li, model_.linkPose(li).translation(), J);
+  return J;
+}
+
+StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
+  const auto t_start = Clock::now();
+  const int n = model_.dof();
+  StepResult res;
+  res.qdot = Eigen::VectorXd::Zero(n);
+  const double inf = std::numeric_limits<double>::infinity();
+  res.min_self_distance_m = inf;
+  res.min_obstacle_distance_m = inf;
+  if (q.size() != n || !q.allFinite() || !std::isfinite(dt) || dt <= 0.0 || dt > 1.0) {
+    res.status = "bad_input";
+    res.message = q.size() != n ? "q has " + std::to_string(q.size()) + " entries, expected " +
+                                      std::to_string(n)
+                                : (!q.allFinite() ? "q is not finite"
+                                                  : "dt must be in (0, 1] s");
+    res.qp_status = "not_solved";
+    res.step_time_us = microsSince(t_start);
+    return res;
+  }
+  q_ = q;
+
+  // --- kinematics -----------------------------------------------------------------------
+  auto t0 = Clock::now();
+  model_.update(q);
+  updateCapsules();
+  const bool any_engaged = (ref_[0].valid && ref_[0].engaged) || (ref_[1].valid && ref_[1].engaged);
+  latchHeldArms();
+  const int na = static_cast<int>(active_.size());
+  Eigen::MatrixXd A(12, na);
+  Eigen::VectorXd b(12);
+  Matrix6Xd J;
+  const double sw_or = std::sqrt(params_.orientation_weight);
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Isometry3d& T = model_.linkPose(ee_link_[k]);
+    model_.pointJacobian(ee_link_[k], T.translation(), J);
+    const ArmReference& r = ref_[k];
+    Eigen::Matrix<double, 6, 1> xdot;
+    xdot.head<3>() = r.twist.head<3>() +
+                     params_.gain_position *
+                         saturate(r.T_world_ee.translation() - T.translation(),
+                                  params_.max_position_error_m);
+    xdot.tail<3>() = r.twist.tail<3>() +
+                     params_.gain_orientation *
+                         saturate(orientationError(r.T_world_ee.linear(), T.linear()),
+                                  params_.max_orientation_error_rad);
+    const double sw = std::sqrt(k == 0 ? params_.weight_left : params_.weight_right);
+    for (int row = 0; row < 6; ++row) {
+      const double w = sw * (row < 3 ? 1.0 : sw_or);
+      for (int j = 0; j < na; ++j) A(6 * k + row, j) = w * J(row, active_[j]);
+      b[6 * k + row] = w * xdot[row];
+    }
+  }
+  res.kinematics_us = microsSince(t0);
+
+  // --- distances ------------------------------------------------------------------------
+  t0 = Clock::now();
+  std::vector<Row> rows;
+  const double d_i = params_.d_influence_m;
+  for (const auto& pr : self_pairs_) {
+    const Capsule& ca = caps_[pr.first];
+    const Capsule& cb = caps_[pr.second];
+    const DistanceResult d =
+        capsuleCapsuleDistance(ca.a, ca.b, ca.spec.radius, cb.a, cb.b, cb.spec.radius);
+    res.min_self_distance_m = std::min(res.min_self_distance_m, d.distance);
+    PairInfo info;
+    info.a = ca.spec.name;
+    info.b = cb.spec.name;
+    info.distance = d.distance;
+    info.point_a = d.point_a;
+    info.point_b = d.point_b;
+    res.pairs.push_back(info);
+    if (d.distance < d_i) {
+      rows.push_back({d.distance, pr.first, pr.second, d.point_a, d.point_b, d.normal,
+                      res.pairs.size() - 1});
+    }
+  }
+  for (const auto& kv : obstacles_) {
+    const ConvexObstacle& ob = *kv.second;
+    for (int ci = 0; ci < static_cast<int>(caps_.size()); ++ci) {
+      const Capsule& c = caps_[ci];
+      // Broad phase: obstacle bounding sphere against the capsule.
+      double s = 0, t = 0;
+      closestPointsSegments(c.a, c.b, ob.center(), ob.center(), s, t);
+      const double lower_bound =
+          (c.a + s * (c.b - c.a) - ob.center()).norm() - c.spec.radius - ob.boundingRadius();
+      if (lower_bound > d_i) {
+        res.min_obstacle_distance_m = std::min(res.min_obstacle_distance_m, lower_bound);
+        continue;
+      }
+      const DistanceResult d = ob.distanceToCapsule(c.a, c.b, c.spec.radius);
+      res.min_obstacle_distance_m = std::min(res.min_obstacle_distance_m, d.distance);
+      PairInfo info;
+      info.a = c.spec.name;
+      info.b = "obstacle:" + kv.first;
+      info.obstacle = true;
+      info.distance = d.distance;
+      info.point_a = d.point_a;
+      info.point_b = d.point_b;
+      res.pairs.push_back(info);
+      if (d.distance < d_i) {
+        rows.push_back({d.distance, ci, -1, d.point_a, d.point_b, d.normal, res.pairs.size() - 1});
+      }
+    }
+  }
+  res.distances_us = microsSince(t0);
+
+  if (!any_engaged) {
+    res.status = "idle";
+    res.message = "no arm engaged: holding position";
+    res.qp_status = "not_solved";
+    res.step_time_us = microsSince(t_start);
+    return res;
+  }
+
+  // --- constraints ----------------------------------------------------------------------
+  std::vector<Row> kept;
+  if (params_.avoidance) {
+    std::sort(rows.begin(), rows.end(),
+              [](const Row& x, const Row& y) { return x.distance < y.distance; });
+    Matrix3Xd Ja, Jb;
+    for (const Row& r : rows) {
+      if (static_cast<int>(kept.size()) >= params_.max_pairs) break;
+      kept.push_back(r);
+    }
+  }
+  const int nc = static_cast<int>(kept.size());
+  Eigen::MatrixXd G(2 * na + nc, na);
+  Eigen::VectorXd h(2 * na + nc);
+  G.setZero();
+  for (int j = 0; j < na; ++j) {
+    const int d = active_[j];
+    const double v = v_max_[d];
+    double lo = -v, hi = v;
+    if (std::isfinite(q_lower_[d])) lo = std::max(-v, std::min(0.0, (q_lower_[d] - q[d]) / dt));
+    if (std::isfinite(q_upper_[d])) hi = std::min(v, std::max(0.0, (q_upper_[d] - q[d]) / dt));
+    G(j, j) = 1.0;
+    h[j] = hi;
+    G(na + j, j) = -1.0;
+    h[na + j] = -lo;
+  }
+  std::vector<int> row_of_kept(nc, -1);
+  int nrows = 2 * na;
+  std::string dropped;
+  {
+    Matrix3Xd Ja, Jb;
+    for (int r = 0; r < nc; ++r) {
+      const Row& row = kept[r];
+      model_.pointJacobianLinear(caps_[row.capsule_a].link, row.point_a, Ja);
+      Eigen::RowVectorXd g_full = row.normal.transpose() * Ja;
+      if (row.capsule_b >= 0) {
+        model_.pointJacobianLinear(caps_[row.capsule_b].link, row.point_b, Jb);
+        g_full -= row.normal.transpose() * Jb;
+      }
+      Eigen::RowVectorXd g_row(na);
+      for (int j = 0; j < na; ++j) g_row[j] = g_full[active_[j]];
+      const double rhs = params_.epsilon * (row.distance - params_.d_safety_m) / dt;
+      if (g_row.norm() < 1e-9) {
+        // The pair cannot move relative to each other with the active dofs: nothing to constrain.
+        if (rhs < 0) dropped = res.pairs[row.pair_index].a + "|" + res.pairs[row.pair_index].b;
+        continue;
+      }
+      G.row(nrows) = g_row;
+      h[nrows] = rhs;
+      row_of_kept[r] = nrows;
+      res.pairs[row.pair_index].in_qp = true;
+      res.active_pairs.push_back(res.pairs[row.pair_index].a + "|" + res.pairs[row.pair_index].b);
+      ++nrows;
+    }
+  }
+  G.conservativeResize(nrows, na);
+  h.conservativeResize(nrows);
+  res.constraint_rows = nrows - 2 * na;
+
+  // --- level 1 --------------------------------------------------------------------------
+  t0 = Clock::now();
+  qp1_.H = A.transpose() * A;
+  qp1_.H.diagonal().array() += params_.damping_level1;
+  qp1_.g = -A.transpose() * b;
+  qp1_.G = G;
+  qp1_.h = h;
+  const QpStatus s1 = solver1_.solve(qp1_.H, qp1_.g, G, h, qp1_.x);
+  qp1_.status = qpStatusName(s1);
+  res.qp1_us = microsSince(t0);
+  res.qp_status = qp1_.status;
+  if (s1 != QpStatus::kOptimal) {
+    res.status = s1 == QpStatus::kInfeasible ? "qp_infeasible" : "qp_failed";
+    res.message = std::string("level 1 QP: ") + qp1_.status +
+                  (dropped.empty() ? "" : "; immovable pair below d_s: " + dropped);
+    qp2_ = QpProblem();
+    res.step_time_us = microsSince(t_start);
+    return res;
+  }
+  Eigen::VectorXd x = qp1_.x;
+
+  // --- level 2: postural task in the null space of level 1 ---------------------------------
+  t0 = Clock::now();
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A.transpose());
+  qr.setThreshold(1e-9);
+  const int rank = static_cast<int>(qr.rank());
+  const int k = na - rank;
+  qp2_ = QpProblem();
+  if (k > 0) {
+    const Eigen::MatrixXd Q = qr.householderQ();
+    const Eigen::MatrixXd N = Q.rightCols(k);
+    Eigen::VectorXd w(na), v_post(na);
+    for (int j = 0; j < na; ++j) {
+      const int d = active_[j];
+      w[j] = d < KinematicModel::kBaseDofs ? params_.posture_weight_base : params_.posture_weight;
+      v_post[j] = params_.posture_gain * (q_nominal_[d] - q[d]);
+    }
+    Eigen::VectorXd wl = w.array() + params_.damping_level2;
+    qp2_.H = N.transpose() * wl.asDiagonal() * N;
+    qp2_.g = N.transpose() * (wl.cwiseProduct(x) - w.cwiseProduct(v_post));
+    qp2_.G = G * N;
+    qp2_.h = h - G * x;
+    const QpStatus s2 = solver2_.solve(qp2_.H, qp2_.g, qp2_.G, qp2_.h, qp2_.x);
+    qp2_.status = qpStatusName(s2);
+    if (s2 == QpStatus::kOptimal) {
+      x += N * qp2_.x;
+    } else {
+      res.qp_status += "; level 2: " + qp2_.status + " (level 1 solution kept)";
+    }
+  } else {
+    qp2_.status = "no_null_space";
+  }
+  res.qp2_us = microsSince(t0);
+
+  // --- checks ---------------------------------------------------------------------------
+  const Eigen::VectorXd slack = h - G * x;
+  if (!x.allFinite() || (slack.size() > 0 && slack.minCoeff() < -1e-6)) {
+    res.status = x.allFinite() ? "qp_failed" : "nan";
+    res.message = x.allFinite() ? "solution violates a constraint by " +
+                                      std::to_string(-slack.minCoeff())
+                                : "solution is not finite";
+    res.step_time_us = microsSince(t_start);
+    return res;
+  }
+  for (int r = 0; r < nc; ++r) {
+    if (row_of_kept[r] >= 0 && slack[row_of_kept[r]] < 1e-6) {
+      res.pairs[kept[r].pair_index].active = true;
+    }
+  }
+  for (int j = 0; j < na; ++j) res.qdot[active_[j]] = x[j];
+  res.status = "ok";
+  res.step_time_us = microsSince(t_start);
+  return res;
+}
+
+}  // namespace safe_teleop
