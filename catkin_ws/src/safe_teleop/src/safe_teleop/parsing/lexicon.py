@@ -1,0 +1,493 @@
+"""The embedded command parser: no model, works offline.
+
+A transcript is cut into tokens, the tokens into verb phrases (avoid/add/remove/stop in en, es,
+fr, it, ar, with negation), and each verb's object list into noun phrases. A noun phrase is
+resolved against the known objects by name, description, synonyms, categories and
+phonetic/spelling similarity (for misheard names), by the dialogue state ("it", "all"), or else
+kept as the new noun phrase as spoken. See docs/voice.md for the rules.
+"""
+
+from dataclasses import dataclass, field
+from typing import Dict, FrozenSet, List, Optional, Sequence, Set, Tuple
+
+from safe_teleop.parsing import lexicon_data as L
+from safe_teleop.parsing.phonetic import similarity
+from safe_teleop.parsing.text import Token, arabic_stems, fold, is_arabic, singular, tokenize
+from safe_teleop.parsing.types import KnownObject, dedup
+
+VERB, NEG, NEG_AFTER, EXCL, SEP, QUANT, PRON, FUNC, GENERIC, WORD = (
+    "verb", "neg", "neg_after", "excl", "sep", "quant", "pron", "func", "generic", "word")
+
+#: Least phonetic/spelling similarity for a misheard word to count as a known one.
+FUZZY_MIN = 0.75
+#: The same for a whole phrase glued into one word against a glued name ("catch up").
+GLUED_MIN = 0.85
+PLURAL_PRONOUNS = {fold(w) for w in ["them", "those", "these", "los", "las", "les", "li", "هم",
+                                     "quelli"]}
+
+
+def _phrases(words: Sequence[str]) -> List[Tuple[str, ...]]:
+    return [tuple(fold(w).replace("'", " ").split()) for w in words]
+
+
+def _build_table() -> Dict[Tuple[str, ...], Dict[str, str]]:
+    """Phrase (folded tokens) -> {kind: value}; a phrase may have several kinds."""
+    table = {}  # type: Dict[Tuple[str, ...], Dict[str, str]]
+
+    def put(words: Sequence[str], kind: str, value: str = "") -> None:
+        for phrase in _phrases(words):
+            if phrase:
+                table.setdefault(phrase, {})[kind] = value
+
+    for intent, by_lang in L.VERBS.items():
+        for words in by_lang.values():
+            put(words, VERB, intent)
+    put(L.NEGATION_BEFORE, NEG)
+    put(L.NEGATION_AFTER, NEG_AFTER)
+    put(L.EXCLUSION, EXCL)
+    put(L.SEPARATORS, SEP)
+    put(L.QUANTIFIERS, QUANT)
+    put(L.PRONOUNS, PRON)
+    put(L.FUNCTION_WORDS, FUNC)
+    put(L.GENERIC, GENERIC)
+    return table
+
+
+TABLE = _build_table()
+MAX_PHRASE = max(len(p) for p in TABLE)
+VOCAB = {w for p in TABLE for w in p} | {fold(w) for w in L.GLOSSARY}
+GLOSSARY = {fold(k): v for k, v in L.GLOSSARY.items()}
+DETERMINERS = {fold(w) for w in L.DETERMINERS}
+NEG_AFTER_ALONE = {fold(w) for w in L.NEGATION_AFTER_ALONE}
+MODIFIERS = set(L.MODIFIERS)
+COLORS = set(L.COLORS)
+
+
+@dataclass
+class Item:
+    """A lexical unit: one phrase of the tables, or one content word."""
+
+    kinds: Dict[str, str]
+    tokens: List[Token]
+
+    @property
+    def norm(self) -> str:
+        return " ".join(t.norm for t in self.tokens)
+
+    @property
+    def spoken(self) -> str:
+        return " ".join(t.spoken for t in self.tokens)
+
+
+def _arabic_normal(token: Token) -> Token:
+    """Arabic words lose a glued conjunction/article when the bare form is a known word."""
+    if not is_arabic(token.norm):
+        return token
+    stems = arabic_stems(token.norm)
+    for stem in stems:
+        if stem in VOCAB:
+            return Token(stem, token.spoken)
+    return Token(stems[-1] if len(stems) > 1 else token.norm, token.spoken)
+
+
+CLITICS = ("los", "las", "lo", "la", "li", "le", "les")
+
+
+def _split_clitic(token: Token) -> List[Token]:
+    """Spanish/Italian imperative + object pronoun: "quítalo" -> "quita" "lo"."""
+    if token.norm in VOCAB:
+        return [token]
+    for clitic in CLITICS:
+        stem = token.norm[:-len(clitic)]
+        if token.norm.endswith(clitic) and len(stem) >= 3 and VERB in TABLE.get((stem,), {}):
+            return [Token(stem, token.spoken[:-len(clitic)]), Token(clitic, clitic)]
+    return [token]
+
+
+def lex(text: str) -> List[Item]:
+    """Longest-match the phrase tables over the tokens; unknown words become WORD items."""
+    tokens = []  # type: List[Token]
+    for tok in tokenize(text):
+        tokens.extend(_split_clitic(_arabic_normal(tok)))
+    items = []  # type: List[Item]
+    i = 0
+    while i < len(tokens):
+        for n in range(min(MAX_PHRASE, len(tokens) - i), 0, -1):
+            key = tuple(t.norm for t in tokens[i:i + n])
+            if key in TABLE:
+                items.append(Item(dict(TABLE[key]), tokens[i:i + n]))
+                i += n
+                break
+        else:
+            items.append(Item({WORD: ""}, [tokens[i]]))
+            i += 1
+    # "the clear bottle": a one-word verb right after an article is an adjective.
+    for k in range(1, len(items)):
+        it = items[k]
+        if VERB in it.kinds and len(it.tokens) == 1 and items[k - 1].norm in DETERMINERS \
+                and FUNC in items[k - 1].kinds:
+            items[k] = Item({WORD: ""}, it.tokens)
+    return items
+
+
+@dataclass
+class Segment:
+    """One verb and its object list: ``targets`` and ``exclusions`` are noun phrases."""
+
+    intent: Optional[str]
+    negated: bool = False
+    targets: List[List[Item]] = field(default_factory=list)
+    exclusions: List[List[Item]] = field(default_factory=list)
+
+
+def _next_verb_within(items: List[Item], k: int, reach: int = 2) -> bool:
+    """True when a verb follows item k within ``reach`` items (function words skipped)."""
+    seen = 0
+    for j in range(k + 1, len(items)):
+        if VERB in items[j].kinds:
+            return True
+        if FUNC in items[j].kinds and WORD not in items[j].kinds:
+            continue
+        if NEG in items[j].kinds:
+            continue
+        seen += 1
+        if seen >= reach:
+            return False
+        if WORD in items[j].kinds:
+            return False
+    return False
+
+
+def segment(items: List[Item]) -> List[Segment]:
+    """Group items into verb segments with their target and excluded noun phrases."""
+    segments = [Segment(None)]
+    np = []  # type: List[Item]
+    excluding = False
+    pending_neg = False
+
+    def close() -> None:
+        if np:
+            (segments[-1].exclusions if excluding else segments[-1].targets).append(list(np))
+            del np[:]
+
+    k = 0
+    while k < len(items):
+        it = items[k]
+        kinds = it.kinds
+        if VERB in kinds:
+            close()
+            intent = kinds[VERB]
+            cur = segments[-1]
+            if intent == L.ENABLE and cur.intent == L.STOP and not cur.targets \
+                    and not cur.exclusions:
+                cur.intent = L.DISABLE          # "stop avoiding", "deja de evitar"
+                if pending_neg:
+                    cur.negated = not cur.negated
+            else:
+                segments.append(Segment(intent, negated=pending_neg))
+            pending_neg = False
+            excluding = False
+            # "n'évite pas", "non evitare più": a particle right after the verb
+            if k + 1 < len(items) and NEG_AFTER in items[k + 1].kinds:
+                after = items[k + 1].norm
+                if after in NEG_AFTER_ALONE and not segments[-1].negated:
+                    segments[-1].negated = True
+                k += 1
+        elif NEG in kinds and _next_verb_within(items, k):
+            close()
+            pending_neg = True
+        elif EXCL in kinds and (segments[-1].targets or np or segments[-1].intent):
+            close()
+            excluding = True
+        elif SEP in kinds and not (QUANT in kinds or PRON in kinds):
+            close()
+        elif NEG in kinds or NEG_AFTER in kinds:
+            pass
+        else:
+            np.append(it)
+        k += 1
+    close()
+    return [s for s in segments if s.intent is not None or s.targets or s.exclusions]
+
+
+@dataclass
+class Profile:
+    """What an object can be called: its words, by how strongly they name it."""
+
+    obj: KnownObject
+    name_words: List[str]
+    strong: Set[str]          # name words and their concepts
+    medium: Set[str]          # description words, synonyms
+    categories: Set[str]
+
+
+def _gloss_words(text: str) -> List[str]:
+    words = []
+    for tok in tokenize(text):
+        tok = _arabic_normal(tok)
+        if tuple([tok.norm]) in TABLE and (FUNC in TABLE[(tok.norm,)]):
+            continue
+        glossed = GLOSSARY.get(tok.norm, tok.norm)
+        for w in glossed.split():
+            words.append(singular(w))
+    return words
+
+
+def profile(obj: KnownObject) -> Profile:
+    name_words = _gloss_words(obj.name.replace("_", " "))
+    desc_words = _gloss_words(obj.description)
+    strong = set(name_words)
+    medium = set(desc_words)
+    joined_name = " ".join(name_words)
+    for phrase, concept in L.SYNONYMS.items():
+        words = [singular(w) for w in phrase.split()]
+        if concept in strong:
+            medium.update(words)
+        elif phrase == joined_name or (concept in medium and set(words) <= medium | strong):
+            strong.add(concept)
+        elif concept in medium:
+            medium.update(words)
+    categories = set()
+    for cat, members in L.CATEGORIES.items():
+        if (strong | medium) & set(members):
+            categories.add(cat)
+    return Profile(obj, name_words, strong, medium, categories)
+
+
+def _support(word: str, prof: Profile, heard: str = "") -> Tuple[float, bool]:
+    """(weight, fuzzy) with which one heard word (singular ``word``, as heard ``heard``) names
+    the object; weight 0 when it does not."""
+    if word in prof.strong:
+        return 3.0, False
+    if word in prof.medium:
+        return 2.0, False
+    if word in prof.categories:
+        return 1.5, False
+    if word in COLORS or word in MODIFIERS:
+        return 0.0, False
+    best = 0.0
+    forms = {word, heard or word}
+    for known in prof.strong:
+        sim = max(similarity(f, known) for f in forms)
+        if sim >= FUZZY_MIN:
+            best = max(best, sim * 2.5)
+    for known in prof.medium:
+        sim = max(similarity(f, known) for f in forms)
+        if sim >= FUZZY_MIN:
+            best = max(best, sim * 1.5)
+    return best, best > 0.0
+
+
+def score(words: List[str], prof: Profile, heard: Sequence[str] = ()) -> Optional[float]:
+    """Score of a phrase's content words (singular; ``heard``: as heard) for one object; None
+    unless every word (neutral modifiers aside) names it."""
+    total = 0.0
+    matched = 0
+    for k, w in enumerate(words):
+        weight, _ = _support(w, prof, heard[k] if k < len(heard) else w)
+        if weight <= 0.0:
+            if w in MODIFIERS:
+                continue
+            return None
+        total += weight
+        matched += 1
+    if not matched:
+        return None
+    if words == prof.name_words:
+        total += 5.0
+    return total
+
+
+@dataclass
+class Context:
+    """What the resolution needs from outside: the objects and the dialogue."""
+
+    objects: List[KnownObject]
+    active: List[str]
+    last: List[str]
+    profiles: List[Profile] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.profiles = [profile(o) for o in self.objects]
+
+    @property
+    def names(self) -> List[str]:
+        return [o.name for o in self.objects]
+
+
+def _content(np: List[Item]) -> Tuple[List[Item], bool, bool, bool]:
+    """(content items, has quantifier, has pronoun, is plural pronoun)."""
+    content = [i for i in np if WORD in i.kinds or (GENERIC not in i.kinds and not (
+        set(i.kinds) & {FUNC, QUANT, PRON, SEP, NEG, NEG_AFTER, EXCL, VERB}))]
+    quant = any(QUANT in i.kinds for i in np)
+    pron = [i for i in np if PRON in i.kinds]
+    plural_pron = any(i.norm in PLURAL_PRONOUNS for i in pron)
+    return content, quant, bool(pron), plural_pron
+
+
+def resolve(np: List[Item], intent: str, ctx: Context) -> List[str]:
+    """Names a noun phrase refers to (canonical, or the phrase as spoken when unknown)."""
+    content, quant, pron, plural_pron = _content(np)
+    if not content:
+        if quant:
+            if intent == L.ENABLE:
+                return ctx.names
+            return list(ctx.active) if ctx.active else ctx.names
+        if pron:
+            if ctx.last:
+                return list(ctx.last)
+            if plural_pron:
+                return list(ctx.active)
+            return list(ctx.active[-1:])
+        return []
+    words = []  # type: List[str]
+    heard = []  # type: List[str]
+    plural = quant
+    for item in content:
+        glossed = GLOSSARY.get(item.norm, item.norm)
+        for w in glossed.split():
+            s = singular(w)
+            plural = plural or (s != w)
+            words.append(s)
+            heard.append(w)
+    candidates = _match(words, ctx, heard)
+    # "catch up" -> "catchup" ~ ketchup: the phrase's words glued, against glued names
+    glued = "".join(t.norm for i in np if not (set(i.kinds) & {QUANT, PRON}) and
+                    i.norm not in DETERMINERS for t in i.tokens)
+    if len(glued) >= 4 and glued.isalpha():
+        by_glue = _match_glued(glued, ctx)
+        if by_glue and (not candidates or max(by_glue)[0] > max(candidates)[0]):
+            candidates = by_glue
+    if not candidates and len(words) >= 2:
+        split = _split_match(words, intent, ctx)
+        if split:
+            return split
+    if not candidates:
+        start = np.index(content[0])
+        end = np.index(content[-1])
+        return [" ".join(i.spoken for i in np[start:end + 1])]
+    return _choose(candidates, plural, intent, ctx)
+
+
+def _match_glued(glued: str, ctx: Context) -> List[Tuple[float, int]]:
+    out = []
+    for idx, prof in enumerate(ctx.profiles):
+        sim = similarity(glued, "".join(prof.name_words))
+        if sim >= GLUED_MIN:
+            out.append((3.0 * sim * max(1, len(prof.name_words)), idx))
+    return out
+
+
+def _match(words: List[str], ctx: Context,
+           heard: Sequence[str] = ()) -> List[Tuple[float, int]]:
+    out = []
+    for idx, prof in enumerate(ctx.profiles):
+        s = score(words, prof, heard)
+        if s is not None:
+            out.append((s, idx))
+    return out
+
+
+def _choose(candidates: List[Tuple[float, int]], plural: bool, intent: str,
+            ctx: Context) -> List[str]:
+    names = ctx.names
+    if plural:
+        picked = [names[i] for _, i in sorted(candidates, key=lambda c: c[1])]
+        if intent != L.ENABLE and set(picked) & set(ctx.active):
+            picked = [n for n in picked if n in ctx.active]
+        return picked
+    best = max(s for s, _ in candidates)
+    tied = [names[i] for s, i in sorted(candidates, key=lambda c: c[1]) if s >= best - 1e-6]
+    if len(tied) > 1:
+        active = set(ctx.active)
+        prefer = [n for n in tied if (n in active) == (intent != L.ENABLE)]
+        if prefer:
+            tied = prefer
+    return tied
+
+
+def _split_match(words: List[str], intent: str, ctx: Context) -> List[str]:
+    """"avoid ketchup mustard": the words are several full object names in a row. Returns []
+    unless every word is covered by exact (or glued-fuzzy) names."""
+    out = []  # type: List[str]
+    i = 0
+    while i < len(words):
+        for j in range(min(len(words), i + 4), i, -1):
+            span = words[i:j]
+            hits = [idx for idx, p in enumerate(ctx.profiles) if p.name_words == span]
+            if not hits:
+                hits = [idx for _, idx in _match_glued("".join(span), ctx)]
+            if hits:
+                out.extend(_choose([(1.0, h) for h in hits], False, intent, ctx))
+                i = j
+                break
+        else:
+            return []
+    return out
+
+
+@dataclass
+class LexiconAnswer:
+    enable: List[str]
+    disable: List[str]
+    referents: List[str]
+
+
+def parse_lexicon(text: str, objects: Sequence[KnownObject], active: Sequence[str],
+                  last: Sequence[str] = ()) -> LexiconAnswer:
+    """Parse one transcript. ``active``: names currently avoided, oldest first; ``last``: the
+    names the previous command referred to ("it"). Returns enable/disable and the names this
+    command referred to (the next command's "it")."""
+    known = list(objects)
+    names = {o.name for o in known}
+    for name in active:
+        if name not in names:
+            known.append(KnownObject(name))
+            names.add(name)
+    ctx = Context(known, list(active), list(last))
+    state = {}  # type: Dict[str, str]   # name -> "enable" | "disable", last word wins
+    order = []  # type: List[str]
+    referents = []  # type: List[str]
+    for seg in segment(lex(text)):
+        intent = seg.intent or L.ENABLE
+        if intent == L.STOP:
+            intent = L.DISABLE
+            if not seg.targets and not seg.exclusions:
+                seg.targets = [[Item({QUANT: ""}, [Token("all", "all")])]]
+        if seg.negated:
+            intent = L.DISABLE if intent == L.ENABLE else L.ENABLE
+        if not seg.targets and seg.exclusions:
+            seg.targets = [[Item({QUANT: ""}, [Token("all", "all")])]]
+        chosen = []  # type: List[str]
+        for np in seg.targets:
+            chosen.extend(resolve(np, intent, ctx))
+        excluded = []  # type: List[str]
+        for np in seg.exclusions:
+            excluded.extend(resolve(np, L.DISABLE if intent == L.ENABLE else L.ENABLE, ctx))
+        chosen = [n for n in dedup(chosen) if n not in set(excluded)]
+        for name in chosen:
+            state[name] = intent
+            order.append(name)
+        if intent == L.ENABLE:
+            for name in excluded:
+                if name in ctx.active:
+                    state[name] = L.DISABLE
+                    order.append(name)
+        if chosen:
+            referents = chosen
+            ctx.last = chosen
+    order = dedup(order)
+    enable = [n for n in order if state[n] == L.ENABLE]
+    disable = [n for n in order if state[n] == L.DISABLE]
+    return LexiconAnswer(enable, disable, referents)
+
+
+def vocabulary_words(objects: Sequence[KnownObject]) -> FrozenSet[str]:
+    """English words a recogniser should know for these objects (names, descriptions,
+    synonyms), used to build ASR grammars."""
+    words = set()
+    for obj in objects:
+        prof = profile(obj)
+        words.update(prof.name_words)
+        words.update(w for w in prof.medium if w.isascii())
+    return frozenset(words)
