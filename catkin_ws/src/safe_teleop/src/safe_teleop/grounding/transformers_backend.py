@@ -205,7 +205,9 @@ class TransformersBackend:
         keep = probs.max(dim=-1).values > box_thr
         kept_probs = probs[keep].cpu().numpy()
         boxes = results["boxes"].float().cpu().numpy()
-        labels = list(results.get("text_labels", results.get("labels", [])))
+        # "text_labels" since transformers 4.51; "labels" (the same strings) before.
+        labels = list(results["text_labels"] if "text_labels" in results
+                      else results.get("labels", []))
         if kept_probs.shape[0] != boxes.shape[0]:
             raise RuntimeError("post_process kept %d boxes but %d queries pass the threshold: "
                                "unsupported transformers version" % (boxes.shape[0],
