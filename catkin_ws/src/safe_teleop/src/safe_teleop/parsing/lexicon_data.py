@@ -29,7 +29,7 @@ VERBS: Dict[str, Dict[str, List[str]]] = {
     DISABLE: {
         "en": ["remove", "removes", "delete", "forget", "forget about", "ignore", "drop",
                "clear", "release", "discard", "take away", "take off", "unavoid",
-               "no need to avoid", "you can touch", "cancel", "disable"],
+               "no need to avoid", "you can touch", "cancel", "disable", "get rid of"],
         "es": ["quita", "quitar", "quite", "elimina", "eliminar", "borra", "borrar", "olvida",
                "olvidar", "olvídate de", "ignora", "ignorar", "saca", "sacar", "descarta",
                "cancela"],
@@ -90,7 +90,8 @@ FUNCTION_WORDS = ["the", "a", "an", "of", "to", "with", "from", "for", "please",
                   "il", "lo", "gli", "uno", "di", "del", "della", "dei", "degli", "delle", "al",
                   "alla", "col", "con", "da", "dal", "dalla", "ال", "من", "عن", "على", "إلى",
                   "في", "مع", "ل", "ب", "ya", "favor", "por", "please", "ok", "okay", "hey",
-                  "robot", "tiago", "now", "ahora", "maintenant", "ora", "الآن", "الان"]
+                  "robot", "tiago", "uh", "um", "er", "erm", "ah", "eh", "hmm", "mmm", "euh",
+                  "bueno", "pues", "allora", "ehm", "now", "ahora", "maintenant", "ora", "الآن", "الان"]
 #: Generic nouns that carry no identity ("the yellow thing" is "the yellow ...").
 GENERIC = ["thing", "things", "object", "objects", "item", "items", "stuff", "one", "ones",
            "obstacle", "obstacles", "of them", "cosa", "cosas", "objeto", "objetos", "chose",

@@ -1,0 +1,52 @@
+"""The command suite (tests/data/commands/suite.yaml): load it and score a parser on it."""
+
+from pathlib import Path
+from typing import Any, Dict, List, Optional
+
+import yaml
+
+from safe_teleop.errors import BadInput
+from safe_teleop.parsing.parser import ParserConfig, parse
+
+
+def default_path() -> Path:
+    """tests/data/commands/suite.yaml of the source tree this package lives in."""
+    return Path(__file__).resolve().parents[6] / "tests" / "data" / "commands" / "suite.yaml"
+
+
+def load(path: Optional[Path] = None) -> Dict[str, Any]:
+    """{objects: [...], cases: [{text, active, last, enable, disable, tags}]}."""
+    path = Path(path) if path else default_path()
+    if not path.is_file():
+        raise BadInput("command suite not found: %s" % path)
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    if not isinstance(data, dict) or not isinstance(data.get("cases"), list):
+        raise BadInput("%s: expected a mapping with objects and cases" % path)
+    return data
+
+
+def evaluate(data: Dict[str, Any], backend: str = "lexicon",
+             config: Optional[ParserConfig] = None) -> Dict[str, Any]:
+    """Exact-match accuracy (enable and disable compared as sets) and the failures."""
+    failures = []  # type: List[Dict[str, Any]]
+    seconds = []  # type: List[float]
+    by_tag = {}  # type: Dict[str, List[int]]
+    for case in data["cases"]:
+        result = parse(case["text"], data.get("objects", []), case.get("active", []),
+                       backend=backend, config=config, last=case.get("last", []))
+        seconds.append(result.seconds)
+        good = (set(result.enable) == set(case["enable"])
+                and set(result.disable) == set(case["disable"]))
+        for tag in case.get("tags", []):
+            by_tag.setdefault(tag, [0, 0])
+            by_tag[tag][0] += int(good)
+            by_tag[tag][1] += 1
+        if not good:
+            failures.append({"text": case["text"], "active": case.get("active", []),
+                             "expected": {"enable": case["enable"], "disable": case["disable"]},
+                             "got": {"enable": result.enable, "disable": result.disable}})
+    n = len(data["cases"])
+    return {"cases": n, "correct": n - len(failures),
+            "accuracy": (n - len(failures)) / n if n else 0.0,
+            "by_tag": {t: {"correct": c, "cases": k} for t, (c, k) in sorted(by_tag.items())},
+            "failures": failures, "seconds": seconds}
