@@ -1,0 +1,99 @@
+"""``bench pipeline --stage ground``: time to ground one command (3 phrases) in one frame.
+
+Measured on a rendered pybullet scene (``grounding.synthetic_scene``, 320x240):
+
+* ``oracle``: the simulation backend, CPU (what the twin's pipeline runs);
+* ``transformers_tiny_random``: the Grounding DINO + SAM code path on tiny *randomly
+  initialised* models built from configs (no download). Plumbing overhead only: NOT a
+  real-model figure, and its detections are random;
+* ``transformers``: real models, only when ``--ground-detector-model`` (and
+  ``--ground-mask-model``) name a local directory or a cached hub id, e.g. on a GPU machine.
+"""
+
+import argparse
+import tempfile
+import time
+from typing import Any, Dict, List
+
+from safe_teleop.benchmarks.stats import percentiles
+
+PHRASES = ["ketchup", "yellow box", "blue ball"]
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--ground-repeats", type=int, default=30,
+                        help="ground: timed commands per backend (default 30)")
+    parser.add_argument("--ground-no-tiny", action="store_true",
+                        help="ground: skip the tiny random transformers models")
+    parser.add_argument("--ground-detector-model", default=None,
+                        help="ground: also time a real Grounding DINO (hub id or directory)")
+    parser.add_argument("--ground-mask-model", default="facebook/sam-vit-base",
+                        help="ground: SAM for the real-model run (default facebook/sam-vit-base)")
+    parser.add_argument("--ground-device", default="auto", choices=("auto", "cpu", "cuda"),
+                        help="ground: device of the transformers runs (default auto)")
+
+
+def _time_backend(backend: Any, frame: Any, repeats: int) -> Dict[str, Any]:
+    from safe_teleop.grounding import ground
+
+    samples: List[float] = []
+    detect: List[float] = []
+    result = None
+    for _ in range(max(1, repeats)):
+        t0 = time.perf_counter()
+        result = ground(frame.rgb, frame.cloud, PHRASES, backend,
+                        segmentation=frame.segmentation, objects=frame.object_table(),
+                        min_points=1)
+        samples.append((time.perf_counter() - t0) * 1e3)
+        detect.append(result.timings["detect"] * 1e3)
+    assert result is not None
+    out: Dict[str, Any] = {"backend": result.backend, "phrases": len(PHRASES),
+                           "image": [int(frame.rgb.shape[1]), int(frame.rgb.shape[0])],
+                           "found": [d.phrase for d in result.detections],
+                           "not_found": result.not_found, "notes": result.notes,
+                           "per_command": percentiles(samples, "ms"),
+                           "detect_and_masks": percentiles(detect, "ms")}
+    return out
+
+
+def run(args: argparse.Namespace) -> Dict[str, Any]:
+    from safe_teleop.grounding import GroundingParams, make_backend
+    from safe_teleop.grounding.synthetic_scene import render_scene
+
+    repeats = int(getattr(args, "ground_repeats", 30))
+    frame = render_scene()
+    out: Dict[str, Any] = {"scene": "grounding.synthetic_scene (pybullet TinyRenderer)"}
+    oracle = make_backend(GroundingParams(backend="oracle"), frame.object_table())
+    out["oracle"] = _time_backend(oracle, frame, repeats)
+    out["oracle"]["device"] = "cpu"
+    out["oracle"]["note"] = "simulation oracle: the renderer's segmentation, not perception"
+
+    device = getattr(args, "ground_device", "auto")
+    if not getattr(args, "ground_no_tiny", False):
+        try:
+            from safe_teleop.grounding.tiny_models import save_tiny_models
+        except ImportError as exc:  # pragma: no cover - torch missing
+            out["transformers_tiny_random"] = {"skipped": str(exc)}
+        else:
+            with tempfile.TemporaryDirectory() as tmp:
+                paths = save_tiny_models(tmp)
+                params = GroundingParams(backend="transformers", detector_model=paths["detector"],
+                                         mask_model=paths["sam"], device=device,
+                                         box_threshold=0.0, text_threshold=0.0, min_points=1)
+                backend = make_backend(params)
+                res = _time_backend(backend, frame, repeats)
+            res.update(device=backend.device, load_seconds=backend.load_seconds,
+                       note="tiny randomly initialised models: plumbing overhead only, "
+                            "NOT a real-model figure; detections are random")
+            out["transformers_tiny_random"] = res
+    model = getattr(args, "ground_detector_model", None)
+    if model:
+        params = GroundingParams(backend="transformers", detector_model=model,
+                                 mask_model=args.ground_mask_model, device=device)
+        backend = make_backend(params)
+        res = _time_backend(backend, frame, repeats)
+        res.update(device=backend.device, load_seconds=backend.load_seconds,
+                   detector_model=model, mask_model=params.mask_model,
+                   note="real models on a rendered (synthetic) scene")
+        out["transformers"] = res
+    return out
