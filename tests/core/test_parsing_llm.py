@@ -22,7 +22,7 @@ class ChatServer(http.server.ThreadingHTTPServer):
     daemon_threads = True
     content = ""
     mode = "ok"
-    requests = []  # type: list
+    requests: list = []
 
 
 class Handler(http.server.BaseHTTPRequestHandler):

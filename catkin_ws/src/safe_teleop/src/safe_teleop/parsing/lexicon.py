@@ -32,7 +32,7 @@ def _phrases(words: Sequence[str]) -> List[Tuple[str, ...]]:
 
 def _build_table() -> Dict[Tuple[str, ...], Dict[str, str]]:
     """Phrase (folded tokens) -> {kind: value}; a phrase may have several kinds."""
-    table = {}  # type: Dict[Tuple[str, ...], Dict[str, str]]
+    table: Dict[Tuple[str, ...], Dict[str, str]] = {}
 
     def put(words: Sequence[str], kind: str, value: str = "") -> None:
         for phrase in _phrases(words):
@@ -106,10 +106,10 @@ def _split_clitic(token: Token) -> List[Token]:
 
 def lex(text: str) -> List[Item]:
     """Longest-match the phrase tables over the tokens; unknown words become WORD items."""
-    tokens = []  # type: List[Token]
+    tokens: List[Token] = []
     for tok in tokenize(text):
         tokens.extend(_split_clitic(_arabic_normal(tok)))
-    items = []  # type: List[Item]
+    items: List[Item] = []
     i = 0
     while i < len(tokens):
         for n in range(min(MAX_PHRASE, len(tokens) - i), 0, -1):
@@ -161,7 +161,7 @@ def _next_verb_within(items: List[Item], k: int, reach: int = 2) -> bool:
 def segment(items: List[Item]) -> List[Segment]:
     """Group items into verb segments with their target and excluded noun phrases."""
     segments = [Segment(None)]
-    np = []  # type: List[Item]
+    np: List[Item] = []
     excluding = False
     pending_neg = False
 
@@ -340,8 +340,8 @@ def resolve(np: List[Item], intent: str, ctx: Context) -> List[str]:
                 return list(ctx.active)
             return list(ctx.active[-1:])
         return []
-    words = []  # type: List[str]
-    heard = []  # type: List[str]
+    words: List[str] = []
+    heard: List[str] = []
     plural = quant
     for item in content:
         glossed = GLOSSARY.get(item.norm, item.norm)
@@ -409,7 +409,7 @@ def _choose(candidates: List[Tuple[float, int]], plural: bool, intent: str,
 def _split_match(words: List[str], intent: str, ctx: Context) -> List[str]:
     """"avoid ketchup mustard": the words are several full object names in a row. Returns []
     unless every word is covered by exact (or glued-fuzzy) names."""
-    out = []  # type: List[str]
+    out: List[str] = []
     i = 0
     while i < len(words):
         for j in range(min(len(words), i + 4), i, -1):
@@ -445,9 +445,9 @@ def parse_lexicon(text: str, objects: Sequence[KnownObject], active: Sequence[st
             known.append(KnownObject(name))
             names.add(name)
     ctx = Context(known, list(active), list(last))
-    state = {}  # type: Dict[str, str]   # name -> "enable" | "disable", last word wins
-    order = []  # type: List[str]
-    referents = []  # type: List[str]
+    state: Dict[str, str] = {}  # name -> "enable" | "disable", the last word wins
+    order: List[str] = []
+    referents: List[str] = []
     for seg in segment(lex(text)):
         intent = seg.intent or L.ENABLE
         if intent == L.STOP:
@@ -458,10 +458,10 @@ def parse_lexicon(text: str, objects: Sequence[KnownObject], active: Sequence[st
             intent = L.DISABLE if intent == L.ENABLE else L.ENABLE
         if not seg.targets and seg.exclusions:
             seg.targets = [[Item({QUANT: ""}, [Token("all", "all")])]]
-        chosen = []  # type: List[str]
+        chosen: List[str] = []
         for np in seg.targets:
             chosen.extend(resolve(np, intent, ctx))
-        excluded = []  # type: List[str]
+        excluded: List[str] = []
         for np in seg.exclusions:
             excluded.extend(resolve(np, L.DISABLE if intent == L.ENABLE else L.ENABLE, ctx))
         chosen = [n for n in dedup(chosen) if n not in set(excluded)]

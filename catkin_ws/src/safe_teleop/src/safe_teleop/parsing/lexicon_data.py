@@ -91,7 +91,8 @@ FUNCTION_WORDS = ["the", "a", "an", "of", "to", "with", "from", "for", "please",
                   "alla", "col", "con", "da", "dal", "dalla", "ال", "من", "عن", "على", "إلى",
                   "في", "مع", "ل", "ب", "ya", "favor", "por", "please", "ok", "okay", "hey",
                   "robot", "tiago", "uh", "um", "er", "erm", "ah", "eh", "hmm", "mmm", "euh",
-                  "bueno", "pues", "allora", "ehm", "now", "ahora", "maintenant", "ora", "الآن", "الان"]
+                  "bueno", "pues", "allora", "ehm", "now", "ahora", "maintenant", "ora", "الآن",
+                  "الان"]
 #: Generic nouns that carry no identity ("the yellow thing" is "the yellow ...").
 GENERIC = ["thing", "things", "object", "objects", "item", "items", "stuff", "one", "ones",
            "obstacle", "obstacles", "of them", "cosa", "cosas", "objeto", "objetos", "chose",

@@ -87,7 +87,7 @@ class CommandParser:
                            % (backend, ", ".join(BACKENDS)))
         error = None
         result = None
-        referents = []  # type: List[str]
+        referents: List[str] = []
         if backend != "lexicon" and text.strip():
             raw = ""
             try:

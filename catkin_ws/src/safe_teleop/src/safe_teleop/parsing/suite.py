@@ -28,9 +28,9 @@ def load(path: Optional[Path] = None) -> Dict[str, Any]:
 def evaluate(data: Dict[str, Any], backend: str = "lexicon",
              config: Optional[ParserConfig] = None) -> Dict[str, Any]:
     """Exact-match accuracy (enable and disable compared as sets) and the failures."""
-    failures = []  # type: List[Dict[str, Any]]
-    seconds = []  # type: List[float]
-    by_tag = {}  # type: Dict[str, List[int]]
+    failures: List[Dict[str, Any]] = []
+    seconds: List[float] = []
+    by_tag: Dict[str, List[int]] = {}
     for case in data["cases"]:
         result = parse(case["text"], data.get("objects", []), case.get("active", []),
                        backend=backend, config=config, last=case.get("last", []))

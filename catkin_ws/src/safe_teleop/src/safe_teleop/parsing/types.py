@@ -40,7 +40,7 @@ class KnownObject:
 
 def known_objects(specs: Optional[Iterable[Any]]) -> List[KnownObject]:
     """Normalise a list of object specs (see KnownObject.parse), dropping duplicate names."""
-    out = []  # type: List[KnownObject]
+    out: List[KnownObject] = []
     seen = set()
     for spec in specs or []:
         obj = KnownObject.parse(spec)
