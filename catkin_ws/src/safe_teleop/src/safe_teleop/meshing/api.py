@@ -1,0 +1,67 @@
+"""``mesh_object``: one segmented object cloud -> a conservative convex obstacle (world frame)."""
+
+import time
+from typing import Optional
+
+import numpy as np
+
+from safe_teleop.errors import BadInput
+from safe_teleop.meshing import pipeline_fast, pipeline_paper
+from safe_teleop.meshing.obstacle import box_fallback
+from safe_teleop.meshing.params import PIPELINES, MesherParams
+from safe_teleop.meshing.result import MeshResult, mesh_volume
+from safe_teleop.meshing.validation import check_transform, finite_points, to_world
+
+DEFAULT_PIPELINE = "fast"
+
+
+def mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
+                params: Optional[MesherParams] = None,
+                pipeline: str = DEFAULT_PIPELINE) -> MeshResult:
+    """Turn the points of one object into a closed convex mesh that contains them.
+
+    points_camera: (N, 3) points in the camera frame (m); NaN/inf rows are dropped.
+    T_world_camera: (4, 4) rigid transform taking camera-frame points to the world frame.
+    params: MesherParams (defaults: the paper's values + the leakage filters).
+    pipeline: "fast" (filters + exact hull) or "paper" (filters + Poisson pipeline).
+
+    Returns a MeshResult in the world frame. Fewer than params.min_points finite points, a
+    planar or collinear set, or a failing reconstruction give the inflated oriented box
+    (stats["fallback"] is True, stats["fallback_reason"] says why). Raises BadInput for an
+    unusable input: wrong shape or dtype, empty, no finite point, a bad transform, a cloud
+    wider than max_extent_m, or nothing but isolated points (noise).
+    """
+    t_start = time.perf_counter()
+    if pipeline not in PIPELINES:
+        raise BadInput("unknown pipeline %r; choose one of %s" % (pipeline, ", ".join(PIPELINES)))
+    params = (params or MesherParams()).validate()
+    T = check_transform(T_world_camera)
+    P_cam, n_dropped = finite_points(points_camera, params.max_points)
+    stats = {"pipeline": pipeline, "fallback": False, "fallback_reason": "",
+             "stages": {}, "counts": {"input": int(len(P_cam) + n_dropped),
+                                      "non_finite_dropped": n_dropped, "finite": len(P_cam)}}
+    t0 = time.perf_counter()
+    P_world = to_world(P_cam, T)
+    extent = float((P_world.max(axis=0) - P_world.min(axis=0)).max())
+    if extent > params.max_extent_m:
+        raise BadInput("cloud spans %.1f m, more than max_extent_m=%.1f: not one object"
+                       % (extent, params.max_extent_m))
+    stats["stages"]["to_world"] = time.perf_counter() - t0
+    if len(P_world) < params.min_points:
+        V, Tri = box_fallback(P_world, params, "only %d finite points (< min_points=%d)"
+                              % (len(P_world), params.min_points), stats)
+        result = MeshResult(vertices_world=V, triangles=Tri, stats=stats)
+    elif pipeline == "fast":
+        result = pipeline_fast.run(P_world, params, stats)
+    else:
+        result = pipeline_paper.run(P_cam, P_world, T, params, stats)
+    if not np.isfinite(result.vertices_world).all():  # never hand out NaN
+        V, Tri = box_fallback(P_world, params, "non-finite hull vertices", stats)
+        result = MeshResult(vertices_world=V, triangles=Tri, stats=stats)
+    result.vertices_world = np.ascontiguousarray(result.vertices_world, dtype=np.float64)
+    result.triangles = np.ascontiguousarray(result.triangles, dtype=np.int32)
+    stats["vertices"] = int(len(result.vertices_world))
+    stats["triangles"] = int(len(result.triangles))
+    stats["volume_m3"] = mesh_volume(result.vertices_world, result.triangles)
+    stats["seconds"] = time.perf_counter() - t_start
+    return result

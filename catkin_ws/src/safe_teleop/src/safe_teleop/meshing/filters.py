@@ -1,0 +1,177 @@
+"""Mask-leakage filters: flying pixels, sensor speckle and the band of the supporting surface.
+
+A segmented RGB-D object cloud carries more than the object:
+
+* flying pixels at depth edges, strung out along the viewing rays between the object and
+  what is behind it: sparse in 3-D, so they fail a local density test on a fine voxel grid;
+* speckle noise and small clumps (other objects' edges): they form small connected
+  components, away from the object's component on a coarser grid;
+* the density test also takes the object's sparse rim (surfaces seen edge-on), so the kept
+  cells are grown back by ``regrow_steps`` occupied neighbour cells (a few mm of curtain);
+* a band of the table the object stands on: a horizontal plane at the bottom of the cloud,
+  found by RANSAC restricted to near-horizontal planes with (almost) nothing below them.
+
+All of it runs on voxel cells, not on points, so the cost hardly grows with the cloud size.
+Points are in the world frame (metres, z up). The result is a mask over the input points plus
+the support plane, so that the hull can be extended down to it (the object rests on it).
+"""
+
+import dataclasses
+import math
+from typing import Any, Dict, Optional
+
+import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+
+from safe_teleop.meshing.params import MesherParams
+from safe_teleop.meshing.voxels import VoxelGrid
+
+
+@dataclasses.dataclass
+class SupportPlane:
+    """A plane n . x + d = 0 in the world frame, n a unit vector pointing up (metres)."""
+
+    normal: np.ndarray
+    offset: float
+
+    def signed_distance(self, points: np.ndarray) -> np.ndarray:
+        return points @ self.normal + self.offset
+
+    def project(self, points: np.ndarray) -> np.ndarray:
+        return points - np.outer(self.signed_distance(points), self.normal)
+
+
+@dataclasses.dataclass
+class FilterResult:
+    """Which input points are the object, and why the others were dropped.
+
+    keep: (N,) bool over the input points; voxel_keep: (M,) bool over ``grid`` cells;
+    support: the supporting plane the object rests on, or None; counts: cells per stage.
+    """
+
+    keep: np.ndarray
+    grid: VoxelGrid
+    voxel_keep: np.ndarray
+    support: Optional[SupportPlane]
+    counts: Dict[str, Any]
+
+
+def density_mask(grid: VoxelGrid, params: MesherParams) -> np.ndarray:
+    """Cells with enough occupied neighbours: drops flying pixels and isolated speckle."""
+    n = grid.neighbour_counts()
+    threshold = max(float(params.density_min_neighbors), params.density_rel * float(np.median(n)))
+    return n >= threshold
+
+
+def component_mask(points: np.ndarray, grid: VoxelGrid, keep: np.ndarray,
+                   params: MesherParams) -> np.ndarray:
+    """Cells of the largest connected component (and of those at least cluster_keep_frac as
+    big), connectivity being 26-neighbourhood on a grid of edge cluster_voxel_m."""
+    idx = np.flatnonzero(keep)
+    if len(idx) == 0:
+        return keep
+    coarse = VoxelGrid(grid.centers[idx], params.cluster_voxel_m)
+    m = len(coarse)
+    i, j = coarse.neighbour_pairs()
+    graph = coo_matrix((np.ones(len(i), dtype=np.int8), (i, j)), shape=(m, m))
+    n_comp, label = connected_components(graph, directed=False)
+    # component size in fine cells weighted by the points they hold
+    weight = np.bincount(label[coarse.inverse], weights=grid.counts[idx], minlength=n_comp)
+    big = weight >= params.cluster_keep_frac * weight.max()
+    out = np.zeros_like(keep)
+    out[idx[big[label[coarse.inverse]]]] = True
+    return out
+
+
+def _fit_plane(points: np.ndarray) -> np.ndarray:
+    """Least-squares unit normal (pointing up) of (K, 3) points."""
+    _, _, vt = np.linalg.svd(points - points.mean(axis=0), full_matrices=False)
+    return vt[2] * (1.0 if vt[2][2] >= 0 else -1.0)
+
+
+def find_support_plane(centroids: np.ndarray, params: MesherParams) -> Optional[SupportPlane]:
+    """The lowest well-supported near-horizontal plane under the cloud, or None.
+
+    RANSAC over 3-cell samples drawn from the lowest 30 % of the cells, restricted to planes
+    tilted at most support_max_tilt_deg from horizontal; a plane qualifies when its band
+    (|distance| <= support_band_m) holds between support_min_frac and support_max_frac of
+    the cells and the cells below the band are at most support_max_below_ratio times as many
+    as those in it (noise of a table band, not the cap of an object cut through its belly). The best has
+    the most band cells; it is refined by least squares on the lower half of its band
+    (the object's own bottom strip lies in the upper half).
+    """
+    m = len(centroids)
+    if m < 10:
+        return None
+    rng = np.random.default_rng(params.ransac_seed)
+    z = centroids[:, 2]
+    pool = np.flatnonzero(z <= np.quantile(z, 0.3))
+    if len(pool) < 3:
+        return None
+    samples = pool[rng.integers(0, len(pool), size=(params.support_ransac_iters, 3))]
+    a, b, c = (centroids[samples[:, k]] for k in range(3))
+    normal = np.cross(b - a, c - a)
+    norm = np.linalg.norm(normal, axis=1)
+    ok = norm > 1e-12
+    normal = normal[ok] / norm[ok, None]
+    a = a[ok]
+    normal *= np.where(normal[:, 2:3] < 0, -1.0, 1.0)  # point up
+    cos_tilt = math.cos(math.radians(params.support_max_tilt_deg))
+    horizontal = normal[:, 2] >= cos_tilt
+    # exactly horizontal hypotheses through the pool's cells as well (a level table)
+    normal = np.vstack([normal[horizontal], np.tile([0.0, 0.0, 1.0], (len(pool[::7]), 1))])
+    a = np.vstack([a[horizontal], centroids[pool[::7]]])
+    offset = -np.einsum("ij,ij->i", normal, a)
+    dist = centroids @ normal.T + offset  # (M, H)
+    band = params.support_band_m
+    inliers = (np.abs(dist) <= band).sum(axis=0)
+    below = (dist < -band).sum(axis=0)
+    valid = ((inliers >= params.support_min_frac * m) & (inliers <= params.support_max_frac * m)
+             & (below <= params.support_max_below_ratio * inliers))
+    if not valid.any():
+        return None
+    best = int(np.argmax(np.where(valid, inliers, -1)))
+    n, d = normal[best], offset[best]
+    for half in (band, 0.5 * band):  # refine on the lower part of the band, twice
+        sel = centroids[(centroids @ n + d >= -band) & (centroids @ n + d <= half)]
+        if len(sel) < 3:
+            break
+        n_new = _fit_plane(sel)
+        if n_new[2] < cos_tilt:
+            break
+        n, d = n_new, float(-n_new @ sel.mean(axis=0))
+    return SupportPlane(normal=n, offset=float(d))
+
+
+def filter_leakage(points_world: np.ndarray, params: MesherParams) -> FilterResult:
+    """Run the leakage filters on (N, 3) world-frame points; see the module docstring."""
+    grid = VoxelGrid(points_world, params.filter_voxel_m)
+    counts = {"voxels": len(grid)}  # type: Dict[str, Any]
+    if not params.filters_enabled:
+        keep_cells = np.ones(len(grid), dtype=bool)
+        return FilterResult(np.ones(len(points_world), dtype=bool), grid, keep_cells, None,
+                            counts)
+    keep_cells = density_mask(grid, params)
+    counts["voxels_dense"] = int(keep_cells.sum())
+    # the band first: a table band behind the object would otherwise join it, and the
+    # flying pixels that reach down to it would be grown back
+    allowed = np.ones(len(grid), dtype=bool)
+    support = None
+    if params.support_enabled and keep_cells.any():
+        support = find_support_plane(grid.centroids[keep_cells], params)
+        if support is not None:
+            allowed = support.signed_distance(grid.centroids) > params.support_band_m
+            # an object (nearly) as flat as the band: keep it whole, forget the plane
+            if (keep_cells & allowed).sum() < max(4, 0.2 * keep_cells.sum()):
+                support, allowed = None, np.ones(len(grid), dtype=bool)
+    keep_cells &= allowed
+    counts["voxels_above_support"] = int(keep_cells.sum())
+    keep_cells = component_mask(points_world, grid, keep_cells, params)
+    counts["voxels_component"] = int(keep_cells.sum())
+    if params.regrow_steps > 0 and keep_cells.any():
+        keep_cells = grid.dilate(keep_cells, params.regrow_steps, allowed)
+        counts["voxels_regrown"] = int(keep_cells.sum())
+    counts["support_plane"] = (None if support is None else
+                               [float(v) for v in support.normal] + [support.offset])
+    return FilterResult(keep_cells[grid.inverse], grid, keep_cells, support, counts)

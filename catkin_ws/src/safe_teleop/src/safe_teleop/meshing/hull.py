@@ -1,0 +1,140 @@
+"""Convex hulls that contain every input point: scaling, outward offset, triangle budget.
+
+All functions are pure numpy/scipy (Qhull). Triangles are returned counter-clockwise seen
+from outside. Units are those of the input (metres, world frame in this package).
+"""
+
+import math
+from typing import Tuple
+
+import numpy as np
+from scipy.spatial import ConvexHull, HalfspaceIntersection
+from scipy.spatial import QhullError  # type: ignore[attr-defined]
+
+__all__ = ["HullError", "convex_hull", "hull_equations", "contains", "scale_about",
+           "offset_outward", "limit_triangles", "min_width", "vertex_candidates"]
+
+
+class HullError(ValueError):
+    """The points span no volume (fewer than 4, coplanar or collinear): no 3-D hull."""
+
+
+def convex_hull(points: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """Hull of (N, 3) points: (V, 3) vertices and (T, 3) outward CCW triangles.
+
+    Raises HullError when the points do not span a volume.
+    """
+    if len(points) < 4:
+        raise HullError("%d points: a 3-D hull needs at least 4" % len(points))
+    try:
+        hull = ConvexHull(points)
+    except QhullError as exc:
+        raise HullError("no 3-D hull (points coplanar or collinear): %s"
+                        % str(exc).strip().splitlines()[0]) from None
+    used = np.unique(hull.simplices)
+    remap = np.full(len(points), -1, dtype=np.int64)
+    remap[used] = np.arange(len(used))
+    V = points[used].astype(np.float64)
+    T = remap[hull.simplices]
+    # orient every triangle along its facet's outward normal
+    n = np.cross(V[T[:, 1]] - V[T[:, 0]], V[T[:, 2]] - V[T[:, 0]])
+    flip = np.einsum("ij,ij->i", n, hull.equations[:, :3]) < 0
+    T[flip] = T[flip][:, ::-1]
+    return V, T.astype(np.int32)
+
+
+def hull_equations(vertices: np.ndarray) -> np.ndarray:
+    """(F, 4) outward facet planes [n, d] with n . x + d <= 0 inside."""
+    return ConvexHull(vertices).equations
+
+
+def contains(vertices: np.ndarray, points: np.ndarray, tol_m: float = 1e-9) -> np.ndarray:
+    """(N,) bool: points inside (or within tol_m of) the convex hull of ``vertices``."""
+    eq = hull_equations(vertices)
+    inside = np.ones(len(points), dtype=bool)
+    for start in range(0, len(points), 65536):
+        chunk = points[start:start + 65536]
+        inside[start:start + 65536] = (chunk @ eq[:, :3].T + eq[:, 3]).max(axis=1) <= tol_m
+    return inside
+
+
+def scale_about(vertices: np.ndarray, center: np.ndarray, scale: float) -> np.ndarray:
+    """Uniform scale about ``center`` (a point inside keeps the hull containing the input)."""
+    return center + scale * (vertices - center)
+
+
+def _intersect(halfspaces: np.ndarray, interior: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    hs = HalfspaceIntersection(halfspaces, interior)
+    return convex_hull(hs.intersections)
+
+
+def offset_outward(vertices: np.ndarray, margin_m: float) -> Tuple[np.ndarray, np.ndarray]:
+    """Hull of ``vertices`` with every face moved out by margin_m (contains the margin_m
+    neighbourhood of the hull)."""
+    eq = hull_equations(vertices).copy()
+    eq[:, 3] -= margin_m
+    return _intersect(eq, vertices.mean(axis=0))
+
+
+def _fibonacci_directions(k: int) -> np.ndarray:
+    i = np.arange(k) + 0.5
+    z = 1.0 - 2.0 * i / k
+    r = np.sqrt(np.maximum(0.0, 1.0 - z * z))
+    phi = i * math.pi * (3.0 - math.sqrt(5.0))
+    return np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=1)
+
+
+def limit_triangles(vertices: np.ndarray, triangles: np.ndarray, max_triangles: int
+                    ) -> Tuple[np.ndarray, np.ndarray]:
+    """A containing convex mesh with at most ``max_triangles`` triangles.
+
+    If the hull is already within budget it is returned unchanged; otherwise it is replaced
+    by a discrete-orientation polytope: the intersection of the supporting half-spaces of
+    the hull in K evenly spread directions (plus the 6 axis directions), which contains
+    the hull and has at most about 4 K triangles.
+    """
+    if len(triangles) <= max_triangles:
+        return vertices, triangles
+    center = vertices.mean(axis=0)
+    k = max(8, (max_triangles + 12) // 4)
+    while True:
+        dirs = np.vstack([_fibonacci_directions(k), np.eye(3), -np.eye(3)])
+        support = (vertices @ dirs.T).max(axis=0)
+        V, T = _intersect(np.hstack([dirs, -support[:, None]]), center)
+        if len(T) <= max_triangles or k <= 8:
+            return V, T
+        k = int(k * 0.8)
+
+
+def min_width(vertices: np.ndarray) -> float:
+    """Smallest extent of the points along their principal axes (m); 0 for < 2 points."""
+    if len(vertices) < 2:
+        return 0.0
+    centered = vertices - vertices.mean(axis=0)
+    _, _, vt = np.linalg.svd(centered, full_matrices=False)
+    if vt.shape[0] < 3:
+        return 0.0
+    proj = centered @ vt[2]
+    return float(proj.max() - proj.min())
+
+
+def vertex_candidates(points: np.ndarray, n_directions: int = 40) -> np.ndarray:
+    """(N,) bool: the points that may be vertices of the hull of ``points``.
+
+    The extreme points along ``n_directions`` spread directions span an inner polytope
+    inside the hull; a point strictly inside it is no hull vertex. Handing only the others
+    to Qhull gives exactly the same hull, several times faster on dense surface clouds.
+    """
+    if len(points) < 2000:
+        return np.ones(len(points), dtype=bool)
+    center = points.mean(axis=0)
+    local = points - center
+    dirs = np.vstack([_fibonacci_directions(n_directions), np.eye(3), -np.eye(3)])
+    extremes = np.unique((dirs @ local.T).argmax(axis=1))
+    try:
+        eq = ConvexHull(local[extremes]).equations
+    except QhullError:
+        return np.ones(len(points), dtype=bool)
+    out = (local @ eq[:, :3].T + eq[:, 3]).max(axis=1) > -1e-9
+    out[extremes] = True
+    return out

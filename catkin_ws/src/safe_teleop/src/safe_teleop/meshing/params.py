@@ -1,0 +1,144 @@
+"""All parameters of the meshing stage, in one dataclass, validated once.
+
+Distances are metres, angles degrees, times seconds. The paper's values are the defaults of the
+``paper_*`` fields; the leakage filters and the fast path are this project's additions
+(docs/meshing.md). ``config/mesher.yaml`` carries the same values with their units.
+"""
+
+import dataclasses
+import math
+from typing import Any, Dict, Mapping, Optional
+
+from safe_teleop.errors import BadInput
+
+PIPELINES = ("fast", "paper")
+
+
+@dataclasses.dataclass
+class MesherParams:
+    """Parameters of ``mesh_object`` (both pipelines and the shared leakage filters)."""
+
+    # --- input limits ---------------------------------------------------------------------
+    max_points: int = 5_000_000          # more points than this is refused (BadInput)
+    min_points: int = 10                 # fewer finite points: inflated-box fallback
+    max_extent_m: float = 20.0           # a cloud wider than this is refused (BadInput, m)
+
+    # --- leakage filters (both pipelines, world frame, z up) --------------------------------
+    filters_enabled: bool = True
+    filter_voxel_m: float = 0.005        # voxel edge of the density / support-plane grid (m)
+    density_rel: float = 0.35            # keep voxels with >= density_rel * median occupied
+    density_min_neighbors: int = 3       # ... and >= this many occupied voxels among their 26
+    regrow_steps: int = 2                # grow kept voxels back into occupied neighbours (rims)
+    cluster_voxel_m: float = 0.01        # voxel edge of the connectivity grid (26-neighbours, m)
+    cluster_keep_frac: float = 0.3       # keep components with >= this fraction of the largest
+    support_enabled: bool = True         # remove a band of the supporting (horizontal) surface
+    support_band_m: float = 0.008        # half-thickness of the removed band (m)
+    support_max_tilt_deg: float = 12.0   # a support plane's normal is within this of world +z
+    support_min_frac: float = 0.03       # the band holds at least this fraction of voxels ...
+    support_max_frac: float = 0.6        # ... and at most this fraction (else it is the object)
+    support_max_below_ratio: float = 0.1  # voxels below the band <= this x voxels in it
+    support_ransac_iters: int = 160      # plane hypotheses tried
+    support_extend: bool = True          # extend the hull down to the support plane it rests on
+    support_extend_below_m: float = 0.005  # ... and this far below it (plane-fit slack, m)
+    ransac_seed: int = 7                 # fixed seed: the same cloud gives the same mesh
+
+    # --- hull (both pipelines) ---------------------------------------------------------------
+    scale: float = 1.05                  # uniform scale about the centroid (paper: 1.05)
+    margin_m: float = 0.0                # extra outward offset of every hull face (m)
+    max_triangles: int = 5000            # the hull is bounded to this many triangles
+    min_thickness_m: float = 0.01        # thinner than this along any axis: oriented box
+
+    # --- fallback: inflated oriented box -----------------------------------------------------
+    fallback_margin_m: float = 0.02      # added on every side of the points' oriented box (m)
+    fallback_min_extent_m: float = 0.04  # minimum edge length of the fallback box (m)
+
+    # --- fast path ---------------------------------------------------------------------------
+    # (uses the filter grid; the hull is exact over the original points of the kept voxels)
+
+    # --- the paper's pipeline ----------------------------------------------------------------
+    paper_voxel1_m: float = 0.02          # first voxel downsample (m)
+    paper_dbscan_eps_m: float = 0.10      # DBSCAN epsilon (m)
+    paper_dbscan_min_points: int = 50     # DBSCAN minPts
+    paper_voxel2_m: float = 0.01          # second voxel downsample, Poisson input (m)
+    paper_dense_points: int = 110_000     # N above this: dense settings
+    paper_normal_radius_dense_m: float = 0.10   # normal-estimation radius, dense (m)
+    paper_normal_radius_sparse_m: float = 0.20  # normal-estimation radius, sparse (m)
+    paper_normal_max_nn: int = 30         # KD-tree hybrid search: max neighbours
+    paper_poisson_depth_dense: int = 12   # Poisson octree depth, dense
+    paper_poisson_depth_sparse: int = 9   # Poisson octree depth, sparse (not given by the paper)
+    paper_prune_quantile_dense: float = 0.10   # drop vertices below this density quantile
+    paper_prune_quantile_sparse: float = 0.85  # ... sparse clouds
+    paper_max_triangles: int = 5000       # quadric decimation target
+
+    def validate(self) -> "MesherParams":
+        """Check every value once; raise BadInput naming the first bad one. Returns self."""
+        positive = ("max_extent_m", "filter_voxel_m", "cluster_voxel_m", "support_band_m", "scale",
+                    "fallback_min_extent_m", "paper_voxel1_m", "paper_dbscan_eps_m",
+                    "paper_voxel2_m", "paper_normal_radius_dense_m",
+                    "paper_normal_radius_sparse_m", "min_thickness_m")
+        non_negative = ("support_extend_below_m", "margin_m", "fallback_margin_m", "density_rel")
+        fractions = ("cluster_keep_frac", "support_min_frac", "support_max_frac",
+                     "support_max_below_ratio", "paper_prune_quantile_dense",
+                     "paper_prune_quantile_sparse")
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, float) and not math.isfinite(value):
+                raise BadInput("mesher parameter %s must be finite, got %r" % (f.name, value))
+        for name in positive:
+            if not getattr(self, name) > 0:
+                raise BadInput("mesher parameter %s must be > 0, got %r"
+                               % (name, getattr(self, name)))
+        for name in non_negative:
+            if getattr(self, name) < 0:
+                raise BadInput("mesher parameter %s must be >= 0, got %r"
+                               % (name, getattr(self, name)))
+        for name in fractions:
+            if not 0.0 <= getattr(self, name) <= 1.0:
+                raise BadInput("mesher parameter %s must be in [0, 1], got %r"
+                               % (name, getattr(self, name)))
+        if self.scale < 1.0:
+            raise BadInput("mesher parameter scale must be >= 1 (a smaller hull is not "
+                           "conservative), got %r" % self.scale)
+        if self.max_triangles < 20 or self.paper_max_triangles < 20:
+            raise BadInput("max_triangles must be >= 20")
+        if self.min_points < 1 or self.max_points < self.min_points:
+            raise BadInput("need 1 <= min_points <= max_points")
+        if not 0 <= self.support_max_tilt_deg < 90:
+            raise BadInput("support_max_tilt_deg must be in [0, 90)")
+        if self.paper_dbscan_min_points < 1 or self.paper_normal_max_nn < 3:
+            raise BadInput("paper_dbscan_min_points must be >= 1, paper_normal_max_nn >= 3")
+        if not (1 <= self.paper_poisson_depth_sparse <= 16
+                and 1 <= self.paper_poisson_depth_dense <= 16):
+            raise BadInput("Poisson depths must be in [1, 16]")
+        if self.support_ransac_iters < 1:
+            raise BadInput("support_ransac_iters must be >= 1")
+        return self
+
+    @classmethod
+    def from_dict(cls, values: Optional[Mapping[str, Any]]) -> "MesherParams":
+        """Build from a mapping (YAML, rosparam); unknown keys are an error. Validated."""
+        values = dict(values or {})
+        known = {f.name: f for f in dataclasses.fields(cls)}
+        unknown = sorted(set(values) - set(known))
+        if unknown:
+            raise BadInput("unknown mesher parameter(s): %s" % ", ".join(unknown))
+        kwargs = {}  # type: Dict[str, Any]
+        for name, value in values.items():
+            default = getattr(cls, name)
+            try:
+                if isinstance(default, bool):
+                    if not isinstance(value, bool):
+                        raise TypeError("expected true/false")
+                    kwargs[name] = value
+                elif isinstance(default, int):
+                    if isinstance(value, bool) or float(value) != int(value):
+                        raise TypeError("expected an integer")
+                    kwargs[name] = int(value)
+                else:
+                    kwargs[name] = float(value)
+            except (TypeError, ValueError) as exc:
+                raise BadInput("mesher parameter %s=%r: %s" % (name, value, exc)) from None
+        return cls(**kwargs).validate()
+
+    def to_dict(self) -> Dict[str, Any]:
+        return dataclasses.asdict(self)

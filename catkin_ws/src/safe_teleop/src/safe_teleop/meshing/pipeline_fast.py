@@ -1,0 +1,47 @@
+"""The fast pipeline: leakage filters on voxels, then the exact hull of the kept points.
+
+Since the obstacle is a convex hull either way, the paper's Poisson reconstruction and
+decimation only reshape the surface inside it; this path skips them. The hull is exact over
+all original points of the kept voxels (points inside an inner polytope are left out before Qhull,
+see ``hull.vertex_candidates``), so it is at least as conservative as
+the hull of any reconstruction that stays inside the points' hull.
+"""
+
+import time
+from typing import Any, Dict
+
+import numpy as np
+
+from safe_teleop.errors import BadInput
+from safe_teleop.meshing import hull
+from safe_teleop.meshing.filters import filter_leakage
+from safe_teleop.meshing.obstacle import box_fallback, conservative_hull
+from safe_teleop.meshing.params import MesherParams
+from safe_teleop.meshing.result import MeshResult
+
+
+def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any]) -> MeshResult:
+    """Mesh finite world-frame (N, 3) points; ``stats`` gets stages, counts, fallback."""
+    stages = stats.setdefault("stages", {})
+    counts = stats.setdefault("counts", {})
+    t0 = time.perf_counter()
+    filt = filter_leakage(points_world, params)
+    counts.update(filt.counts)
+    t1 = time.perf_counter()
+    stages["filters"] = t1 - t0
+    kept_cells = np.flatnonzero(filt.voxel_keep)
+    if len(kept_cells) == 0:
+        raise BadInput("no object surface in the cloud: all %d points are isolated "
+                       "(noise or flying pixels)" % len(points_world))
+    kept = points_world[filt.keep]
+    points = kept[hull.vertex_candidates(kept)]
+    counts["hull_candidates"] = int(len(points))
+    t2 = time.perf_counter()
+    stages["hull_candidates"] = t2 - t1
+    if len(points) < 4:
+        V, T = box_fallback(kept, params, "%d object points" % len(points),
+                            stats)
+    else:
+        V, T = conservative_hull(points, params, filt.support, stats)
+    stages["hull"] = time.perf_counter() - t2
+    return MeshResult(vertices_world=V, triangles=T, stats=stats)

@@ -1,0 +1,118 @@
+"""A sparse voxel grid over a point cloud: occupied cells, their points, their neighbours.
+
+Pure numpy. Cells are addressed by integer coordinates ``ijk = floor((p - origin) / size)``
+packed into one int64 key; occupied keys are kept sorted so that neighbour look-ups are
+``searchsorted`` calls over the occupied cells only (cost independent of the cloud's extent).
+"""
+
+import itertools
+from typing import Optional
+
+import numpy as np
+
+_DENSE_CELLS = 1 << 20  # grids up to this many cells count occupancy with bincount
+
+#: the 26 neighbour offsets of a cell
+OFFSETS_26 = np.array([o for o in itertools.product((-1, 0, 1), repeat=3) if any(o)],
+                      dtype=np.int64)
+
+
+class VoxelGrid:
+    """Occupied voxels of ``points`` (any frame, metres) with edge ``size_m``.
+
+    Attributes: ``inverse`` (N,) cell index of every point, ``counts`` (M,) points per cell,
+    ``ijk`` (M, 3) integer cell coordinates, ``centers`` (M, 3) cell centres; ``centroids``
+    (M, 3), the mean point of every cell, is computed on first use.
+    """
+
+    def __init__(self, points: np.ndarray, size_m: float) -> None:
+        self.size_m = float(size_m)
+        self.origin = points.min(axis=0)
+        ijk = np.floor((points - self.origin) / self.size_m).astype(np.int64)
+        # +2 leaves room for the -1/+1 neighbour offsets without wrapping
+        self.dims = ijk.max(axis=0) + 3
+        ijk += 1
+        key = self._pack(ijk)
+        n_cells = int(self.dims[0] * self.dims[1] * self.dims[2])
+        self._lut = None  # type: Optional[np.ndarray]
+        if n_cells <= _DENSE_CELLS:
+            occupancy = np.bincount(key, minlength=n_cells)
+            self.keys = np.flatnonzero(occupancy)
+            self._lut = np.full(n_cells, -1, dtype=np.int64)
+            self._lut[self.keys] = np.arange(len(self.keys))
+            self.inverse = self._lut[key]
+            self.counts = occupancy[self.keys]
+        else:
+            self.keys, self.inverse, self.counts = np.unique(
+                key, return_inverse=True, return_counts=True)
+            self.inverse = self.inverse.reshape(-1)
+        self.ijk = self._unpack(self.keys)
+        self.centers = self.origin + (self.ijk - 0.5) * self.size_m
+        self._points = points
+        self._centroids = None  # type: Optional[np.ndarray]
+
+    @property
+    def centroids(self) -> np.ndarray:
+        """(M, 3) mean of the points of every cell."""
+        if self._centroids is None:
+            m = len(self.keys)
+            self._centroids = np.stack(
+                [np.bincount(self.inverse, weights=self._points[:, i], minlength=m)
+                 for i in range(3)], axis=1) / self.counts[:, None]
+        return self._centroids
+
+    def __len__(self) -> int:
+        return len(self.keys)
+
+    def _pack(self, ijk: np.ndarray) -> np.ndarray:
+        return (ijk[:, 0] * self.dims[1] + ijk[:, 1]) * self.dims[2] + ijk[:, 2]
+
+    def _unpack(self, key: np.ndarray) -> np.ndarray:
+        k = key // self.dims[2]
+        return np.stack([k // self.dims[1], k % self.dims[1], key % self.dims[2]], axis=1)
+
+    def lookup(self, ijk: np.ndarray) -> np.ndarray:
+        """Index of the occupied cell at each row of ``ijk`` (M', 3), or -1 where empty."""
+        key = self._pack(ijk)
+        if self._lut is not None:  # the padding keeps every 26-neighbour inside the grid
+            return self._lut[key]
+        pos = np.searchsorted(self.keys, key)
+        pos = np.minimum(pos, len(self.keys) - 1)
+        return np.where(self.keys[pos] == key, pos, -1)
+
+    def neighbour_pairs(self, subset: Optional[np.ndarray] = None):
+        """(i, j) index arrays of occupied 26-neighbour cell pairs (each pair once per side).
+
+        ``subset``: optional boolean mask (M,) restricting both ends of the pairs.
+        """
+        cells = np.arange(len(self)) if subset is None else np.flatnonzero(subset)
+        src, dst = [], []
+        for off in OFFSETS_26:
+            j = self.lookup(self.ijk[cells] + off)
+            ok = j >= 0
+            if subset is not None:
+                ok &= subset[np.maximum(j, 0)]
+            src.append(cells[ok])
+            dst.append(j[ok])
+        return np.concatenate(src), np.concatenate(dst)
+
+    def neighbour_counts(self) -> np.ndarray:
+        """(M,) number of occupied cells among the 26 neighbours of each occupied cell."""
+        counts = np.zeros(len(self), dtype=np.int64)
+        for off in OFFSETS_26:
+            counts += self.lookup(self.ijk + off) >= 0
+        return counts
+
+    def dilate(self, mask: np.ndarray, steps: int = 1,
+               allowed: Optional[np.ndarray] = None) -> np.ndarray:
+        """(M,) bool: ``mask`` grown ``steps`` times into occupied 26-neighbour cells
+        (only into ``allowed`` cells when given)."""
+        out = mask.copy()
+        for _ in range(steps):
+            cells = self.ijk[out]
+            grown = out.copy()
+            for off in OFFSETS_26:
+                j = self.lookup(cells + off)
+                grown[j[j >= 0]] = True
+            out = grown if allowed is None else (grown & allowed) | out
+        return out
