@@ -110,3 +110,42 @@ def test_opengl_matrices_project_like_the_intrinsics():
     np.testing.assert_allclose(depth_from_opengl_buffer(np.array([[buf]]), near, far), 1.3,
                                rtol=1e-5)
     assert np.isnan(depth_from_opengl_buffer(np.array([[1.0]]), near, far)[0, 0])
+
+
+def test_ros_codec_round_trips():
+    """Image / PointCloud2 <-> numpy (sensor_msgs classes, no ROS master)."""
+    pytest.importorskip("sensor_msgs")
+    from std_msgs.msg import Header
+
+    from safe_teleop.grounding import ros_codec
+
+    rng = np.random.default_rng(1)
+    rgb = rng.integers(0, 255, size=(4, 5, 3), dtype=np.uint8)
+    msg = ros_codec.array_to_image(rgb, Header(), "rgb8")
+    np.testing.assert_array_equal(ros_codec.image_to_rgb(msg), rgb)
+    bgr = ros_codec.array_to_image(rgb[:, :, ::-1], Header(), "bgr8")
+    np.testing.assert_array_equal(ros_codec.image_to_rgb(bgr), rgb)
+    seg = rng.integers(-1, 5, size=(4, 5)).astype(np.int32)
+    out = ros_codec.image_to_array(ros_codec.array_to_image(seg, Header(), "32SC1"))
+    assert out.dtype == np.int32
+    np.testing.assert_array_equal(out, seg)
+    # big-endian and row padding
+    msg = ros_codec.array_to_image(seg, Header(), "32SC1")
+    padded = np.zeros((4, 24), np.uint8)
+    padded[:, :20] = seg.astype(">i4").view(np.uint8).reshape(4, 20)
+    msg.data, msg.step, msg.is_bigendian = padded.tobytes(), 24, 1
+    np.testing.assert_array_equal(ros_codec.image_to_array(msg), seg)
+    cloud = synthetic_cloud()
+    back = ros_codec.cloud_to_organized(ros_codec.organized_to_cloud(cloud, Header()))
+    np.testing.assert_array_equal(back, cloud)
+    pts = ros_codec.points_to_cloud(cloud[0], Header())
+    assert (pts.height, pts.width, pts.point_step) == (1, 8, 12)
+    for bad in (ros_codec.points_to_cloud(cloud[0], Header()),):   # not organized
+        with pytest.raises(BadInput, match="not organized"):
+            ros_codec.cloud_to_organized(bad)
+    short = ros_codec.array_to_image(rgb, Header(), "rgb8")
+    short.data = short.data[:10]
+    with pytest.raises(BadInput, match="bytes"):
+        ros_codec.image_to_rgb(short)
+    with pytest.raises(BadInput, match="encoding"):
+        ros_codec.image_to_rgb(ros_codec.array_to_image(seg, Header(), "32SC1"))
