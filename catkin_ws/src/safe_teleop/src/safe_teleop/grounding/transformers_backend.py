@@ -189,9 +189,7 @@ class TransformersBackend:
         proc = self.detector_processor
         prompt = phrase_utils.grounding_dino_prompt(phrases)
         inputs = proc(images=rgb, text=prompt, return_tensors="pt")
-        inputs = {k: v.to(self.device) for k, v in inputs.items()}
-        if "pixel_values" in inputs and self.device == "cuda":
-            inputs["pixel_values"] = inputs["pixel_values"].to(self.detector.dtype)
+        inputs = _to_device(inputs, self.device, self.detector.dtype)
         with torch.no_grad():
             outputs = self.detector(**inputs)
         box_thr = self.params.box_threshold if threshold_override is None else threshold_override
@@ -251,10 +249,9 @@ class TransformersBackend:
         proc = self.segmenter_processor
         inputs = proc(images=rgb, input_boxes=[[list(map(float, b)) for b in boxes]],
                       return_tensors="pt")
-        model_inputs = {k: v.to(self.device) for k, v in inputs.items()
-                        if k in ("pixel_values", "input_boxes")}
-        if self.device == "cuda":
-            model_inputs["pixel_values"] = model_inputs["pixel_values"].to(self.segmenter.dtype)
+        model_inputs = _to_device({k: v for k, v in inputs.items()
+                                   if k in ("pixel_values", "input_boxes")},
+                                  self.device, self.segmenter.dtype)
         with torch.no_grad():
             outputs = self.segmenter(**model_inputs, multimask_output=False)
         pred = outputs.pred_masks.float().cpu()
@@ -281,6 +278,19 @@ class TransformersBackend:
                 mask = mask & _box_mask(box, height, width)
             out.append(Detection2D(phrase=phrase, score=score, box=box, mask=mask, label=label))
         return out
+
+
+def _to_device(inputs: Any, device: str, dtype: Any) -> Dict[str, Any]:
+    """Move processor outputs to ``device``; floating tensors take the model's dtype (fp16 /
+    bf16 on CUDA), integer ones (token ids, masks) keep theirs."""
+    out = {}
+    for key, value in dict(inputs).items():
+        if hasattr(value, "to"):
+            value = value.to(device)
+            if value.is_floating_point():
+                value = value.to(dtype)
+        out[key] = value
+    return out
 
 
 def _box_mask(box: Sequence[float], height: int, width: int) -> np.ndarray:
