@@ -246,6 +246,9 @@ PYBIND11_MODULE(safe_teleop_core, m) {
            py::arg("level"),
            "The last QP of a level: min 0.5 x'Hx + g'x s.t. Gx <= h, and the solution x.");
 
+  m.def("expand_pair_patterns", &expandPairPatterns, py::arg("capsules"), py::arg("patterns"),
+        py::arg("exclude") = std::vector<std::pair<std::string, std::string>>(),
+        "Self-collision pairs (capsule names) from [pattern A, pattern B] globs.");
   m.def("capsule_capsule_distance",
         [](const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, double ra,
            const Eigen::Vector3d& b0, const Eigen::Vector3d& b1, double rb) {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace safe_teleop {
@@ -96,7 +97,28 @@ DistanceResult capsuleCapsuleDistance(const Eigen::Vector3d& a0, const Eigen::Ve
 
 struct ConvexObstacle::Impl {
   std::shared_ptr<fcl::Convexd> convex;
+  std::vector<Eigen::Vector3d> normals;  // outward unit face normals
+  std::vector<double> offsets;           // n . x <= offset inside
 };
+
+namespace {
+
+// Closest point of triangle (a, b, c) to p, when p projects inside it; false otherwise.
+bool projectInsideTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b, const Eigen::Vector3d& c, Eigen::Vector3d& out) {
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  const double n2 = n.squaredNorm();
+  if (n2 < 1e-24) return false;
+  const Eigen::Vector3d q = p - n * (n.dot(p - a) / n2);
+  if (n.dot((b - a).cross(q - a)) < 0 || n.dot((c - b).cross(q - b)) < 0 ||
+      n.dot((a - c).cross(q - c)) < 0) {
+    return false;
+  }
+  out = q;
+  return true;
+}
+
+}  // namespace
 
 ConvexObstacle::ConvexObstacle(const std::vector<Eigen::Vector3d>& vertices_world,
                                const std::vector<Eigen::Vector3i>& triangles)
@@ -110,6 +132,15 @@ ConvexObstacle::ConvexObstacle(const std::vector<Eigen::Vector3d>& vertices_worl
   auto verts = std::make_shared<std::vector<fcl::Vector3d>>(vertices_.begin(), vertices_.end());
   auto faces = std::make_shared<std::vector<int>>();
   faces->reserve(triangles_.size() * 4);
+  Eigen::Vector3d lo = vertices_[0], hi = vertices_[0], mean = Eigen::Vector3d::Zero();
+  for (const auto& v : vertices_) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+    mean += v;
+  }
+  mean /= n;
+  center_ = 0.5 * (lo + hi);
+  for (const auto& v : vertices_) bounding_radius_ = std::max(bounding_radius_, (v - center_).norm());
   for (const auto& tri : triangles_) {
     for (int k = 0; k < 3; ++k) {
       if (tri[k] < 0 || tri[k] >= n) {
@@ -120,16 +151,17 @@ ConvexObstacle::ConvexObstacle(const std::vector<Eigen::Vector3d>& vertices_worl
     faces->push_back(tri[0]);
     faces->push_back(tri[1]);
     faces->push_back(tri[2]);
+    const Eigen::Vector3d& a = vertices_[tri[0]];
+    Eigen::Vector3d nrm = (vertices_[tri[1]] - a).cross(vertices_[tri[2]] - a);
+    if (nrm.norm() < 1e-15) continue;  // degenerate triangle: no plane
+    nrm.normalize();
+    if (nrm.dot(a - mean) < 0) nrm = -nrm;  // outward (the input is convex)
+    impl_->normals.push_back(nrm);
+    impl_->offsets.push_back(nrm.dot(a));
   }
+  if (impl_->normals.size() < 4) throw std::invalid_argument("obstacle has no volume");
   impl_->convex = std::make_shared<fcl::Convexd>(verts, static_cast<int>(triangles_.size()),
                                                  faces, false);
-  Eigen::Vector3d lo = vertices_[0], hi = vertices_[0];
-  for (const auto& v : vertices_) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  center_ = 0.5 * (lo + hi);
-  for (const auto& v : vertices_) bounding_radius_ = std::max(bounding_radius_, (v - center_).norm());
 }
 
 ConvexObstacle::~ConvexObstacle() = default;
@@ -140,39 +172,92 @@ DistanceResult ConvexObstacle::distanceToCapsule(const Eigen::Vector3d& a0,
   DistanceResult out;
   const Eigen::Vector3d axis = a1 - a0;
   const double length = axis.norm();
-  if (length < 1e-9) {
-    // A sphere: the degenerate capsule.
-    fcl::Sphered sphere(radius);
-    fcl::Transform3d tf = fcl::Transform3d::Identity();
-    tf.translation() = a0;
-    fcl::DistanceRequestd request(true, true);
-    request.gjk_solver_type = fcl::GST_LIBCCD;
-    fcl::DistanceResultd result;
-    fcl::distance(&sphere, tf, impl_->convex.get(), fcl::Transform3d::Identity(), request,
-                  result);
-    out.distance = result.min_distance;
-    out.point_a = result.nearest_points[0];
-    out.point_b = result.nearest_points[1];
-    out.normal = capsuleNormalAt(a0, a0, out.point_a, out.point_b - out.point_a);
+  // 1. Does the capsule's segment enter the polytope? Clip it against every face plane.
+  double t_in = 0.0, t_out = 1.0;
+  for (size_t f = 0; f < impl_->normals.size() && t_in <= t_out; ++f) {
+    const double s0 = impl_->normals[f].dot(a0) - impl_->offsets[f];
+    const double ds = impl_->normals[f].dot(axis);
+    if (std::abs(ds) < 1e-15) {
+      if (s0 > 0) t_in = 2.0;  // parallel and outside
+      continue;
+    }
+    const double t = -s0 / ds;
+    if (ds > 0) t_out = std::min(t_out, t); else t_in = std::max(t_in, t);
+  }
+  if (t_in <= t_out) {
+    // Penetration: separate along the face normal that needs the least motion (an upper bound
+    // on the depth, exact when a face is the separating direction). Normal A->B = -face normal.
+    double best = std::numeric_limits<double>::infinity();
+    size_t best_f = 0;
+    for (size_t f = 0; f < impl_->normals.size(); ++f) {
+      const double depth =
+          impl_->offsets[f] - std::min(impl_->normals[f].dot(a0), impl_->normals[f].dot(a1));
+      if (depth < best) {
+        best = depth;
+        best_f = f;
+      }
+    }
+    const Eigen::Vector3d& nf = impl_->normals[best_f];
+    const Eigen::Vector3d deepest = nf.dot(a0) <= nf.dot(a1) ? a0 : a1;
+    out.distance = -best - radius;
+    out.normal = -nf;
+    out.point_a = deepest - radius * nf;
+    out.point_b = deepest + nf * (impl_->offsets[best_f] - nf.dot(deepest));
     return out;
   }
-  fcl::Capsuled capsule(radius, length);
-  fcl::Transform3d tf = fcl::Transform3d::Identity();
-  tf.linear() =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length).toRotationMatrix();
-  tf.translation() = 0.5 * (a0 + a1);
-  fcl::DistanceRequestd request(true, true);
-  request.gjk_solver_type = fcl::GST_LIBCCD;
-  fcl::DistanceResultd result;
-  fcl::distance(&capsule, tf, impl_->convex.get(), fcl::Transform3d::Identity(), request, result);
-  out.distance = result.min_distance;
-  out.point_a = result.nearest_points[0];
-  out.point_b = result.nearest_points[1];
-  // Outward normal of the capsule at its witness point: well defined also when penetrating.
-  const Eigen::Vector3d fallback =
-      out.distance >= 0 ? Eigen::Vector3d(out.point_b - out.point_a)
-                        : Eigen::Vector3d(out.point_a - out.point_b);
-  out.normal = capsuleNormalAt(a0, a1, out.point_a, fallback);
+  // 2. Separated segment: GJK (FCL, libccd, no EPA) on the capsule when it is clear of the polytope.
+  if (length > 1e-9) {
+    fcl::Capsuled capsule(radius, length);
+    fcl::Transform3d tf = fcl::Transform3d::Identity();
+    tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length)
+                      .toRotationMatrix();
+    tf.translation() = 0.5 * (a0 + a1);
+    fcl::DistanceRequestd request(true, false);
+    request.distance_tolerance = 1e-12;
+    request.gjk_solver_type = fcl::GST_LIBCCD;
+    fcl::DistanceResultd result;
+    fcl::distance(&capsule, tf, impl_->convex.get(), fcl::Transform3d::Identity(), request,
+                  result);
+    if (result.min_distance > 1e-9) {
+      out.distance = result.min_distance;
+      out.point_a = result.nearest_points[0];
+      out.point_b = result.nearest_points[1];
+      out.normal = capsuleNormalAt(a0, a1, out.point_a, out.point_b - out.point_a);
+      return out;
+    }
+  }
+  // 3. The segment is outside but the capsule overlaps (or a sphere): exact segment-polytope
+  //    distance over the boundary triangles, minus the radius.
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d best_seg = a0, best_poly = vertices_[0];
+  auto consider = [&](const Eigen::Vector3d& ps, const Eigen::Vector3d& pp) {
+    const double d = (ps - pp).norm();
+    if (d < best) {
+      best = d;
+      best_seg = ps;
+      best_poly = pp;
+    }
+  };
+  for (const auto& tri : triangles_) {
+    const Eigen::Vector3d& A = vertices_[tri[0]];
+    const Eigen::Vector3d& B = vertices_[tri[1]];
+    const Eigen::Vector3d& C = vertices_[tri[2]];
+    const Eigen::Vector3d* edges[3][2] = {{&A, &B}, {&B, &C}, {&C, &A}};
+    for (auto& e : edges) {
+      double s = 0, t = 0;
+      closestPointsSegments(a0, a1, *e[0], *e[1], s, t);
+      consider(a0 + s * axis, *e[0] + t * (*e[1] - *e[0]));
+    }
+    Eigen::Vector3d proj;
+    if (projectInsideTriangle(a0, A, B, C, proj)) consider(a0, proj);
+    if (projectInsideTriangle(a1, A, B, C, proj)) consider(a1, proj);
+  }
+  Eigen::Vector3d n = best_poly - best_seg;
+  n = n.norm() > 1e-12 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitX();
+  out.distance = best - radius;
+  out.normal = n;
+  out.point_a = best_seg + radius * n;
+  out.point_b = best_poly;
   return out;
 }
 

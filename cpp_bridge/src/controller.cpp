@@ -1,5 +1,7 @@
 #include "safe_teleop_core/controller.hpp"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -41,6 +43,45 @@ Eigen::Vector3d saturate(const Eigen::Vector3d& v, double max_norm) {
 }
 
 }  // namespace
+
+std::vector<std::pair<std::string, std::string>> expandPairPatterns(
+    const std::vector<CapsuleSpec>& capsules,
+    const std::vector<std::pair<std::string, std::string>>& patterns,
+    const std::vector<std::pair<std::string, std::string>>& exclude) {
+  auto match = [](const std::string& pattern, const std::string& name) {
+    return fnmatch(pattern.c_str(), name.c_str(), 0) == 0;
+  };
+  auto excluded = [&](const std::string& a, const std::string& b) {
+    for (const auto& ex : exclude) {
+      if ((match(ex.first, a) && match(ex.second, b)) || (match(ex.first, b) && match(ex.second, a))) {
+        return true;
+      }
+    }
+    return false;
+  };
+  std::vector<std::pair<std::string, std::string>> out;
+  std::set<std::pair<std::string, std::string>> seen;
+  for (const auto& pat : patterns) {
+    bool any = false;
+    for (const auto& ca : capsules) {
+      if (!match(pat.first, ca.name)) continue;
+      for (const auto& cb : capsules) {
+        if (!match(pat.second, cb.name)) continue;
+        any = true;
+        if (ca.link == cb.link || ca.name == cb.name) continue;
+        const auto key = ca.name < cb.name ? std::make_pair(ca.name, cb.name)
+                                           : std::make_pair(cb.name, ca.name);
+        if (excluded(ca.name, cb.name) || !seen.insert(key).second) continue;
+        out.emplace_back(ca.name, cb.name);
+      }
+    }
+    if (!any) {
+      throw std::invalid_argument("collision pair pattern matches no capsule pair: " + pat.first +
+                                  " | " + pat.second);
+    }
+  }
+  return out;
+}
 
 ControllerParams ControllerParams::tiagoDefaults() {
   ControllerParams p;

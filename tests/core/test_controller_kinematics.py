@@ -7,8 +7,8 @@ link poses and world-aligned frame Jacobians agree within 1e-9.
 import numpy as np
 import pinocchio as pin
 import pytest
-import safe_teleop_core
 
+import safe_teleop_core
 from safe_teleop import robot_model
 
 LINKS = ["hand_left_grasping_frame", "hand_right_grasping_frame", "arm_left_4_link",

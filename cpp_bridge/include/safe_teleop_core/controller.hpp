@@ -109,6 +109,14 @@ struct QpProblem {
   std::string status;
 };
 
+// Self-collision pairs from glob patterns (fnmatch(3) on capsule names): every capsule matching
+// pattern A against every capsule matching pattern B, minus capsules on the same link, minus the
+// pairs matching an `exclude` pattern pair (either order). Deduplicated, in a stable order.
+std::vector<std::pair<std::string, std::string>> expandPairPatterns(
+    const std::vector<CapsuleSpec>& capsules,
+    const std::vector<std::pair<std::string, std::string>>& patterns,
+    const std::vector<std::pair<std::string, std::string>>& exclude);
+
 class Controller {
  public:
   Controller(const std::string& urdf_xml, const ControllerParams& params,

@@ -1,0 +1,56 @@
+# Whole-body QP controller of the bridge (safe_teleop_bridge node and the pybind module).
+# Loaded by roslaunch (bridge.launch, into the node's private namespace) and by
+# safe_teleop.controller.load_params (Python). Units in the comments; frames: world.
+controller:
+  use_base: false                # the planar virtual base (x, y, yaw) moves (omni base) (bool)
+  use_head: false                # head_1/head_2 are QP variables (bool)
+  left_ee_link: hand_left_grasping_frame    # frame tracking the left reference (URDF link)
+  right_ee_link: hand_right_grasping_frame  # frame tracking the right reference (URDF link)
+  weight_left: 1.0               # level-1 task weight of the left arm (-)
+  weight_right: 1.0              # level-1 task weight of the right arm (-)
+  orientation_weight: 0.5        # weight of the angular rows relative to the linear ones (m^2)
+  gain_position: 5.0             # K_C, position error feedback (1/s)
+  gain_orientation: 5.0          # K_C, orientation error feedback (1/s)
+  max_position_error_m: 0.10     # the fed-back position error is saturated to this (m)
+  max_orientation_error_rad: 0.5 # the fed-back orientation error is saturated to this (rad)
+  damping_level1: 0.001          # level-1 damping lambda_1 on ||qdot||^2 (-)
+  posture_gain: 1.0              # postural task gain toward q_nominal (1/s)
+  posture_weight: 1.0            # weight of the postural rows of torso/arms/head (-)
+  posture_weight_base: 0.0       # weight of the postural rows of the base (-)
+  damping_level2: 0.01           # level-2 damping lambda_2 on ||qdot||^2 (-)
+  velocity_scale: 1.0            # fraction of the URDF joint velocity limits used (-)
+  position_margin: 0.02          # stay this far inside the joint position limits (rad or m)
+  base_linear_velocity_max: 0.5  # base velocity bound per world axis (m/s)
+  base_angular_velocity_max: 1.0 # base yaw rate bound (rad/s)
+  avoidance: true                # self- and obstacle-collision constraints on (bool)
+  d_influence_m: 0.15            # d_i: pairs closer than this become constraints (m)
+  d_safety_m: 0.03               # d_s: distance the velocity damping never lets a pair cross (m)
+  epsilon: 0.5                   # velocity damping gain eps (-), in (0, 1]
+  max_pairs: 40                  # most constraint rows kept, closest first (-)
+  q_nominal:                     # postural task target (rad, torso m); missing joints: mid-range
+    torso_lift_joint: 0.15
+    arm_left_1_joint: 0.37
+    arm_left_2_joint: -0.17
+    arm_left_3_joint: 1.49
+    arm_left_4_joint: 1.98
+    arm_left_5_joint: 0.02
+    arm_left_6_joint: -0.10
+    arm_left_7_joint: 0.23
+    arm_right_1_joint: 0.37
+    arm_right_2_joint: -0.17
+    arm_right_3_joint: 1.49
+    arm_right_4_joint: 1.98
+    arm_right_5_joint: 0.02
+    arm_right_6_joint: -0.10
+    arm_right_7_joint: 0.23
+    head_1_joint: 0.0
+    head_2_joint: 0.0
+node:
+  rate_hz: 500.0                 # control rate; q <- q + qdot / rate_hz open loop (Hz)
+  status_rate_hz: 50.0           # ControllerStatus rate (Hz)
+  marker_rate_hz: 10.0           # MarkerArray rate (Hz)
+  command_timeout_s: 0.25        # a reference older than this stops the arms (s)
+  joint_state_timeout_s: 1.0     # no /joint_states this long before start: keep waiting (s)
+  max_reference_jump_m: 0.25     # a reference this far from the previous one is dropped (m)
+  trajectory_lead_s: 0.1         # time_from_start of the single JointTrajectory point (s)
+  world_frame: world             # frame of the references and of the obstacles (tf2)
