@@ -97,8 +97,8 @@ def find_support_plane(centroids: np.ndarray, params: MesherParams) -> Optional[
     tilted at most support_max_tilt_deg from horizontal; a plane qualifies when its band
     (|distance| <= support_band_m) holds between support_min_frac and support_max_frac of
     the cells and the cells below the band are at most support_max_below_ratio times as many
-    as those in it (noise of a table band, not the cap of an object cut through its belly). The best has
-    the most band cells; it is refined by least squares on the lower half of its band
+    as those in it (noise of a table band, not the cap of an object cut through its belly).
+    The best has the most band cells; it is refined by least squares on the lower half of its band
     (the object's own bottom strip lies in the upper half).
     """
     m = len(centroids)

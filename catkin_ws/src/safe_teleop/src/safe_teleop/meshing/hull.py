@@ -8,8 +8,7 @@ import math
 from typing import Tuple
 
 import numpy as np
-from scipy.spatial import ConvexHull, HalfspaceIntersection
-from scipy.spatial import QhullError  # type: ignore[attr-defined]
+from scipy.spatial import ConvexHull, HalfspaceIntersection, QhullError
 
 __all__ = ["HullError", "convex_hull", "hull_equations", "contains", "scale_about",
            "offset_outward", "limit_triangles", "min_width", "vertex_candidates"]

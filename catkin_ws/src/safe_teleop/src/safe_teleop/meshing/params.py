@@ -49,7 +49,7 @@ class MesherParams:
     min_thickness_m: float = 0.01        # thinner than this along any axis: oriented box
 
     # --- fallback: inflated oriented box -----------------------------------------------------
-    fallback_margin_m: float = 0.02      # added on every side of the points' oriented box (m)
+    fallback_margin_m: float = 0.01      # added on every side of the points' oriented box (m)
     fallback_min_extent_m: float = 0.04  # minimum edge length of the fallback box (m)
 
     # --- fast path ---------------------------------------------------------------------------
@@ -69,6 +69,8 @@ class MesherParams:
     paper_prune_quantile_dense: float = 0.10   # drop vertices below this density quantile
     paper_prune_quantile_sparse: float = 0.85  # ... sparse clouds
     paper_max_triangles: int = 5000       # quadric decimation target
+    paper_hull_with_points: bool = False  # hull also over the Poisson input points (not the
+    #                                       paper: makes it as conservative as the fast path)
 
     def validate(self) -> "MesherParams":
         """Check every value once; raise BadInput naming the first bad one. Returns self."""

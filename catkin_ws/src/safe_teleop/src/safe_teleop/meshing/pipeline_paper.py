@@ -9,6 +9,9 @@ quadric decimation to at most 5000 triangles; vertex normals; convex hull, scale
 the centroid; camera -> world. The leakage filters of ``filters`` run first, as for the fast
 path, so that both are compared on the same points.
 
+With ``paper_hull_with_points`` (not the paper) the hull also takes the cluster's points, so
+the obstacle contains them whatever Poisson and the density pruning did.
+
 Interpretation: the paper lists the normals before DBSCAN and the 0.01 m downsample after it;
 normals are estimated here on the 0.01 m cloud, which is the one Poisson consumes.
 """
@@ -60,10 +63,15 @@ def run(points_camera: np.ndarray, points_world: np.ndarray, T_world_camera: np.
                                             min_points=params.paper_dbscan_min_points))
     lap("dbscan")
     if labels.size == 0 or labels.max() < 0:
-        V, T = box_fallback(P_world, params, "DBSCAN found no cluster (%d voxels of %.3f m, "
-                            "minPts=%d)" % (len(grid1), params.paper_voxel1_m,
-                                            params.paper_dbscan_min_points), stats)
-        lap("fallback")
+        # the paper would lose the object here (small objects: few 2 cm voxels < minPts);
+        # keep it as the hull of the filtered points instead
+        stats["fallback"] = True
+        stats["fallback_reason"] = ("DBSCAN found no cluster (%d voxels of %.3f m, minPts=%d): "
+                                    "hull of the filtered points"
+                                    % (len(grid1), params.paper_voxel1_m,
+                                       params.paper_dbscan_min_points))
+        V, T = conservative_hull(P_world, params, filt.support, stats)
+        lap("hull")
         return MeshResult(vertices_world=V, triangles=T, stats=stats)
     largest = int(np.argmax(np.bincount(labels[labels >= 0])))
     in_cluster = (labels == largest)[grid1.inverse]
@@ -98,6 +106,8 @@ def run(points_camera: np.ndarray, points_world: np.ndarray, T_world_camera: np.
     lap("decimate")
     V_cam = np.asarray(mesh.vertices)
     V_cam = V_cam[np.isfinite(V_cam).all(axis=1)]
+    if params.paper_hull_with_points:
+        V_cam = np.vstack([V_cam, P_cam[in_cluster]])
     V_world = V_cam @ T_world_camera[:3, :3].T + T_world_camera[:3, 3]
     if len(V_world) < 4:
         V, T = box_fallback(P_world[in_cluster], params,
