@@ -149,3 +149,20 @@ def test_ros_codec_round_trips():
         ros_codec.image_to_rgb(short)
     with pytest.raises(BadInput, match="encoding"):
         ros_codec.image_to_rgb(ros_codec.array_to_image(seg, Header(), "32SC1"))
+
+
+def test_matrices_agree_with_pybullets_own():
+    """from_vertical_fov + opengl_projection_matrix == pybullet.computeProjectionMatrixFOV, and
+    opengl_view_matrix(look_at) == pybullet.computeViewMatrix: clouds made with these
+    intrinsics from a twin that uses pybullet's helpers land where they should."""
+    from safe_teleop.grounding.synthetic_scene import look_at
+    from safe_teleop.native_output import import_quietly
+
+    p = import_quietly("pybullet")
+    K = CameraIntrinsics.from_vertical_fov(320, 240, 50.0)
+    np.testing.assert_allclose(opengl_projection_matrix(K, 0.05, 5.0),
+                               p.computeProjectionMatrixFOV(50.0, 320 / 240.0, 0.05, 5.0),
+                               atol=1e-6)
+    eye, target = (0.1, 0.2, 1.4), (0.8, -0.1, 0.8)
+    np.testing.assert_allclose(opengl_view_matrix(look_at(eye, target)),
+                               p.computeViewMatrix(eye, target, (0.0, 0.0, 1.0)), atol=1e-6)
