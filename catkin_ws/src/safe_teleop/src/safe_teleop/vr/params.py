@@ -185,9 +185,9 @@ class VrParams:
     position_scale: float = 0.7                 # robot m per controller m, in [0.5, 1.0]
     q_world_vr: List[float] = field(default_factory=lambda: [0.5, -0.5, -0.5, 0.5])
     home: Dict[str, List[float]] = field(default_factory=lambda: {
-        "left": [0.5, 0.25, 0.9, 0.0, 0.0, 0.0, 1.0],
-        "right": [0.5, -0.25, 0.9, 0.0, 0.0, 0.0, 1.0]})
-    backend: str = "replay"                     # openvr | replay | scripted
+        "left": [0.55, 0.25, 0.85, 0.0, 0.0, 0.0, 1.0],
+        "right": [0.55, -0.25, 0.85, 0.0, 0.0, 0.0, 1.0]})
+    backend: str = "openvr"                     # openvr | replay | scripted
     mapping: str = ""                           # buttons YAML ("" = config/vr_buttons.yaml)
     workspace: str = ""                         # workspace box YAML ("" = no box)
     wait_for_tf_s: float = 5.0                  # wait this long (s) for the tool frames at start
