@@ -20,7 +20,7 @@ from safe_teleop.errors import BadInput
 from safe_teleop.grounding import phrases as phrase_utils
 from safe_teleop.grounding.oracle import OracleBackend, OracleObject, objects_from_config
 from safe_teleop.grounding.params import GroundingParams
-from safe_teleop.grounding.projection import check_organized_cloud, points_from_mask
+from safe_teleop.grounding.projection import check_organized_cloud, points_from_mask, valid_mask
 from safe_teleop.grounding.types import Detection, GroundingResult
 
 
@@ -92,12 +92,13 @@ def ground(rgb: Any, cloud_camera: Any, phrases: Sequence[str],
     t2 = time.perf_counter()
     result = GroundingResult(backend=getattr(backend, "name", type(backend).__name__))
     by_phrase = {d.phrase: d for d in found}
+    valid = valid_mask(cloud) if found else None
     for phrase in wanted:
         det = by_phrase.get(phrase)
         if det is None:
             result.not_found.append(phrase)
             continue
-        points = points_from_mask(cloud, det.mask)
+        points = points_from_mask(cloud, det.mask, valid)
         if points.shape[0] < max(1, int(min_points)):
             result.not_found.append(phrase)
             result.notes.append("%r: detected (%s, score %.2f) but only %d valid 3-D points"

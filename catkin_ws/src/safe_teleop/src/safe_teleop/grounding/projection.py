@@ -21,7 +21,7 @@ API (reusable by the pybullet twin)::
 
 import math
 from dataclasses import dataclass
-from typing import List, Sequence
+from typing import List, Optional, Sequence
 
 import numpy as np
 
@@ -136,10 +136,12 @@ def valid_mask(cloud: np.ndarray) -> np.ndarray:
     return np.all(np.isfinite(c), axis=2) & (c[:, :, 2] > 0.0)
 
 
-def points_from_mask(cloud: np.ndarray, mask: np.ndarray) -> np.ndarray:
+def points_from_mask(cloud: np.ndarray, mask: np.ndarray,
+                     valid: Optional[np.ndarray] = None) -> np.ndarray:
     """The points (N, 3) float32 of the organized ``cloud`` under ``mask`` (H, W) bool.
 
     Invalid points (NaN, inf, z <= 0) are dropped. Same frame and unit as the cloud.
+    ``valid``: ``valid_mask(cloud)`` when the caller already has it (several masks, one cloud).
     """
     c = check_organized_cloud(cloud)
     m = np.asarray(mask)
@@ -148,7 +150,11 @@ def points_from_mask(cloud: np.ndarray, mask: np.ndarray) -> np.ndarray:
                        "for pixel" % (m.shape, c.shape[:2]))
     if m.dtype != bool:
         m = m != 0
-    return c[m & valid_mask(c)].reshape(-1, 3)
+    if valid is None:
+        valid = valid_mask(c)
+    elif valid.shape != m.shape:
+        raise BadInput("valid mask is %s, the cloud %s" % (valid.shape, m.shape))
+    return c[m & valid].reshape(-1, 3)
 
 
 def opengl_view_matrix(T_world_optical: np.ndarray) -> List[float]:
