@@ -94,23 +94,27 @@ def find_support_plane(centroids: np.ndarray, params: MesherParams) -> Optional[
     """The lowest well-supported near-horizontal plane under the cloud, or None.
 
     RANSAC over 3-cell samples drawn from the lowest 30 % of the cells, restricted to planes
-    tilted at most support_max_tilt_deg from horizontal; a plane qualifies when its band
+    tilted at most support_max_tilt_deg from horizontal, plus 32 level planes over that
+    height range; a plane qualifies when its band
     (|distance| <= support_band_m) holds between support_min_frac and support_max_frac of
     the cells and the cells below the band are at most support_max_below_ratio times as many
     as those in it (noise of a table band, not the cap of an object cut through its belly).
     The best has the most band cells; it is refined by least squares on the lower half of its band
     (the object's own bottom strip lies in the upper half).
     """
-    m = len(centroids)
-    if m < 10:
+    m_all = len(centroids)
+    if m_all < 10:
         return None
     rng = np.random.default_rng(params.ransac_seed)
-    z = centroids[:, 2]
+    # score on at most 3000 cells: fractions are what count
+    cells = centroids if m_all <= 3000 else centroids[rng.choice(m_all, 3000, replace=False)]
+    m = len(cells)
+    z = cells[:, 2]
     pool = np.flatnonzero(z <= np.quantile(z, 0.3))
     if len(pool) < 3:
         return None
     samples = pool[rng.integers(0, len(pool), size=(params.support_ransac_iters, 3))]
-    a, b, c = (centroids[samples[:, k]] for k in range(3))
+    a, b, c = (cells[samples[:, k]] for k in range(3))
     normal = np.cross(b - a, c - a)
     norm = np.linalg.norm(normal, axis=1)
     ok = norm > 1e-12
@@ -119,12 +123,13 @@ def find_support_plane(centroids: np.ndarray, params: MesherParams) -> Optional[
     normal *= np.where(normal[:, 2:3] < 0, -1.0, 1.0)  # point up
     cos_tilt = math.cos(math.radians(params.support_max_tilt_deg))
     horizontal = normal[:, 2] >= cos_tilt
-    # exactly horizontal hypotheses through the pool's cells as well (a level table)
-    normal = np.vstack([normal[horizontal], np.tile([0.0, 0.0, 1.0], (len(pool[::7]), 1))])
-    a = np.vstack([a[horizontal], centroids[pool[::7]]])
-    offset = -np.einsum("ij,ij->i", normal, a)
-    dist = centroids @ normal.T + offset  # (M, H)
+    # and exactly level planes at heights spread over the lowest 30 % (a level table)
+    levels = np.linspace(z.min(), np.quantile(z, 0.3), 32)
+    normal = np.vstack([normal[horizontal], np.tile([0.0, 0.0, 1.0], (len(levels), 1))])
+    offset = np.concatenate([-np.einsum("ij,ij->i", normal[:horizontal.sum()], a[horizontal]),
+                             -levels])
     band = params.support_band_m
+    dist = cells @ normal.T + offset  # (m, H)
     inliers = (np.abs(dist) <= band).sum(axis=0)
     below = (dist < -band).sum(axis=0)
     valid = ((inliers >= params.support_min_frac * m) & (inliers <= params.support_max_frac * m)

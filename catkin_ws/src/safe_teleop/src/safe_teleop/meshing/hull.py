@@ -117,23 +117,26 @@ def min_width(vertices: np.ndarray) -> float:
     return float(proj.max() - proj.min())
 
 
-def vertex_candidates(points: np.ndarray, n_directions: int = 40) -> np.ndarray:
+def vertex_candidates(points: np.ndarray) -> np.ndarray:
     """(N,) bool: the points that may be vertices of the hull of ``points``.
 
-    The extreme points along ``n_directions`` spread directions span an inner polytope
-    inside the hull; a point strictly inside it is no hull vertex. Handing only the others
-    to Qhull gives exactly the same hull, several times faster on dense surface clouds.
+    The extreme points along 26 directions (cube faces, edges, corners) span an inner
+    polytope inside the hull; a point more than 10 micrometres inside it is no hull vertex.
+    Handing only the others to Qhull gives the same hull, several times faster on dense
+    surface clouds. (float32 arithmetic; the 10 um slack covers its rounding.)
     """
     if len(points) < 2000:
         return np.ones(len(points), dtype=bool)
-    center = points.mean(axis=0)
-    local = points - center
-    dirs = np.vstack([_fibonacci_directions(n_directions), np.eye(3), -np.eye(3)])
-    extremes = np.unique((dirs @ local.T).argmax(axis=1))
+    local = (points - points.mean(axis=0)).astype(np.float32)
+    extremes = np.unique((_DIRS_26 @ local.T).argmax(axis=1))
     try:
-        eq = ConvexHull(local[extremes]).equations
+        eq = ConvexHull(local[extremes].astype(np.float64)).equations.astype(np.float32)
     except QhullError:
         return np.ones(len(points), dtype=bool)
-    out = (local @ eq[:, :3].T + eq[:, 3]).max(axis=1) > -1e-9
+    out = (local @ eq[:, :3].T + eq[:, 3]).max(axis=1) > -1e-5
     out[extremes] = True
     return out
+
+
+_DIRS_26 = np.array([[i, j, k] for i in (-1, 0, 1) for j in (-1, 0, 1) for k in (-1, 0, 1)
+                     if (i, j, k) != (0, 0, 0)], dtype=np.float32)

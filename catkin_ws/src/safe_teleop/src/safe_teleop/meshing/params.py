@@ -144,3 +144,21 @@ class MesherParams:
 
     def to_dict(self) -> Dict[str, Any]:
         return dataclasses.asdict(self)
+
+
+def load_yaml(path: str) -> MesherParams:
+    """MesherParams from a YAML file: its ``mesher:`` section (config/mesher.yaml) or, when
+    there is none, the whole file as a flat mapping."""
+    import yaml
+
+    try:
+        with open(path) as f:
+            data = yaml.safe_load(f) or {}
+    except (OSError, yaml.YAMLError) as exc:
+        raise BadInput("cannot read mesher parameters from %s: %s" % (path, exc)) from None
+    if not isinstance(data, dict):
+        raise BadInput("%s: expected a mapping of mesher parameters" % path)
+    section = data.get("mesher", data)
+    if not isinstance(section, dict):
+        raise BadInput("%s: `mesher` must be a mapping" % path)
+    return MesherParams.from_dict(section)

@@ -1,0 +1,82 @@
+"""``safe-teleop mesh CLOUD.{ply,pcd,npy}``: one object's cloud -> a conservative convex mesh.
+
+Prints vertices, triangles (counts), volume (m^3), convex, watertight, seconds, stages
+(seconds per stage), plus fallback and counts; ``--out`` writes the mesh (.stl/.ply/.obj).
+"""
+
+import argparse
+import math
+from typing import Any, Dict
+
+import numpy as np
+
+from safe_teleop.errors import BadInput
+
+NAME = "mesh"
+HELP = "mesh one object's point cloud into a conservative convex obstacle (docs/meshing.md)"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("cloud", help="the object's points: .npy (N x 3), .ply or .pcd, metres")
+    parser.add_argument("--pipeline", choices=("fast", "paper"), default="fast",
+                        help="fast (default): filters + exact hull; paper: Poisson pipeline")
+    parser.add_argument("--out", help="write the mesh here (.stl, .ply or .obj; world frame)")
+    parser.add_argument("--camera-pose", nargs=7, type=float, metavar=("X", "Y", "Z", "QX", "QY",
+                                                                      "QZ", "QW"),
+                        help="T_world_camera of the cloud (m, quaternion x y z w); default: "
+                             "the cloud is already in the world frame (z up)")
+    parser.add_argument("--params", help="YAML of mesher parameters (config/mesher.yaml)")
+
+
+def pose_to_matrix(pose) -> np.ndarray:
+    """[x, y, z, qx, qy, qz, qw] -> (4, 4); BadInput for a non-finite pose or zero quaternion."""
+    x, y, z, qx, qy, qz, qw = (float(v) for v in pose)
+    q = np.array([qx, qy, qz, qw])
+    if not all(math.isfinite(v) for v in (x, y, z)) or not np.isfinite(q).all():
+        raise BadInput("camera pose must be finite")
+    n = float(np.linalg.norm(q))
+    if n < 1e-9:
+        raise BadInput("camera pose quaternion is zero")
+    qx, qy, qz, qw = q / n
+    T = np.eye(4)
+    T[:3, :3] = [[1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw)],
+                 [2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)],
+                 [2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)]]
+    T[:3, 3] = [x, y, z]
+    return T
+
+
+def run(args: argparse.Namespace) -> Dict[str, Any]:
+    import trimesh
+
+    from safe_teleop.meshing import MesherParams, mesh_object
+    from safe_teleop.meshing.cloud_io import read_cloud
+    from safe_teleop.meshing.params import load_yaml
+
+    params = load_yaml(args.params) if args.params else MesherParams()
+    points = read_cloud(args.cloud)
+    T = pose_to_matrix(args.camera_pose) if args.camera_pose else np.eye(4)
+    result = mesh_object(points, T, params, pipeline=args.pipeline)
+    mesh = trimesh.Trimesh(result.vertices_world, result.triangles, process=False)
+    if args.out:
+        try:
+            mesh.export(args.out)
+        except (ValueError, OSError) as exc:
+            raise BadInput("cannot write %s: %s" % (args.out, exc)) from None
+    stats = result.stats
+    return {
+        "vertices": int(len(result.vertices_world)),
+        "triangles": int(len(result.triangles)),
+        "volume": float(result.volume_m3),
+        "convex": bool(mesh.is_convex),
+        "watertight": bool(mesh.is_watertight),
+        "seconds": float(stats["seconds"]),
+        "stages": {k: float(v) for k, v in stats["stages"].items()},
+        "pipeline": args.pipeline,
+        "fallback": bool(stats["fallback"]),
+        "fallback_reason": stats["fallback_reason"],
+        "counts": stats["counts"],
+        "bounds_world": [result.vertices_world.min(axis=0).tolist(),
+                         result.vertices_world.max(axis=0).tolist()],
+        "out": args.out,
+    }
