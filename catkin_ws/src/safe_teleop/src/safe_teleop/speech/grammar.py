@@ -1,0 +1,87 @@
+"""JSGF grammar for the embedded recogniser: the command verbs and the known objects.
+
+Only words of the recogniser's pronunciation dictionary can be used; phrases with unknown words
+are left out (and reported). Up to two clauses of up to three objects each:
+"avoid the ketchup and the yellow box then remove the mustard".
+"""
+
+import re
+from typing import Callable, Iterable, List, Sequence, Tuple
+
+from safe_teleop.parsing import lexicon_data as L
+from safe_teleop.parsing.lexicon import profile
+from safe_teleop.parsing.types import KnownObject, known_objects
+
+ENABLE_VERBS = ["avoid", "add", "watch out for", "be careful with", "keep away from", "mind"]
+DISABLE_VERBS = ["remove", "forget", "ignore", "delete", "stop avoiding", "no longer avoid",
+                 "don't avoid", "do not avoid", "drop"]
+TARGET_WORDS = ["all", "everything", "all objects", "it", "them", "both"]
+#: Phrases when no objects are known yet: common colours and things.
+DEFAULT_NOUNS = ["box", "bottle", "cup", "mug", "can", "tool", "ball", "ketchup", "mustard"]
+
+
+def _clean(phrase: str) -> str:
+    phrase = phrase.lower().replace("_", " ").replace("-", " ")
+    return re.sub(r"[^a-z' ]+", " ", phrase).strip()
+
+
+def object_phrases(objects: Iterable[KnownObject], extra: Sequence[str] = ()) -> List[str]:
+    """Spoken forms of the objects: names, descriptions, synonyms, plural categories."""
+    phrases: List[str] = []
+    for obj in objects:
+        prof = profile(obj)
+        phrases.append(obj.name)
+        if obj.description:
+            phrases.append(obj.description)
+        for phrase, concept in L.SYNONYMS.items():
+            if concept in prof.strong:
+                phrases.append(phrase)
+        for cat in prof.categories:
+            phrases.append(cat + ("es" if cat.endswith(("x", "s", "ch")) else "s"))
+        for word in prof.name_words:
+            if word in L.COLORS:
+                phrases.append(word + " one")
+    phrases.extend(extra)
+    out = []
+    for p in phrases:
+        c = _clean(p)
+        if c and c not in out:
+            out.append(c)
+    return out
+
+
+def build_jsgf(objects: Iterable[object], extra: Sequence[str] = (),
+               known_word: Callable[[str], bool] = lambda w: True) -> Tuple[str, List[str]]:
+    """(JSGF text, phrases left out because a word is not in the dictionary)."""
+    objs = known_objects(objects)
+    phrases = object_phrases(objs, extra) or list(DEFAULT_NOUNS)
+    dropped: List[str] = []
+
+    def keep(items: Sequence[str]) -> List[str]:
+        out = []
+        for item in items:
+            item = _clean(item)
+            if item and all(known_word(w) for w in item.split()):
+                out.append(item)
+            elif item:
+                dropped.append(item)
+        return out
+
+    nouns = keep(phrases) or keep(DEFAULT_NOUNS)
+    enable, disable, targets = keep(ENABLE_VERBS), keep(DISABLE_VERBS), keep(TARGET_WORDS)
+
+    def alt(items: List[str]) -> str:
+        return " | ".join(items)
+
+    jsgf = "\n".join([
+        "#JSGF V1.0;",
+        "grammar safe_teleop;",
+        "public <command> = <clause> [ [and] [then] <clause> ];",
+        "<clause> = <verb> <targets> | stop;",
+        "<verb> = %s;" % alt(enable + disable),
+        "<targets> = <target> [ and <target> [ and <target> ] ];",
+        "<target> = [the] <object> | %s;" % alt(targets),
+        "<object> = %s;" % alt(nouns),
+        "",
+    ])
+    return jsgf, dropped

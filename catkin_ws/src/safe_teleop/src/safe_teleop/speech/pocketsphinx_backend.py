@@ -1,0 +1,107 @@
+"""ASR backend: pocketsphinx, the embedded offline default.
+
+The wheel ships the en-us acoustic model and the CMU dictionary; recognition is constrained by
+a JSGF grammar built from the command verbs and the known objects (speech/grammar.py), or runs
+on the wheel's general English language model (``search="lm"``).
+"""
+
+import hashlib
+import logging
+import re
+import threading
+import time
+from dataclasses import dataclass
+from typing import Any, Optional, Sequence
+
+import numpy as np
+
+from safe_teleop.errors import BadInput
+from safe_teleop.speech import audio, grammar
+from safe_teleop.speech.types import Recognizer, Transcript
+
+LOG = logging.getLogger("safe_teleop.speech")
+#: Words a grammar path can dangle on when the utterance ends early.
+_DANGLING = re.compile(r"(\s+(and|then|the|and then))+$")
+
+
+@dataclass
+class PocketsphinxConfig:
+    """hmm/dict: acoustic model directory and dictionary (empty: the wheel's en-us).
+    search: "grammar" (objects + verbs, default) or "lm" (general English).
+    pad_s: silence added each side before decoding (s). language: the model's language."""
+
+    hmm: str = ""
+    dict: str = ""
+    search: str = "grammar"
+    pad_s: float = 0.3
+    language: str = "en"
+    objects: Sequence[Any] = ()
+
+    def __post_init__(self) -> None:
+        if self.search not in ("grammar", "lm"):
+            raise BadInput("pocketsphinx search must be 'grammar' or 'lm', got %r" % self.search)
+
+
+def import_pocketsphinx() -> Any:
+    try:
+        import pocketsphinx
+    except ImportError:
+        raise BadInput("the pocketsphinx backend needs the pocketsphinx wheel "
+                       "(.venv/bin/pip install -r requirements/speech.txt)") from None
+    return pocketsphinx
+
+
+class PocketsphinxRecognizer(Recognizer):
+    name = "pocketsphinx"
+
+    def __init__(self, config: Optional[PocketsphinxConfig] = None) -> None:
+        self.config = config or PocketsphinxConfig()
+        ps = import_pocketsphinx()
+        kwargs: Dict[str, Any] = {"loglevel": "FATAL"}
+        if self.config.hmm:
+            kwargs["hmm"] = self.config.hmm
+        if self.config.dict:
+            kwargs["dict"] = self.config.dict
+        if self.config.search == "grammar":
+            kwargs["lm"] = None
+        self._decoder = ps.Decoder(**kwargs)
+        self._lock = threading.Lock()
+        self._searches: Dict[str, str] = {}
+        self.objects = list(self.config.objects)
+        self.dropped: List[str] = []
+
+    def _known(self, word: str) -> bool:
+        return self._decoder.lookup_word(word) is not None
+
+    def _activate(self, vocabulary: Sequence[str]) -> None:
+        jsgf, dropped = grammar.build_jsgf(self.objects, vocabulary, self._known)
+        key = hashlib.sha1(jsgf.encode()).hexdigest()[:12]
+        if key not in self._searches:
+            if dropped:
+                LOG.warning("pocketsphinx: no pronunciation for %s; left out of the grammar",
+                            ", ".join(sorted(set(dropped))))
+            self._decoder.add_jsgf_string("g" + key, jsgf)
+            self._searches[key] = jsgf
+        self.dropped = dropped
+        self._decoder.activate_search("g" + key)
+
+    def transcribe(self, samples: np.ndarray, rate_hz: int,
+                   vocabulary: Optional[Sequence[str]] = None,
+                   language: Optional[str] = None) -> Transcript:
+        t0 = time.perf_counter()
+        if language not in (None, "", "auto", self.config.language):
+            raise BadInput("pocketsphinx has a %s model only; language %r needs another model "
+                           "(hmm/dict) or the whisper backend" % (self.config.language, language))
+        x = audio.condition(samples, rate_hz, pad_s=self.config.pad_s)
+        pcm = audio.to_pcm16(x).tobytes()
+        with self._lock:
+            if self.config.search == "grammar":
+                self._activate(list(vocabulary or []))
+            self._decoder.start_utt()
+            self._decoder.process_raw(pcm, full_utt=True)
+            self._decoder.end_utt()
+            hyp = self._decoder.hyp()
+        text = hyp.hypstr if hyp is not None else ""
+        text = _DANGLING.sub("", " " + text).strip() if text else ""
+        return Transcript(text, self.config.language if text else "", self.name,
+                          time.perf_counter() - t0)
