@@ -29,7 +29,9 @@ def cloud_points(msg):
     return np.frombuffer(bytes(msg.data), dtype="<f4").reshape(-1, 3)
 
 
-class SegmentationTest(unittest.TestCase):
+class CameraHarness(unittest.TestCase):
+    """Publishes the rendered frame as the twin would and sends commands (no tests itself)."""
+
     @classmethod
     def setUpClass(cls):
         cls.mode = rospy.get_param("~input", "cloud")
@@ -93,6 +95,7 @@ class SegmentationTest(unittest.TestCase):
         """Send one ObstacleCommand and return the SegmentedObjectArray that answers it."""
         with self.cond:
             start = len(self.results)
+            self.status_start = len(self.status)
         cmd = ObstacleCommand(transcript="avoid " + " and ".join(enable), enable=list(enable),
                               backend="test")
         deadline = rospy.get_time() + timeout_s
@@ -109,11 +112,11 @@ class SegmentationTest(unittest.TestCase):
             return self.results[start]
 
     def status_for(self, phrases, timeout_s=10.0):
-        """The latest ~status report about ``phrases`` (it may trail the result)."""
+        """The ~status report about ``phrases`` of the last command (it may trail the result)."""
         deadline = rospy.get_time() + timeout_s
         with self.cond:
             while rospy.get_time() < deadline:
-                for st in reversed(self.status):
+                for st in reversed(self.status[getattr(self, "status_start", 0):]):
                     if st.get("phrases") == list(phrases):
                         return st
                 self.cond.wait(0.1)
@@ -129,6 +132,9 @@ class SegmentationTest(unittest.TestCase):
             rospy.sleep(0.5)
         self.fail("segmentation_node never grounded 'ketchup': status %s" % self.status[-1:])
 
+
+
+class SegmentationTest(CameraHarness):
     def test_1_grounds_known_objects_and_reports_not_found(self):
         self.wait_for_frames()
         res = self.command(["ketchup", "green mug", "the blue ball"])
