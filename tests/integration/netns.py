@@ -49,7 +49,7 @@ class TwoHosts:
         return "http://%s:%d" % (ROBOT_IP, MASTER_PORT)
 
     def __enter__(self) -> "TwoHosts":
-        for host, ns in self.ns.items():
+        for ns in self.ns.values():
             _ip("netns", "add", ns)
             _ip("-n", ns, "link", "set", "lo", "up")
         _ip("link", "add", self._veth["station"], "type", "veth", "peer", "name",
