@@ -146,3 +146,25 @@ class DLSBaseline:
                 rate = max(-vmax, min(vmax, float(rate)))
                 out[name] = min(max(positions[name] + rate * dt, lower), upper)
         return out
+
+
+def urdf_limits(model: str = "tiago_dual") -> Dict[str, tuple]:
+    """name -> (lower, upper, velocity) of every actuated joint, from the URDF."""
+    text = robot_model.urdf_path(model).read_text()
+    return {j.name: (j.lower, j.upper, j.velocity)
+            for j in robot_model.joint_limits_from_urdf(text)}
+
+
+def solve_ik(kinematics: PinocchioKinematics, positions: Dict[str, float],
+             targets: Dict[str, Reference], frames: Dict[str, str], base: Sequence[float],
+             iterations: int = 300, dt: float = 0.02) -> Dict[str, float]:
+    """Joint positions reaching ``targets`` (world poses of ``frames``) by iterated DLS steps.
+
+    Deterministic (used by the scene generator for the start posture); the result may fall short
+    of an unreachable target: check the frame pose afterwards.
+    """
+    ik = DLSBaseline(kinematics, base, frames, urdf_limits())
+    q = dict(positions)
+    for _ in range(iterations):
+        q = ik.step(q, targets, dt)
+    return q

@@ -1,0 +1,20 @@
+# The pybullet twin (sim_node, `safe-teleop replay`, `safe-teleop bench pilot`).
+twin:
+  rate_hz: 50.0                  # control / step rate of the twin, Hz
+  enforce_velocity_limits: true  # clamp each step's joint motion to the URDF velocity limit (bool)
+  clearance_query_m: 0.30        # distances beyond this are reported as this value, m
+camera:                          # the head xtion (TIAGo: 640 x 480, ~58 deg horizontal FOV)
+  width: 320                     # image width, px
+  height: 240                    # image height, px
+  hfov_deg: 58.0                 # horizontal field of view, degrees
+  near_m: 0.05                   # near clip plane, m
+  far_m: 5.0                     # far clip plane, m
+replay:
+  settle_s: 0.5                  # time simulated after the operator's last waypoint, s
+  controller: auto               # auto (core when built) | core | ik_baseline
+  record_every: 1                # measure clearance/contacts every n-th step (-)
+node:
+  camera_rate_hz: 6.0            # head camera topics (image, camera_info, points, segmentation), Hz
+  joint_state_rate_hz: 50.0      # /joint_states and /tf, Hz
+  contacts_rate_hz: 10.0         # /sim/contacts, Hz
+  command_timeout_s: 0.5         # a base twist older than this is dropped (stop), s

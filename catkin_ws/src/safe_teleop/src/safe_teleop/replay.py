@@ -1,0 +1,170 @@
+"""Lockstep replay of a scene: operator references -> controller -> twin, measured.
+
+``replay_scene(scene, avoidance=...)`` builds the twin, feeds the operator's references
+(interpolated at ``operator.rate_hz``) to a controller step by step, applies the commanded joint
+positions to the twin and records clearance, contacts and tracking error (sim/metrics.py).
+Everything runs in one process, in lockstep, so a replay is deterministic.
+
+Controllers:
+
+* ``core``: the project's whole-body QP (C++, ``safe_teleop_core.Controller``) with the
+  obstacles from the real pipeline (``sim/pipeline.py``: speech text -> parser -> oracle
+  grounding on the twin's camera -> mesher -> ``Controller.set_obstacle``), or none with
+  ``avoidance=False`` (the controller's avoidance switched off);
+* ``ik_baseline``: NO-AVOIDANCE BASELINE, straight pinocchio DLS tracking (sim/ik_baseline.py);
+  used when the C++ module is not built, and by the tests.
+"""
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Dict, List, Optional
+
+import numpy as np
+
+from safe_teleop.errors import BadInput
+from safe_teleop.sim.ik_baseline import DLSBaseline, PinocchioKinematics
+from safe_teleop.sim.metrics import RunMetrics
+from safe_teleop.sim.scene import Reference, Scene, reference_at
+from safe_teleop.sim.twin import Twin, TwinParams
+
+CONTROLLERS = ("auto", "core", "ik_baseline")
+SIDES = ("left", "right")
+
+
+@dataclass
+class ReplayParams:
+    """Replay settings (config/sim.yaml, section replay)."""
+
+    settle_s: float = 0.5  # extra time after the operator's last waypoint, s
+    controller: str = "auto"  # auto | core | ik_baseline
+    record_every: int = 1  # measure every n-th step (1 = every step)
+
+    def validate(self) -> "ReplayParams":
+        if self.controller not in CONTROLLERS:
+            raise BadInput("replay controller must be one of %s, got %r"
+                           % (", ".join(CONTROLLERS), self.controller))
+        if not self.settle_s >= 0:
+            raise BadInput("replay settle_s must be >= 0, got %r" % self.settle_s)
+        if int(self.record_every) < 1:
+            raise BadInput("replay record_every must be >= 1, got %r" % self.record_every)
+        return self
+
+
+def core_available() -> bool:
+    """True when the C++ controller's pybind module can be imported."""
+    try:
+        import safe_teleop_core  # noqa: F401
+    except ImportError:
+        return False
+    return hasattr(safe_teleop_core, "Controller")
+
+
+class BaselineAdapter:
+    """NO-AVOIDANCE BASELINE (pinocchio DLS) behind the replay's controller interface."""
+
+    name = "ik_baseline"
+
+    def __init__(self, scene: Scene, twin: Twin) -> None:
+        limits = {n: (j.lower, j.upper, j.velocity) for n, j in twin.joints.items()}
+        self.ik = DLSBaseline(PinocchioKinematics(scene.robot.model), scene.robot.base,
+                              scene.operator.frames, limits)
+        self.twin = twin
+
+    def set_obstacles(self, obstacles: Dict[str, Any]) -> None:
+        """The baseline ignores obstacles (that is the point of it)."""
+
+    def step(self, references: Dict[str, Optional[Reference]], dt: float) -> Dict[str, float]:
+        return self.ik.step(dict(self.twin.positions), references, dt)
+
+    def solve_us(self) -> Optional[float]:
+        return None
+
+
+def make_adapter(name: str, scene: Scene, twin: Twin, avoidance: bool) -> Any:
+    """The controller adapter ``name`` (auto: core when built, else the baseline)."""
+    if name == "auto":
+        name = "core" if core_available() else "ik_baseline"
+    if name == "ik_baseline":
+        if avoidance:
+            raise BadInput("the ik_baseline controller has no avoidance: use --no-avoidance, or "
+                           "build the C++ core (scripts/setup.sh) for the avoiding controller")
+        return BaselineAdapter(scene, twin)
+    if not core_available():
+        raise BadInput("safe_teleop_core (the C++ controller) is not built: run scripts/setup.sh")
+    from safe_teleop.sim.core_adapter import CoreAdapter
+
+    return CoreAdapter(scene, twin, avoidance)
+
+
+def references_at(scene: Scene, t: float) -> Dict[str, Optional[Reference]]:
+    """Both arms' operator references at time ``t`` (s)."""
+    return {side: reference_at(scene.operator.track(side), t) for side in SIDES}
+
+
+def obstacle_names(scene: Scene) -> List[str]:
+    """The objects a collision is counted against: all but the one the task picks."""
+    return [o.name for o in scene.objects if o.name != scene.task.pick]
+
+
+def replay_scene(scene: Scene, avoidance: bool = True, params: Optional[ReplayParams] = None,
+                 twin_params: Optional[TwinParams] = None,
+                 report_dir: Optional[Path] = None) -> Dict[str, Any]:
+    """Replay ``scene`` in lockstep; the DESIGN.md JSON (plus a few diagnostics)."""
+    prm = (params or ReplayParams()).validate()
+    if not (scene.operator.left or scene.operator.right):
+        raise BadInput("scene %s has no operator block to replay" % scene.name)
+    tw_params = twin_params or TwinParams(rate_hz=scene.operator.rate_hz)
+    started = time.perf_counter()
+    with Twin(scene, tw_params) as twin:
+        adapter = make_adapter(prm.controller, scene, twin, avoidance)
+        pipeline_info: Dict[str, Any] = {}
+        speech = list(scene.speech)
+        metrics = RunMetrics(obstacles=obstacle_names(scene))
+        duration = scene.operator.duration() + prm.settle_s
+        steps = int(round(duration * tw_params.rate_hz))
+        dt = 1.0 / tw_params.rate_hz
+        gripper_state = {side: None for side in SIDES}
+        for k in range(steps + 1):
+            t = k * dt
+            while avoidance and speech and speech[0].t <= t:
+                entry = speech.pop(0)
+                pipeline_info.setdefault("utterances", []).append(
+                    adapter.hear(entry, twin) if hasattr(adapter, "hear") else
+                    {"t": entry.t, "skipped": "controller has no pipeline"})
+            refs = references_at(scene, t)
+            for side, ref in refs.items():
+                if ref is not None and ref.gripper != gripper_state[side]:
+                    twin.set_gripper(side, 1.0 if ref.gripper == "closed" else 0.0)
+                    gripper_state[side] = ref.gripper
+            if k % prm.record_every == 0:
+                metrics.record(twin, t, scene.operator.frames,
+                               {s: (r.position if r is not None and r.engaged else None)
+                                for s, r in refs.items()})
+            if k == steps:
+                break
+            command = adapter.step(refs, dt)
+            solve = adapter.solve_us()
+            if solve is not None:
+                metrics.solve_us.append(solve)
+            twin.command_joints(command)
+            twin.step(dt)
+        result: Dict[str, Any] = {"scene": scene.name, "avoidance": bool(avoidance),
+                                  "controller": adapter.name}
+        result.update(metrics.summary())
+        if metrics.solve_us:
+            result["solve_us_p50"] = round(float(np.percentile(metrics.solve_us, 50)), 1)
+            result["solve_us_p99"] = round(float(np.percentile(metrics.solve_us, 99)), 1)
+        else:
+            result["solve_us_p50"] = None
+            result["solve_us_p99"] = None
+        if hasattr(adapter, "status_counts"):
+            result["controller_status"] = adapter.status_counts()
+        if pipeline_info:
+            result["pipeline"] = pipeline_info
+        result["wall_s"] = round(time.perf_counter() - started, 2)
+        if report_dir is not None:
+            from safe_teleop.sim.report import write_report
+
+            result["report"] = str(write_report(Path(report_dir), scene, twin, metrics, result))
+    return result
