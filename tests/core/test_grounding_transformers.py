@@ -162,3 +162,12 @@ def test_bad_parameters():
             GroundingParams(**kw)
     with pytest.raises(BadInput, match="unknown"):
         GroundingParams.from_dict({"box_treshold": 0.3})
+
+
+def test_wrong_checkpoint_kind_is_bad_input(tiny):
+    """A SAM checkpoint configured as SAM 2 (or any mismatched files) is a clear BadInput."""
+    with pytest.raises(BadInput, match="checkpoint") as info:
+        make_backend(params(tiny, mask_backend="sam2", warm_up=False))
+    assert not isinstance(info.value, WeightsMissing)
+    with pytest.raises(BadInput):
+        make_backend(params(tiny, detector_model=tiny["sam"], warm_up=False))

@@ -40,7 +40,17 @@ class WeightsMissing(BadInput):
     """The configured model is neither a local directory nor in the Hugging Face cache."""
 
 
-def _load_error(kind: str, model: str, exc: Exception) -> WeightsMissing:
+LOAD_ERRORS = (OSError, ValueError, KeyError, AttributeError, TypeError)
+
+
+def _load_error(kind: str, model: str, exc: Exception) -> BadInput:
+    """WeightsMissing (with how to get them) when the files are absent, else a BadInput saying
+    the checkpoint is not what ``kind`` needs (e.g. a SAM checkpoint given as SAM 2)."""
+    if not isinstance(exc, OSError):
+        return BadInput("%s model %r could not be built from its files (%s: %s): is it a %s "
+                        "checkpoint?" % (kind, model, type(exc).__name__,
+                                         str(exc).splitlines()[0][:200] if str(exc) else "",
+                                         kind))
     short = model.rstrip("/").split("/")[-1] or model
     return WeightsMissing("%s model %r could not be loaded (%s: %s). To get it: %s"
                           % (kind, model, type(exc).__name__, str(exc).splitlines()[0][:200]
@@ -144,7 +154,7 @@ class TransformersBackend:
         try:
             self.detector_processor = AutoProcessor.from_pretrained(source, **kwargs)
             self.detector = AutoModelForZeroShotObjectDetection.from_pretrained(source, **kwargs)
-        except (OSError, ValueError) as exc:
+        except LOAD_ERRORS as exc:
             raise _load_error("Grounding DINO", self.params.detector_model, exc) from exc
         self.detector.to(self.device, dtype=dtype).eval()
 
@@ -163,7 +173,7 @@ class TransformersBackend:
                 raise BadInput("mask backend %s is not available in this transformers (SAM 2 "
                                "also needs torchvision): %s"
                                % (self.params.mask_backend, exc)) from exc
-            except (OSError, ValueError) as exc:
+            except LOAD_ERRORS as exc:
                 raise _load_error("SAM" if self.params.mask_backend == "sam" else "SAM 2",
                                   self.params.mask_model, exc) from exc
             self.segmenter.to(self.device, dtype=dtype).eval()
