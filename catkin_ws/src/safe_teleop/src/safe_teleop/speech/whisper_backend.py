@@ -8,7 +8,7 @@ import re
 import threading
 import time
 from dataclasses import dataclass
-from typing import Any, Optional, Sequence
+from typing import Any, Dict, Optional, Sequence
 
 import numpy as np
 
@@ -17,7 +17,6 @@ from safe_teleop.speech import audio
 from safe_teleop.speech.types import Recognizer, Transcript
 
 _LANG_TOKEN = re.compile(r"<\|([a-z]{2,3}(?:_[a-z]+)?)\|>")
-_NOT_LANGUAGES = {"en_us"}
 
 
 @dataclass
@@ -71,12 +70,22 @@ class WhisperRecognizer(Recognizer):
         self._lock = threading.Lock()
         self.objects = [getattr(o, "name", o) for o in self.config.objects]
 
+    def _detect(self, feats: Any) -> str:
+        """The language Whisper hears (ISO code), from its language-token probabilities."""
+        token_ids = self.model.detect_language(feats)
+        token = self.processor.tokenizer.convert_ids_to_tokens(int(token_ids.reshape(-1)[0]))
+        found = _LANG_TOKEN.findall(token)
+        return found[0] if found else "en"
+
     def _prompt(self, vocabulary: Sequence[str]) -> Optional[Any]:
         words = [str(v).split("=")[0].strip() for v in list(self.objects) + list(vocabulary)]
         words = [w for w in dict.fromkeys(words) if w]
         if not (self.config.prompt_objects and words):
             return None
         ids = self.processor.get_prompt_ids(", ".join(words) + ".", return_tensors="pt")
+        limit = int(self.model.config.max_target_positions) // 2 - 1
+        if ids.shape[-1] > limit:      # keep <|startofprev|> and the last words
+            ids = self._torch.cat([ids[:1], ids[-(limit - 1):]])
         return ids.to(self.config.device)
 
     def transcribe(self, samples: np.ndarray, rate_hz: int,
@@ -87,22 +96,25 @@ class WhisperRecognizer(Recognizer):
         language = language or self.config.language
         feats = self.processor.feature_extractor(x, sampling_rate=audio.ASR_RATE_HZ,
                                                  return_tensors="pt").input_features
-        kwargs = {"max_new_tokens": self.config.max_new_tokens, "task": "transcribe"}
-        if language and language != "auto":
-            kwargs["language"] = language
         prompt = self._prompt(list(vocabulary or []))
-        if prompt is not None:
-            kwargs["prompt_ids"] = prompt
+        n_prompt = int(prompt.shape[-1]) if prompt is not None else 0
+        room = int(self.model.config.max_target_positions) - n_prompt - 4
+        kwargs: Dict[str, Any] = {"max_new_tokens": max(1, min(self.config.max_new_tokens, room)),
+                                  "task": "transcribe"}
+        feats = feats.to(self.config.device)
         with self._lock, self._torch.inference_mode():
-            ids = self.model.generate(feats.to(self.config.device), **kwargs)
+            if not language or language == "auto":
+                language = self._detect(feats)
+            kwargs["language"] = language
+            if prompt is not None:
+                kwargs["prompt_ids"] = prompt
+            ids = self.model.generate(feats, **kwargs)
         seq = ids[0] if hasattr(ids, "__getitem__") else ids.sequences[0]
-        full = self.processor.tokenizer.decode(seq, skip_special_tokens=False)
         text = self.processor.tokenizer.decode(seq, skip_special_tokens=True).strip()
         if prompt is not None:
             text = _strip_prompt(text, self.processor.tokenizer.decode(
-                prompt[1:] if prompt.ndim == 1 else prompt[0][1:], skip_special_tokens=True))
-        found = [m for m in _LANG_TOKEN.findall(full) if m not in _NOT_LANGUAGES]
-        lang = found[0] if found else (language if language != "auto" else "")
+                prompt[1:], skip_special_tokens=True))
+        lang = language
         return Transcript(text, lang, self.name, time.perf_counter() - t0)
 
 
