@@ -7,6 +7,7 @@ import numpy as np
 
 from safe_teleop.errors import BadInput
 from safe_teleop.meshing import pipeline_fast, pipeline_paper
+from safe_teleop.meshing.blas import single_threaded
 from safe_teleop.meshing.obstacle import box_fallback
 from safe_teleop.meshing.params import PIPELINES, MesherParams
 from safe_teleop.meshing.result import MeshResult, mesh_volume
@@ -31,6 +32,12 @@ def mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
     unusable input: wrong shape or dtype, empty, no finite point, a bad transform, a cloud
     wider than max_extent_m, or nothing but isolated points (noise).
     """
+    with single_threaded():
+        return _mesh_object(points_camera, T_world_camera, params, pipeline)
+
+
+def _mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
+                 params: Optional[MesherParams], pipeline: str) -> MeshResult:
     t_start = time.perf_counter()
     if pipeline not in PIPELINES:
         raise BadInput("unknown pipeline %r; choose one of %s" % (pipeline, ", ".join(PIPELINES)))

@@ -1,0 +1,11 @@
+<!-- mesher_node: /safe_teleop/segmented_objects -> /collision_object (+ rviz markers),
+     parameters from config/mesher.yaml. See docs/meshing.md. -->
+<launch>
+  <arg name="pipeline" default="fast"/>
+  <arg name="world_frame" default="world"/>
+  <node pkg="safe_teleop" type="mesher_node" name="mesher_node" output="screen">
+    <rosparam command="load" file="$(find safe_teleop)/config/mesher.yaml"/>
+    <param name="pipeline" value="$(arg pipeline)"/>
+    <param name="world_frame" value="$(arg world_frame)"/>
+  </node>
+</launch>

@@ -1,0 +1,405 @@
+"""mesher_node: segmented object clouds -> conservative convex moveit_msgs/CollisionObjects.
+
+Subscribes
+  /safe_teleop/segmented_objects  safe_teleop_msgs/SegmentedObjectArray (clouds in the camera
+                                  frame; transformed to ~world_frame with tf2)
+  /safe_teleop/obstacle_command   safe_teleop_msgs/ObstacleCommand (``disable`` -> REMOVE)
+Publishes
+  /collision_object               moveit_msgs/CollisionObject (ADD with id = object id, world
+                                  frame, one shape_msgs/Mesh; REMOVE on disable; every held
+                                  object again each ~resend_period_s)
+  /safe_teleop/markers            visualization_msgs/MarkerArray (hull TRIANGLE_LIST + TEXT)
+  /safe_teleop/mesher_status      std_msgs/String, one JSON object per event
+Serves
+  /safe_teleop/get_collision_objects  safe_teleop_msgs/GetCollisionObjects (the held set)
+
+Callbacks only queue messages; one worker thread meshes them, in arrival order. Bad input
+(NaN cloud, noise, unknown frame) is logged and reported on the status topic; the obstacle
+set is left as it was. Private parameters: config/mesher.yaml. Guide: docs/meshing.md.
+
+The conversion helpers (pointcloud2_to_xyz, mesh_to_collision_object, ...) import no rospy.
+"""
+
+import json
+import queue
+import threading
+import time
+from typing import Any, Dict, List, Optional, Tuple
+
+import numpy as np
+
+from safe_teleop.errors import BadInput
+from safe_teleop.meshing import MesherParams, MeshResult, mesh_object
+from safe_teleop.meshing.params import PIPELINES
+from safe_teleop.meshing.registry import Entry, Registry
+
+MARKER_NS = "safe_teleop_obstacles"
+_PC2_FLOAT = {7: np.float32, 8: np.float64}  # sensor_msgs/PointField FLOAT32, FLOAT64
+
+
+# --- message conversions (no rospy) ------------------------------------------------------
+
+def pointcloud2_to_xyz(cloud) -> np.ndarray:
+    """(N, 3) float64 x, y, z of a sensor_msgs/PointCloud2 (any point layout, NaNs kept)."""
+    fields = {f.name: f for f in cloud.fields}
+    if not {"x", "y", "z"} <= set(fields):
+        raise BadInput("PointCloud2 has no x, y, z fields (has: %s)"
+                       % ", ".join(sorted(fields)) or "none")
+    formats = []
+    for name in "xyz":
+        f = fields[name]
+        if f.datatype not in _PC2_FLOAT or f.count not in (0, 1):
+            raise BadInput("PointCloud2 field %s has datatype %d; need FLOAT32 or FLOAT64"
+                           % (name, f.datatype))
+        formats.append(np.dtype(_PC2_FLOAT[f.datatype]).newbyteorder(
+            ">" if cloud.is_bigendian else "<"))
+    n = int(cloud.width) * int(cloud.height)
+    step = int(cloud.point_step)
+    if n == 0:
+        return np.zeros((0, 3))
+    if step <= 0 or max(fields[c].offset + formats[i].itemsize
+                        for i, c in enumerate("xyz")) > step:
+        raise BadInput("PointCloud2 point_step %d is smaller than its x, y, z fields" % step)
+    data = bytes(cloud.data) if not isinstance(cloud.data, (bytes, bytearray)) else cloud.data
+    row = int(cloud.row_step) if cloud.row_step else step * int(cloud.width)
+    if len(data) < row * (int(cloud.height) - 1) + step * int(cloud.width):
+        raise BadInput("PointCloud2 data has %d bytes, too few for %d x %d points"
+                       % (len(data), cloud.width, cloud.height))
+    dtype = np.dtype({"names": ["x", "y", "z"], "formats": formats,
+                      "offsets": [fields[c].offset for c in "xyz"], "itemsize": step})
+    if row == step * int(cloud.width):
+        arr = np.frombuffer(data, dtype=dtype, count=n)
+    else:  # padded rows
+        arr = np.concatenate([np.frombuffer(data, dtype=dtype, count=int(cloud.width),
+                                            offset=r * row) for r in range(int(cloud.height))])
+    return np.stack([arr["x"], arr["y"], arr["z"]], axis=1).astype(np.float64)
+
+
+def xyz_to_pointcloud2(points: np.ndarray, frame_id: str, stamp=None):
+    """sensor_msgs/PointCloud2 (FLOAT32 x, y, z, dense unless NaNs) of (N, 3) points."""
+    from sensor_msgs.msg import PointCloud2, PointField
+
+    pts = np.ascontiguousarray(points, dtype=np.float32).reshape(-1, 3)
+    msg = PointCloud2()
+    msg.header.frame_id = frame_id
+    if stamp is not None:
+        msg.header.stamp = stamp
+    msg.height, msg.width = 1, len(pts)
+    msg.fields = [PointField(name=c, offset=4 * i, datatype=PointField.FLOAT32, count=1)
+                  for i, c in enumerate("xyz")]
+    msg.is_bigendian = False
+    msg.point_step, msg.row_step = 12, 12 * len(pts)
+    msg.is_dense = bool(np.isfinite(pts).all())
+    msg.data = pts.tobytes()
+    return msg
+
+
+def transform_to_matrix(transform) -> np.ndarray:
+    """(4, 4) of a geometry_msgs/Transform (translation + unit quaternion)."""
+    t, q = transform.translation, transform.rotation
+    x, y, z, w = q.x, q.y, q.z, q.w
+    n = (x * x + y * y + z * z + w * w) ** 0.5
+    if not n > 1e-9:
+        raise BadInput("transform has a zero quaternion")
+    x, y, z, w = x / n, y / n, z / n, w / n
+    T = np.eye(4)
+    T[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+    T[:3, 3] = [t.x, t.y, t.z]
+    return T
+
+
+def mesh_to_collision_object(object_id: str, mesh: MeshResult, frame_id: str, stamp=None):
+    """moveit_msgs/CollisionObject ADD: one shape_msgs/Mesh (world-frame vertices, identity
+    object and mesh poses), id = object_id."""
+    from geometry_msgs.msg import Point, Pose
+    from moveit_msgs.msg import CollisionObject
+    from shape_msgs.msg import Mesh, MeshTriangle
+
+    co = CollisionObject()
+    co.header.frame_id = frame_id
+    if stamp is not None:
+        co.header.stamp = stamp
+    co.id = object_id
+    co.pose.orientation.w = 1.0
+    shape = Mesh()
+    shape.vertices = [Point(x=float(v[0]), y=float(v[1]), z=float(v[2]))
+                      for v in mesh.vertices_world]
+    shape.triangles = [MeshTriangle(vertex_indices=[int(a), int(b), int(c)])
+                       for a, b, c in mesh.triangles]
+    pose = Pose()
+    pose.orientation.w = 1.0
+    co.meshes = [shape]
+    co.mesh_poses = [pose]
+    co.operation = CollisionObject.ADD
+    return co
+
+
+def collision_object_to_mesh(co) -> MeshResult:
+    """MeshResult of a CollisionObject's meshes (object pose and mesh poses applied)."""
+    if not co.meshes:
+        raise BadInput("CollisionObject %r has no mesh" % co.id)
+    T_obj = transform_to_matrix(_pose_as_transform(co.pose))
+    vertices, triangles = [], []
+    offset = 0
+    for i, shape in enumerate(co.meshes):
+        pose = co.mesh_poses[i] if i < len(co.mesh_poses) else None
+        T = T_obj @ (transform_to_matrix(_pose_as_transform(pose)) if pose else np.eye(4))
+        V = np.array([[p.x, p.y, p.z] for p in shape.vertices], dtype=float).reshape(-1, 3)
+        vertices.append(V @ T[:3, :3].T + T[:3, 3])
+        triangles.append(np.array([t.vertex_indices for t in shape.triangles],
+                                  dtype=np.int32).reshape(-1, 3) + offset)
+        offset += len(V)
+    return MeshResult(vertices_world=np.vstack(vertices), triangles=np.vstack(triangles),
+                      stats={"source": "CollisionObject", "id": co.id})
+
+
+def _pose_as_transform(pose):
+    class _T:  # geometry_msgs/Transform look-alike
+        pass
+    t = _T()
+    t.translation, t.rotation = pose.position, pose.orientation
+    if (pose.orientation.x, pose.orientation.y, pose.orientation.z,
+            pose.orientation.w) == (0.0, 0.0, 0.0, 0.0):
+        from geometry_msgs.msg import Quaternion
+        t.rotation = Quaternion(w=1.0)  # an unset pose means identity
+    return t
+
+
+def remove_collision_object(object_id: str, frame_id: str, stamp=None):
+    """moveit_msgs/CollisionObject REMOVE for ``object_id``."""
+    from moveit_msgs.msg import CollisionObject
+
+    co = CollisionObject()
+    co.header.frame_id = frame_id
+    if stamp is not None:
+        co.header.stamp = stamp
+    co.id = object_id
+    co.pose.orientation.w = 1.0
+    co.operation = CollisionObject.REMOVE
+    return co
+
+
+def markers_for(entry: Entry, frame_id: str, stamp=None, alpha: float = 0.4) -> List[Any]:
+    """rviz markers of one held obstacle: the hull (TRIANGLE_LIST) and its id (TEXT)."""
+    from geometry_msgs.msg import Point
+    from std_msgs.msg import ColorRGBA
+    from visualization_msgs.msg import Marker
+
+    V, T = entry.mesh.vertices_world, entry.mesh.triangles
+    hull = Marker()
+    hull.header.frame_id = frame_id
+    if stamp is not None:
+        hull.header.stamp = stamp
+    hull.ns, hull.id, hull.type, hull.action = MARKER_NS, 2 * entry.marker_id, \
+        Marker.TRIANGLE_LIST, Marker.ADD
+    hull.pose.orientation.w = 1.0
+    hull.scale.x = hull.scale.y = hull.scale.z = 1.0
+    hull.color = ColorRGBA(r=1.0, g=0.45, b=0.1, a=float(alpha))
+    hull.points = [Point(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in V[T.reshape(-1)]]
+    text = Marker()
+    text.header = hull.header
+    text.ns, text.id, text.type, text.action = MARKER_NS, 2 * entry.marker_id + 1, \
+        Marker.TEXT_VIEW_FACING, Marker.ADD
+    top = V.mean(axis=0)
+    text.pose.position.x, text.pose.position.y = float(top[0]), float(top[1])
+    text.pose.position.z = float(V[:, 2].max() + 0.05)
+    text.pose.orientation.w = 1.0
+    text.scale.z = 0.05
+    text.color = ColorRGBA(r=1.0, g=1.0, b=1.0, a=1.0)
+    text.text = entry.object_id + (" (box)" if entry.mesh.fallback else "")
+    return [hull, text]
+
+
+def delete_markers(entry: Entry, frame_id: str) -> List[Any]:
+    """DELETE markers for both markers of ``entry``."""
+    from visualization_msgs.msg import Marker
+
+    out = []
+    for k in (0, 1):
+        m = Marker()
+        m.header.frame_id = frame_id
+        m.ns, m.id, m.action = MARKER_NS, 2 * entry.marker_id + k, Marker.DELETE
+        out.append(m)
+    return out
+
+
+# --- the node ----------------------------------------------------------------------------
+
+class MesherNode:
+    """The rospy shell around ``mesh_object`` and the Registry."""
+
+    def __init__(self) -> None:
+        import rospy
+        import tf2_ros
+        from moveit_msgs.msg import CollisionObject
+        from std_msgs.msg import String
+        from visualization_msgs.msg import MarkerArray
+
+        from safe_teleop_msgs.msg import ObstacleCommand, SegmentedObjectArray
+        from safe_teleop_msgs.srv import GetCollisionObjects
+
+        self.rospy = rospy
+        self.tf2_ros = tf2_ros
+        self.world_frame = str(rospy.get_param("~world_frame", "world"))
+        self.pipeline = str(rospy.get_param("~pipeline", "fast"))
+        if self.pipeline not in PIPELINES:
+            raise BadInput("~pipeline must be one of %s, got %r"
+                           % (", ".join(PIPELINES), self.pipeline))
+        self.resend_period_s = float(rospy.get_param("~resend_period_s", 2.0))
+        self.tf_timeout_s = float(rospy.get_param("~tf_timeout_s", 0.5))
+        self.marker_alpha = float(rospy.get_param("~marker_alpha", 0.4))
+        queue_size = int(rospy.get_param("~queue_size", 8))
+        self.params = MesherParams.from_dict(rospy.get_param("~mesher", {}))
+        self.registry = Registry()
+        self.queue: "queue.Queue[Tuple[str, Any]]" = queue.Queue(maxsize=max(1, queue_size))
+        self.tf_buffer = tf2_ros.Buffer()
+        self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.pub_objects = rospy.Publisher("/collision_object", CollisionObject, queue_size=100)
+        self.pub_markers = rospy.Publisher("/safe_teleop/markers", MarkerArray, queue_size=10)
+        self.pub_status = rospy.Publisher("/safe_teleop/mesher_status", String, queue_size=20)
+        self._String = String
+        self._MarkerArray = MarkerArray
+        self._stop = threading.Event()
+        self.worker = threading.Thread(target=self._work, name="mesher_worker", daemon=True)
+        self.worker.start()
+        self.srv = rospy.Service("/safe_teleop/get_collision_objects", GetCollisionObjects,
+                                 self._on_get)
+        self.sub_objects = rospy.Subscriber("/safe_teleop/segmented_objects",
+                                            SegmentedObjectArray, self._enqueue("objects"),
+                                            queue_size=4, buff_size=1 << 26)
+        self.sub_command = rospy.Subscriber("/safe_teleop/obstacle_command", ObstacleCommand,
+                                            self._enqueue("command"), queue_size=10)
+        self.timer = None
+        if self.resend_period_s > 0:
+            self.timer = rospy.Timer(rospy.Duration(self.resend_period_s), self._resend)
+        rospy.on_shutdown(self._stop.set)
+        rospy.loginfo("mesher_node: pipeline %s, world frame %s, re-send every %.1f s",
+                      self.pipeline, self.world_frame, self.resend_period_s)
+
+    # callbacks: queue only
+    def _enqueue(self, kind: str):
+        def callback(msg) -> None:
+            try:
+                self.queue.put_nowait((kind, msg))
+            except queue.Full:
+                try:
+                    dropped = self.queue.get_nowait()
+                    self._status({"event": "dropped", "kind": dropped[0],
+                                  "reason": "worker busy: queue full"})
+                except queue.Empty:
+                    pass
+                self.queue.put_nowait((kind, msg))
+        return callback
+
+    def _work(self) -> None:
+        while not self._stop.is_set():
+            try:
+                kind, msg = self.queue.get(timeout=0.2)
+            except queue.Empty:
+                continue
+            try:
+                if kind == "objects":
+                    self._handle_objects(msg)
+                else:
+                    self._handle_command(msg)
+            except Exception as exc:  # never let the worker die
+                self.rospy.logerr("mesher_node: %s failed: %s: %s", kind, type(exc).__name__,
+                                  exc)
+                self._status({"event": "error", "kind": kind, "reason": str(exc)})
+
+    def _status(self, event: Dict[str, Any]) -> None:
+        self.pub_status.publish(self._String(data=json.dumps(event)))
+
+    def _lookup(self, frame: str, stamp) -> np.ndarray:
+        rospy, tf2_ros = self.rospy, self.tf2_ros
+        if not frame:
+            raise BadInput("cloud has no frame_id")
+        if frame == self.world_frame:
+            return np.eye(4)
+        timeout = rospy.Duration(self.tf_timeout_s)
+        try:
+            t = self.tf_buffer.lookup_transform(self.world_frame, frame, stamp, timeout)
+        except tf2_ros.ExtrapolationException:
+            try:
+                t = self.tf_buffer.lookup_transform(self.world_frame, frame, rospy.Time(0),
+                                                    timeout)
+            except tf2_ros.TransformException as exc:
+                raise BadInput("no transform %s -> %s: %s"
+                               % (frame, self.world_frame, exc)) from None
+        except tf2_ros.TransformException as exc:
+            raise BadInput("no transform %s -> %s: %s" % (frame, self.world_frame, exc)) from None
+        return transform_to_matrix(t.transform)
+
+    def _handle_objects(self, msg) -> None:
+        for obj in msg.objects:
+            object_id = obj.id or obj.phrase
+            t0 = time.perf_counter()
+            try:
+                if not object_id:
+                    raise BadInput("segmented object has neither id nor phrase")
+                points = pointcloud2_to_xyz(obj.cloud)
+                frame = obj.cloud.header.frame_id or obj.header.frame_id or msg.header.frame_id
+                T = self._lookup(frame, obj.cloud.header.stamp)
+                result = mesh_object(points, T, self.params, pipeline=self.pipeline)
+            except BadInput as exc:
+                self.rospy.logwarn("mesher_node: %r rejected, obstacle set kept: %s",
+                                   object_id, exc)
+                self._status({"event": "rejected", "id": object_id, "reason": str(exc)})
+                continue
+            entry = self.registry.put(object_id, result)
+            self._publish_add(entry)
+            s = result.stats
+            self.rospy.loginfo("mesher_node: %r: %d points -> %d triangles, %.4f m^3, %.1f ms%s",
+                               object_id, s["counts"]["input"], s["triangles"], s["volume_m3"],
+                               1e3 * s["seconds"], " (fallback: %s)" % s["fallback_reason"]
+                               if s["fallback"] else "")
+            self._status({"event": "added", "id": object_id, "triangles": s["triangles"],
+                          "volume_m3": s["volume_m3"], "seconds": s["seconds"],
+                          "wall_seconds": time.perf_counter() - t0, "fallback": s["fallback"],
+                          "fallback_reason": s["fallback_reason"]})
+
+    def _handle_command(self, msg) -> None:
+        for name in msg.disable:
+            entry = self.registry.remove(name)
+            if entry is None:
+                self._status({"event": "not_held", "id": name})
+                continue
+            self.pub_objects.publish(remove_collision_object(name, self.world_frame,
+                                                             self.rospy.Time.now()))
+            self.pub_markers.publish(self._MarkerArray(
+                markers=delete_markers(entry, self.world_frame)))
+            self.rospy.loginfo("mesher_node: %r removed", name)
+            self._status({"event": "removed", "id": name})
+
+    def _publish_add(self, entry: Entry) -> None:
+        stamp = self.rospy.Time.now()
+        self.pub_objects.publish(mesh_to_collision_object(entry.object_id, entry.mesh,
+                                                          self.world_frame, stamp))
+        self.pub_markers.publish(self._MarkerArray(
+            markers=markers_for(entry, self.world_frame, stamp, self.marker_alpha)))
+
+    def _resend(self, _event=None) -> None:
+        for entry in self.registry.snapshot():
+            self._publish_add(entry)
+
+    def _on_get(self, _request):
+        from safe_teleop_msgs.srv import GetCollisionObjectsResponse
+
+        stamp = self.rospy.Time.now()
+        return GetCollisionObjectsResponse(objects=[
+            mesh_to_collision_object(e.object_id, e.mesh, self.world_frame, stamp)
+            for e in self.registry.snapshot()])
+
+
+def main(argv: Optional[List[str]] = None) -> None:
+    import rospy
+
+    rospy.init_node("mesher_node")
+    try:
+        MesherNode()
+    except BadInput as exc:
+        rospy.logfatal("mesher_node: bad parameters: %s", exc)
+        raise SystemExit(2) from None
+    rospy.spin()
