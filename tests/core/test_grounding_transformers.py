@@ -171,3 +171,26 @@ def test_wrong_checkpoint_kind_is_bad_input(tiny):
     assert not isinstance(info.value, WeightsMissing)
     with pytest.raises(BadInput):
         make_backend(params(tiny, detector_model=tiny["sam"], warm_up=False))
+
+
+def test_hub_layout_with_preprocessor_config_loads_without_torchvision(tiny, frame, tmp_path):
+    """The hub repos (IDEA-Research/grounding-dino-*, facebook/sam-vit-*) ship the image
+    processor as preprocessor_config.json naming the torchvision-backed class; without
+    torchvision the Auto classes must fall back to the PIL processors."""
+    import json
+    import shutil
+
+    dirs = {}
+    for key, cls in (("detector", "GroundingDinoProcessor"), ("sam", "SamProcessor")):
+        d = tmp_path / key
+        shutil.copytree(tiny[key], str(d))
+        config = json.loads((d / "processor_config.json").read_text())
+        image = config.pop("image_processor")
+        image["processor_class"] = cls
+        (d / "preprocessor_config.json").write_text(json.dumps(image))
+        (d / "processor_config.json").unlink()
+        dirs[key] = str(d)
+    backend = make_backend(params({"detector": dirs["detector"], "sam": dirs["sam"]},
+                                  warm_up=False))
+    result = ground(frame.rgb, frame.cloud, PHRASES, backend, min_points=1)
+    assert sorted([d.phrase for d in result.detections] + result.not_found) == sorted(PHRASES)
