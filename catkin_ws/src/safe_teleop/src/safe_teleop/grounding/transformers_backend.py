@@ -202,6 +202,10 @@ class TransformersBackend:
         inputs = _to_device(inputs, self.device, self.detector.dtype)
         with torch.no_grad():
             outputs = self.detector(**inputs)
+        # post_process and the phrase assignment below must see the same float32 scores
+        # (fp16 / bf16 models on CUDA would otherwise round differently at the threshold).
+        outputs.logits = outputs.logits.float()
+        outputs.pred_boxes = outputs.pred_boxes.float()
         box_thr = self.params.box_threshold if threshold_override is None else threshold_override
         text_thr = self.params.text_threshold if threshold_override is None else threshold_override
         post = proc.post_process_grounded_object_detection
@@ -209,7 +213,7 @@ class TransformersBackend:
         results = post(outputs, inputs["input_ids"], target_sizes=[(height, width)],
                        **threshold_kwargs(post, box_thr, text_thr))[0]
         # The same queries post_process kept (score = max token probability > threshold).
-        probs = torch.sigmoid(outputs.logits[0].float())  # (queries, tokens)
+        probs = torch.sigmoid(outputs.logits[0])  # (queries, tokens)
         keep = probs.max(dim=-1).values > box_thr
         kept_probs = probs[keep].cpu().numpy()
         boxes = results["boxes"].float().cpu().numpy()
