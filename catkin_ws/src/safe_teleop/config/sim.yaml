@@ -14,7 +14,7 @@ replay:
   controller: auto               # auto (core when built) | core | ik_baseline
   record_every: 1                # measure clearance/contacts every n-th step (-)
 node:
-  camera_rate_hz: 6.0            # head camera topics (image, camera_info, points, segmentation), Hz
+  camera_rate_hz: 8.0            # head camera topics (image, camera_info, points, segmentation), Hz
   joint_state_rate_hz: 50.0      # /joint_states and /tf, Hz
   contacts_rate_hz: 10.0         # /sim/contacts, Hz
   command_timeout_s: 0.5         # a base twist older than this is dropped (stop), s

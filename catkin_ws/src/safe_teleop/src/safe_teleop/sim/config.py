@@ -16,7 +16,7 @@ DEFAULT_PATH = Path(__file__).resolve().parents[3] / "config" / "sim.yaml"
 class NodeParams:
     """sim_node rates (Hz) and timeouts (s)."""
 
-    camera_rate_hz: float = 6.0
+    camera_rate_hz: float = 8.0
     joint_state_rate_hz: float = 50.0
     contacts_rate_hz: float = 10.0
     command_timeout_s: float = 0.5

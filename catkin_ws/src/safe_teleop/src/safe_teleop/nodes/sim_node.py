@@ -1,0 +1,299 @@
+"""sim_node: the pybullet twin standing in for the TIAGo++ on the ROS graph.
+
+Subscribes (as the real robot's controllers do):
+  /arm_left_controller/command, /arm_right_controller/command, /torso_controller/command,
+  /head_controller/command   trajectory_msgs/JointTrajectory (the last point's positions)
+  /mobile_base_controller/cmd_vel   geometry_msgs/Twist (base frame; dropped after ~command_timeout)
+  /safe_teleop/joint_command   sensor_msgs/JointState (positions by name; the bridge's stream)
+  /safe_teleop/{left,right}/gripper   std_msgs/Bool (true = close the hand)
+Publishes:
+  /joint_states (sensor_msgs/JointState), /tf world -> base_footprint (the robot's links come
+  from robot_state_publisher, started by sim.launch),
+  /xtion/rgb/image_raw (rgb8), /xtion/rgb/camera_info, /xtion/depth_registered/points
+  (organized XYZRGB PointCloud2 in xtion_rgb_optical_frame, registered to the RGB image),
+  /xtion/depth_registered/image_raw (32FC1, m), /sim/segmentation (32SC1 pybullet body ids),
+  /sim/objects (std_msgs/String JSON, latched: body id -> name, description, shape, colour),
+  /sim/contacts (std_msgs/String JSON: robot-object contacts and the clearance, m).
+Private parameters: ~scene (scene YAML, required), ~config (sim.yaml; default the package's),
+~camera_rate_hz, ~rate_hz, ~camera_width, ~camera_height (override sim.yaml).
+Bad input (NaN, unknown joints, malformed trajectories) is logged and dropped; the twin keeps
+its last valid state.
+"""
+
+import json
+import threading
+from typing import Any, Dict, List
+
+import numpy as np
+
+from safe_teleop.errors import BadInput
+
+CONTROLLERS = ("arm_left_controller", "arm_right_controller", "torso_controller",
+               "head_controller")
+
+
+def pointcloud2_xyzrgb(cloud: np.ndarray, rgb: np.ndarray, header: Any) -> Any:
+    """Organized PointCloud2 (x, y, z float32 + rgb packed float32) from HxWx3 arrays."""
+    from sensor_msgs.msg import PointCloud2, PointField
+
+    h, w, _ = cloud.shape
+    packed = np.zeros((h, w), dtype=[("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("rgb", "<u4")])
+    packed["x"], packed["y"], packed["z"] = cloud[..., 0], cloud[..., 1], cloud[..., 2]
+    c = rgb.astype(np.uint32)
+    packed["rgb"] = (c[..., 0] << 16) | (c[..., 1] << 8) | c[..., 2]
+    msg = PointCloud2()
+    msg.header = header
+    msg.height, msg.width = h, w
+    msg.fields = [PointField("x", 0, PointField.FLOAT32, 1), PointField("y", 4, PointField.FLOAT32, 1),
+                  PointField("z", 8, PointField.FLOAT32, 1),
+                  PointField("rgb", 12, PointField.FLOAT32, 1)]
+    msg.is_bigendian = False
+    msg.point_step = 16
+    msg.row_step = 16 * w
+    msg.is_dense = False
+    msg.data = packed.tobytes()
+    return msg
+
+
+def image_msg(array: np.ndarray, encoding: str, header: Any) -> Any:
+    """sensor_msgs/Image from a HxW or HxWxC array."""
+    from sensor_msgs.msg import Image
+
+    msg = Image()
+    msg.header = header
+    msg.height, msg.width = array.shape[:2]
+    msg.encoding = encoding
+    msg.is_bigendian = 0
+    msg.step = int(array.strides[0])
+    msg.data = np.ascontiguousarray(array).tobytes()
+    return msg
+
+
+def trajectory_positions(msg: Any) -> Dict[str, float]:
+    """Joint -> position (rad or m) of the last point of a JointTrajectory (BadInput if bad)."""
+    if not msg.points:
+        raise BadInput("trajectory has no points")
+    point = msg.points[-1]
+    if len(point.positions) != len(msg.joint_names):
+        raise BadInput("trajectory point has %d positions for %d joints"
+                       % (len(point.positions), len(msg.joint_names)))
+    out = dict(zip(msg.joint_names, (float(v) for v in point.positions)))
+    if not all(np.isfinite(v) for v in out.values()):
+        raise BadInput("trajectory positions must be finite")
+    return out
+
+
+class SimNode:
+    """The ROS shell around Twin + Camera."""
+
+    def __init__(self) -> None:
+        import rospy
+        import tf2_ros
+        from geometry_msgs.msg import Twist
+        from sensor_msgs.msg import CameraInfo, Image, JointState, PointCloud2
+        from std_msgs.msg import Bool, String
+        from trajectory_msgs.msg import JointTrajectory
+
+        from safe_teleop.sim.camera import Camera
+        from safe_teleop.sim.config import load_sim_config
+        from safe_teleop.sim.scene import load_scene
+        from safe_teleop.sim.twin import Twin
+
+        self.rospy = rospy
+        config_path = rospy.get_param("~config", "") or None
+        self.config = load_sim_config(config_path)
+        node = self.config.node
+        node.camera_rate_hz = float(rospy.get_param("~camera_rate_hz", node.camera_rate_hz))
+        self.config.twin.rate_hz = float(rospy.get_param("~rate_hz", self.config.twin.rate_hz))
+        self.config.camera.width = int(rospy.get_param("~camera_width", self.config.camera.width))
+        self.config.camera.height = int(rospy.get_param("~camera_height",
+                                                        self.config.camera.height))
+        node.validate()
+        self.config.twin.validate()
+        self.config.camera.validate()
+        scene_path = rospy.get_param("~scene", "")
+        if not scene_path:
+            raise BadInput("~scene (a scene YAML file) is required")
+        self.scene = load_scene(scene_path)
+        self.lock = threading.Lock()
+        self.twin = Twin(self.scene, self.config.twin)
+        self.camera = Camera(self.twin, self.config.camera)
+        self.last_twist_time = None
+        self.rejected = 0
+
+        self.pub_joints = rospy.Publisher("/joint_states", JointState, queue_size=5)
+        self.pub_rgb = rospy.Publisher("/xtion/rgb/image_raw", Image, queue_size=2)
+        self.pub_info = rospy.Publisher("/xtion/rgb/camera_info", CameraInfo, queue_size=2)
+        self.pub_points = rospy.Publisher("/xtion/depth_registered/points", PointCloud2,
+                                          queue_size=2)
+        self.pub_depth = rospy.Publisher("/xtion/depth_registered/image_raw", Image, queue_size=2)
+        self.pub_seg = rospy.Publisher("/sim/segmentation", Image, queue_size=2)
+        self.pub_contacts = rospy.Publisher("/sim/contacts", String, queue_size=5)
+        self.pub_objects = rospy.Publisher("/sim/objects", String, queue_size=1, latch=True)
+        self.tf = tf2_ros.TransformBroadcaster()
+        self.pub_objects.publish(String(data=json.dumps(self.objects_table())))
+
+        for name in CONTROLLERS:
+            rospy.Subscriber("/%s/command" % name, JointTrajectory, self._on_trajectory,
+                             callback_args=name, queue_size=5)
+        rospy.Subscriber("/mobile_base_controller/cmd_vel", Twist, self._on_twist, queue_size=5)
+        rospy.Subscriber("/safe_teleop/joint_command", JointState, self._on_joint_command,
+                         queue_size=5)
+        for side in ("left", "right"):
+            rospy.Subscriber("/safe_teleop/%s/gripper" % side, Bool, self._on_gripper,
+                             callback_args=side, queue_size=5)
+        self.Bool, self.String = Bool, String
+        self.JointState, self.CameraInfo = JointState, CameraInfo
+
+    # ---------------------------------------------------------------------------- inputs
+    def _reject(self, what: str, exc: Exception) -> None:
+        self.rejected += 1
+        self.rospy.logwarn_throttle(2.0, "sim_node: dropped %s: %s" % (what, exc))
+
+    def _on_trajectory(self, msg: Any, controller: str) -> None:
+        try:
+            positions = trajectory_positions(msg)
+            with self.lock:
+                ignored = self.twin.command_joints(positions)
+            if ignored:
+                self.rospy.logwarn_throttle(5.0, "sim_node: %s: unknown joints %s ignored"
+                                            % (controller, ignored))
+        except (BadInput, ValueError, TypeError) as exc:
+            self._reject("/%s/command" % controller, exc)
+
+    def _on_joint_command(self, msg: Any) -> None:
+        try:
+            if len(msg.position) != len(msg.name):
+                raise BadInput("%d positions for %d names" % (len(msg.position), len(msg.name)))
+            with self.lock:
+                self.twin.command_joints(dict(zip(msg.name, (float(v) for v in msg.position))))
+        except (BadInput, ValueError, TypeError) as exc:
+            self._reject("/safe_teleop/joint_command", exc)
+
+    def _on_twist(self, msg: Any) -> None:
+        try:
+            with self.lock:
+                self.twin.command_base_twist(msg.linear.x, msg.linear.y, msg.angular.z)
+            self.last_twist_time = self.rospy.get_time()
+        except BadInput as exc:
+            self._reject("/mobile_base_controller/cmd_vel", exc)
+
+    def _on_gripper(self, msg: Any, side: str) -> None:
+        with self.lock:
+            self.twin.set_gripper(side, 1.0 if msg.data else 0.0)
+
+    # --------------------------------------------------------------------------- outputs
+    def objects_table(self) -> List[Dict[str, Any]]:
+        """The id -> object mapping of the segmentation image."""
+        table = [{"id": int(self.twin.robot), "name": "robot", "description": "the robot",
+                  "shape": "robot"}]
+        for body, obj in sorted(self.twin.objects.items()):
+            table.append({"id": int(body), "name": obj.name, "description": obj.description,
+                          "shape": obj.shape, "color": list(obj.color)})
+        return table
+
+    def publish_state(self, stamp: Any) -> None:
+        from geometry_msgs.msg import TransformStamped
+
+        with self.lock:
+            names, positions = self.twin.joint_state()
+            x, y, yaw = (float(v) for v in self.twin.base)
+        msg = self.JointState(name=names, position=positions)
+        msg.header.stamp = stamp
+        self.pub_joints.publish(msg)
+        t = TransformStamped()
+        t.header.stamp = stamp
+        t.header.frame_id = "world"
+        t.child_frame_id = "base_footprint"
+        t.transform.translation.x, t.transform.translation.y = x, y
+        t.transform.rotation.z, t.transform.rotation.w = np.sin(yaw / 2), np.cos(yaw / 2)
+        self.tf.sendTransform(t)
+
+    def publish_camera(self, stamp: Any) -> None:
+        from std_msgs.msg import Header
+
+        with self.lock:
+            frame = self.camera.render()
+        header = Header(stamp=stamp, frame_id=self.camera.params.frame)
+        self.pub_rgb.publish(image_msg(frame.rgb, "rgb8", header))
+        info = self.CameraInfo()
+        info.header = header
+        info.height, info.width = frame.rgb.shape[:2]
+        info.distortion_model = "plumb_bob"
+        info.D = [0.0] * 5
+        info.K = [float(v) for v in frame.K.flatten()]
+        info.R = [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0]
+        info.P = [frame.K[0, 0], 0.0, frame.K[0, 2], 0.0, 0.0, frame.K[1, 1], frame.K[1, 2], 0.0,
+                  0.0, 0.0, 1.0, 0.0]
+        self.pub_info.publish(info)
+        self.pub_points.publish(pointcloud2_xyzrgb(frame.cloud, frame.rgb, header))
+        self.pub_depth.publish(image_msg(frame.depth_m.astype(np.float32), "32FC1", header))
+        self.pub_seg.publish(image_msg(frame.segmentation.astype(np.int32), "32SC1", header))
+
+    def publish_contacts(self, stamp: Any) -> None:
+        with self.lock:
+            contacts = self.twin.contacts()
+            closest = self.twin.closest()
+        clearance = min([d for d, _ in closest.values()] or [self.twin.params.clearance_query_m])
+        self.pub_contacts.publish(self.String(data=json.dumps({
+            "stamp": stamp.to_sec(), "count": len(contacts), "min_clearance_m": round(clearance, 4),
+            "contacts": [{"object": c.object, "link": c.link, "distance_m": round(c.distance_m, 4)}
+                         for c in contacts[:20]]})))
+
+    def spin(self) -> None:
+        rospy = self.rospy
+        rate_hz = self.config.twin.rate_hz
+        rate = rospy.Rate(rate_hz)
+        camera = threading.Thread(target=self._camera_loop, name="sim_camera", daemon=True)
+        camera.start()
+        contacts_every = max(1, int(round(rate_hz / self.config.node.contacts_rate_hz)))
+        k = 0
+        rospy.loginfo("sim_node: scene %s, %d objects, %.0f Hz, camera %.1f Hz"
+                      % (self.scene.name, len(self.scene.objects), rate_hz,
+                         self.config.node.camera_rate_hz))
+        while not rospy.is_shutdown():
+            now = rospy.get_time()
+            with self.lock:
+                if (self.last_twist_time is not None
+                        and now - self.last_twist_time > self.config.node.command_timeout_s):
+                    self.twin.command_base_twist(0.0, 0.0, 0.0)
+                    self.last_twist_time = None
+                self.twin.step(1.0 / rate_hz)
+            stamp = rospy.Time.now()
+            self.publish_state(stamp)
+            if k % contacts_every == 0:
+                self.publish_contacts(stamp)
+            k += 1
+            try:
+                rate.sleep()
+            except rospy.ROSInterruptException:
+                break
+        camera.join(timeout=2.0)
+        with self.lock:
+            self.twin.close()
+
+    def _camera_loop(self) -> None:
+        """Render and publish the head camera at ~camera_rate_hz (its own thread)."""
+        rospy = self.rospy
+        rate = rospy.Rate(self.config.node.camera_rate_hz)
+        while not rospy.is_shutdown():
+            try:
+                self.publish_camera(rospy.Time.now())
+            except Exception as exc:  # a failed frame is logged, the next one is tried
+                rospy.logerr_throttle(5.0, "sim_node: camera frame failed: %s" % exc)
+            try:
+                rate.sleep()
+            except rospy.ROSInterruptException:
+                break
+
+
+def main() -> None:
+    import rospy
+
+    rospy.init_node("sim_node")
+    try:
+        node = SimNode()
+    except BadInput as exc:
+        rospy.logfatal("sim_node: %s" % exc)
+        raise SystemExit(2)
+    node.spin()
