@@ -44,9 +44,8 @@ def pointcloud2_xyzrgb(cloud: np.ndarray, rgb: np.ndarray, header: Any) -> Any:
     msg = PointCloud2()
     msg.header = header
     msg.height, msg.width = h, w
-    msg.fields = [PointField("x", 0, PointField.FLOAT32, 1), PointField("y", 4, PointField.FLOAT32, 1),
-                  PointField("z", 8, PointField.FLOAT32, 1),
-                  PointField("rgb", 12, PointField.FLOAT32, 1)]
+    msg.fields = [PointField(name, 4 * i, PointField.FLOAT32, 1)
+                  for i, name in enumerate(("x", "y", "z", "rgb"))]
     msg.is_bigendian = False
     msg.point_step = 16
     msg.row_step = 16 * w
@@ -295,5 +294,5 @@ def main() -> None:
         node = SimNode()
     except BadInput as exc:
         rospy.logfatal("sim_node: %s" % exc)
-        raise SystemExit(2)
+        raise SystemExit(2) from None
     node.spin()
