@@ -142,7 +142,7 @@ def test_threshold_argument_names_follow_the_signature():
     assert "text_threshold" in installed.parameters
 
 
-def test_missing_weights_say_how_to_get_them(tmp_path, monkeypatch):
+def test_missing_weights_say_how_to_get_them(tiny, tmp_path, monkeypatch):
     monkeypatch.setenv("HF_HUB_OFFLINE", "1")
     monkeypatch.setenv("HF_HOME", str(tmp_path / "hf"))
     p = GroundingParams(backend="transformers", detector_model="IDEA-Research/grounding-dino-tiny",
@@ -153,6 +153,11 @@ def test_missing_weights_say_how_to_get_them(tmp_path, monkeypatch):
                         device="cpu")
     with pytest.raises(WeightsMissing, match="does not exist"):
         make_backend(p)
+    p = params(tiny, mask_model="models/sam-vit-base", warm_up=False)
+    with pytest.raises(WeightsMissing, match="hf download facebook/sam-vit-base"):
+        make_backend(p)
+    with pytest.raises(BadInput, match="is it a Grounding DINO checkpoint"):
+        make_backend(params(tiny, detector_model=str(tmp_path), warm_up=False))  # empty dir
 
 
 def test_bad_parameters():

@@ -46,7 +46,7 @@ LOAD_ERRORS = (OSError, ValueError, KeyError, AttributeError, TypeError)
 def _load_error(kind: str, model: str, exc: Exception) -> BadInput:
     """WeightsMissing (with how to get them) when the files are absent, else a BadInput saying
     the checkpoint is not what ``kind`` needs (e.g. a SAM checkpoint given as SAM 2)."""
-    if not isinstance(exc, OSError):
+    if not isinstance(exc, OSError) and type(exc).__name__ != "HFValidationError":
         return BadInput("%s model %r could not be built from its files (%s: %s): is it a %s "
                         "checkpoint?" % (kind, model, type(exc).__name__,
                                          str(exc).splitlines()[0][:200] if str(exc) else "",
@@ -124,16 +124,18 @@ class TransformersBackend:
         self.load_seconds = 0.0
 
     # -- loading ---------------------------------------------------------------------------
-    def _resolve(self, model: str) -> Tuple[str, Dict[str, Any]]:
-        path = os.path.expanduser(str(model))
+    def _resolve(self, model: str, example_id: str) -> Tuple[str, Dict[str, Any]]:
+        """A local directory as is; a hub id ("owner/name") with local_files_only; anything
+        else that looks like a path and does not exist raises WeightsMissing."""
+        text = str(model).strip()
+        path = os.path.expanduser(text)
         if os.path.isdir(path):
             return path, {}
-        if os.path.sep in path and (path.startswith(".") or path.startswith(os.path.sep)):
+        if text.startswith((".", "/", "~")) or text.count("/") != 1:
             raise WeightsMissing("model directory %r does not exist. To get it: %s"
                                  % (model, HOW_TO_GET_WEIGHTS.format(
-                                     model="IDEA-Research/grounding-dino-tiny",
-                                     short=os.path.basename(path))))
-        return str(model), {"local_files_only": bool(self.params.local_files_only)}
+                                     model=example_id, short=example_id.split("/")[-1])))
+        return text, {"local_files_only": bool(self.params.local_files_only)}
 
     def load(self) -> None:
         """Load the models (CPU, or CUDA when present and allowed); warm up if configured."""
@@ -150,7 +152,8 @@ class TransformersBackend:
         self.device = "cuda" if want in ("auto", "cuda") and torch.cuda.is_available() else "cpu"
         dtype = getattr(torch, self.params.dtype) if self.device == "cuda" else torch.float32
 
-        source, kwargs = self._resolve(self.params.detector_model)
+        source, kwargs = self._resolve(self.params.detector_model,
+                                        "IDEA-Research/grounding-dino-tiny")
         try:
             self.detector_processor = AutoProcessor.from_pretrained(source, **kwargs)
             self.detector = AutoModelForZeroShotObjectDetection.from_pretrained(source, **kwargs)
@@ -159,7 +162,7 @@ class TransformersBackend:
         self.detector.to(self.device, dtype=dtype).eval()
 
         if self.params.mask_backend != "box":
-            source, kwargs = self._resolve(self.params.mask_model)
+            source, kwargs = self._resolve(self.params.mask_model, "facebook/sam-vit-base")
             try:
                 if self.params.mask_backend == "sam2":
                     from transformers import Sam2Model, Sam2Processor
