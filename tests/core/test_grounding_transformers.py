@@ -153,7 +153,7 @@ def test_missing_weights_say_how_to_get_them(tiny, tmp_path, monkeypatch):
                         device="cpu")
     with pytest.raises(WeightsMissing, match="does not exist"):
         make_backend(p)
-    p = params(tiny, mask_model="models/sam-vit-base", warm_up=False)
+    p = params(tiny, mask_model="./models/sam-vit-base", warm_up=False)
     with pytest.raises(WeightsMissing, match="hf download facebook/sam-vit-base"):
         make_backend(p)
     with pytest.raises(BadInput, match="is it a Grounding DINO checkpoint"):
