@@ -18,7 +18,7 @@ Controllers:
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Dict, List, Optional
+from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 
@@ -107,37 +107,44 @@ def obstacle_names(scene: Scene) -> List[str]:
     return [o.name for o in scene.objects if o.name != scene.task.pick]
 
 
-def replay_scene(scene: Scene, avoidance: bool = True, params: Optional[ReplayParams] = None,
-                 twin_params: Optional[TwinParams] = None,
-                 report_dir: Optional[Path] = None) -> Dict[str, Any]:
-    """Replay ``scene`` in lockstep; the DESIGN.md JSON (plus a few diagnostics)."""
+def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayParams] = None,
+               twin_params: Optional[TwinParams] = None,
+               capture_images: bool = False) -> Tuple[Dict[str, Any], RunMetrics,
+                                                       Dict[str, np.ndarray]]:
+    """One lockstep replay: (result JSON, the per-step metrics, start images if asked)."""
     prm = (params or ReplayParams()).validate()
     if not (scene.operator.left or scene.operator.right):
         raise BadInput("scene %s has no operator block to replay" % scene.name)
     tw_params = twin_params or TwinParams(rate_hz=scene.operator.rate_hz)
     started = time.perf_counter()
+    images: Dict[str, np.ndarray] = {}
     with Twin(scene, tw_params) as twin:
         adapter = make_adapter(prm.controller, scene, twin, avoidance)
-        pipeline_info: Dict[str, Any] = {}
+        if capture_images:
+            from safe_teleop.sim.camera import Camera
+            from safe_teleop.sim.report import overview_image
+
+            images["scene"] = overview_image(twin)
+            images["head_camera"] = Camera(twin).render().rgb
+        pipeline_info: List[Dict[str, Any]] = []
         speech = list(scene.speech)
         metrics = RunMetrics(obstacles=obstacle_names(scene))
         duration = scene.operator.duration() + prm.settle_s
         steps = int(round(duration * tw_params.rate_hz))
         dt = 1.0 / tw_params.rate_hz
-        gripper_state = {side: None for side in SIDES}
+        gripper_state: Dict[str, Optional[str]] = {side: None for side in SIDES}
         for k in range(steps + 1):
             t = k * dt
             while avoidance and speech and speech[0].t <= t:
                 entry = speech.pop(0)
-                pipeline_info.setdefault("utterances", []).append(
-                    adapter.hear(entry, twin) if hasattr(adapter, "hear") else
-                    {"t": entry.t, "skipped": "controller has no pipeline"})
+                if hasattr(adapter, "hear"):
+                    pipeline_info.append(adapter.hear(entry, twin))
             refs = references_at(scene, t)
             for side, ref in refs.items():
                 if ref is not None and ref.gripper != gripper_state[side]:
                     twin.set_gripper(side, 1.0 if ref.gripper == "closed" else 0.0)
                     gripper_state[side] = ref.gripper
-            if k % prm.record_every == 0:
+            if k % prm.record_every == 0 or k == steps:
                 metrics.record(twin, t, scene.operator.frames,
                                {s: (r.position if r is not None and r.engaged else None)
                                 for s, r in refs.items()})
@@ -149,22 +156,47 @@ def replay_scene(scene: Scene, avoidance: bool = True, params: Optional[ReplayPa
                 metrics.solve_us.append(solve)
             twin.command_joints(command)
             twin.step(dt)
-        result: Dict[str, Any] = {"scene": scene.name, "avoidance": bool(avoidance),
-                                  "controller": adapter.name}
-        result.update(metrics.summary())
-        if metrics.solve_us:
-            result["solve_us_p50"] = round(float(np.percentile(metrics.solve_us, 50)), 1)
-            result["solve_us_p99"] = round(float(np.percentile(metrics.solve_us, 99)), 1)
-        else:
-            result["solve_us_p50"] = None
-            result["solve_us_p99"] = None
-        if hasattr(adapter, "status_counts"):
-            result["controller_status"] = adapter.status_counts()
-        if pipeline_info:
-            result["pipeline"] = pipeline_info
-        result["wall_s"] = round(time.perf_counter() - started, 2)
-        if report_dir is not None:
-            from safe_teleop.sim.report import write_report
+    result: Dict[str, Any] = {"scene": scene.name, "avoidance": bool(avoidance),
+                              "controller": adapter.name}
+    result.update(metrics.summary())
+    if metrics.solve_us:
+        result["solve_us_p50"] = round(float(np.percentile(metrics.solve_us, 50)), 1)
+        result["solve_us_p99"] = round(float(np.percentile(metrics.solve_us, 99)), 1)
+    else:
+        result["solve_us_p50"] = None
+        result["solve_us_p99"] = None
+    if hasattr(adapter, "status_counts"):
+        result["controller_status"] = adapter.status_counts()
+    if avoidance:
+        result["pipeline"] = pipeline_info
+    result["wall_s"] = round(time.perf_counter() - started, 2)
+    return result, metrics, images
 
-            result["report"] = str(write_report(Path(report_dir), scene, twin, metrics, result))
+
+def replay_scene(scene: Scene, avoidance: bool = True, params: Optional[ReplayParams] = None,
+                 twin_params: Optional[TwinParams] = None,
+                 report_dir: Optional[Path] = None) -> Dict[str, Any]:
+    """Replay ``scene`` in lockstep; the DESIGN.md JSON (plus a few diagnostics).
+
+    With ``report_dir`` the scene is also replayed the other way (avoidance off when it was on,
+    and on when it was off and the core is built) and a report comparing both is written.
+    """
+    result, metrics, images = run_replay(scene, avoidance, params, twin_params,
+                                         capture_images=report_dir is not None)
+    if report_dir is None:
+        return result
+    from safe_teleop.sim.report import write_report
+
+    label = "with avoidance" if avoidance else "without avoidance"
+    runs = {label: metrics}
+    results = {label: result}
+    prm = params or ReplayParams()
+    if avoidance:
+        other, other_metrics, _ = run_replay(scene, False, prm, twin_params)
+        runs["without avoidance"], results["without avoidance"] = other_metrics, other
+    elif not avoidance and prm.controller != "ik_baseline" and core_available():
+        other, other_metrics, _ = run_replay(scene, True, prm, twin_params)
+        runs = {"with avoidance": other_metrics, label: metrics}
+        results = {"with avoidance": other, label: result}
+    result["report"] = str(write_report(Path(report_dir), scene, runs, results, images))
     return result

@@ -1,0 +1,89 @@
+"""The C++ whole-body QP (``safe_teleop_core.Controller``) behind the replay's interface.
+
+q = [base_x, base_y, base_yaw, controlled joints...] (the controller's ``joint_names()``), read
+from the twin each step (closed loop); the commanded q + qdot * dt goes back to the twin.
+With avoidance, each utterance goes through sim/pipeline.py and its meshes become the
+controller's obstacles; without, the controller's avoidance is off (self-collision too) and
+the speech is not processed.
+"""
+
+from collections import Counter
+from typing import Any, Dict, Optional
+
+import numpy as np
+
+from safe_teleop.errors import BadInput
+from safe_teleop.sim.pipeline import ObstaclePipeline
+from safe_teleop.sim.scene import Reference, Scene, SpeechEntry
+from safe_teleop.sim.transforms import quat_to_matrix
+from safe_teleop.sim.twin import Twin
+
+BASE_DOFS = 3
+
+
+class CoreAdapter:
+    """Replay adapter around ``safe_teleop.controller.make_controller()``."""
+
+    name = "core"
+
+    def __init__(self, scene: Scene, twin: Twin, avoidance: bool) -> None:
+        from safe_teleop import controller as ctl
+
+        self.controller = ctl.make_controller(ctl.load_params(avoidance=bool(avoidance)))
+        params = self.controller.params
+        ee = {"left": params.left_ee_link, "right": params.right_ee_link}
+        for side, link in scene.operator.frames.items():
+            if ee[side] != link:
+                raise BadInput("scene %s: operator.frame.%s is %s but the controller tracks %s"
+                               % (scene.name, side, link, ee[side]))
+        self.twin = twin
+        self.names = list(self.controller.joint_names())
+        self.joint_names = self.names[BASE_DOFS:]
+        missing = [n for n in self.joint_names if n not in twin.joints]
+        if missing:
+            raise BadInput("controller joints missing in the twin: %s" % missing)
+        self.pipeline = ObstaclePipeline(scene, twin) if avoidance else None
+        self.statuses: Counter = Counter()
+        self.last_solve_us: Optional[float] = None
+        self.min_obstacle_distance_m = float("inf")
+
+    def q(self) -> np.ndarray:
+        """The controller's q from the twin's state."""
+        base = [float(v) for v in self.twin.base]
+        return np.array(base + [self.twin.positions[n] for n in self.joint_names])
+
+    def hear(self, entry: SpeechEntry, twin: Twin) -> Dict[str, Any]:
+        """Run the obstacle pipeline on an utterance and update the controller's obstacles."""
+        if self.pipeline is None:
+            return {"t": entry.t, "skipped": "avoidance off"}
+        report, add, remove = self.pipeline.hear(entry)
+        for name in remove:
+            self.controller.remove_obstacle(name)
+        for name, (vertices, triangles) in add.items():
+            self.controller.set_obstacle(name, vertices, triangles)
+        report["obstacles"] = list(self.controller.obstacle_ids())
+        return report
+
+    def step(self, references: Dict[str, Optional[Reference]], dt: float) -> Dict[str, float]:
+        for side, ref in references.items():
+            if ref is None:
+                continue
+            T = np.eye(4)
+            T[:3, :3] = quat_to_matrix(ref.quaternion)
+            T[:3, 3] = ref.position
+            twist = np.concatenate([ref.linear_velocity, np.zeros(3)])
+            self.controller.set_reference(side, T, twist, bool(ref.engaged))
+        q = self.q()
+        result = self.controller.step(q, dt)
+        self.statuses[result.status] += 1
+        self.last_solve_us = float(result.step_time_us)
+        if result.status not in ("ok", "idle"):
+            return {}
+        q_new = q + np.asarray(result.qdot) * dt
+        return dict(zip(self.joint_names, (float(v) for v in q_new[BASE_DOFS:])))
+
+    def solve_us(self) -> Optional[float]:
+        return self.last_solve_us
+
+    def status_counts(self) -> Dict[str, int]:
+        return dict(self.statuses)

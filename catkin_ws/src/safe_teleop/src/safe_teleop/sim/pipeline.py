@@ -1,0 +1,92 @@
+"""The obstacle pipeline inside a replay: speech text -> parser -> oracle grounding -> mesher.
+
+The same stages the live graph runs (command_node, segmentation_node, mesher_node), called in
+process on the twin's head camera so that a replay stays deterministic:
+
+1. ``safe_teleop.parsing.parse`` turns the transcript into enable/disable lists of canonical
+   object names (the scene's objects are the known objects: name + description);
+2. the twin renders the head camera (RGB, organized cloud, segmentation) and
+   ``safe_teleop.grounding.ground`` with the oracle backend (the simulator's segmentation)
+   picks each enabled object's points (camera frame);
+3. ``safe_teleop.meshing.mesh_object`` makes a conservative convex hull in the world frame,
+   which goes to the controller as an obstacle (``set_obstacle``); disabled names are removed.
+
+Speech given as a wav file is not transcribed here (the replay has no ASR in the loop yet): such
+an entry is reported as skipped.
+"""
+
+import time
+from typing import Any, Dict, List, Optional, Tuple
+
+import numpy as np
+
+from safe_teleop.errors import BadInput
+from safe_teleop.sim.camera import Camera, CameraParams
+from safe_teleop.sim.scene import Scene, SpeechEntry
+from safe_teleop.sim.twin import Twin
+
+Mesh = Tuple[np.ndarray, np.ndarray]  # vertices (N x 3, m, world), triangles (M x 3)
+
+
+class ObstaclePipeline:
+    """Parser + oracle grounding + mesher on a twin; keeps the current obstacle set."""
+
+    def __init__(self, scene: Scene, twin: Twin, camera_params: Optional[CameraParams] = None,
+                 parser_backend: str = "lexicon", mesh_pipeline: str = "fast") -> None:
+        self.scene = scene
+        self.twin = twin
+        self.camera = Camera(twin, camera_params or CameraParams())
+        self.parser_backend = parser_backend
+        self.mesh_pipeline = mesh_pipeline
+        self.known = [{"name": o.name, "description": o.description} for o in scene.objects]
+        self.oracle_objects = [{"id": body, "name": obj.name, "description": obj.description}
+                               for body, obj in twin.objects.items()]
+        self.active: List[str] = []
+        self.meshes: Dict[str, Mesh] = {}
+
+    def hear(self, entry: SpeechEntry) -> Tuple[Dict[str, Any], Dict[str, Mesh], List[str]]:
+        """Process one utterance: (report, meshes to add, names to remove)."""
+        from safe_teleop.grounding import ground
+        from safe_teleop.meshing.api import mesh_object
+        from safe_teleop.parsing.parser import parse
+
+        report: Dict[str, Any] = {"t": entry.t, "text": entry.text}
+        if entry.text is None:
+            report["skipped"] = "wav speech is not transcribed in replay (give text)"
+            return report, {}, []
+        t0 = time.perf_counter()
+        parsed = parse(entry.text, self.known, active=list(self.active),
+                       backend=self.parser_backend)
+        report.update({"enable": list(parsed.enable), "disable": list(parsed.disable),
+                       "parser": parsed.backend})
+        add: Dict[str, Mesh] = {}
+        remove = [n for n in parsed.disable if n in self.meshes]
+        for name in remove:
+            self.meshes.pop(name, None)
+            if name in self.active:
+                self.active.remove(name)
+        wanted = [n for n in parsed.enable if n not in self.meshes]
+        if wanted:
+            frame = self.camera.render()
+            grounded = ground(frame.rgb, frame.cloud, wanted, backend="oracle",
+                              segmentation=frame.segmentation, objects=self.oracle_objects)
+            report["not_found"] = list(grounded.not_found)
+            report["meshes"] = []
+            for det in grounded.detections:
+                try:
+                    mesh = mesh_object(det.points, frame.T_world_camera,
+                                       pipeline=self.mesh_pipeline)
+                except BadInput as exc:
+                    report.setdefault("mesh_errors", []).append("%s: %s" % (det.phrase, exc))
+                    continue
+                add[det.phrase] = (np.asarray(mesh.vertices_world, float),
+                                   np.asarray(mesh.triangles, np.int64))
+                self.meshes[det.phrase] = add[det.phrase]
+                if det.phrase not in self.active:
+                    self.active.append(det.phrase)
+                report["meshes"].append({"object": det.phrase, "points": int(len(det.points)),
+                                         "vertices": int(len(mesh.vertices_world)),
+                                         "fallback": mesh.fallback,
+                                         "volume_m3": round(float(mesh.volume_m3), 6)})
+        report["seconds"] = round(time.perf_counter() - t0, 4)
+        return report, add, remove
