@@ -86,6 +86,7 @@ class VrReplayTest(unittest.TestCase):
             self.assertGreater(len(msgs), 500, arm)
             span = (msgs[-1].header.stamp - msgs[0].header.stamp).to_sec()
             rate = (len(msgs) - 1) / span
+            print("%s references: %d messages at %.1f Hz" % (arm, len(msgs), rate))
             self.assertGreaterEqual(rate, 90.0, "%s references at %.1f Hz" % (arm, rate))
             self.assertTrue(all(m.header.frame_id == "world" for m in msgs))
             self.assertTrue(all(m.arm == arm for m in msgs))

@@ -83,7 +83,8 @@ def main() -> None:
         sys.exit(2)
     save_box(box, out)
     rospy.loginfo("vr_calibrate: wrote %s: min %s max %s (m, %s), %d positions, hull %.4f m^3"
-                  % (out, [round(v, 3) for v in box.lo], [round(v, 3) for v in box.hi],
+                  % (out, [round(float(v), 3) for v in box.lo],
+                     [round(float(v), 3) for v in box.hi],
                      box.frame, box.samples, box.hull_volume_m3))
 
 
