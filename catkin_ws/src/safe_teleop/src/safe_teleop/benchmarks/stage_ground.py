@@ -11,11 +11,13 @@ Measured on a rendered pybullet scene (``grounding.synthetic_scene``, 320x240):
 """
 
 import argparse
+import importlib.util
 import tempfile
 import time
 from typing import Any, Dict, List
 
 from safe_teleop.benchmarks.stats import percentiles
+from safe_teleop.errors import BadInput
 
 PHRASES = ["ketchup", "yellow box", "blue ball"]
 
@@ -61,6 +63,8 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
     from safe_teleop.grounding.synthetic_scene import render_scene
 
     repeats = int(getattr(args, "ground_repeats", 30))
+    if repeats < 1:
+        raise BadInput("--ground-repeats must be >= 1, got %d" % repeats)
     frame = render_scene()
     out: Dict[str, Any] = {"scene": "grounding.synthetic_scene (pybullet TinyRenderer)"}
     oracle = make_backend(GroundingParams(backend="oracle"), frame.object_table())
@@ -70,11 +74,14 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
 
     device = getattr(args, "ground_device", "auto")
     if not getattr(args, "ground_no_tiny", False):
-        try:
-            from safe_teleop.grounding.tiny_models import save_tiny_models
-        except ImportError as exc:  # pragma: no cover - torch missing
-            out["transformers_tiny_random"] = {"skipped": str(exc)}
+        missing = [m for m in ("torch", "transformers") if importlib.util.find_spec(m) is None]
+        if missing:
+            out["transformers_tiny_random"] = {
+                "skipped": "%s not installed (pip install -r requirements/grounding.txt)"
+                           % ", ".join(missing)}
         else:
+            from safe_teleop.grounding.tiny_models import save_tiny_models
+
             with tempfile.TemporaryDirectory() as tmp:
                 paths = save_tiny_models(tmp)
                 params = GroundingParams(backend="transformers", detector_model=paths["detector"],
