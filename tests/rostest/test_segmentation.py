@@ -54,6 +54,7 @@ class CameraHarness(unittest.TestCase):
         cls.objects_pub = rospy.Publisher("/sim/objects", String, queue_size=1, latch=True)
         cls.objects_pub.publish(String(data=json.dumps(cls.frame.object_table())))
         cls.stop = False
+        cls.garbage = False
         cls.camera = threading.Thread(target=cls._publish_camera, daemon=True)
         cls.camera.start()
 
@@ -82,10 +83,16 @@ class CameraHarness(unittest.TestCase):
             header = Header(stamp=rospy.Time.now(), frame_id=FRAME)
             cls.pubs["rgb"].publish(ros_codec.array_to_image(f.rgb, header, "rgb8"))
             cls.pubs["seg"].publish(ros_codec.array_to_image(f.segmentation, header, "32SC1"))
+            garbage = cls.garbage
             if cls.mode == "cloud":
-                cls.pubs["cloud"].publish(ros_codec.organized_to_cloud(f.cloud, header))
+                cloud = ros_codec.organized_to_cloud(f.cloud, header)
+                if garbage:     # an unorganized cloud: cannot be registered to the image
+                    cloud.height, cloud.width = 1, cloud.height * cloud.width
+                    cloud.row_step = cloud.width * cloud.point_step
+                cls.pubs["cloud"].publish(cloud)
             else:
-                cls.pubs["depth"].publish(ros_codec.array_to_image(f.depth_m, header, "32FC1"))
+                depth = f.depth_m[:-8] if garbage else f.depth_m   # disagrees with the info
+                cls.pubs["depth"].publish(ros_codec.array_to_image(depth, header, "32FC1"))
                 info = CameraInfo(header=header, width=K.width, height=K.height,
                                   K=[K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1])
                 cls.pubs["info"].publish(info)
@@ -164,6 +171,28 @@ class SegmentationTest(CameraHarness):
         self.assertIn("no words", self.status_for(["   "])["error"])
         res = self.command(["ball"])
         self.assertEqual([o.phrase for o in res.objects], ["ball"])
+
+
+    def test_3_malformed_camera_data_is_reported_and_the_node_recovers(self):
+        self.wait_for_frames()
+        type(self).garbage = True
+        try:
+            deadline = rospy.get_time() + 20.0
+            status = {}
+            while rospy.get_time() < deadline:
+                res = self.command(["ketchup"])
+                status = self.status_for(["ketchup"])
+                if "error" in status:
+                    break
+                rospy.sleep(0.3)    # a good frame may still be the newest
+            self.assertEqual(list(res.not_found), ["ketchup"])
+            self.assertEqual(len(res.objects), 0)
+            self.assertIn("not organized" if self.mode == "cloud" else "camera info says",
+                          status.get("error", ""))
+        finally:
+            type(self).garbage = False
+        res = self.wait_for_frames()
+        self.assertEqual([o.phrase for o in res.objects], ["ketchup"])
 
 
 if __name__ == "__main__":
