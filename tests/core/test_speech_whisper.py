@@ -106,6 +106,11 @@ def test_auto_language_detection_and_prompt(recognizer):
     assert decoded.startswith("<|startofprev|>") and "ketchup, mustard, yellow box" in decoded
 
 
+def test_unknown_language_is_a_clear_error(recognizer):
+    with pytest.raises(BadInput, match="whisper"):
+        recognizer.transcribe(np.zeros(16000, np.float32), 16000, language="tlh")
+
+
 def test_other_rates_are_resampled(recognizer):
     t = recognizer.transcribe(np.random.default_rng(0).normal(0, 0.1, 8000).astype(np.float32),
                               8000, language="en")

@@ -7,7 +7,6 @@ on the wheel's general English language model (``search="lm"``).
 
 import hashlib
 import logging
-import re
 import threading
 import time
 from dataclasses import dataclass
@@ -20,21 +19,31 @@ from safe_teleop.speech import audio, grammar
 from safe_teleop.speech.types import Recognizer, Transcript
 
 LOG = logging.getLogger("safe_teleop.speech")
-#: Words a grammar path can dangle on when the utterance ends early.
-_DANGLING = re.compile(r"(\s+(and|then|the|and then))+$")
+#: Words a grammar path can dangle on when the utterance ends early ("... mustard and").
+_DANGLING = ("and", "then", "the")
+
+
+def strip_dangling(text: str) -> str:
+    words = text.split()
+    while words and words[-1] in _DANGLING:
+        words.pop()
+    return " ".join(words)
 
 
 @dataclass
 class PocketsphinxConfig:
     """hmm/dict: acoustic model directory and dictionary (empty: the wheel's en-us).
     search: "grammar" (objects + verbs, default) or "lm" (general English).
-    pad_s: silence added each side before decoding (s). language: the model's language."""
+    pad_s: silence added each side before decoding (s). language: the model's language.
+    bestpath: rescore the lattice at the end (more accurate on espeak-ng tests, but adds up to
+    ~0.4 s CPU after release on a 3 s command; off by default for latency)."""
 
     hmm: str = ""
     dict: str = ""
     search: str = "grammar"
     pad_s: float = 0.3
     language: str = "en"
+    bestpath: bool = False
     objects: Sequence[Any] = ()
 
     def __post_init__(self) -> None:
@@ -57,7 +66,7 @@ class PocketsphinxRecognizer(Recognizer):
     def __init__(self, config: Optional[PocketsphinxConfig] = None) -> None:
         self.config = config or PocketsphinxConfig()
         ps = import_pocketsphinx()
-        kwargs: Dict[str, Any] = {"loglevel": "FATAL"}
+        kwargs: Dict[str, Any] = {"loglevel": "FATAL", "bestpath": bool(self.config.bestpath)}
         if self.config.hmm:
             kwargs["hmm"] = self.config.hmm
         if self.config.dict:
@@ -67,6 +76,7 @@ class PocketsphinxRecognizer(Recognizer):
         self._decoder = ps.Decoder(**kwargs)
         self._lock = threading.Lock()
         self._searches: Dict[str, str] = {}
+        self._active = ""
         self.objects = list(self.config.objects)
         self.dropped: List[str] = []
 
@@ -83,7 +93,9 @@ class PocketsphinxRecognizer(Recognizer):
             self._decoder.add_jsgf_string("g" + key, jsgf)
             self._searches[key] = jsgf
         self.dropped = dropped
-        self._decoder.activate_search("g" + key)
+        if self._active != key:        # activating rebuilds the search: only on a change
+            self._decoder.activate_search("g" + key)
+            self._active = key
 
     def transcribe(self, samples: np.ndarray, rate_hz: int,
                    vocabulary: Optional[Sequence[str]] = None,
@@ -102,6 +114,6 @@ class PocketsphinxRecognizer(Recognizer):
             self._decoder.end_utt()
             hyp = self._decoder.hyp()
         text = hyp.hypstr if hyp is not None else ""
-        text = _DANGLING.sub("", " " + text).strip() if text else ""
+        text = strip_dangling(text)
         return Transcript(text, self.config.language if text else "", self.name,
                           time.perf_counter() - t0)

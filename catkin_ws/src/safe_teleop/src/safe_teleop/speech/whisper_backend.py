@@ -108,7 +108,10 @@ class WhisperRecognizer(Recognizer):
             kwargs["language"] = language
             if prompt is not None:
                 kwargs["prompt_ids"] = prompt
-            ids = self.model.generate(feats, **kwargs)
+            try:
+                ids = self.model.generate(feats, **kwargs)
+            except ValueError as exc:      # e.g. a language the model does not have
+                raise BadInput("whisper: %s" % str(exc).splitlines()[0]) from None
         seq = ids[0] if hasattr(ids, "__getitem__") else ids.sequences[0]
         text = self.processor.tokenizer.decode(seq, skip_special_tokens=True).strip()
         if prompt is not None:

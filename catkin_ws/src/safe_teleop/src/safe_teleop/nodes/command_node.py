@@ -1,0 +1,83 @@
+"""command_node: transcript -> ObstacleCommand.
+
+Subscribes /safe_teleop/transcript (std_msgs/String); with the known objects (~objects, or
+/safe_teleop/objects: a list of {name, description} or names, re-read for every command) and
+its own dialogue state (what is avoided, what "it" is), publishes
+/safe_teleop/obstacle_command (safe_teleop_msgs/ObstacleCommand, raw = the parser's JSON).
+A failing or garbage LLM answer is logged and the lexicon answers instead. Status and errors as
+JSON on ~status. Parameters: config/command.yaml.
+"""
+
+import json
+from typing import Any, Dict, List
+
+import rospy
+from std_msgs.msg import String
+
+from safe_teleop.errors import BadInput
+from safe_teleop.parsing import CommandParser, ParserConfig, known_objects
+from safe_teleop_msgs.msg import ObstacleCommand
+
+
+def objects_param() -> List[Any]:
+    spec = rospy.get_param("~objects", None)
+    if spec is None:
+        spec = rospy.get_param("/safe_teleop/objects", [])
+    return list(spec or [])
+
+
+class CommandNode:
+    def __init__(self) -> None:
+        config = ParserConfig(backend=rospy.get_param("~backend", "lexicon"),
+                              openai=dict(rospy.get_param("~openai", {}) or {}),
+                              llama=dict(rospy.get_param("~llama", {}) or {}))
+        self.parser = CommandParser(known_objects(objects_param()), config)
+        self.parser.state.active = list(rospy.get_param("~active", []) or [])
+        self.pub = rospy.Publisher("/safe_teleop/obstacle_command", ObstacleCommand,
+                                   queue_size=10)
+        self.status_pub = rospy.Publisher("~status", String, queue_size=10, latch=True)
+        rospy.Subscriber("/safe_teleop/transcript", String, self._on_transcript, queue_size=10)
+        self._status("ready", backend=config.backend,
+                     objects=[o.name for o in self.parser.objects])
+
+    def _status(self, event: str, **fields: Any) -> None:
+        fields["event"] = event
+        self.status_pub.publish(String(data=json.dumps(fields)))
+
+    def _on_transcript(self, msg: String) -> None:
+        text = msg.data
+        if not text.strip():
+            rospy.loginfo("command_node: empty transcript ignored")
+            return
+        try:
+            self.parser.set_objects(objects_param())
+            result = self.parser.parse(text)
+        except BadInput as exc:
+            rospy.logwarn("command_node: %r dropped: %s", text[:200], exc)
+            self._status("error", message=str(exc))
+            return
+        if result.error:
+            rospy.logwarn("command_node: %s; the lexicon answered instead", result.error)
+        if not result.enable and not result.disable:
+            rospy.loginfo("command_node: %r names no object", text)
+            self._status("no_command", transcript=text)
+            return
+        cmd = ObstacleCommand(transcript=text, enable=result.enable, disable=result.disable,
+                              backend=result.backend, raw=result.raw)
+        cmd.header.stamp = rospy.Time.now()
+        self.pub.publish(cmd)
+        info: Dict[str, Any] = result.as_dict()
+        info["active"] = list(self.parser.state.active)
+        self._status("command", **info)
+        rospy.loginfo("command_node: %r -> enable %s disable %s (%s, %.1f ms)", text,
+                      result.enable, result.disable, result.backend, result.seconds * 1000.0)
+
+
+def main() -> None:
+    rospy.init_node("command_node")
+    try:
+        CommandNode()
+    except BadInput as exc:
+        rospy.logfatal("command_node: %s", exc)
+        raise SystemExit(2) from None
+    rospy.spin()

@@ -1,0 +1,144 @@
+"""speech_node: push-to-talk speech to text.
+
+Records while /safe_teleop/ptt (std_msgs/Bool) is true, from audio on /safe_teleop/audio
+(std_msgs/Int16MultiArray: mono 16-bit PCM samples at ~audio_rate_hz) or from the microphone
+(~source: microphone, needs sounddevice + PortAudio), transcribes on release in a worker
+thread and publishes /safe_teleop/transcript (std_msgs/String). Status and errors as JSON on
+~status (std_msgs/String). Parameters: config/speech.yaml.
+"""
+
+import json
+import time
+from typing import Any, Dict, List
+
+import numpy as np
+import rospy
+from std_msgs.msg import Bool, Int16MultiArray, String
+
+from safe_teleop.errors import BadInput
+from safe_teleop.speech import make_recognizer
+from safe_teleop.speech.session import PushToTalk, Transcriber, Utterance
+from safe_teleop.speech.types import Transcript
+
+
+def object_names(spec: Any) -> List[str]:
+    """Names (and descriptions as "name=description") from the ~objects parameter."""
+    out = []
+    for item in spec or []:
+        if isinstance(item, dict) and item.get("name"):
+            desc = item.get("description") or ""
+            out.append("%s=%s" % (item["name"], desc) if desc else str(item["name"]))
+        elif isinstance(item, str) and item.strip():
+            out.append(item.strip())
+    return out
+
+
+class SpeechNode:
+    def __init__(self) -> None:
+        self.backend = rospy.get_param("~backend", "pocketsphinx")
+        settings: Dict[str, Any] = dict(rospy.get_param("~settings", {}) or {})
+        self.source = rospy.get_param("~source", "topic")
+        rate = int(rospy.get_param("~audio_rate_hz", 16000))
+        language = rospy.get_param("~language", "") or None
+        self.status_pub = rospy.Publisher("~status", String, queue_size=10, latch=True)
+        self.pub = rospy.Publisher("/safe_teleop/transcript", String, queue_size=10)
+        objects = object_names(rospy.get_param("~objects", rospy.get_param(
+            "/safe_teleop/objects", [])))
+        settings.setdefault("objects", objects)
+        self.recognizer = make_recognizer(self.backend, settings)
+        if rospy.get_param("~warm_up", True):
+            rospy.loginfo("speech_node: %s warmed up in %.2f s", self.backend,
+                          self.recognizer.warm_up())
+        self.ptt = PushToTalk(rate, float(rospy.get_param("~max_seconds", 15.0)),
+                              rospy.get_param("~trigger", "ptt"))
+        self.transcriber = Transcriber(self.recognizer, self._on_result, self._on_error,
+                                       vocabulary=self._vocabulary, language=language)
+        self.stream = None
+        if self.source == "microphone":
+            self.stream = self._open_microphone(rate, rospy.get_param("~device", "") or None)
+        elif self.source != "topic":
+            raise BadInput("~source must be 'topic' or 'microphone', got %r" % self.source)
+        else:
+            rospy.Subscriber("/safe_teleop/audio", Int16MultiArray, self._on_audio,
+                             queue_size=200)
+        rospy.Subscriber("/safe_teleop/ptt", Bool, self._on_ptt, queue_size=10)
+        self._status("ready", backend=self.backend, source=self.source, rate_hz=rate)
+
+    def _vocabulary(self) -> List[str]:
+        return object_names(rospy.get_param("~vocabulary", []))
+
+    def _open_microphone(self, rate: int, device: Any) -> Any:
+        try:
+            import sounddevice
+        except (ImportError, OSError) as exc:
+            raise BadInput("~source microphone needs sounddevice and PortAudio "
+                           "(pip install sounddevice; apt-get install libportaudio2): %s"
+                           % exc) from None
+
+        def callback(indata: np.ndarray, frames: int, when: Any, status: Any) -> None:
+            self._add(indata[:, 0].astype(np.float32) / 32768.0)
+
+        stream = sounddevice.InputStream(samplerate=rate, channels=1, dtype="int16",
+                                         blocksize=int(rate * 0.05), device=device,
+                                         callback=callback)
+        stream.start()
+        return stream
+
+    def _status(self, event: str, **fields: Any) -> None:
+        fields["event"] = event
+        self.status_pub.publish(String(data=json.dumps(fields)))
+
+    def _add(self, x: np.ndarray) -> None:
+        try:
+            done = self.ptt.add(x)
+        except BadInput as exc:
+            rospy.logwarn_throttle(5.0, "speech_node: audio dropped: %s" % exc)
+            self._status("error", message=str(exc))
+            return
+        if done is not None:
+            self.transcriber.submit(done)
+
+    def _on_audio(self, msg: Int16MultiArray) -> None:
+        self._add(np.asarray(msg.data, dtype=np.float32) / 32768.0)
+
+    def _on_ptt(self, msg: Bool) -> None:
+        if msg.data:
+            self.ptt.press()
+            self._status("recording")
+            return
+        utt = self.ptt.release()
+        if utt is None:
+            return
+        self._status("transcribing", seconds=utt.samples.size / float(utt.rate_hz),
+                     truncated=self.ptt.truncated)
+        self.transcriber.submit(utt)
+
+    def _on_result(self, result: Transcript, utt: Utterance) -> None:
+        latency = time.monotonic() - utt.released_at
+        rospy.loginfo("speech_node: %r (%s, %.0f ms after release)", result.text,
+                      result.language or "?", latency * 1000.0)
+        self.pub.publish(String(data=result.text))
+        self._status("transcript", text=result.text, language=result.language,
+                     backend=result.backend, seconds=result.seconds,
+                     release_to_transcript_s=latency)
+
+    def _on_error(self, message: str, utt: Utterance) -> None:
+        rospy.logwarn("speech_node: %s", message)
+        self._status("error", message=message)
+
+    def shutdown(self) -> None:
+        if self.stream is not None:
+            self.stream.stop()
+            self.stream.close()
+        self.transcriber.close()
+
+
+def main() -> None:
+    rospy.init_node("speech_node")
+    try:
+        node = SpeechNode()
+    except BadInput as exc:
+        rospy.logfatal("speech_node: %s", exc)
+        raise SystemExit(2) from None
+    rospy.on_shutdown(node.shutdown)
+    rospy.spin()
