@@ -33,17 +33,20 @@ if(NOT EIQUADPROG_INCLUDE_DIR OR NOT EIQUADPROG_LIBRARY)
   message(FATAL_ERROR "eiquadprog not found: pip install -r requirements/controller.txt into "
                       ".venv, or set SAFE_TELEOP_CMEEL_PREFIX")
 endif()
-get_filename_component(EIQUADPROG_LIBRARY_DIR "${EIQUADPROG_LIBRARY}" DIRECTORY)
-# Copy just eiquadprog's headers: the cmeel include/ also holds Boost and urdfdom headers that
-# must not shadow Debian's.
+# Copy just eiquadprog's headers and library into the build tree: the cmeel include/ and lib/
+# also hold Boost, urdfdom and console_bridge, which must not shadow Debian's (headers, RPATH).
 set(_eiq_include "${CMAKE_CURRENT_BINARY_DIR}/eiquadprog_include")
+set(_eiq_lib "${CMAKE_CURRENT_BINARY_DIR}/eiquadprog_lib")
 file(COPY "${EIQUADPROG_INCLUDE_DIR}/eiquadprog" DESTINATION "${_eiq_include}")
+file(COPY "${EIQUADPROG_LIBRARY}" DESTINATION "${_eiq_lib}")
+get_filename_component(_eiq_name "${EIQUADPROG_LIBRARY}" NAME)
 add_library(safe_teleop_eiquadprog SHARED IMPORTED)
 set_target_properties(safe_teleop_eiquadprog PROPERTIES
-  IMPORTED_LOCATION "${EIQUADPROG_LIBRARY}")
+  IMPORTED_LOCATION "${_eiq_lib}/${_eiq_name}"
+  IMPORTED_NO_SONAME FALSE)
 # Executables and the module find libeiquadprog.so at run time through their RPATH.
-set(CMAKE_BUILD_RPATH "${EIQUADPROG_LIBRARY_DIR}")
-set(CMAKE_INSTALL_RPATH "${EIQUADPROG_LIBRARY_DIR}")
+set(CMAKE_BUILD_RPATH "${_eiq_lib}")
+set(CMAKE_INSTALL_RPATH "${_eiq_lib}")
 
 # --- the ROS-free core -------------------------------------------------------------------
 add_library(safe_teleop_core STATIC
@@ -67,12 +70,15 @@ else()
   # --- standalone: tests, benchmark, Python module --------------------------------------
   enable_testing()
   find_package(GTest REQUIRED)
-  add_executable(test_core test/test_urdf_joints.cpp)
+  add_executable(test_core test/test_urdf_joints.cpp test/test_controller.cpp)
   target_link_libraries(test_core safe_teleop_core GTest::gtest_main)
   include(GoogleTest)
   set(SAFE_TELEOP_TIAGO_URDF "" CACHE FILEPATH "tiago_dual.urdf for the tests that load it")
   gtest_discover_tests(test_core
     PROPERTIES ENVIRONMENT "SAFE_TELEOP_TIAGO_URDF=${SAFE_TELEOP_TIAGO_URDF}")
+
+  add_executable(bench_distance bench/bench_distance.cpp)
+  target_link_libraries(bench_distance safe_teleop_core)
 
   # The module must match the ROS Python (Debian's /usr/bin/python3, or Noetic's python3).
   if(NOT PYTHON_EXECUTABLE)

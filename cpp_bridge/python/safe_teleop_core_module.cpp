@@ -144,6 +144,8 @@ PYBIND11_MODULE(safe_teleop_core, m) {
       .def_readonly("distances_us", &StepResult::distances_us)
       .def_readonly("qp1_us", &StepResult::qp1_us)
       .def_readonly("qp2_us", &StepResult::qp2_us)
+      .def_readonly("step_cpu_us", &StepResult::step_cpu_us)
+      .def_readonly("distance_queries", &StepResult::distance_queries)
       .def_readonly("min_self_distance_m", &StepResult::min_self_distance_m)
       .def_readonly("min_obstacle_distance_m", &StepResult::min_obstacle_distance_m)
       .def_readonly("constraint_rows", &StepResult::constraint_rows)
@@ -196,6 +198,19 @@ PYBIND11_MODULE(safe_teleop_core, m) {
       .def("remove_obstacle", &Controller::removeObstacle, py::arg("id"))
       .def("clear_obstacles", &Controller::clearObstacles)
       .def("obstacle_ids", &Controller::obstacleIds)
+      .def("obstacle_mesh",
+           [](const Controller& c, const std::string& id) {
+             const ConvexObstacle* ob = c.obstacle(id);
+             if (!ob) throw std::invalid_argument("no obstacle " + id);
+             RowMatrixXd V(ob->vertices().size(), 3);
+             RowMatrixXi F(ob->triangles().size(), 3);
+             for (size_t i = 0; i < ob->vertices().size(); ++i) V.row(i) = ob->vertices()[i];
+             for (size_t i = 0; i < ob->triangles().size(); ++i) {
+               F.row(i) = ob->triangles()[i].cast<long>();
+             }
+             return py::make_tuple(V, F);
+           },
+           py::arg("id"), "(vertices N x 3, triangles M x 3) of an obstacle (world, m).")
       .def("set_avoidance", &Controller::setAvoidance, py::arg("on"))
       .def_property_readonly("avoidance", &Controller::avoidance)
       .def("set_use_base", &Controller::setUseBase, py::arg("on"))

@@ -3,6 +3,7 @@
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/detail/gjk_solver_libccd.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
@@ -140,6 +141,8 @@ ConvexObstacle::ConvexObstacle(const std::vector<Eigen::Vector3d>& vertices_worl
   }
   mean /= n;
   center_ = 0.5 * (lo + hi);
+  box_min_ = lo;
+  box_max_ = hi;
   for (const auto& v : vertices_) bounding_radius_ = std::max(bounding_radius_, (v - center_).norm());
   for (const auto& tri : triangles_) {
     for (int k = 0; k < 3; ++k) {
@@ -212,16 +215,17 @@ DistanceResult ConvexObstacle::distanceToCapsule(const Eigen::Vector3d& a0,
     tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length)
                       .toRotationMatrix();
     tf.translation() = 0.5 * (a0 + a1);
-    fcl::DistanceRequestd request(true, false);
-    request.distance_tolerance = 1e-12;
-    request.gjk_solver_type = fcl::GST_LIBCCD;
-    fcl::DistanceResultd result;
-    fcl::distance(&capsule, tf, impl_->convex.get(), fcl::Transform3d::Identity(), request,
-                  result);
-    if (result.min_distance > 1e-9) {
-      out.distance = result.min_distance;
-      out.point_a = result.nearest_points[0];
-      out.point_b = result.nearest_points[1];
+    // The libccd GJK solver directly (what fcl::distance dispatches to, without its overhead).
+    fcl::detail::GJKSolver_libccd<double> solver;
+    solver.distance_tolerance = 1e-12;
+    double dist = -1.0;
+    fcl::Vector3d pa, pb;
+    const bool separated = solver.shapeDistance(capsule, tf, *impl_->convex,
+                                                fcl::Transform3d::Identity(), &dist, &pa, &pb);
+    if (separated && dist > 1e-9) {
+      out.distance = dist;
+      out.point_a = pa;
+      out.point_b = pb;
       out.normal = capsuleNormalAt(a0, a1, out.point_a, out.point_b - out.point_a);
       return out;
     }

@@ -1,6 +1,7 @@
 #include "safe_teleop_core/controller.hpp"
 
 #include <fnmatch.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -14,6 +15,12 @@ namespace safe_teleop {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+double threadCpuMicros() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
+}
 
 double microsSince(const Clock::time_point& start) {
   return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
@@ -316,6 +323,7 @@ Matrix6Xd Controller::linkJacobian(const Eigen::VectorXd& q, const std::string& 
 
 StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
   const auto t_start = Clock::now();
+  const double cpu_start = threadCpuMicros();
   const int n = model_.dof();
   StepResult res;
   res.qdot = Eigen::VectorXd::Zero(n);
@@ -330,6 +338,7 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
                                                   : "dt must be in (0, 1] s");
     res.qp_status = "not_solved";
     res.step_time_us = microsSince(t_start);
+    res.step_cpu_us = threadCpuMicros() - cpu_start;
     return res;
   }
   q_ = q;
@@ -402,6 +411,19 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
         res.min_obstacle_distance_m = std::min(res.min_obstacle_distance_m, lower_bound);
         continue;
       }
+      // Second broad phase: the capsule's box grown by d_i against the obstacle's box.
+      const double grow = c.spec.radius + d_i;
+      const Eigen::Vector3d c_lo = c.a.cwiseMin(c.b).array() - grow;
+      const Eigen::Vector3d c_hi = c.a.cwiseMax(c.b).array() + grow;
+      const Eigen::Vector3d gap =
+          (ob.boxMin() - c_hi).cwiseMax(c_lo - ob.boxMax()).cwiseMax(0.0);
+      if (gap.maxCoeff() > 0.0) {
+        // The boxes are apart along an axis: distance > d_i (+ the gap along that axis).
+        res.min_obstacle_distance_m =
+            std::min(res.min_obstacle_distance_m, std::max(lower_bound, d_i + gap.maxCoeff()));
+        continue;
+      }
+      ++res.distance_queries;
       const DistanceResult d = ob.distanceToCapsule(c.a, c.b, c.spec.radius);
       res.min_obstacle_distance_m = std::min(res.min_obstacle_distance_m, d.distance);
       PairInfo info;
@@ -424,6 +446,7 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
     res.message = "no arm engaged: holding position";
     res.qp_status = "not_solved";
     res.step_time_us = microsSince(t_start);
+    res.step_cpu_us = threadCpuMicros() - cpu_start;
     return res;
   }
 
@@ -503,6 +526,7 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
                   (dropped.empty() ? "" : "; immovable pair below d_s: " + dropped);
     qp2_ = QpProblem();
     res.step_time_us = microsSince(t_start);
+    res.step_cpu_us = threadCpuMicros() - cpu_start;
     return res;
   }
   Eigen::VectorXd x = qp1_.x;
@@ -548,6 +572,7 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
                                       std::to_string(-slack.minCoeff())
                                 : "solution is not finite";
     res.step_time_us = microsSince(t_start);
+    res.step_cpu_us = threadCpuMicros() - cpu_start;
     return res;
   }
   for (int r = 0; r < nc; ++r) {
@@ -558,6 +583,7 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
   for (int j = 0; j < na; ++j) res.qdot[active_[j]] = x[j];
   res.status = "ok";
   res.step_time_us = microsSince(t_start);
+    res.step_cpu_us = threadCpuMicros() - cpu_start;
   return res;
 }
 

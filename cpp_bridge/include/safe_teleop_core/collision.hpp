@@ -60,6 +60,8 @@ class ConvexObstacle {
 
   const Eigen::Vector3d& center() const { return center_; }
   double boundingRadius() const { return bounding_radius_; }  // m, about center()
+  const Eigen::Vector3d& boxMin() const { return box_min_; }  // axis-aligned bounds (m, world)
+  const Eigen::Vector3d& boxMax() const { return box_max_; }
   const std::vector<Eigen::Vector3d>& vertices() const { return vertices_; }
   const std::vector<Eigen::Vector3i>& triangles() const { return triangles_; }
 
@@ -70,6 +72,7 @@ class ConvexObstacle {
   std::vector<Eigen::Vector3i> triangles_;
   Eigen::Vector3d center_ = Eigen::Vector3d::Zero();
   double bounding_radius_ = 0.0;
+  Eigen::Vector3d box_min_ = Eigen::Vector3d::Zero(), box_max_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace safe_teleop

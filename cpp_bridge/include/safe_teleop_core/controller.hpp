@@ -91,6 +91,8 @@ struct StepResult {
   std::string qp_status;    // the solver's word for level 1 (and level 2 if it differs)
   double step_time_us = 0;  // whole step: kinematics, distances, both QPs
   double kinematics_us = 0, distances_us = 0, qp1_us = 0, qp2_us = 0;
+  double step_cpu_us = 0;   // CPU time of this thread for the step (excludes preemption)
+  int distance_queries = 0; // capsule-obstacle narrow-phase queries (after the broad phase)
   double min_self_distance_m = 0;      // smallest capsule-capsule distance (m)
   double min_obstacle_distance_m = 0;  // smallest capsule-obstacle distance (m); inf if none;
                                        // exact below d_i, a lower bound above it

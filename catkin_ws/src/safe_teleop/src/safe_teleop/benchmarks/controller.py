@@ -1,0 +1,171 @@
+"""``safe-teleop bench controller``: step time of the C++ whole-body controller.
+
+Both hands trace 5 cm circles (0.5 Hz) around the nominal posture with all self-collision pairs,
+K convex obstacles (random 20-point hulls, 8-16 cm, placed 5-25 cm from the hands) and kinematic
+integration at dt = 2 ms. Figures are the controller's own timings (C++, per step: kinematics,
+distances, level-1 and level-2 QPs, total wall clock, and the thread's CPU time, which leaves out
+preemption on a loaded machine), p50/p99 in microseconds. The same two-arm
+task (two frame tasks + posture, no collision) is timed with pink (pin-pink, Python, QP by osqp
+through qpsolvers) on the torso+arms model for comparison, when pink is installed.
+"""
+
+import argparse
+import time
+import warnings
+from typing import Any, Dict, List
+
+import numpy as np
+
+from safe_teleop import controller as C
+from safe_teleop import robot_model
+from safe_teleop.benchmarks.stats import percentiles
+
+NAME = "controller"
+HELP = "p50/p99 step time of the whole-body QP controller for K obstacles (and pink for scale)"
+DT = 0.002  # s
+EE = ("hand_left_grasping_frame", "hand_right_grasping_frame")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--obstacles", type=int, nargs="+", default=[0, 5, 20], metavar="K",
+                        help="obstacle counts to time (default 0 5 20)")
+    parser.add_argument("--steps", type=int, default=2000, help="control steps per K (default 2000)")
+    parser.add_argument("--no-pink", action="store_true", help="skip the pink comparison")
+    parser.add_argument("--pink-steps", type=int, default=300,
+                        help="pink IK steps timed (default 300)")
+
+
+def _references(T0, t: float, sign: float):
+    """Circle of radius 5 cm in the y-z plane at 0.5 Hz around T0: pose and feedforward twist."""
+    w, r = 2 * np.pi * 0.5, 0.05
+    T = T0.copy()
+    T[:3, 3] = T0[:3, 3] + r * np.array([0.0, sign * (np.cos(w * t) - 1.0), np.sin(w * t)])
+    twist = np.zeros(6)
+    twist[:3] = r * w * np.array([0.0, -sign * np.sin(w * t), np.cos(w * t)])
+    return T, twist
+
+
+def _add_obstacles(ctl, q, k: int, rng) -> int:
+    from scipy.spatial import ConvexHull
+
+    hands = [ctl.link_pose(q, link)[:3, 3] for link in EE]
+    added, tries = 0, 0
+    while added < k and tries < 1000:
+        tries += 1
+        direction = rng.normal(size=3)
+        direction /= np.linalg.norm(direction)
+        centre = hands[added % 2] + direction * rng.uniform(0.18, 0.35)
+        points = centre + rng.normal(size=(20, 3)) * rng.uniform(0.04, 0.08)
+        hull = ConvexHull(points)
+        used = np.unique(hull.simplices)
+        remap = {old: new for new, old in enumerate(used)}
+        triangles = np.array([[remap[i] for i in tri] for tri in hull.simplices])
+        name = "ob%d" % added
+        ctl.set_obstacle(name, points[used], triangles)
+        r = ctl.step(q, DT)
+        if r.min_obstacle_distance_m < 0.05:  # too close to start from: try another place
+            ctl.remove_obstacle(name)
+            continue
+        added += 1
+    return added
+
+
+def _time_bridge(k: int, steps: int) -> Dict[str, Any]:
+    ctl = C.make_controller()
+    q = C.nominal_q(ctl)
+    rng = np.random.default_rng(k)
+    placed = _add_obstacles(ctl, q, k, rng)
+    T0 = [ctl.link_pose(q, link) for link in EE]
+    keys = ("step_time_us", "step_cpu_us", "kinematics_us", "distances_us", "qp1_us", "qp2_us")
+    samples = {key: [] for key in keys}  # type: Dict[str, List[float]]
+    rows, queries = [], []  # type: List[int], List[int]
+    statuses, min_obstacle = {}, np.inf  # type: Dict[str, int], float
+    for i in range(steps + 50):
+        t = i * DT
+        for arm, T, sign in (("left", T0[0], 1.0), ("right", T0[1], -1.0)):
+            pose, twist = _references(T, t, sign)
+            ctl.set_reference(arm, pose, twist, True)
+        r = ctl.step(q, DT)
+        q = q + r.qdot * DT
+        if i < 50:  # warm-up
+            continue
+        for key in keys:
+            samples[key].append(getattr(r, key))
+        rows.append(r.constraint_rows)
+        queries.append(r.distance_queries)
+        statuses[r.status] = statuses.get(r.status, 0) + 1
+        min_obstacle = min(min_obstacle, r.min_obstacle_distance_m)
+    out = {"obstacles": placed, "self_pairs": len(ctl.self_pairs()), "steps": steps,
+           "statuses": statuses, "constraint_rows_mean": float(np.mean(rows)),
+           "constraint_rows_max": int(np.max(rows)),
+           "obstacle_distance_queries_mean": float(np.mean(queries)),
+           "min_obstacle_distance_m": float(min_obstacle) if np.isfinite(min_obstacle) else None}
+    for key in keys:
+        stats = percentiles(samples[key], "us")
+        name = key[:-3]
+        out["%s_p50_us" % name] = stats["p50_us"]
+        out["%s_p99_us" % name] = stats["p99_us"]
+    return out
+
+
+def _time_pink(steps: int) -> Dict[str, Any]:
+    try:
+        import pink
+        import pinocchio as pin
+        from pink.tasks import FrameTask, PostureTask
+    except ImportError as exc:
+        return {"skipped": "pink not installed (%s)" % exc}
+    full = pin.buildModelFromXML(robot_model.urdf_text(uri_style="package"))
+    ctl = C.make_controller()
+    names = ctl.joint_names()
+    keep = set(names[3:18])  # torso + both arms: the bridge's QP variables with base and head off
+    lock = [jid for jid in range(1, full.njoints) if full.names[jid] not in keep]
+    q_full = pin.neutral(full)
+    q_nom = C.nominal_q(ctl)
+    for i, name in enumerate(names[3:], start=3):
+        jid = full.getJointId(name)
+        q_full[full.joints[jid].idx_q] = q_nom[i]
+    model = pin.buildReducedModel(full, lock, q_full)
+    q = pin.neutral(model)
+    for i, name in enumerate(names[3:18], start=3):
+        q[model.joints[model.getJointId(name)].idx_q] = q_nom[i]
+    data = model.createData()
+    configuration = pink.Configuration(model, data, q)
+    tasks = [FrameTask(link, position_cost=1.0, orientation_cost=0.5) for link in EE]
+    posture = PostureTask(cost=1e-2)
+    posture.set_target(q.copy())
+    T0 = [configuration.get_transform_frame_to_world(link).homogeneous for link in EE]
+    times = []
+    for i in range(steps + 20):
+        t = i * DT
+        for task, T, sign in zip(tasks, T0, (1.0, -1.0)):
+            pose, _ = _references(T, t, sign)
+            task.set_target(pin.SE3(pose[:3, :3], pose[:3, 3]))
+        start = time.perf_counter()
+        with warnings.catch_warnings():  # qpsolvers warns about dense -> sparse each call
+            warnings.simplefilter("ignore")
+            velocity = pink.solve_ik(configuration, tasks + [posture], DT, solver="osqp",
+                                     damping=1e-3)
+        configuration.integrate_inplace(velocity, DT)
+        if i >= 20:
+            times.append((time.perf_counter() - start) * 1e6)
+    stats = percentiles(times, "us")
+    return {"dofs": model.nv, "steps": steps, "solver": "osqp", "collision": False,
+            "step_p50_us": stats["p50_us"], "step_p99_us": stats["p99_us"]}
+
+
+def run(args: argparse.Namespace) -> Dict[str, Any]:
+    if any(k < 0 for k in args.obstacles) or args.steps < 1:
+        from safe_teleop.errors import BadInput
+
+        raise BadInput("--obstacles must be >= 0 and --steps >= 1")
+    results = [_time_bridge(k, args.steps) for k in args.obstacles]
+    out = {"dt_s": DT, "solver": "eiquadprog (Goldfarb-Idnani, dense)", "bridge": results}
+    if not args.no_pink:
+        pink_result = _time_pink(args.pink_steps)
+        out["pink"] = pink_result
+        zero = [r for r in results if r["obstacles"] == 0]
+        if "step_p50_us" in pink_result and zero:
+            out["pink_over_bridge_p50_at_k0"] = (pink_result["step_p50_us"]
+                                                   / zero[0]["step_time_p50_us"])
+    return out
