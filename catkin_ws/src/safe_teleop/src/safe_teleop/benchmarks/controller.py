@@ -29,7 +29,8 @@ EE = ("hand_left_grasping_frame", "hand_right_grasping_frame")
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--obstacles", type=int, nargs="+", default=[0, 5, 20], metavar="K",
                         help="obstacle counts to time (default 0 5 20)")
-    parser.add_argument("--steps", type=int, default=2000, help="control steps per K (default 2000)")
+    parser.add_argument("--steps", type=int, default=2000,
+                        help="control steps per K (default 2000)")
     parser.add_argument("--no-pink", action="store_true", help="skip the pink comparison")
     parser.add_argument("--pink-steps", type=int, default=300,
                         help="pink IK steps timed (default 300)")
@@ -77,9 +78,11 @@ def _time_bridge(k: int, steps: int) -> Dict[str, Any]:
     placed = _add_obstacles(ctl, q, k, rng)
     T0 = [ctl.link_pose(q, link) for link in EE]
     keys = ("step_time_us", "step_cpu_us", "kinematics_us", "distances_us", "qp1_us", "qp2_us")
-    samples = {key: [] for key in keys}  # type: Dict[str, List[float]]
-    rows, queries = [], []  # type: List[int], List[int]
-    statuses, min_obstacle = {}, np.inf  # type: Dict[str, int], float
+    samples: Dict[str, List[float]] = {key: [] for key in keys}
+    rows: List[int] = []
+    queries: List[int] = []
+    statuses: Dict[str, int] = {}
+    min_obstacle = np.inf
     for i in range(steps + 50):
         t = i * DT
         for arm, T, sign in (("left", T0[0], 1.0), ("right", T0[1], -1.0)):
