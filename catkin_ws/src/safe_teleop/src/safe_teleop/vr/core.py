@@ -142,8 +142,7 @@ class ArmPipeline:
             out.gripper_closed = frame.gripper_closed
             events.append(Event(t, self.arm, "gripper",
                                 "closed" if frame.gripper_closed else "open"))
-        if frame.ptt_held != self.ptt_held:
-            self.ptt_held = frame.ptt_held
+        self.ptt_held = frame.ptt_held
 
         if not self.ever_engaged and ee_pose is not None:
             self.hold = ee_pose

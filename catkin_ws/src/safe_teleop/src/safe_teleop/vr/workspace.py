@@ -68,7 +68,12 @@ def fit_box(points, frame: str = "world", min_extent_m: float = 0.02) -> Box:
     BadInput when there are too few finite points or they span no volume (every side of the
     box must be at least ``min_extent_m``: a sweep along a line or in a plane is not a workspace).
     """
-    from scipy.spatial import ConvexHull, QhullError
+    from scipy.spatial import ConvexHull
+
+    try:
+        from scipy.spatial import QhullError
+    except ImportError:  # scipy < 1.8 (Noetic's Python 3.8 wheels may be older)
+        from scipy.spatial.qhull import QhullError
 
     pts = np.asarray(points, dtype=float)
     if pts.ndim != 2 or pts.shape[1] != 3:
