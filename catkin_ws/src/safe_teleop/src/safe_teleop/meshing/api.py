@@ -54,9 +54,14 @@ def _mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
         raise BadInput("cloud spans %.1f m, more than max_extent_m=%.1f: not one object"
                        % (extent, params.max_extent_m))
     stats["stages"]["to_world"] = time.perf_counter() - t0
+    spread = _second_extent(P_world)
     if len(P_world) < params.min_points:
         V, Tri = box_fallback(P_world, params, "only %d finite points (< min_points=%d)"
                               % (len(P_world), params.min_points), stats)
+        result = MeshResult(vertices_world=V, triangles=Tri, stats=stats)
+    elif spread < params.min_thickness_m:
+        V, Tri = box_fallback(P_world, params, "points collinear or coincident (second "
+                              "principal extent %.4f m)" % spread, stats)
         result = MeshResult(vertices_world=V, triangles=Tri, stats=stats)
     elif pipeline == "fast":
         result = pipeline_fast.run(P_world, params, stats)
@@ -72,3 +77,14 @@ def _mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
     stats["volume_m3"] = mesh_volume(result.vertices_world, result.triangles)
     stats["seconds"] = time.perf_counter() - t_start
     return result
+
+
+def _second_extent(points: np.ndarray) -> float:
+    """Extent (m) of the points along their second principal axis: ~0 when collinear."""
+    sample = points[:: max(1, len(points) // 20000)]
+    centered = sample - sample.mean(axis=0)
+    _, _, vt = np.linalg.svd(centered, full_matrices=False)
+    if vt.shape[0] < 2:
+        return 0.0
+    proj = centered @ vt[1]
+    return float(proj.max() - proj.min())

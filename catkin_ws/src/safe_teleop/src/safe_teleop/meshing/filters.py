@@ -24,6 +24,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
+from safe_teleop.errors import BadInput
 from safe_teleop.meshing.params import MesherParams
 from safe_teleop.meshing.voxels import VoxelGrid
 
@@ -103,7 +104,7 @@ def find_support_plane(centroids: np.ndarray, params: MesherParams) -> Optional[
     (the object's own bottom strip lies in the upper half).
     """
     m_all = len(centroids)
-    if m_all < 10:
+    if m_all < 40:  # too few cells to tell a table from the object's own faces
         return None
     rng = np.random.default_rng(params.ransac_seed)
     # score on at most 3000 cells: fractions are what count
@@ -132,32 +133,46 @@ def find_support_plane(centroids: np.ndarray, params: MesherParams) -> Optional[
     dist = cells @ normal.T + offset  # (m, H)
     inliers = (np.abs(dist) <= band).sum(axis=0)
     below = (dist < -band).sum(axis=0)
-    valid = ((inliers >= params.support_min_frac * m) & (inliers <= params.support_max_frac * m)
+    valid = ((inliers >= max(12, params.support_min_frac * m))
+             & (inliers <= params.support_max_frac * m)
              & (below <= params.support_max_below_ratio * inliers))
     if not valid.any():
         return None
     best = int(np.argmax(np.where(valid, inliers, -1)))
     n, d = normal[best], offset[best]
     for half in (band, 0.5 * band):  # refine on the lower part of the band, twice
-        sel = centroids[(centroids @ n + d >= -band) & (centroids @ n + d <= half)]
+        dist_now = cells @ n + d
+        sel = cells[(dist_now >= -band) & (dist_now <= half)]
         if len(sel) < 3:
             break
         n_new = _fit_plane(sel)
-        if n_new[2] < cos_tilt:
-            break
-        n, d = n_new, float(-n_new @ sel.mean(axis=0))
+        d_new = float(-n_new @ sel.mean(axis=0))
+        dist_new = cells @ n_new + d_new
+        if (n_new[2] < cos_tilt or (dist_new < -band).sum()
+                > params.support_max_below_ratio * (np.abs(dist_new) <= band).sum()):
+            break  # keep the last plane that still qualifies
+        n, d = n_new, d_new
     return SupportPlane(normal=n, offset=float(d))
 
 
 def filter_leakage(points_world: np.ndarray, params: MesherParams) -> FilterResult:
     """Run the leakage filters on (N, 3) world-frame points; see the module docstring."""
     grid = VoxelGrid(points_world, params.filter_voxel_m)
-    counts = {"voxels": len(grid)}  # type: Dict[str, Any]
+    # a sparse cloud (few points, far away) is coarsened until its cells have neighbours,
+    # at most twice: uniform noise stays isolated at 4 voxels and is still rejected
+    for _ in range(params.filter_coarsen_steps):
+        if not params.filters_enabled or np.median(grid.neighbour_counts()) >= \
+                params.density_min_neighbors:
+            break
+        grid = VoxelGrid(points_world, 2.0 * grid.size_m)
+    counts: Dict[str, Any] = {"voxels": len(grid), "filter_voxel_m": grid.size_m}
     if not params.filters_enabled:
         keep_cells = np.ones(len(grid), dtype=bool)
         return FilterResult(np.ones(len(points_world), dtype=bool), grid, keep_cells, None,
                             counts)
-    keep_cells = density_mask(grid, params)
+    # too few points to tell stray ones from a sparse surface: keep them all
+    sparse = len(points_world) < params.filter_min_points
+    keep_cells = np.ones(len(grid), dtype=bool) if sparse else density_mask(grid, params)
     counts["voxels_dense"] = int(keep_cells.sum())
     # the band first: a table band behind the object would otherwise join it, and the
     # flying pixels that reach down to it would be grown back
@@ -172,11 +187,23 @@ def filter_leakage(points_world: np.ndarray, params: MesherParams) -> FilterResu
                 support, allowed = None, np.ones(len(grid), dtype=bool)
     keep_cells &= allowed
     counts["voxels_above_support"] = int(keep_cells.sum())
-    keep_cells = component_mask(points_world, grid, keep_cells, params)
+    if not sparse:
+        keep_cells = component_mask(points_world, grid, keep_cells, params)
     counts["voxels_component"] = int(keep_cells.sum())
-    if params.regrow_steps > 0 and keep_cells.any():
+    if params.regrow_steps > 0 and keep_cells.any() and not sparse:
         keep_cells = grid.dilate(keep_cells, params.regrow_steps, allowed)
         counts["voxels_regrown"] = int(keep_cells.sum())
     counts["support_plane"] = (None if support is None else
                                [float(v) for v in support.normal] + [support.offset])
     return FilterResult(keep_cells[grid.inverse], grid, keep_cells, support, counts)
+
+
+def require_object(filt: FilterResult, params: MesherParams) -> None:
+    """Raise BadInput when the filters kept less than min_kept_frac of the points: the cloud
+    is noise (or a segmentation of nothing), not an object with a few stray points."""
+    n = len(filt.keep)
+    kept = int(np.count_nonzero(filt.keep))
+    if kept == 0 or kept < params.min_kept_frac * n:
+        raise BadInput("no object surface in the cloud: only %d of %d points lie on a "
+                       "dense surface, the rest are isolated (noise or flying pixels)"
+                       % (kept, n))

@@ -37,16 +37,20 @@ def box_fallback(points: np.ndarray, params: MesherParams, reason: str,
 
 
 def conservative_hull(points: np.ndarray, params: MesherParams,
-                      support: Optional[SupportPlane], info: Dict[str, Any]
+                      support: Optional[SupportPlane], info: Dict[str, Any],
+                      fallback_points: Optional[np.ndarray] = None
                       ) -> Tuple[np.ndarray, np.ndarray]:
     """(V, 3), (T, 3): a convex mesh containing ``points`` (world frame, m).
 
+    ``fallback_points`` (default ``points``): what the fallback box must contain.
     ``info`` receives: fallback, fallback_reason, extended_to_support, hull_triangles_raw.
     """
     info.setdefault("fallback", False)
     info.setdefault("fallback_reason", "")
+    if fallback_points is None:
+        fallback_points = points
     if len(points) < max(4, params.min_points):
-        return box_fallback(points, params, "only %d points" % len(points), info)
+        return box_fallback(fallback_points, params, "only %d points" % len(points), info)
     try:
         V, T = hull.convex_hull(points)
         V, extended = extend_to_support(V, support, params)
@@ -54,10 +58,10 @@ def conservative_hull(points: np.ndarray, params: MesherParams,
         if extended:
             V, T = hull.convex_hull(V)
     except hull.HullError as exc:
-        return box_fallback(points, params, str(exc), info)
+        return box_fallback(fallback_points, params, str(exc), info)
     width = hull.min_width(V)
     if width < params.min_thickness_m:
-        return box_fallback(points, params, "points span %.4f m along their thinnest axis "
+        return box_fallback(fallback_points, params, "points span %.4f m along their thinnest axis "
                             "(< min_thickness_m=%.3f): planar or collinear"
                             % (width, params.min_thickness_m), info)
     info["hull_triangles_raw"] = int(len(T))

@@ -26,8 +26,11 @@ class MesherParams:
     # --- leakage filters (both pipelines, world frame, z up) --------------------------------
     filters_enabled: bool = True
     filter_voxel_m: float = 0.005        # voxel edge of the density / support-plane grid (m)
+    filter_min_points: int = 200         # fewer points: no density/component filter
+    filter_coarsen_steps: int = 2        # double the filter voxel while the cloud is sparse
     density_rel: float = 0.35            # keep voxels with >= density_rel * median occupied
     density_min_neighbors: int = 3       # ... and >= this many occupied voxels among their 26
+    min_kept_frac: float = 0.2           # the filters keep less than this fraction: noise
     regrow_steps: int = 2                # grow kept voxels back into occupied neighbours (rims)
     cluster_voxel_m: float = 0.01        # voxel edge of the connectivity grid (26-neighbours, m)
     cluster_keep_frac: float = 0.3       # keep components with >= this fraction of the largest
@@ -79,7 +82,7 @@ class MesherParams:
                     "paper_voxel2_m", "paper_normal_radius_dense_m",
                     "paper_normal_radius_sparse_m", "min_thickness_m")
         non_negative = ("support_extend_below_m", "margin_m", "fallback_margin_m", "density_rel")
-        fractions = ("cluster_keep_frac", "support_min_frac", "support_max_frac",
+        fractions = ("min_kept_frac", "cluster_keep_frac", "support_min_frac", "support_max_frac",
                      "support_max_below_ratio", "paper_prune_quantile_dense",
                      "paper_prune_quantile_sparse")
         for f in dataclasses.fields(self):
@@ -112,6 +115,8 @@ class MesherParams:
         if not (1 <= self.paper_poisson_depth_sparse <= 16
                 and 1 <= self.paper_poisson_depth_dense <= 16):
             raise BadInput("Poisson depths must be in [1, 16]")
+        if not 0 <= self.filter_coarsen_steps <= 6:
+            raise BadInput("filter_coarsen_steps must be in [0, 6]")
         if self.support_ransac_iters < 1:
             raise BadInput("support_ransac_iters must be >= 1")
         return self

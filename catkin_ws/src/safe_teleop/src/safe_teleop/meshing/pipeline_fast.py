@@ -12,9 +12,8 @@ from typing import Any, Dict
 
 import numpy as np
 
-from safe_teleop.errors import BadInput
 from safe_teleop.meshing import hull
-from safe_teleop.meshing.filters import filter_leakage
+from safe_teleop.meshing.filters import filter_leakage, require_object
 from safe_teleop.meshing.obstacle import box_fallback, conservative_hull
 from safe_teleop.meshing.params import MesherParams
 from safe_teleop.meshing.result import MeshResult
@@ -29,10 +28,7 @@ def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any]) -
     counts.update(filt.counts)
     t1 = time.perf_counter()
     stages["filters"] = t1 - t0
-    kept_cells = np.flatnonzero(filt.voxel_keep)
-    if len(kept_cells) == 0:
-        raise BadInput("no object surface in the cloud: all %d points are isolated "
-                       "(noise or flying pixels)" % len(points_world))
+    require_object(filt, params)
     kept = points_world[filt.keep]
     points = kept[hull.vertex_candidates(kept)]
     counts["hull_candidates"] = int(len(points))

@@ -21,8 +21,7 @@ from typing import Any, Dict
 
 import numpy as np
 
-from safe_teleop.errors import BadInput
-from safe_teleop.meshing.filters import filter_leakage
+from safe_teleop.meshing.filters import filter_leakage, require_object
 from safe_teleop.meshing.obstacle import box_fallback, conservative_hull
 from safe_teleop.meshing.params import MesherParams
 from safe_teleop.meshing.result import MeshResult
@@ -48,9 +47,7 @@ def run(points_camera: np.ndarray, points_world: np.ndarray, T_world_camera: np.
 
     filt = filter_leakage(points_world, params)
     counts.update(filt.counts)
-    if not filt.voxel_keep.any():
-        raise BadInput("no object surface in the cloud: all %d points are isolated "
-                       "(noise or flying pixels)" % n_input)
+    require_object(filt, params)
     P_cam = points_camera[filt.keep]
     P_world = points_world[filt.keep]
     lap("filters")
@@ -113,6 +110,7 @@ def run(points_camera: np.ndarray, points_world: np.ndarray, T_world_camera: np.
         V, T = box_fallback(P_world[in_cluster], params,
                             "Poisson left %d vertices" % len(V_world), stats)
     else:
-        V, T = conservative_hull(V_world, params, filt.support, stats)
+        V, T = conservative_hull(V_world, params, filt.support, stats,
+                                 fallback_points=P_world[in_cluster])
     lap("hull")
     return MeshResult(vertices_world=V, triangles=T, stats=stats)
