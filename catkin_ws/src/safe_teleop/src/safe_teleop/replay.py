@@ -128,7 +128,9 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
             images["head_camera"] = Camera(twin).render().rgb
         pipeline_info: List[Dict[str, Any]] = []
         speech = list(scene.speech)
-        metrics = RunMetrics(obstacles=obstacle_names(scene))
+        from safe_teleop.sim.generator import blockers
+
+        metrics = RunMetrics(obstacles=obstacle_names(scene), named=blockers(scene))
         duration = scene.operator.duration() + prm.settle_s
         steps = int(round(duration * tw_params.rate_hz))
         dt = 1.0 / tw_params.rate_hz

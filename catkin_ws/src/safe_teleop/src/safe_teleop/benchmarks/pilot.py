@@ -85,9 +85,13 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
         ratios = [_ratio(r.get("tracking_rmse_free_m"), r.get("tracking_rmse_free_without_m"))
                   for r in rows]
         ratios = [x for x in ratios if x is not None]
+        diffs = [r["tracking_rmse_free_m"] - r["tracking_rmse_free_without_m"] for r in rows
+                 if r.get("tracking_rmse_free_m") is not None
+                 and r.get("tracking_rmse_free_without_m") is not None]
         summary.update({
             "collided_with_avoidance": collided_with,
             "tracking_free_ratio_max": max(ratios) if ratios else None,
+            "tracking_free_diff_max_m": round(max(diffs), 5) if diffs else None,
             "goal_no_collision_with_avoidance": collided_with == 0,
             "goal_80pct_collide_without": collided_without >= 0.8 * n,
             "goal_tracking_free_within_10pct": bool(ratios) and max(ratios) <= 1.10,

@@ -13,8 +13,9 @@ import numpy as np
 
 from safe_teleop.sim.twin import Twin
 
-# samples farther than this from every obstacle count as "away from obstacles" (m)
-FREE_SPACE_M = 0.10
+# samples farther than this from every named obstacle count as "away from obstacles" (m):
+# the controller's influence distance d_i (bridge.yaml), beyond which avoidance has no row
+FREE_SPACE_M = 0.15
 
 
 @dataclass
@@ -24,6 +25,7 @@ class Sample:
     t: float  # s
     clearance_m: float  # min over obstacles, m (< 0: penetration)
     nearest: str  # the obstacle of that clearance
+    named_clearance_m: float  # min over the named (avoided) obstacles, m
     tracking_error_m: Dict[str, float]  # per engaged arm, m
     positions: Dict[str, Tuple[float, float, float]]  # per arm, the frame's world position, m
     references: Dict[str, Tuple[float, float, float]]  # per arm, the reference position, m
@@ -34,6 +36,7 @@ class RunMetrics:
     """Accumulates samples and contact events over a replay."""
 
     obstacles: List[str]
+    named: List[str] = field(default_factory=list)  # the obstacles the speech names
     samples: List[Sample] = field(default_factory=list)
     contact_events: List[Dict[str, object]] = field(default_factory=list)
     solve_us: List[float] = field(default_factory=list)
@@ -64,7 +67,9 @@ class RunMetrics:
             if ref is not None:
                 refs[side] = tuple(float(v) for v in ref)
                 errors[side] = float(np.linalg.norm(pos - ref))
-        sample = Sample(t, clearance, nearest, errors, positions, refs)
+        named = [closest[n][0] for n in self.named if n in closest]
+        named_clearance = min(named) if named else clearance
+        sample = Sample(t, clearance, nearest, named_clearance, errors, positions, refs)
         self.samples.append(sample)
         return sample
 
@@ -72,7 +77,7 @@ class RunMetrics:
         """collided, contacts, min_clearance_m, tracking_rmse_m (+ away from obstacles), steps."""
         clearances = [s.clearance_m for s in self.samples]
         errors = [e for s in self.samples for e in s.tracking_error_m.values()]
-        free = [e for s in self.samples if s.clearance_m > FREE_SPACE_M
+        free = [e for s in self.samples if s.named_clearance_m >= FREE_SPACE_M
                 for e in s.tracking_error_m.values()]
         worst = int(np.argmin(clearances)) if clearances else -1
         out = {

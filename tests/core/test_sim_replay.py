@@ -1,0 +1,143 @@
+"""Lockstep replay with the C++ controller, the obstacle pipeline, the report, CLI and bench."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from safe_teleop.replay import ReplayParams, core_available, replay_scene, run_replay
+from safe_teleop.sim.generator import blockers
+from safe_teleop.sim.scene import SpeechEntry, load_scene
+
+SCENES_DIR = Path(__file__).resolve().parents[2] / "catkin_ws/src/safe_teleop/scenes"
+SCENE = SCENES_DIR / "pick_place_000.yaml"
+needs_core = pytest.mark.skipif(not core_available(), reason="safe_teleop_core is not built")
+KEYS = ("collided", "contacts", "min_clearance_m", "tracking_rmse_m", "steps", "solve_us_p50",
+        "solve_us_p99")
+
+
+def _cli(*args):
+    return subprocess.run([sys.executable, "-m", "safe_teleop.cli"] + list(args),
+                          capture_output=True, text=True, timeout=300)
+
+
+@pytest.fixture(scope="module")
+def runs():
+    if not core_available():
+        pytest.skip("safe_teleop_core is not built")
+    scene = load_scene(SCENE)
+    with_av = run_replay(scene, avoidance=True)
+    without = run_replay(scene, avoidance=False)
+    return scene, with_av, without
+
+
+@needs_core
+def test_avoidance_prevents_the_collision_the_operator_would_cause(runs):
+    scene, (with_av, _, _), (without, _, _) = runs
+    for result in (with_av, without):
+        assert result["controller"] == "core"
+        assert all(k in result for k in KEYS)
+        assert result["controller_status"].get("ok", 0) == result["steps"] - 1
+    assert without["collided"] and without["min_clearance_m"] < 0
+    assert any(e["object"] in blockers(scene) for e in without["contact_events"])
+    assert not with_av["collided"] and with_av["min_clearance_m"] > 0
+    assert with_av["solve_us_p50"] > 0 and with_av["solve_us_p99"] >= with_av["solve_us_p50"]
+    # far from the avoided obstacles the arm still tracks the operator (mm level)
+    assert with_av["tracking_rmse_free_m"] < 0.005
+
+
+@needs_core
+def test_pipeline_meshes_every_named_object(runs):
+    scene, (with_av, _, _), _ = runs
+    utterances = with_av["pipeline"]
+    assert [u["text"] for u in utterances] == [s.text for s in scene.speech]
+    meshed = [m["object"] for u in utterances for m in u["meshes"]]
+    assert sorted(meshed) == sorted(blockers(scene))
+    for u in utterances:
+        assert u["not_found"] == [] and u["parser"] == "lexicon"
+        for mesh in u["meshes"]:
+            obj = scene.object(mesh["object"])
+            assert mesh["points"] > 100 and not mesh["fallback"]
+            # the hull of what the camera sees is at most a few times the object's volume
+            true_volume = (np.prod(obj.size) if obj.shape == "box" else
+                           np.pi * obj.size[0] ** 2 * obj.size[1] if obj.shape == "cylinder"
+                           else 4.0 / 3.0 * np.pi * obj.size[0] ** 3)
+            assert 0.3 * true_volume < mesh["volume_m3"] < 4.0 * true_volume, mesh
+
+
+@needs_core
+def test_replay_is_deterministic(runs):
+    scene, _, (without, _, _) = runs
+    again, _, _ = run_replay(scene, avoidance=False)
+    for key in ("collided", "contacts", "min_clearance_m", "tracking_rmse_m", "steps"):
+        assert again[key] == without[key], key
+
+
+@needs_core
+def test_wav_speech_is_reported_as_skipped(tmp_path):
+    from safe_teleop.replay import make_adapter
+    from safe_teleop.sim.twin import Twin
+
+    scene = load_scene(SCENE)
+    with Twin(scene) as twin:
+        adapter = make_adapter("core", scene, twin, avoidance=True)
+        report = adapter.hear(SpeechEntry(t=0.1, wav=str(tmp_path / "x.wav")), twin)
+        assert "skipped" in report and report["obstacles"] == []
+        report = adapter.hear(SpeechEntry(t=0.2, text="avoid the unicorn"), twin)
+        assert report["obstacles"] == []
+
+
+def test_replay_cli_and_bad_input(tmp_path):
+    result = _cli("replay", str(SCENE), "--no-avoidance", "--controller", "ik_baseline",
+                  "--json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert all(k in data for k in KEYS) and data["collided"] is True
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("robot: {base: [0, 0]}\n")
+    result = _cli("replay", str(bad), "--json")
+    assert result.returncode == 2 and "robot.base" in result.stderr and result.stdout == ""
+    result = _cli("replay", str(tmp_path / "missing.yaml"), "--json")
+    assert result.returncode == 2 and "not found" in result.stderr
+
+
+def test_generate_scene_cli(tmp_path):
+    out = tmp_path / "s.yaml"
+    result = _cli("generate-scene", "--seed", "21", "--out", str(out), "--no-name-hits",
+                  "--json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    scene = load_scene(out)
+    assert data["scene"] == scene.name and scene.operator.duration() > 5
+    assert _cli("generate-scene", "--seed", "-3", "--out", str(out), "--json").returncode == 2
+
+
+@needs_core
+def test_report_has_plots_and_renders(tmp_path):
+    scene = load_scene(SCENE)
+    result = replay_scene(scene, avoidance=True, report_dir=tmp_path / "report",
+                          params=ReplayParams(record_every=2))
+    folder = Path(result["report"]).parent
+    for name in ("index.html", "clearance.svg", "paths.svg", "scene.png", "head_camera.png",
+                 "results.json"):
+        assert (folder / name).is_file() and (folder / name).stat().st_size > 200, name
+    assert (folder / "scene.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    svg = (folder / "clearance.svg").read_text()
+    assert "with avoidance" in svg and "without avoidance" in svg and "<polyline" in svg
+    both = json.loads((folder / "results.json").read_text())
+    assert both["without avoidance"]["collided"] and not both["with avoidance"]["collided"]
+
+
+@needs_core
+def test_bench_pilot_fields():
+    result = _cli("bench", "pilot", "--pilot-limit", "1", "--json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    row = data["scenes"][0]
+    for key in ("name", "collided_with_avoidance", "collided_without_avoidance",
+                "min_clearance_m", "tracking_rmse_m"):
+        assert key in row
+    assert row["collided_without_avoidance"] and not row["collided_with_avoidance"]
