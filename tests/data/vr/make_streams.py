@@ -20,6 +20,8 @@ STREAMS = {
     "tracking_loss.csv": ScriptedParams(scenario="tracking_loss", duration_s=20.0),
     "clutch_cycles.csv": ScriptedParams(scenario="clutch_cycles", duration_s=14.0),
     "sweep_8s.csv": ScriptedParams(scenario="sweep", duration_s=8.0, period_s=3.0),
+    "tracking_loss_8s.csv": ScriptedParams(scenario="tracking_loss", duration_s=8.0,
+                                           period_s=3.0),
 }
 
 
