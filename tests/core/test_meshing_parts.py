@@ -1,0 +1,232 @@
+"""The meshing building blocks: hull, fallback box, voxel grid, registry, message helpers,
+the ``safe-teleop mesh`` command and ``bench mesh``."""
+
+import json
+import threading
+
+import numpy as np
+import pytest
+
+from safe_teleop.cli import main as cli_main
+from safe_teleop.errors import BadInput
+from safe_teleop.meshing import MeshResult, hull, synthetic
+from safe_teleop.meshing.fallback import oriented_box
+from safe_teleop.meshing.registry import Registry
+from safe_teleop.meshing.result import mesh_volume
+from safe_teleop.meshing.voxels import VoxelGrid
+
+
+def _cube(n=2000, seed=0):
+    return np.random.default_rng(seed).uniform(-0.1, 0.1, (n, 3))
+
+
+def test_hull_is_outward_and_contains_its_points():
+    p = _cube()
+    V, T = hull.convex_hull(p)
+    assert mesh_volume(V, T) > 0  # outward triangles give a positive volume
+    assert hull.contains(V, p, tol_m=1e-12).all()
+    assert not hull.contains(V, np.array([[0.2, 0.0, 0.0]])).any()
+
+
+def test_hull_of_coplanar_points_raises():
+    with pytest.raises(hull.HullError):
+        hull.convex_hull(np.c_[np.random.rand(50, 2), np.zeros(50)])
+    with pytest.raises(hull.HullError):
+        hull.convex_hull(np.zeros((3, 3)))
+
+
+def test_vertex_candidates_give_the_same_hull():
+    cloud = synthetic.render("cylinder", n_points=30000, seed=1)
+    p = cloud.points_camera
+    keep = hull.vertex_candidates(p)
+    assert keep.mean() < 0.5
+    V_all, _ = hull.convex_hull(p)
+    V_few, _ = hull.convex_hull(p[keep])
+    np.testing.assert_allclose(np.sort(V_all, axis=0), np.sort(V_few, axis=0))
+
+
+def test_offset_and_scale_grow_the_hull():
+    p = _cube()
+    V, T = hull.convex_hull(p)
+    V2, T2 = hull.offset_outward(V, 0.01)
+    assert mesh_volume(V2, T2) > mesh_volume(V, T)
+    assert hull.contains(V2, p).all()
+    # facet centres pushed out by just under the margin stay inside, just over do not
+    eq = hull.hull_equations(V)
+    centres = V[T].mean(axis=1)
+    normals = np.cross(V[T[:, 1]] - V[T[:, 0]], V[T[:, 2]] - V[T[:, 0]])
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    assert hull.contains(V2, centres + 0.0099 * normals, tol_m=1e-9).all()
+    assert not hull.contains(V2, centres + 0.0101 * normals, tol_m=1e-9).any()
+    assert len(eq) > 0
+    V3 = hull.scale_about(V, V.mean(axis=0), 1.05)
+    assert hull.contains(V3, V).all()
+
+
+def test_limit_triangles_contains_and_fits_the_budget():
+    p = np.random.default_rng(3).normal(size=(5000, 3))
+    p /= np.linalg.norm(p, axis=1, keepdims=True)  # on a sphere: thousands of facets
+    V, T = hull.convex_hull(p)
+    assert len(T) > 5000
+    V2, T2 = hull.limit_triangles(V, T, 5000)
+    assert len(T2) <= 5000
+    assert hull.contains(V2, p, tol_m=1e-9).all()
+
+
+@pytest.mark.parametrize("points", [np.zeros((1, 3)), np.tile([1.0, 2.0, 3.0], (5, 1)),
+                                    np.c_[np.linspace(0, 1, 20), np.zeros(20), np.zeros(20)],
+                                    _cube(500)])
+def test_fallback_box_contains_and_is_finite(points):
+    V, T = oriented_box(points, 0.01, 0.04)
+    assert V.shape == (8, 3) and T.shape == (12, 3) and np.isfinite(V).all()
+    assert mesh_volume(V, T) >= 0.04 ** 3 * 0.999
+    assert hull.contains(V, points, tol_m=1e-9).all()
+
+
+def test_upright_box_is_tight_for_a_rotated_box():
+    import trimesh
+
+    box = trimesh.creation.box(extents=(0.3, 0.1, 0.2))
+    box.apply_transform(trimesh.transformations.rotation_matrix(0.6, (0, 0, 1)))
+    V, T = oriented_box(np.asarray(box.vertices), 0.0, 0.0)
+    assert mesh_volume(V, T) == pytest.approx(0.3 * 0.1 * 0.2, rel=1e-6)
+
+
+def test_voxel_grid_counts_and_neighbours():
+    p = np.array([[0.001, 0.001, 0.001], [0.002, 0.002, 0.002], [0.015, 0.001, 0.001],
+                  [0.5, 0.5, 0.5]])
+    g = VoxelGrid(p, 0.01)
+    assert len(g) == 3 and sorted(g.counts.tolist()) == [1, 1, 2]
+    n = g.neighbour_counts()
+    assert sorted(n.tolist()) == [0, 1, 1]
+    np.testing.assert_allclose(g.centroids[g.inverse[0]], [0.0015, 0.0015, 0.0015])
+    lone = g.inverse[3]
+    assert g.dilate(np.arange(3) == lone).sum() == 1
+
+
+def test_voxel_grid_sparse_path_matches_dense():
+    rng = np.random.default_rng(0)
+    p = np.vstack([rng.uniform(0, 0.05, (500, 3)), [[30.0, 30.0, 30.0]]])  # huge extent
+    g = VoxelGrid(p, 0.005)
+    assert g._lut is None
+    ref = VoxelGrid(p[:-1], 0.005)
+    assert ref._lut is not None
+    assert sorted(g.neighbour_counts()[g.inverse[:-1]].tolist()) == \
+        sorted(ref.neighbour_counts()[ref.inverse].tolist())
+
+
+def test_registry_is_thread_safe_and_keeps_marker_ids():
+    reg = Registry()
+    V, T = oriented_box(_cube(10), 0.0, 0.0)
+    mesh = MeshResult(V, T, {})
+
+    def writer(k):
+        for i in range(200):
+            reg.put("obj%d" % (i % 5), mesh)
+            reg.snapshot()
+    threads = [threading.Thread(target=writer, args=(k,)) for k in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert reg.ids() == ["obj%d" % i for i in range(5)]
+    marker = reg.get("obj3").marker_id
+    assert reg.remove("obj3").object_id == "obj3" and reg.remove("obj3") is None
+    assert reg.put("obj3", mesh).marker_id == marker
+    with pytest.raises(ValueError):
+        reg.put("", mesh)
+
+
+def test_pointcloud2_and_collision_object_round_trip():
+    from moveit_msgs.msg import CollisionObject
+    from sensor_msgs.msg import PointCloud2, PointField
+
+    from safe_teleop.nodes import mesher_node as node
+
+    pts = np.random.default_rng(0).normal(size=(100, 3))
+    pts[5] = np.nan
+    msg = node.xyz_to_pointcloud2(pts, "cam")
+    back = node.pointcloud2_to_xyz(msg)
+    np.testing.assert_allclose(back, pts.astype(np.float32), equal_nan=True)
+    # a padded layout (x y z + rgb, 16 bytes) in float64 is read too
+    rec = np.zeros(3, dtype=[("x", "<f8"), ("y", "<f8"), ("z", "<f8"), ("rgb", "<f4"),
+                             ("pad", "<f4")])
+    rec["x"], rec["y"], rec["z"] = [1, 2, 3], [4, 5, 6], [7, 8, 9]
+    padded = PointCloud2(height=1, width=3, point_step=32, row_step=96, is_bigendian=False,
+                         data=rec.tobytes(), fields=[
+                             PointField(name=c, offset=8 * i, datatype=PointField.FLOAT64,
+                                        count=1) for i, c in enumerate("xyz")])
+    np.testing.assert_allclose(node.pointcloud2_to_xyz(padded), [[1, 4, 7], [2, 5, 8], [3, 6, 9]])
+    with pytest.raises(BadInput, match="x, y, z"):
+        node.pointcloud2_to_xyz(PointCloud2(height=1, width=1, point_step=4, data=b"\0" * 4))
+    short = node.xyz_to_pointcloud2(pts, "cam")
+    short.data = short.data[:100]
+    with pytest.raises(BadInput, match="too few"):
+        node.pointcloud2_to_xyz(short)
+
+    V, T = oriented_box(_cube(50), 0.0, 0.0)
+    co = node.mesh_to_collision_object("ketchup", MeshResult(V, T, {}), "world")
+    assert co.operation == CollisionObject.ADD and co.id == "ketchup"
+    assert co.header.frame_id == "world" and len(co.meshes[0].triangles) == 12
+    mesh = node.collision_object_to_mesh(co)
+    np.testing.assert_allclose(mesh.vertices_world, V)
+    np.testing.assert_array_equal(mesh.triangles, T)
+    rm = node.remove_collision_object("ketchup", "world")
+    assert rm.operation == CollisionObject.REMOVE and rm.id == "ketchup"
+
+
+def test_markers_for_an_entry():
+    from visualization_msgs.msg import Marker
+
+    from safe_teleop.nodes import mesher_node as node
+
+    reg = Registry()
+    V, T = oriented_box(_cube(50), 0.0, 0.0)
+    entry = reg.put("mug", MeshResult(V, T, {}))
+    hull_marker, text = node.markers_for(entry, "world")
+    assert hull_marker.type == Marker.TRIANGLE_LIST and len(hull_marker.points) == 36
+    assert text.type == Marker.TEXT_VIEW_FACING and text.text == "mug"
+    assert {m.action for m in node.delete_markers(entry, "world")} == {Marker.DELETE}
+
+
+def test_mesh_command(tmp_path, capsys):
+    cloud = synthetic.render("box", seed=2)
+    T = cloud.T_world_camera
+    path = tmp_path / "box.npy"
+    np.save(path, cloud.points_camera @ T[:3, :3].T + T[:3, 3])
+    out = tmp_path / "box.stl"
+    assert cli_main(["mesh", str(path), "--out", str(out), "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["convex"] and result["watertight"] and result["triangles"] <= 5000
+    assert result["volume"] > 0 and "filters" in result["stages"] and out.stat().st_size > 0
+    # the same cloud in the camera frame with its pose
+    cam = tmp_path / "cam.npy"
+    np.save(cam, cloud.points_camera)
+    from scipy.spatial.transform import Rotation
+
+    pose = list(T[:3, 3]) + list(Rotation.from_matrix(T[:3, :3]).as_quat())
+    assert cli_main(["mesh", str(cam), "--camera-pose"] + [str(v) for v in pose]
+                    + ["--json"]) == 0
+    posed = json.loads(capsys.readouterr().out)
+    assert posed["volume"] == pytest.approx(result["volume"], rel=1e-6)
+
+
+def test_mesh_command_bad_input(tmp_path, capsys):
+    assert cli_main(["mesh", str(tmp_path / "missing.npy"), "--json"]) == 2
+    assert "no such file" in capsys.readouterr().err
+    nan = tmp_path / "nan.npy"
+    np.save(nan, np.full((50, 3), np.nan))
+    assert cli_main(["mesh", str(nan), "--json"]) == 2
+    assert "NaN" in capsys.readouterr().err
+    txt = tmp_path / "cloud.txt"
+    txt.write_text("1 2 3\n")
+    assert cli_main(["mesh", str(txt), "--json"]) == 2
+
+
+def test_bench_mesh_small(capsys):
+    assert cli_main(["bench", "mesh", "--sizes", "3000", "--repeats", "2", "--paper-repeats",
+                     "1", "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    row = result["sizes"]["3000"]
+    assert row["fast"]["containment"] >= 0.99 and row["fast"]["count"] == 2
+    assert row["paper"]["count"] == 1 and row["speedup_p50"] > 1.0
