@@ -1,13 +1,21 @@
 <!-- The pybullet twin of the TIAGo++ on one scene: sim_node (joint states, world -> base_footprint,
-     head camera, segmentation, contacts) + robot_description + robot_state_publisher (robot /tf). -->
+     head camera, segmentation, contacts) + robot_description + robot_state_publisher (robot /tf).
+     replay_operator:=true also plays the scene's operator (references, grippers, speech).
+       roslaunch safe_teleop sim.launch scene:=/path/to/scene.yaml replay_operator:=true -->
 <launch>
   <arg name="scene" default="$(find safe_teleop)/scenes/pick_place_000.yaml"/>
   <arg name="config" default="$(find safe_teleop)/config/sim.yaml"/>
   <arg name="camera_rate_hz" default="8.0"/>
+  <arg name="replay_operator" default="false"/>
+  <arg name="replay_delay_s" default="3.0"/>
+  <arg name="speech_mode" default="transcript"/>
   <include file="$(find safe_teleop)/launch/description.launch"/>
   <node pkg="safe_teleop" type="sim_node" name="sim_node" output="screen" required="true">
     <param name="scene" value="$(arg scene)"/>
     <param name="config" value="$(arg config)"/>
     <param name="camera_rate_hz" value="$(arg camera_rate_hz)"/>
+    <param name="replay_operator" value="$(arg replay_operator)"/>
+    <param name="replay_delay_s" value="$(arg replay_delay_s)"/>
+    <param name="speech_mode" value="$(arg speech_mode)"/>
   </node>
 </launch>

@@ -14,8 +14,19 @@ Publishes:
   /xtion/depth_registered/image_raw (32FC1, m), /sim/segmentation (32SC1 pybullet body ids),
   /sim/objects (std_msgs/String JSON, latched: body id -> name, description, shape, colour),
   /sim/contacts (std_msgs/String JSON: robot-object contacts and the clearance, m).
+With ~replay_operator true, sim_node also plays the scene's operator block (a replayed
+operator, e.g. for the demo), starting ~replay_delay_s after start-up:
+  /safe_teleop/{left,right}/reference (safe_teleop_msgs/CartesianReference, world frame, at
+  operator.rate_hz), /safe_teleop/{left,right}/gripper (std_msgs/Bool) and the scene's speech:
+  ~speech_mode "transcript" publishes the text on /safe_teleop/transcript (std_msgs/String);
+  "audio" speaks it with espeak-ng (or plays the entry's wav) as push-to-talk audio for
+  speech_node: /safe_teleop/ptt (std_msgs/Bool) around /safe_teleop/audio
+  (std_msgs/Int16MultiArray, 16 kHz mono); "none" stays silent. /sim/operator (std_msgs/String
+  JSON) says "started" and "done".
 Private parameters: ~scene (scene YAML, required), ~config (sim.yaml; default the package's),
-~camera_rate_hz, ~rate_hz, ~camera_width, ~camera_height (override sim.yaml).
+~camera_rate_hz, ~rate_hz, ~camera_width, ~camera_height (override sim.yaml),
+~replay_operator (false), ~replay_delay_s (3.0), ~speech_mode (transcript), ~set_objects_param
+(true: /safe_teleop/objects = the scene's objects as {name, description}, for command_node).
 Bad input (NaN, unknown joints, malformed trajectories) is logged and dropped; the twin keeps
 its last valid state.
 """
@@ -143,6 +154,15 @@ class SimNode:
                              callback_args=side, queue_size=5)
         self.Bool, self.String = Bool, String
         self.JointState, self.CameraInfo = JointState, CameraInfo
+        if rospy.get_param("~set_objects_param", True):
+            rospy.set_param("/safe_teleop/objects", [
+                {"name": o.name, "description": o.description} for o in self.scene.objects])
+        self.replay_operator = bool(rospy.get_param("~replay_operator", False))
+        self.replay_delay_s = float(rospy.get_param("~replay_delay_s", 3.0))
+        self.speech_mode = str(rospy.get_param("~speech_mode", "transcript"))
+        if self.speech_mode not in ("transcript", "audio", "none"):
+            raise BadInput("~speech_mode must be transcript, audio or none, got %r"
+                           % self.speech_mode)
 
     # ---------------------------------------------------------------------------- inputs
     def _reject(self, what: str, exc: Exception) -> None:
@@ -245,6 +265,8 @@ class SimNode:
         rate = rospy.Rate(rate_hz)
         camera = threading.Thread(target=self._camera_loop, name="sim_camera", daemon=True)
         camera.start()
+        if self.replay_operator:
+            threading.Thread(target=self._operator_loop, name="sim_operator", daemon=True).start()
         contacts_every = max(1, int(round(rate_hz / self.config.node.contacts_rate_hz)))
         k = 0
         rospy.loginfo("sim_node: scene %s, %d objects, %.0f Hz, camera %.1f Hz"
@@ -284,6 +306,100 @@ class SimNode:
                 rate.sleep()
             except rospy.ROSInterruptException:
                 break
+
+
+    # ------------------------------------------------------------------- replayed operator
+    def _speak(self, entry: Any, publishers: Dict[str, Any]) -> None:
+        """Say one speech entry the configured way (errors are logged, never raised)."""
+        rospy = self.rospy
+        try:
+            if self.speech_mode == "transcript":
+                if entry.text is None:
+                    raise BadInput("speech entry at t=%.2f is a wav: use ~speech_mode audio"
+                                   % entry.t)
+                publishers["transcript"].publish(self.String(data=entry.text))
+            elif self.speech_mode == "audio":
+                from std_msgs.msg import Int16MultiArray
+
+                from safe_teleop.speech import audio as audio_utils
+                from safe_teleop.speech import espeak
+
+                sound = (espeak.synthesize(entry.text) if entry.text is not None
+                         else audio_utils.load_wav(entry.wav))
+                pcm = audio_utils.to_pcm16(audio_utils.resample(sound.samples, sound.rate_hz))
+                publishers["ptt"].publish(self.Bool(data=True))
+                rospy.sleep(0.1)
+                chunk = 1600  # 0.1 s at 16 kHz
+                for k in range(0, pcm.size, chunk):
+                    publishers["audio"].publish(Int16MultiArray(
+                        data=[int(v) for v in pcm[k:k + chunk]]))
+                    rospy.sleep(0.02)
+                rospy.sleep(0.1)
+                publishers["ptt"].publish(self.Bool(data=False))
+            rospy.loginfo("sim_node: operator says %r" % (entry.text or entry.wav))
+        except (BadInput, OSError) as exc:
+            rospy.logerr("sim_node: could not say speech entry: %s" % exc)
+
+    def _operator_loop(self) -> None:
+        """Publish the scene's operator references, grippers and speech in (ROS) time."""
+        from std_msgs.msg import Int16MultiArray
+
+        from safe_teleop.sim.scene import reference_at
+        from safe_teleop_msgs.msg import CartesianReference
+
+        rospy = self.rospy
+        pubs = {side: rospy.Publisher("/safe_teleop/%s/reference" % side, CartesianReference,
+                                      queue_size=10) for side in ("left", "right")}
+        grippers = {side: rospy.Publisher("/safe_teleop/%s/gripper" % side, self.Bool,
+                                          queue_size=2, latch=True) for side in ("left", "right")}
+        speech_pubs = {"transcript": rospy.Publisher("/safe_teleop/transcript", self.String,
+                                                     queue_size=5),
+                       "ptt": rospy.Publisher("/safe_teleop/ptt", self.Bool, queue_size=5),
+                       "audio": rospy.Publisher("/safe_teleop/audio", Int16MultiArray,
+                                                queue_size=50)}
+        status = rospy.Publisher("/sim/operator", self.String, queue_size=2, latch=True)
+        rospy.sleep(self.replay_delay_s)
+        op = self.scene.operator
+        speech = list(self.scene.speech)
+        start = rospy.get_time()
+        end = op.duration()
+        status.publish(self.String(data=json.dumps({"state": "started", "scene": self.scene.name,
+                                                    "duration_s": end})))
+        last_gripper: Dict[str, Any] = {"left": None, "right": None}
+        rate = rospy.Rate(op.rate_hz)
+        while not rospy.is_shutdown():
+            t = rospy.get_time() - start
+            while speech and speech[0].t <= t:
+                entry = speech.pop(0)
+                threading.Thread(target=self._speak, args=(entry, speech_pubs),
+                                 daemon=True).start()
+            for side in ("left", "right"):
+                ref = reference_at(op.track(side), t)
+                if ref is None:
+                    continue
+                msg = CartesianReference()
+                msg.header.stamp = rospy.Time.now()
+                msg.header.frame_id = "world"
+                msg.arm = side
+                (msg.pose.position.x, msg.pose.position.y,
+                 msg.pose.position.z) = (float(v) for v in ref.position)
+                (msg.pose.orientation.x, msg.pose.orientation.y, msg.pose.orientation.z,
+                 msg.pose.orientation.w) = (float(v) for v in ref.quaternion)
+                (msg.feedforward.linear.x, msg.feedforward.linear.y,
+                 msg.feedforward.linear.z) = (float(v) for v in ref.linear_velocity)
+                msg.engaged = bool(ref.engaged)
+                pubs[side].publish(msg)
+                if ref.gripper != last_gripper[side]:
+                    grippers[side].publish(self.Bool(data=ref.gripper == "closed"))
+                    last_gripper[side] = ref.gripper
+            if t > end:
+                break
+            try:
+                rate.sleep()
+            except rospy.ROSInterruptException:
+                return
+        status.publish(self.String(data=json.dumps({"state": "done", "scene": self.scene.name,
+                                                    "duration_s": end})))
 
 
 def main() -> None:

@@ -220,8 +220,8 @@ def overview_image(twin: Any, width: int = 480, height: int = 360) -> np.ndarray
     """An RGB render of the whole scene from above and in front of the robot."""
     p = twin.p
     x, y, _ = twin.base
-    view = p.computeViewMatrixFromYawPitchRoll(cameraTargetPosition=[x + 0.6, y, 0.8],
-                                               distance=1.6, yaw=-120, pitch=-40, roll=0,
+    view = p.computeViewMatrixFromYawPitchRoll(cameraTargetPosition=[x + 0.45, y, 0.8],
+                                               distance=1.8, yaw=60, pitch=-35, roll=0,
                                                upAxisIndex=2)
     proj = p.computeProjectionMatrixFOV(fov=50, aspect=width / float(height), nearVal=0.05,
                                         farVal=6.0)
