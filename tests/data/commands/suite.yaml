@@ -192,3 +192,22 @@ cases:
   - {text: "evita anche il trapano", enable: [drill], disable: [], tags: [it]}
   - {text: "تجنب كل شيء", enable: [ketchup, mustard, yellow box, gray box, drill, mug, banana], disable: [], tags: [ar, all]}
   - {text: "ya no evites el ketchup", active: [ketchup], enable: [], disable: [ketchup], tags: [es, negation]}
+  # --- written after a second look, then handled ---
+  - {text: "avoid the mustard jar", enable: [mustard], disable: [], tags: [en, synonym]}
+  - {text: "please be careful around the drill", enable: [drill], disable: [], tags: [en]}
+  - {text: "watch the banana", enable: [banana], disable: [], tags: [en]}
+  - {text: "the ketchup too", active: [mustard], enable: [ketchup], disable: [], tags: [en]}
+  - {text: "avoid that yellow thing", enable: [yellow box], disable: [], tags: [en]}
+  - {text: "stop avoiding all the boxes", active: [yellow box, gray box, mug], enable: [], disable: [yellow box, gray box], tags: [en, stop, category, all]}
+  - {text: "you can forget about the mustard", active: [mustard], enable: [], disable: [mustard], tags: [en]}
+  - {text: "i no longer need to avoid the ketchup", active: [ketchup], enable: [], disable: [ketchup], tags: [en, negation]}
+  - {text: "avoid the ketchup, not the mustard", active: [mustard], enable: [ketchup], disable: [mustard], tags: [en, negation]}
+  - {text: "Avoid the yellow box. Remove the gray box.", active: [gray box], enable: [yellow box], disable: [gray box], tags: [en, compound]}
+  - {text: "evita también la caja gris", enable: [gray box], disable: [], tags: [es]}
+  - {text: "enlève toutes les boîtes", active: [yellow box, gray box], enable: [], disable: [yellow box, gray box], tags: [fr, all, category]}
+  - {text: "rimuovi entrambe le salse", active: [ketchup, mustard], enable: [], disable: [ketchup, mustard], tags: [it, category]}
+  - {text: "أزل الكاتشب والخردل", active: [ketchup, mustard], enable: [], disable: [ketchup, mustard], tags: [ar, compound]}
+  - {text: "avoid nothing", active: [mug], enable: [], disable: [], tags: [edge]}
+  - {text: "cancel that", active: [mug], enable: [], disable: [mug], tags: [en, dialogue]}
+  - {text: "evita el plátano y la taza azul", enable: [banana, mug], disable: [], tags: [es, compound]}
+  - {text: "avoid the ketchup box", enable: [ketchup box], disable: [], tags: [en, new]}

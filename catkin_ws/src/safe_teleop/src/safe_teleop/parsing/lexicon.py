@@ -61,6 +61,7 @@ DETERMINERS = {fold(w) for w in L.DETERMINERS}
 NEG_AFTER_ALONE = {fold(w) for w in L.NEGATION_AFTER_ALONE}
 MODIFIERS = set(L.MODIFIERS)
 COLORS = set(L.COLORS)
+CONTAINERS = set(L.CONTAINERS)
 
 
 @dataclass
@@ -362,11 +363,30 @@ def resolve(np: List[Item], intent: str, ctx: Context) -> List[str]:
         split = _split_match(words, intent, ctx)
         if split:
             return split
+        candidates = _match_with_container(words, ctx)
     if not candidates:
         start = np.index(content[0])
         end = np.index(content[-1])
         return [" ".join(i.spoken for i in np[start:end + 1])]
     return _choose(candidates, plural, intent, ctx)
+
+
+def _match_with_container(words: List[str], ctx: Context) -> List[Tuple[float, int]]:
+    """"the mustard jar": a full object name plus container words that name no other object."""
+    others = set()
+    for prof in ctx.profiles:
+        others |= prof.strong
+    out = []
+    for idx, prof in enumerate(ctx.profiles):
+        n = len(prof.name_words)
+        for start in range(len(words) - n + 1):
+            if words[start:start + n] != prof.name_words:
+                continue
+            rest = words[:start] + words[start + n:]
+            if rest and all(w in CONTAINERS and (w not in others or w in prof.strong)
+                            and w not in COLORS for w in rest):
+                out.append((3.0 * n, idx))
+    return out
 
 
 def _match_glued(glued: str, ctx: Context) -> List[Tuple[float, int]]:

@@ -14,7 +14,9 @@ VERBS: Dict[str, Dict[str, List[str]]] = {
         "en": ["avoid", "avoiding", "avoids", "a void", "add", "include", "watch out for",
                "look out for", "be careful with", "careful with", "careful of", "mind",
                "keep away from", "stay away from", "keep clear of", "steer clear of", "dodge",
-               "track", "start avoiding", "also avoid", "don't touch", "do not touch"],
+               "track", "start avoiding", "also avoid", "don't touch", "do not touch", "watch",
+               "watch out", "look out", "careful around", "be careful around", "go around",
+               "stay clear of", "keep off", "don't hit", "do not hit", "don't bump into"],
         "es": ["evita", "evitar", "evite", "evites", "evitad", "esquiva", "esquivar", "añade",
                "añadir", "agrega", "agregar", "incluye", "ten cuidado con", "cuidado con",
                "aléjate de", "no toques"],
@@ -97,7 +99,13 @@ FUNCTION_WORDS = ["the", "a", "an", "of", "to", "with", "from", "for", "please",
 GENERIC = ["thing", "things", "object", "objects", "item", "items", "stuff", "one", "ones",
            "obstacle", "obstacles", "of them", "cosa", "cosas", "objeto", "objetos", "chose",
            "choses", "objet", "objets", "truc", "trucs", "oggetto", "oggetti", "cose",
-           "شيء", "أشياء", "اشياء", "الأشياء", "الاشياء", "جسم", "أجسام"]
+           "شيء", "أشياء", "اشياء", "الأشياء", "الاشياء", "جسم", "أجسام",
+           # "avoid nothing" names nothing
+           "nothing", "none", "nada", "ninguno", "rien", "aucun", "niente", "nessuno",
+           "لا شيء"]
+#: Container words that may follow a name without changing what it names ("mustard jar").
+CONTAINERS = ["jar", "pot", "tube", "bottle", "can", "tin", "pack", "package", "packet",
+              "container", "box", "carton", "bag", "cup", "glass", "bowl"]
 
 #: Foreign object words (and plural forms) glossed into English.
 GLOSSARY: Dict[str, str] = {
