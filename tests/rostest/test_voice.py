@@ -77,9 +77,10 @@ class VoiceTest(unittest.TestCase):
         self.assertEqual(list(cmd.disable), [])
         self.assertEqual(cmd.backend, "lexicon")      # the LLM endpoint is unreachable
         self.assertEqual(json.loads(cmd.raw), {"enable": list(cmd.enable), "disable": []})
-        self.assertIn("ketchup", cmd.transcript)
-        rospy.loginfo("release -> ObstacleCommand %.0f ms (incl. 0.5 s LLM timeout)",
-                      (when - released) * 1000.0)
+        self.assertIn("yellow box", cmd.transcript)      # ketchup may come out as "catsup"
+        rospy.loginfo("release -> ObstacleCommand %.0f ms (LLM endpoint refused, lexicon "
+                      "answered)", (when - released) * 1000.0)
+        self.assertLess(when - released, 3.0)        # loose: CI machines are shared
 
     def test_2_dialogue_state_remove_it(self):
         before = len(self.commands.items)

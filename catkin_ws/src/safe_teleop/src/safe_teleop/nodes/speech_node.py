@@ -117,8 +117,10 @@ class SpeechNode:
         latency = time.monotonic() - utt.released_at
         rospy.loginfo("speech_node: %r (%s, %.0f ms after release)", result.text,
                       result.language or "?", latency * 1000.0)
-        self.pub.publish(String(data=result.text))
-        self._status("transcript", text=result.text, language=result.language,
+        if result.text:
+            self.pub.publish(String(data=result.text))
+        self._status("transcript" if result.text else "nothing_recognised", text=result.text,
+                     language=result.language,
                      backend=result.backend, seconds=result.seconds,
                      release_to_transcript_s=latency)
 
