@@ -107,3 +107,15 @@ def test_benchmark_stages_run():
     assert speech["latency"]["p50_ms"] > 0 and speech["commands_correct"] >= 0.8
     parse = stage_parse.run(args)
     assert parse["cases"] >= 100 and parse["meets_goal"]
+
+
+def test_microphone_without_portaudio_is_a_clear_error():
+    from safe_teleop.speech import microphone
+
+    try:
+        import sounddevice  # noqa: F401
+        pytest.skip("PortAudio is installed here; the error path cannot be reached")
+    except OSError:
+        pass
+    with pytest.raises(BadInput, match="libportaudio2"):
+        microphone.open_input(16000, lambda x: None)

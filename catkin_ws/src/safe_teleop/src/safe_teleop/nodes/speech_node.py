@@ -16,7 +16,7 @@ import rospy
 from std_msgs.msg import Bool, Int16MultiArray, String
 
 from safe_teleop.errors import BadInput
-from safe_teleop.speech import make_recognizer
+from safe_teleop.speech import make_recognizer, microphone
 from safe_teleop.speech.session import PushToTalk, Transcriber, Utterance
 from safe_teleop.speech.types import Transcript
 
@@ -55,7 +55,8 @@ class SpeechNode:
                                        vocabulary=self._vocabulary, language=language)
         self.stream = None
         if self.source == "microphone":
-            self.stream = self._open_microphone(rate, rospy.get_param("~device", "") or None)
+            self.stream = microphone.open_input(rate, self._add,
+                                                rospy.get_param("~device", "") or None)
         elif self.source != "topic":
             raise BadInput("~source must be 'topic' or 'microphone', got %r" % self.source)
         else:
@@ -66,23 +67,6 @@ class SpeechNode:
 
     def _vocabulary(self) -> List[str]:
         return object_names(rospy.get_param("~vocabulary", []))
-
-    def _open_microphone(self, rate: int, device: Any) -> Any:
-        try:
-            import sounddevice
-        except (ImportError, OSError) as exc:
-            raise BadInput("~source microphone needs sounddevice and PortAudio "
-                           "(pip install sounddevice; apt-get install libportaudio2): %s"
-                           % exc) from None
-
-        def callback(indata: np.ndarray, frames: int, when: Any, status: Any) -> None:
-            self._add(indata[:, 0].astype(np.float32) / 32768.0)
-
-        stream = sounddevice.InputStream(samplerate=rate, channels=1, dtype="int16",
-                                         blocksize=int(rate * 0.05), device=device,
-                                         callback=callback)
-        stream.start()
-        return stream
 
     def _status(self, event: str, **fields: Any) -> None:
         fields["event"] = event
