@@ -3,8 +3,10 @@
 Clouds come from the virtual depth camera (``safe_teleop.meshing.synthetic``): one object on
 a table, single view, with sensor noise, flying pixels and a leaked band of table, at
 20k / 100k / 300k object points. For each size and pipeline: p50/p90 time (ms), containment
-(fraction of the true visible surface points inside the hull) and volume ratio (hull volume /
-true object's convex hull volume). The goal of issue 4: fast p50 <= 30 ms at 100k points,
+(fraction of the true visible surface points inside the hull), volume ratio (hull volume /
+true object's convex hull volume) and the process CPU time (cpu_p50_ms: on a shared machine
+the wall time includes waiting for a core; machine.loadavg_1min says how busy it was). The
+goal of issue 4: fast p50 <= 30 ms at 100k points,
 >= 20x faster than the paper pipeline, with equal containment.
 """
 
@@ -35,13 +37,16 @@ def _measure(cloud, pipeline: str, repeats: int) -> Dict[str, Any]:
     from safe_teleop.meshing import hull, mesh_object
 
     times_ms: List[float] = []
+    cpu_ms: List[float] = []
     result = None
     for _ in range(repeats):
         t0 = time.perf_counter()
         result = mesh_object(cloud.points_camera, cloud.T_world_camera, pipeline=pipeline)
         times_ms.append((time.perf_counter() - t0) * 1e3)
+        cpu_ms.append(result.stats["cpu_seconds"] * 1e3)
     assert result is not None
     out = percentiles(times_ms, "ms")
+    out["cpu_p50_ms"] = percentiles(cpu_ms, "ms")["p50_ms"]
     out["containment"] = float(hull.contains(result.vertices_world,
                                              cloud.true_points_world).mean())
     out["volume_ratio"] = float(result.volume_m3 / cloud.true_hull_volume_m3)

@@ -12,6 +12,7 @@ from safe_teleop.meshing.obstacle import box_fallback
 from safe_teleop.meshing.params import PIPELINES, MesherParams
 from safe_teleop.meshing.result import MeshResult, mesh_volume
 from safe_teleop.meshing.validation import check_transform, finite_points, to_world
+from safe_teleop.meshing.voxels import column_bounds
 
 DEFAULT_PIPELINE = "fast"
 
@@ -24,6 +25,7 @@ def mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
     points_camera: (N, 3) points in the camera frame (m); NaN/inf rows are dropped.
     T_world_camera: (4, 4) rigid transform taking camera-frame points to the world frame.
     params: MesherParams (defaults: the paper's values + the leakage filters).
+    stats["seconds"] is wall time, stats["cpu_seconds"] the process CPU time (all threads).
     pipeline: "fast" (filters + exact hull) or "paper" (filters + Poisson pipeline).
 
     Returns a MeshResult in the world frame. Fewer than params.min_points finite points, a
@@ -39,6 +41,7 @@ def mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
 def _mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
                  params: Optional[MesherParams], pipeline: str) -> MeshResult:
     t_start = time.perf_counter()
+    cpu_start = time.process_time()
     if pipeline not in PIPELINES:
         raise BadInput("unknown pipeline %r; choose one of %s" % (pipeline, ", ".join(PIPELINES)))
     params = (params or MesherParams()).validate()
@@ -49,7 +52,8 @@ def _mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
                                       "non_finite_dropped": n_dropped, "finite": len(P_cam)}}
     t0 = time.perf_counter()
     P_world = to_world(P_cam, T)
-    extent = float((P_world.max(axis=0) - P_world.min(axis=0)).max())
+    low, high = column_bounds(P_world)
+    extent = float((high - low).max())
     if extent > params.max_extent_m:
         raise BadInput("cloud spans %.1f m, more than max_extent_m=%.1f: not one object"
                        % (extent, params.max_extent_m))
@@ -76,15 +80,14 @@ def _mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
     stats["triangles"] = int(len(result.triangles))
     stats["volume_m3"] = mesh_volume(result.vertices_world, result.triangles)
     stats["seconds"] = time.perf_counter() - t_start
+    stats["cpu_seconds"] = time.process_time() - cpu_start
     return result
 
 
 def _second_extent(points: np.ndarray) -> float:
     """Extent (m) of the points along their second principal axis: ~0 when collinear."""
-    sample = points[:: max(1, len(points) // 20000)]
+    sample = points[:: max(1, len(points) // 5000)]
     centered = sample - sample.mean(axis=0)
-    _, _, vt = np.linalg.svd(centered, full_matrices=False)
-    if vt.shape[0] < 2:
-        return 0.0
-    proj = centered @ vt[1]
+    _, vecs = np.linalg.eigh(centered.T @ centered)
+    proj = centered @ vecs[:, 1]  # eigh sorts ascending: column 1 is the middle axis
     return float(proj.max() - proj.min())

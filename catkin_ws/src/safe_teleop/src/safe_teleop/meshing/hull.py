@@ -127,13 +127,19 @@ def vertex_candidates(points: np.ndarray) -> np.ndarray:
     """
     if len(points) < 2000:
         return np.ones(len(points), dtype=bool)
-    local = (points - points.mean(axis=0)).astype(np.float32)
-    extremes = np.unique((_DIRS_26 @ local.T).argmax(axis=1))
+    # (3, N) layout: every product and reduction below runs along the long axis
+    local_t = np.ascontiguousarray((points - points.mean(axis=0)).T, dtype=np.float32)
+    extremes = np.unique((_DIRS_26 @ local_t).argmax(axis=1))
     try:
-        eq = ConvexHull(local[extremes].astype(np.float64)).equations.astype(np.float32)
+        eq = ConvexHull(local_t[:, extremes].T.astype(np.float64)).equations.astype(np.float32)
     except QhullError:
         return np.ones(len(points), dtype=bool)
-    out = (local @ eq[:, :3].T + eq[:, 3]).max(axis=1) > -1e-5
+    normals, offsets = np.ascontiguousarray(eq[:, :3]), eq[:, 3:4]
+    out = np.empty(local_t.shape[1], dtype=bool)
+    for start in range(0, local_t.shape[1], 8192):  # chunks that stay in cache
+        signed = normals @ local_t[:, start:start + 8192]  # (F, chunk)
+        signed += offsets
+        out[start:start + 8192] = signed.max(axis=0) > -1e-5
     out[extremes] = True
     return out
 

@@ -45,11 +45,17 @@ def finite_points(points_camera: np.ndarray, max_points: int) -> Tuple[np.ndarra
         raise BadInput("cloud has %d points, more than max_points=%d"
                        % (P.shape[0], max_points))
     P = P.astype(np.float64, copy=False)
-    keep = np.isfinite(P).all(axis=1)
-    n_bad = int(P.shape[0] - np.count_nonzero(keep))
+    # NaN and inf survive a row sum (a fast product); only then find the rows exactly
+    with np.errstate(over="ignore", invalid="ignore"):
+        row_sums = P @ np.ones(3)
+    if np.isfinite(row_sums).all():
+        keep, n_bad = None, 0
+    else:
+        keep = np.isfinite(P).all(axis=1)
+        n_bad = int(P.shape[0] - np.count_nonzero(keep))
     if n_bad == P.shape[0]:
         raise BadInput("no finite point: all %d points are NaN or inf" % P.shape[0])
-    if n_bad:
+    if keep is not None and n_bad:
         P = P[keep]
     if np.abs(P).max() > 1e4:
         raise BadInput("points farther than 10 km from the camera: not metres?")

@@ -17,6 +17,22 @@ OFFSETS_26 = np.array([o for o in itertools.product((-1, 0, 1), repeat=3) if any
                       dtype=np.int64)
 
 
+def column_bounds(points: np.ndarray):
+    """(min, max) of the columns of a C-contiguous (N, 3) array, fast.
+
+    numpy reduces an (N, 3) array over axis 0 three elements at a time; viewing it as rows
+    of 64 points makes the inner loop long.
+    """
+    points = np.ascontiguousarray(points)
+    n = len(points) - len(points) % 64
+    parts = [points[n:]] if n < len(points) else []
+    if n:
+        wide = points[:n].reshape(-1, 192)
+        parts += [wide.min(axis=0).reshape(64, 3), wide.max(axis=0).reshape(64, 3)]
+    stacked = np.vstack(parts)
+    return stacked.min(axis=0), stacked.max(axis=0)
+
+
 class VoxelGrid:
     """Occupied voxels of ``points`` (any frame, metres) with edge ``size_m``.
 
@@ -27,14 +43,16 @@ class VoxelGrid:
 
     def __init__(self, points: np.ndarray, size_m: float) -> None:
         self.size_m = float(size_m)
-        self.origin = points.min(axis=0)
-        ijk = np.floor((points - self.origin) / self.size_m).astype(np.int64)
-        # +2 leaves room for the -1/+1 neighbour offsets without wrapping
-        self.dims = ijk.max(axis=0) + 3
+        self.origin, top = column_bounds(points)
+        # the +1 shift and +3 leave room for the -1/+1 neighbour offsets without wrapping
+        self.dims = np.floor((top - self.origin) / self.size_m).astype(np.int64) + 3
+        if float(self.dims[0]) * float(self.dims[1]) * float(self.dims[2]) > 2.0 ** 62:
+            raise ValueError("voxel grid too large: %s cells of %.4f m" % (self.dims, size_m))
+        ijk = np.floor((points - self.origin) * (1.0 / self.size_m)).astype(np.int64)
         ijk += 1
         key = self._pack(ijk)
         n_cells = int(self.dims[0] * self.dims[1] * self.dims[2])
-        self._lut = None  # type: Optional[np.ndarray]
+        self._lut: Optional[np.ndarray] = None
         if n_cells <= _DENSE_CELLS:
             occupancy = np.bincount(key, minlength=n_cells)
             self.keys = np.flatnonzero(occupancy)
@@ -49,7 +67,8 @@ class VoxelGrid:
         self.ijk = self._unpack(self.keys)
         self.centers = self.origin + (self.ijk - 0.5) * self.size_m
         self._points = points
-        self._centroids = None  # type: Optional[np.ndarray]
+        self._centroids: Optional[np.ndarray] = None
+        self._neighbours: Optional[np.ndarray] = None
 
     @property
     def centroids(self) -> np.ndarray:
@@ -96,23 +115,26 @@ class VoxelGrid:
             dst.append(j[ok])
         return np.concatenate(src), np.concatenate(dst)
 
+    def neighbours(self) -> np.ndarray:
+        """(M, 26) index of each cell's occupied 26-neighbours, -1 where empty (cached)."""
+        if self._neighbours is None:
+            self._neighbours = np.stack([self.lookup(self.ijk + off) for off in OFFSETS_26],
+                                        axis=1)
+        return self._neighbours
+
     def neighbour_counts(self) -> np.ndarray:
         """(M,) number of occupied cells among the 26 neighbours of each occupied cell."""
-        counts = np.zeros(len(self), dtype=np.int64)
-        for off in OFFSETS_26:
-            counts += self.lookup(self.ijk + off) >= 0
-        return counts
+        return (self.neighbours() >= 0).sum(axis=1)
 
     def dilate(self, mask: np.ndarray, steps: int = 1,
                allowed: Optional[np.ndarray] = None) -> np.ndarray:
         """(M,) bool: ``mask`` grown ``steps`` times into occupied 26-neighbour cells
         (only into ``allowed`` cells when given)."""
+        nbr = self.neighbours()
         out = mask.copy()
         for _ in range(steps):
-            cells = self.ijk[out]
+            reached = nbr[out].ravel()
             grown = out.copy()
-            for off in OFFSETS_26:
-                j = self.lookup(cells + off)
-                grown[j[j >= 0]] = True
+            grown[reached[reached >= 0]] = True
             out = grown if allowed is None else (grown & allowed) | out
         return out
