@@ -64,8 +64,16 @@ target_compile_options(safe_teleop_core PRIVATE -Wall -Wextra)
 
 if(CATKIN_DEVEL_PREFIX)
   # --- catkin: the roscpp shell ----------------------------------------------------------
-  find_package(catkin REQUIRED COMPONENTS roscpp)
-  catkin_package()
+  set(_bridge_ros_deps roscpp std_msgs geometry_msgs sensor_msgs trajectory_msgs
+      visualization_msgs shape_msgs std_srvs moveit_msgs safe_teleop_msgs tf2_ros)
+  find_package(catkin REQUIRED COMPONENTS ${_bridge_ros_deps})
+  catkin_package(CATKIN_DEPENDS ${_bridge_ros_deps})
+  add_executable(safe_teleop_bridge_node src/bridge_node.cpp)
+  target_include_directories(safe_teleop_bridge_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(safe_teleop_bridge_node safe_teleop_core ${catkin_LIBRARIES})
+  add_dependencies(safe_teleop_bridge_node ${catkin_EXPORTED_TARGETS})
+  install(TARGETS safe_teleop_bridge_node
+    RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 else()
   # --- standalone: tests, benchmark, Python module --------------------------------------
   enable_testing()

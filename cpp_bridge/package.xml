@@ -14,6 +14,8 @@
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>trajectory_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>std_srvs</depend>
   <depend>shape_msgs</depend>
   <depend>moveit_msgs</depend>
   <depend>safe_teleop_msgs</depend>

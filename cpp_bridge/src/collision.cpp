@@ -163,6 +163,16 @@ ConvexObstacle::ConvexObstacle(const std::vector<Eigen::Vector3d>& vertices_worl
     impl_->offsets.push_back(nrm.dot(a));
   }
   if (impl_->normals.size() < 4) throw std::invalid_argument("obstacle has no volume");
+  // Convexity: every vertex on the inner side of every face plane (the clip test, the
+  // penetration depth and the exact fallback rely on it; GJK alone would use the hull).
+  const double tol = 1e-6 * (1.0 + bounding_radius_);
+  for (size_t f = 0; f < impl_->normals.size(); ++f) {
+    for (const auto& v : vertices_) {
+      if (impl_->normals[f].dot(v) - impl_->offsets[f] > tol) {
+        throw std::invalid_argument("obstacle mesh is not convex (send its convex hull)");
+      }
+    }
+  }
   impl_->convex = std::make_shared<fcl::Convexd>(verts, static_cast<int>(triangles_.size()),
                                                  faces, false);
 }

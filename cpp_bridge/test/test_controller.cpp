@@ -140,6 +140,11 @@ TEST(Distances, CapsuleBoxSeparatedAndPenetrating) {
 }
 
 TEST(Distances, BadObstacleThrows) {
+  std::vector<Eigen::Vector3d> box_v;
+  std::vector<Eigen::Vector3i> box_f;
+  boxMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.2, 0.2, 0.2), box_v, box_f);
+  box_v.push_back(Eigen::Vector3d(0.5, 0, 0));  // a vertex outside the faces: not convex
+  EXPECT_THROW(ConvexObstacle(box_v, box_f), std::invalid_argument);
   std::vector<Eigen::Vector3d> V(4, Eigen::Vector3d::Zero());
   std::vector<Eigen::Vector3i> F(4, Eigen::Vector3i(0, 1, 7));
   EXPECT_THROW(ConvexObstacle(V, F), std::invalid_argument);

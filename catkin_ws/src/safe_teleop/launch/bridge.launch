@@ -1,0 +1,18 @@
+<!-- safe_teleop_bridge: the whole-body QP controller (C++), with its configuration:
+     config/bridge.yaml (controller + node), capsules.yaml, collision_pairs.yaml.
+     Needs /robot_description (description:=true loads it with robot_state_publisher). -->
+<launch>
+  <arg name="description" default="false"/>
+  <arg name="use_base" default="false"/>
+  <arg name="rate_hz" default="500.0"/>
+  <arg name="output" default="screen"/>
+  <include if="$(arg description)" file="$(find safe_teleop)/launch/description.launch"/>
+  <node pkg="safe_teleop_bridge" type="safe_teleop_bridge_node" name="safe_teleop_bridge"
+        output="$(arg output)" required="false">
+    <rosparam command="load" file="$(find safe_teleop)/config/bridge.yaml"/>
+    <rosparam command="load" file="$(find safe_teleop)/config/capsules.yaml"/>
+    <rosparam command="load" ns="collision_pairs" file="$(find safe_teleop)/config/collision_pairs.yaml"/>
+    <param name="controller/use_base" value="$(arg use_base)"/>
+    <param name="node/rate_hz" value="$(arg rate_hz)"/>
+  </node>
+</launch>

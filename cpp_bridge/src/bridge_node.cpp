@@ -1,0 +1,896 @@
+// safe_teleop_bridge: the roscpp shell around the whole-body controller core.
+//
+// Subscribes  /joint_states (sensor_msgs/JointState: the start configuration, read once),
+//             /safe_teleop/{left,right}/reference (safe_teleop_msgs/CartesianReference),
+//             /collision_object (moveit_msgs/CollisionObject: ADD, REMOVE, APPEND, MOVE; meshes
+//             and box/sphere/cylinder/cone primitives; any frame, transformed with tf2).
+// Publishes   /arm_{left,right}_controller/command, /torso_controller/command,
+//             /head_controller/command (use_head) (trajectory_msgs/JointTrajectory),
+//             /mobile_base_controller/cmd_vel (geometry_msgs/Twist, base frame; use_base),
+//             /safe_teleop/joint_command (sensor_msgs/JointState: q and qdot, all dofs),
+//             /safe_teleop/controller_status (safe_teleop_msgs/ControllerStatus, ~status_rate_hz),
+//             /safe_teleop/bridge_markers (visualization_msgs/MarkerArray, ~marker_rate_hz).
+// Services    /safe_teleop/set_avoidance (std_srvs/SetBool),
+//             /safe_teleop/clear_obstacles (std_srvs/Trigger).
+// Parameters  ~controller/* and ~node/* (config/bridge.yaml), ~capsules (config/capsules.yaml),
+//             ~collision_pairs/{pairs,exclude} (config/collision_pairs.yaml), URDF from
+//             ~robot_description_param (default /robot_description). bridge.launch loads them all.
+//
+// After the first complete /joint_states the node integrates open loop q <- q + qdot dt at
+// ~node/rate_hz. Stale references, a released clutch, NaN or absurd jumps hold the arm (zero
+// task velocity); a QP failure commands zero velocity. Bad input is logged and dropped; the
+// obstacle set is kept.
+#include <ros/ros.h>
+
+#include <geometry_msgs/Twist.h>
+#include <moveit_msgs/CollisionObject.h>
+#include <safe_teleop_msgs/CartesianReference.h>
+#include <safe_teleop_msgs/ControllerStatus.h>
+#include <safe_teleop_msgs/GetCollisionObjects.h>
+#include <sensor_msgs/JointState.h>
+#include <shape_msgs/Mesh.h>
+#include <shape_msgs/SolidPrimitive.h>
+#include <std_srvs/SetBool.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/transform_listener.h>
+#include <trajectory_msgs/JointTrajectory.h>
+#include <visualization_msgs/MarkerArray.h>
+#include <xmlrpcpp/XmlRpcException.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "safe_teleop_core/controller.hpp"
+
+namespace st = safe_teleop;
+using safe_teleop_msgs::ControllerStatus;
+
+namespace {
+
+// --- parameter helpers -------------------------------------------------------------------
+
+double xmlDouble(XmlRpc::XmlRpcValue& v) {
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(v);
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(v);
+  throw std::invalid_argument("expected a number");
+}
+
+Eigen::Vector3d xmlVector3(XmlRpc::XmlRpcValue& v) {
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray || v.size() != 3) {
+    throw std::invalid_argument("expected a list of 3 numbers");
+  }
+  return Eigen::Vector3d(xmlDouble(v[0]), xmlDouble(v[1]), xmlDouble(v[2]));
+}
+
+st::ControllerParams loadParams(ros::NodeHandle& pnh) {
+  st::ControllerParams p = st::ControllerParams::tiagoDefaults();
+  ros::NodeHandle c(pnh, "controller");
+  c.param("use_base", p.use_base, p.use_base);
+  c.param("use_head", p.use_head, p.use_head);
+  c.param("left_ee_link", p.left_ee_link, p.left_ee_link);
+  c.param("right_ee_link", p.right_ee_link, p.right_ee_link);
+  c.param("weight_left", p.weight_left, p.weight_left);
+  c.param("weight_right", p.weight_right, p.weight_right);
+  c.param("orientation_weight", p.orientation_weight, p.orientation_weight);
+  c.param("gain_position", p.gain_position, p.gain_position);
+  c.param("gain_orientation", p.gain_orientation, p.gain_orientation);
+  c.param("max_position_error_m", p.max_position_error_m, p.max_position_error_m);
+  c.param("max_orientation_error_rad", p.max_orientation_error_rad, p.max_orientation_error_rad);
+  c.param("damping_level1", p.damping_level1, p.damping_level1);
+  c.param("posture_gain", p.posture_gain, p.posture_gain);
+  c.param("posture_weight", p.posture_weight, p.posture_weight);
+  c.param("posture_weight_base", p.posture_weight_base, p.posture_weight_base);
+  c.param("damping_level2", p.damping_level2, p.damping_level2);
+  c.param("velocity_scale", p.velocity_scale, p.velocity_scale);
+  c.param("position_margin", p.position_margin, p.position_margin);
+  c.param("base_linear_velocity_max", p.base_linear_velocity_max, p.base_linear_velocity_max);
+  c.param("base_angular_velocity_max", p.base_angular_velocity_max, p.base_angular_velocity_max);
+  c.param("avoidance", p.avoidance, p.avoidance);
+  c.param("d_influence_m", p.d_influence_m, p.d_influence_m);
+  c.param("d_safety_m", p.d_safety_m, p.d_safety_m);
+  c.param("epsilon", p.epsilon, p.epsilon);
+  c.param("max_pairs", p.max_pairs, p.max_pairs);
+  std::map<std::string, double> nominal;
+  if (c.getParam("q_nominal", nominal)) p.q_nominal = nominal;
+  p.validate();
+  return p;
+}
+
+std::vector<st::CapsuleSpec> loadCapsules(ros::NodeHandle& pnh) {
+  XmlRpc::XmlRpcValue list;
+  if (!pnh.getParam("capsules", list) || list.getType() != XmlRpc::XmlRpcValue::TypeArray) {
+    throw std::invalid_argument(
+        "~capsules is not set: load config/capsules.yaml into the node's namespace "
+        "(roslaunch safe_teleop bridge.launch does)");
+  }
+  std::vector<st::CapsuleSpec> caps;
+  for (int i = 0; i < list.size(); ++i) {
+    XmlRpc::XmlRpcValue& e = list[i];
+    st::CapsuleSpec c;
+    try {
+      c.name = static_cast<std::string>(e["name"]);
+      c.link = static_cast<std::string>(e["link"]);
+      c.p0 = xmlVector3(e["p0"]);
+      c.p1 = xmlVector3(e["p1"]);
+      c.radius = xmlDouble(e["radius"]);
+    } catch (const std::exception& ex) {
+      throw std::invalid_argument("~capsules[" + std::to_string(i) + "] is malformed: " + ex.what());
+    } catch (const XmlRpc::XmlRpcException& ex) {
+      throw std::invalid_argument("~capsules[" + std::to_string(i) + "] is malformed: " +
+                                  ex.getMessage());
+    }
+    caps.push_back(c);
+  }
+  return caps;
+}
+
+std::vector<std::pair<std::string, std::string>> loadPatternPairs(ros::NodeHandle& pnh,
+                                                                  const std::string& key) {
+  std::vector<std::pair<std::string, std::string>> out;
+  XmlRpc::XmlRpcValue list;
+  if (!pnh.getParam("collision_pairs/" + key, list)) return out;
+  if (list.getType() != XmlRpc::XmlRpcValue::TypeArray) {
+    throw std::invalid_argument("~collision_pairs/" + key + " must be a list");
+  }
+  for (int i = 0; i < list.size(); ++i) {
+    if (list[i].getType() != XmlRpc::XmlRpcValue::TypeArray || list[i].size() != 2) {
+      throw std::invalid_argument("~collision_pairs/" + key + "[" + std::to_string(i) +
+                                  "] must be [pattern A, pattern B]");
+    }
+    out.emplace_back(static_cast<std::string>(list[i][0]), static_cast<std::string>(list[i][1]));
+  }
+  return out;
+}
+
+// --- geometry helpers --------------------------------------------------------------------
+
+Eigen::Isometry3d toIsometry(const geometry_msgs::Pose& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() << p.position.x, p.position.y, p.position.z;
+  Eigen::Quaterniond q(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z);
+  T.linear() = q.normalized().toRotationMatrix();
+  return T;
+}
+
+bool poseValid(const geometry_msgs::Pose& p, bool allow_zero_quaternion) {
+  const double v[7] = {p.position.x, p.position.y, p.position.z, p.orientation.x,
+                       p.orientation.y, p.orientation.z, p.orientation.w};
+  for (double x : v) {
+    if (!std::isfinite(x)) return false;
+  }
+  const double n = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]);
+  if (n < 1e-9) return allow_zero_quaternion;
+  return std::abs(n - 1.0) < 1e-3;
+}
+
+Eigen::Isometry3d toIsometry(const geometry_msgs::Transform& t) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() << t.translation.x, t.translation.y, t.translation.z;
+  T.linear() = Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return T;
+}
+
+// A convex shape in its own frame: vertices and triangles.
+struct LocalShape {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> triangles;
+};
+
+// Circumscribed polytopes of the primitives (they contain the true shape).
+LocalShape primitiveShape(const shape_msgs::SolidPrimitive& prim) {
+  LocalShape s;
+  auto dim = [&](size_t i) {
+    if (prim.dimensions.size() <= i || !std::isfinite(prim.dimensions[i]) ||
+        prim.dimensions[i] <= 0) {
+      throw std::invalid_argument("primitive dimensions missing, non-finite or not positive");
+    }
+    return prim.dimensions[i];
+  };
+  const int k = 16;
+  const double grow = 1.0 / std::cos(M_PI / k);  // polygon around the circle
+  if (prim.type == shape_msgs::SolidPrimitive::BOX) {
+    const Eigen::Vector3d h(dim(0) / 2, dim(1) / 2, dim(2) / 2);
+    for (int x : {-1, 1})
+      for (int y : {-1, 1})
+        for (int z : {-1, 1}) s.vertices.emplace_back(x * h.x(), y * h.y(), z * h.z());
+    s.triangles = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
+                   {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+  } else if (prim.type == shape_msgs::SolidPrimitive::CYLINDER ||
+             prim.type == shape_msgs::SolidPrimitive::CONE) {
+    const double height = dim(0), radius = dim(1) * grow;
+    const bool cone = prim.type == shape_msgs::SolidPrimitive::CONE;
+    for (int i = 0; i < k; ++i) {
+      const double a = 2 * M_PI * i / k;
+      s.vertices.emplace_back(radius * std::cos(a), radius * std::sin(a), -height / 2);
+    }
+    const int bottom = k;
+    s.vertices.emplace_back(0, 0, -height / 2);
+    if (cone) {
+      s.vertices.emplace_back(0, 0, height / 2);
+      for (int i = 0; i < k; ++i) {
+        s.triangles.emplace_back(i, (i + 1) % k, bottom + 1);
+        s.triangles.emplace_back((i + 1) % k, i, bottom);
+      }
+    } else {
+      for (int i = 0; i < k; ++i) {
+        s.vertices.emplace_back(radius * std::cos(2 * M_PI * i / k),
+                                radius * std::sin(2 * M_PI * i / k), height / 2);
+      }
+      const int top = static_cast<int>(s.vertices.size());
+      s.vertices.emplace_back(0, 0, height / 2);
+      for (int i = 0; i < k; ++i) {
+        const int j = (i + 1) % k;
+        s.triangles.emplace_back(i, j, bottom + 1 + j);
+        s.triangles.emplace_back(i, bottom + 1 + j, bottom + 1 + i);
+        s.triangles.emplace_back(j, i, bottom);
+        s.triangles.emplace_back(bottom + 1 + i, bottom + 1 + j, top);
+      }
+    }
+  } else if (prim.type == shape_msgs::SolidPrimitive::SPHERE) {
+    // Octahedron-based polytope, subdivided once, scaled so its faces lie outside the sphere.
+    const double r = dim(0);
+    std::vector<Eigen::Vector3d> v = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
+                                      {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    std::vector<Eigen::Vector3i> f = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                                      {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+    for (int level = 0; level < 2; ++level) {
+      std::vector<Eigen::Vector3i> nf;
+      std::map<std::pair<int, int>, int> mid;
+      auto midpoint = [&](int a, int b) {
+        const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+        auto it = mid.find(key);
+        if (it != mid.end()) return it->second;
+        v.push_back((v[a] + v[b]).normalized());
+        mid[key] = static_cast<int>(v.size()) - 1;
+        return mid[key];
+      };
+      for (const auto& t : f) {
+        const int ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+        nf.emplace_back(t[0], ab, ca);
+        nf.emplace_back(t[1], bc, ab);
+        nf.emplace_back(t[2], ca, bc);
+        nf.emplace_back(ab, bc, ca);
+      }
+      f = nf;
+    }
+    double inradius = 1.0;
+    for (const auto& t : f) {
+      const Eigen::Vector3d n = (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).normalized();
+      inradius = std::min(inradius, std::abs(n.dot(v[t[0]])));
+    }
+    for (auto& p : v) p *= r / inradius;
+    s.vertices = v;
+    s.triangles = f;
+  } else {
+    throw std::invalid_argument("unsupported primitive type " + std::to_string(prim.type));
+  }
+  return s;
+}
+
+LocalShape meshShape(const shape_msgs::Mesh& mesh) {
+  LocalShape s;
+  for (const auto& p : mesh.vertices) s.vertices.emplace_back(p.x, p.y, p.z);
+  for (const auto& t : mesh.triangles) {
+    s.triangles.emplace_back(static_cast<int>(t.vertex_indices[0]),
+                             static_cast<int>(t.vertex_indices[1]),
+                             static_cast<int>(t.vertex_indices[2]));
+  }
+  return s;
+}
+
+// An obstacle object: its shapes in the object frame, their poses, and where it is.
+struct HeldObject {
+  std::string frame_id;
+  geometry_msgs::Pose pose;  // object pose in frame_id (identity when the message gave none)
+  std::vector<LocalShape> shapes;
+  std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> shape_poses;
+  moveit_msgs::CollisionObject message;  // the ADD (+ APPEND, MOVE) as held
+};
+
+}  // namespace
+
+class BridgeNode {
+ public:
+  BridgeNode() : pnh_("~"), tf_listener_(tf_buffer_) {}
+
+  bool init() {
+    try {
+      params_ = loadParams(pnh_);
+      std::string description_param;
+      pnh_.param<std::string>("robot_description_param", description_param, "/robot_description");
+      std::string urdf;
+      if (!nh_.getParam(description_param, urdf)) {
+        ROS_FATAL("safe_teleop_bridge: no URDF on %s", description_param.c_str());
+        return false;
+      }
+      const auto caps = loadCapsules(pnh_);
+      const auto pairs = st::expandPairPatterns(caps, loadPatternPairs(pnh_, "pairs"),
+                                                loadPatternPairs(pnh_, "exclude"));
+      controller_.reset(new st::Controller(urdf, params_, caps, pairs));
+      ROS_INFO("safe_teleop_bridge: %d dofs, %zu capsules, %zu self-collision pairs",
+               controller_->dof(), caps.size(), pairs.size());
+    } catch (const std::exception& ex) {
+      ROS_FATAL("safe_teleop_bridge: bad configuration: %s", ex.what());
+      return false;
+    }
+    ros::NodeHandle n(pnh_, "node");
+    n.param("rate_hz", rate_hz_, 500.0);
+    n.param("status_rate_hz", status_rate_hz_, 50.0);
+    n.param("marker_rate_hz", marker_rate_hz_, 10.0);
+    n.param("command_timeout_s", command_timeout_s_, 0.25);
+    n.param("joint_state_timeout_s", joint_state_timeout_s_, 1.0);
+    n.param("max_reference_jump_m", max_reference_jump_m_, 0.25);
+    n.param("trajectory_lead_s", trajectory_lead_s_, 0.1);
+    n.param<std::string>("world_frame", world_frame_, "world");
+    if (!(rate_hz_ > 0 && rate_hz_ <= 5000 && status_rate_hz_ > 0 && marker_rate_hz_ > 0 &&
+          command_timeout_s_ > 0 && max_reference_jump_m_ > 0 && trajectory_lead_s_ > 0)) {
+      ROS_FATAL("safe_teleop_bridge: ~node rates, timeouts and jumps must be > 0");
+      return false;
+    }
+    q_ = Eigen::VectorXd::Zero(controller_->dof());
+    qdot_ = Eigen::VectorXd::Zero(controller_->dof());
+    const auto names = controller_->jointNames();
+    for (int i = 0; i < static_cast<int>(names.size()); ++i) dof_index_[names[i]] = i;
+    groups_ = {{"arm_left_controller", {}}, {"arm_right_controller", {}},
+               {"torso_controller", {"torso_lift_joint"}}};
+    for (int i = 1; i <= 7; ++i) {
+      groups_[0].second.push_back("arm_left_" + std::to_string(i) + "_joint");
+      groups_[1].second.push_back("arm_right_" + std::to_string(i) + "_joint");
+    }
+    if (params_.use_head) groups_.push_back({"head_controller", {"head_1_joint", "head_2_joint"}});
+    for (const auto& g : groups_) {
+      for (const auto& j : g.second) {
+        if (!dof_index_.count(j)) {
+          ROS_FATAL("safe_teleop_bridge: joint %s of %s is not controlled", j.c_str(),
+                    g.first.c_str());
+          return false;
+        }
+      }
+      trajectory_pubs_.push_back(nh_.advertise<trajectory_msgs::JointTrajectory>(
+          "/" + g.first + "/command", 1));
+    }
+    cmd_vel_pub_ = nh_.advertise<geometry_msgs::Twist>("/mobile_base_controller/cmd_vel", 1);
+    joint_command_pub_ = nh_.advertise<sensor_msgs::JointState>("/safe_teleop/joint_command", 1);
+    status_pub_ = nh_.advertise<ControllerStatus>("/safe_teleop/controller_status", 1);
+    marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("/safe_teleop/bridge_markers", 1);
+    joint_sub_ = nh_.subscribe("/joint_states", 10, &BridgeNode::onJointState, this);
+    using RefCallback = boost::function<void(const safe_teleop_msgs::CartesianReference::ConstPtr&)>;
+    for (int arm = 0; arm < 2; ++arm) {
+      const RefCallback cb = [this, arm](const safe_teleop_msgs::CartesianReference::ConstPtr& m) {
+        onReference(m, arm);
+      };
+      ref_subs_[arm] = nh_.subscribe<safe_teleop_msgs::CartesianReference>(
+          arm == 0 ? "/safe_teleop/left/reference" : "/safe_teleop/right/reference", 10, cb);
+    }
+    object_sub_ = nh_.subscribe("/collision_object", 50, &BridgeNode::onCollisionObject, this);
+    avoidance_srv_ = nh_.advertiseService("/safe_teleop/set_avoidance", &BridgeNode::onSetAvoidance, this);
+    clear_srv_ = nh_.advertiseService("/safe_teleop/clear_obstacles", &BridgeNode::onClearObstacles, this);
+    start_time_ = ros::Time::now();
+    control_timer_ = nh_.createTimer(ros::Duration(1.0 / rate_hz_), &BridgeNode::onControl, this);
+    status_timer_ = nh_.createTimer(ros::Duration(1.0 / status_rate_hz_), &BridgeNode::onStatus, this);
+    marker_timer_ = nh_.createTimer(ros::Duration(1.0 / marker_rate_hz_), &BridgeNode::onMarkers, this);
+    recover_timer_ = nh_.createTimer(ros::Duration(0.5), &BridgeNode::recoverObstacles, this, true);
+    return true;
+  }
+
+ private:
+  // --- inputs ----------------------------------------------------------------------------
+  void onJointState(const sensor_msgs::JointState::ConstPtr& msg) {
+    if (started_) return;  // open loop after the start
+    if (msg->name.size() != msg->position.size()) {
+      badInput("joint_states: name and position sizes differ");
+      return;
+    }
+    for (size_t i = 0; i < msg->name.size(); ++i) {
+      auto it = dof_index_.find(msg->name[i]);
+      if (it == dof_index_.end()) continue;
+      if (!std::isfinite(msg->position[i])) {
+        badInput("joint_states: " + msg->name[i] + " is not finite");
+        return;
+      }
+      q_[it->second] = msg->position[i];
+      seen_.insert(it->first);
+    }
+    if (seen_.size() + 3 < dof_index_.size()) return;  // wait for every controlled joint
+    if (params_.use_base) {
+      try {
+        const auto tf = tf_buffer_.lookupTransform(world_frame_, "base_footprint", ros::Time(0),
+                                                   ros::Duration(0.05));
+        const Eigen::Isometry3d T = toIsometry(tf.transform);
+        q_[0] = T.translation().x();
+        q_[1] = T.translation().y();
+        q_[2] = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
+      } catch (const tf2::TransformException& ex) {
+        ROS_WARN_THROTTLE(2.0, "safe_teleop_bridge: waiting for %s -> base_footprint: %s",
+                          world_frame_.c_str(), ex.what());
+        return;
+      }
+    }
+    started_ = true;
+    ROS_INFO("safe_teleop_bridge: started from /joint_states");
+  }
+
+  void onReference(const safe_teleop_msgs::CartesianReference::ConstPtr& msg, int arm) {
+    const char* name = arm == 0 ? "left" : "right";
+    if (!msg->arm.empty() && msg->arm != name) {
+      badInput(std::string(name) + " reference says arm '" + msg->arm + "'");
+      return;
+    }
+    const auto& tw = msg->feedforward;
+    const double ff[6] = {tw.linear.x, tw.linear.y, tw.linear.z,
+                          tw.angular.x, tw.angular.y, tw.angular.z};
+    bool finite = poseValid(msg->pose, false);
+    for (double v : ff) finite = finite && std::isfinite(v);
+    if (!finite) {
+      holdArm(arm);
+      badInput(std::string(name) + " reference is not finite or its quaternion is not unit");
+      return;
+    }
+    Eigen::Isometry3d T = toIsometry(msg->pose);
+    Eigen::Matrix<double, 6, 1> twist;
+    twist << ff[0], ff[1], ff[2], ff[3], ff[4], ff[5];
+    if (!msg->header.frame_id.empty() && msg->header.frame_id != world_frame_) {
+      try {
+        const auto tf = tf_buffer_.lookupTransform(world_frame_, msg->header.frame_id,
+                                                   ros::Time(0));
+        const Eigen::Isometry3d Tw = toIsometry(tf.transform);
+        T = Tw * T;
+        twist.head<3>() = Tw.linear() * twist.head<3>();
+        twist.tail<3>() = Tw.linear() * twist.tail<3>();
+      } catch (const tf2::TransformException& ex) {
+        holdArm(arm);
+        badInput(std::string(name) + " reference frame: " + ex.what());
+        return;
+      }
+    }
+    if (msg->engaged) {
+      // An absurd jump from the last accepted reference (or, on engaging, from the hand).
+      Eigen::Vector3d last;
+      if (last_engaged_[arm]) {
+        last = last_ref_[arm].translation();
+      } else {
+        last = controller_->linkPose(q_, arm == 0 ? params_.left_ee_link : params_.right_ee_link)
+                   .translation();
+      }
+      if (started_ && (T.translation() - last).norm() > max_reference_jump_m_) {
+        holdArm(arm);
+        badInput(std::string(name) + " reference jumped by " +
+                 std::to_string((T.translation() - last).norm()) + " m: dropped");
+        return;
+      }
+    }
+    st::ArmReference ref;
+    ref.T_world_ee = T;
+    ref.twist = twist;
+    ref.engaged = msg->engaged;
+    try {
+      controller_->setReference(name, ref);
+    } catch (const std::exception& ex) {
+      holdArm(arm);
+      badInput(ex.what());
+      return;
+    }
+    last_ref_[arm] = T;
+    last_engaged_[arm] = msg->engaged;
+    last_ref_time_[arm] = ros::Time::now();
+    stale_[arm] = false;
+  }
+
+  void holdArm(int arm) {
+    st::ArmReference hold;  // engaged = false: the controller latches the current pose
+    hold.engaged = false;
+    controller_->setReference(arm == 0 ? "left" : "right", hold);
+    last_engaged_[arm] = false;
+  }
+
+  void onCollisionObject(const moveit_msgs::CollisionObject::ConstPtr& msg) {
+    try {
+      applyCollisionObject(*msg);
+    } catch (const std::exception& ex) {
+      badInput("collision object '" + msg->id + "' dropped: " + ex.what());
+    }
+  }
+
+  Eigen::Isometry3d worldFrom(const std::string& frame) {
+    if (frame.empty() || frame == world_frame_) return Eigen::Isometry3d::Identity();
+    try {
+      return toIsometry(tf_buffer_.lookupTransform(world_frame_, frame, ros::Time(0)).transform);
+    } catch (const tf2::TransformException& ex) {
+      throw std::invalid_argument("no transform " + world_frame_ + " <- " + frame + ": " +
+                                  ex.what());
+    }
+  }
+
+  // Shapes of a message (object frame), with their poses.
+  void readShapes(const moveit_msgs::CollisionObject& msg, HeldObject& obj) {
+    for (size_t i = 0; i < msg.primitives.size(); ++i) {
+      obj.shapes.push_back(primitiveShape(msg.primitives[i]));
+      if (i < msg.primitive_poses.size() && !poseValid(msg.primitive_poses[i], true)) {
+        throw std::invalid_argument("primitive pose is not finite");
+      }
+      obj.shape_poses.push_back(i < msg.primitive_poses.size() ? toIsometry(msg.primitive_poses[i])
+                                                               : Eigen::Isometry3d::Identity());
+    }
+    for (size_t i = 0; i < msg.meshes.size(); ++i) {
+      obj.shapes.push_back(meshShape(msg.meshes[i]));
+      if (i < msg.mesh_poses.size() && !poseValid(msg.mesh_poses[i], true)) {
+        throw std::invalid_argument("mesh pose is not finite");
+      }
+      obj.shape_poses.push_back(i < msg.mesh_poses.size() ? toIsometry(msg.mesh_poses[i])
+                                                          : Eigen::Isometry3d::Identity());
+    }
+  }
+
+  // Puts the object's shapes into the controller (all or nothing).
+  void placeObject(const std::string& id, const HeldObject& obj) {
+    if (!poseValid(obj.pose, true)) throw std::invalid_argument("object pose is not finite");
+    const Eigen::Isometry3d T = worldFrom(obj.frame_id) * toIsometry(obj.pose);
+    std::vector<std::vector<Eigen::Vector3d>> world(obj.shapes.size());
+    for (size_t k = 0; k < obj.shapes.size(); ++k) {
+      for (const auto& v : obj.shapes[k].vertices) world[k].push_back(T * obj.shape_poses[k] * v);
+      // Validate before touching the controller's set.
+      st::ConvexObstacle check(world[k], obj.shapes[k].triangles);
+    }
+    removeFromController(id);
+    for (size_t k = 0; k < obj.shapes.size(); ++k) {
+      controller_->setObstacle(id + "#" + std::to_string(k), world[k], obj.shapes[k].triangles);
+    }
+  }
+
+  void removeFromController(const std::string& id) {
+    for (const auto& oid : controller_->obstacleIds()) {
+      if (oid.compare(0, id.size() + 1, id + "#") == 0) controller_->removeObstacle(oid);
+    }
+  }
+
+  void applyCollisionObject(const moveit_msgs::CollisionObject& msg) {
+    using moveit_msgs::CollisionObject;
+    if (msg.operation == CollisionObject::REMOVE) {
+      if (msg.id.empty()) {
+        objects_.clear();
+        controller_->clearObstacles();
+      } else {
+        objects_.erase(msg.id);
+        removeFromController(msg.id);
+      }
+      return;
+    }
+    if (msg.id.empty()) throw std::invalid_argument("empty id");
+    if (msg.operation == CollisionObject::ADD || msg.operation == CollisionObject::APPEND) {
+      HeldObject obj;
+      const bool append = msg.operation == CollisionObject::APPEND && objects_.count(msg.id);
+      if (append) obj = objects_[msg.id];
+      if (!append) {
+        obj.frame_id = msg.header.frame_id;
+        obj.pose = msg.pose;
+        obj.message = msg;
+      }
+      HeldObject added;
+      readShapes(msg, added);
+      if (append && msg.header.frame_id != obj.frame_id) {
+        // Shapes of an APPEND in another frame: express them in the object's frame.
+        const Eigen::Isometry3d T = (worldFrom(obj.frame_id) * toIsometry(obj.pose)).inverse() *
+                                    worldFrom(msg.header.frame_id) * toIsometry(msg.pose);
+        for (auto& p : added.shape_poses) p = T * p;
+      } else if (append) {
+        const Eigen::Isometry3d T = toIsometry(obj.pose).inverse() * toIsometry(msg.pose);
+        for (auto& p : added.shape_poses) p = T * p;
+      }
+      obj.shapes.insert(obj.shapes.end(), added.shapes.begin(), added.shapes.end());
+      obj.shape_poses.insert(obj.shape_poses.end(), added.shape_poses.begin(),
+                             added.shape_poses.end());
+      if (obj.shapes.empty()) throw std::invalid_argument("no mesh or primitive");
+      placeObject(msg.id, obj);
+      if (append) {
+        obj.message.primitives.insert(obj.message.primitives.end(), msg.primitives.begin(),
+                                      msg.primitives.end());
+        obj.message.meshes.insert(obj.message.meshes.end(), msg.meshes.begin(), msg.meshes.end());
+      }
+      objects_[msg.id] = obj;
+      return;
+    }
+    if (msg.operation == CollisionObject::MOVE) {
+      auto it = objects_.find(msg.id);
+      if (it == objects_.end()) throw std::invalid_argument("MOVE of an unknown object");
+      HeldObject moved = it->second;
+      moved.frame_id = msg.header.frame_id.empty() ? moved.frame_id : msg.header.frame_id;
+      moved.pose = msg.pose;
+      // Old-style MOVE: new shape poses, in the order primitives then meshes.
+      std::vector<geometry_msgs::Pose> poses = msg.primitive_poses;
+      poses.insert(poses.end(), msg.mesh_poses.begin(), msg.mesh_poses.end());
+      for (size_t k = 0; k < poses.size() && k < moved.shape_poses.size(); ++k) {
+        if (!poseValid(poses[k], true)) throw std::invalid_argument("shape pose is not finite");
+        moved.shape_poses[k] = toIsometry(poses[k]);
+      }
+      placeObject(msg.id, moved);
+      moved.message.header = msg.header;
+      moved.message.pose = msg.pose;
+      it->second = moved;
+      return;
+    }
+    throw std::invalid_argument("unknown operation " + std::to_string(msg.operation));
+  }
+
+  void recoverObstacles(const ros::TimerEvent&) {
+    ros::ServiceClient client =
+        nh_.serviceClient<safe_teleop_msgs::GetCollisionObjects>("/safe_teleop/get_collision_objects");
+    if (!client.exists()) return;
+    safe_teleop_msgs::GetCollisionObjects srv;
+    if (!client.call(srv)) return;
+    for (const auto& co : srv.response.objects) {
+      try {
+        moveit_msgs::CollisionObject add = co;
+        add.operation = moveit_msgs::CollisionObject::ADD;
+        applyCollisionObject(add);
+      } catch (const std::exception& ex) {
+        badInput("recovered object '" + co.id + "' dropped: " + ex.what());
+      }
+    }
+    ROS_INFO("safe_teleop_bridge: recovered %zu obstacles from the mesher", srv.response.objects.size());
+  }
+
+  bool onSetAvoidance(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+    controller_->setAvoidance(req.data);
+    res.success = true;
+    res.message = req.data ? "collision avoidance on" : "collision avoidance OFF";
+    ROS_WARN("safe_teleop_bridge: %s", res.message.c_str());
+    return true;
+  }
+
+  bool onClearObstacles(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    const size_t n = objects_.size();
+    objects_.clear();
+    controller_->clearObstacles();
+    res.success = true;
+    res.message = "cleared " + std::to_string(n) + " obstacles";
+    return true;
+  }
+
+  void badInput(const std::string& what) {
+    ROS_WARN_THROTTLE(1.0, "safe_teleop_bridge: %s", what.c_str());
+    last_bad_input_ = what;
+    last_bad_input_time_ = ros::Time::now();
+  }
+
+  // --- control loop ----------------------------------------------------------------------
+  void onControl(const ros::TimerEvent&) {
+    const ros::Time now = ros::Time::now();
+    if (!started_) {
+      state_ = (now - start_time_).toSec() > joint_state_timeout_s_
+                   ? ControllerStatus::HALT_STALE_JOINT_STATE
+                   : ControllerStatus::WAITING_FOR_STATE;
+      state_message_ = "waiting for /joint_states with every controlled joint";
+      return;
+    }
+    bool stale_any = false;
+    for (int arm = 0; arm < 2; ++arm) {
+      if (last_engaged_[arm] && (now - last_ref_time_[arm]).toSec() > command_timeout_s_) {
+        holdArm(arm);
+        stale_[arm] = true;
+        ROS_WARN("safe_teleop_bridge: %s reference stream stale: holding", arm == 0 ? "left" : "right");
+      }
+      stale_any = stale_any || stale_[arm];
+    }
+    const double dt = 1.0 / rate_hz_;
+    last_ = controller_->step(q_, dt);
+    if (last_.status == "ok") {
+      qdot_ = last_.qdot;
+      q_ += qdot_ * dt;
+      state_ = ControllerStatus::RUNNING;
+      state_message_.clear();
+    } else {
+      qdot_.setZero();
+      if (last_.status == "idle") {
+        state_ = stale_any ? ControllerStatus::HALT_STALE_REFERENCE : ControllerStatus::IDLE;
+        state_message_ = stale_any ? "reference stream stale: holding" : last_.message;
+      } else if (last_.status == "bad_input") {
+        state_ = ControllerStatus::HALT_BAD_INPUT;
+        state_message_ = last_.message;
+      } else {
+        state_ = ControllerStatus::HALT_QP_FAILURE;
+        state_message_ = last_.message;
+        ROS_ERROR_THROTTLE(1.0, "safe_teleop_bridge: %s: zero velocity", last_.message.c_str());
+      }
+    }
+    if (!last_bad_input_.empty() && (now - last_bad_input_time_).toSec() < 1.0 &&
+        state_ != ControllerStatus::HALT_QP_FAILURE) {
+      if (state_ != ControllerStatus::RUNNING) state_ = ControllerStatus::HALT_BAD_INPUT;
+      state_message_ = "dropped: " + last_bad_input_;
+    }
+    publishCommands(now);
+  }
+
+  void publishCommands(const ros::Time& now) {
+    for (size_t g = 0; g < groups_.size(); ++g) {
+      trajectory_msgs::JointTrajectory traj;
+      traj.header.stamp = now;
+      traj.joint_names = groups_[g].second;
+      trajectory_msgs::JointTrajectoryPoint pt;
+      for (const auto& j : groups_[g].second) {
+        const int i = dof_index_[j];
+        pt.positions.push_back(q_[i] + qdot_[i] * trajectory_lead_s_);
+        pt.velocities.push_back(qdot_[i]);
+      }
+      pt.time_from_start = ros::Duration(trajectory_lead_s_);
+      traj.points.push_back(pt);
+      trajectory_pubs_[g].publish(traj);
+    }
+    if (params_.use_base) {
+      geometry_msgs::Twist tw;
+      const double c = std::cos(q_[2]), s = std::sin(q_[2]);
+      tw.linear.x = c * qdot_[0] + s * qdot_[1];
+      tw.linear.y = -s * qdot_[0] + c * qdot_[1];
+      tw.angular.z = qdot_[2];
+      cmd_vel_pub_.publish(tw);
+    }
+    sensor_msgs::JointState js;
+    js.header.stamp = now;
+    js.name = controller_->jointNames();
+    js.position.assign(q_.data(), q_.data() + q_.size());
+    js.velocity.assign(qdot_.data(), qdot_.data() + qdot_.size());
+    joint_command_pub_.publish(js);
+  }
+
+  void onStatus(const ros::TimerEvent&) {
+    ControllerStatus s;
+    s.header.stamp = ros::Time::now();
+    s.state = state_;
+    s.message = state_message_;
+    s.solve_time_us = last_.step_time_us;
+    s.qp_status = last_.qp_status;
+    s.avoidance_enabled = controller_->avoidance();
+    s.obstacle_count = static_cast<uint32_t>(objects_.size());
+    s.min_self_distance_m = started_ ? last_.min_self_distance_m : std::nan("");
+    s.min_obstacle_distance_m = last_.min_obstacle_distance_m;
+    if (!started_) s.min_obstacle_distance_m = std::numeric_limits<double>::infinity();
+    s.active_constraint_count = static_cast<uint32_t>(last_.active_pairs.size());
+    s.active_pairs = last_.active_pairs;
+    status_pub_.publish(s);
+  }
+
+  void onMarkers(const ros::TimerEvent&) {
+    if (!started_ || marker_pub_.getNumSubscribers() == 0) return;
+    visualization_msgs::MarkerArray arr;
+    const ros::Time now = ros::Time::now();
+    std::set<std::string> hot;  // capsules in an active constraint
+    for (const auto& p : last_.pairs) {
+      if (p.active) {
+        hot.insert(p.a);
+        hot.insert(p.b);
+      }
+    }
+    auto base = [&](const std::string& ns, int id, int type) {
+      visualization_msgs::Marker m;
+      m.header.frame_id = world_frame_;
+      m.header.stamp = now;
+      m.ns = ns;
+      m.id = id;
+      m.type = type;
+      m.action = visualization_msgs::Marker::ADD;
+      m.pose.orientation.w = 1.0;
+      m.lifetime = ros::Duration(3.0 / marker_rate_hz_);
+      return m;
+    };
+    int id = 0;
+    for (const auto& c : controller_->capsulesAt(q_)) {
+      const bool active = hot.count(c.name) > 0;
+      visualization_msgs::Marker ends = base("bridge_capsule_ends", id, visualization_msgs::Marker::SPHERE_LIST);
+      visualization_msgs::Marker body = base("bridge_capsules", id, visualization_msgs::Marker::CYLINDER);
+      for (auto* m : {&ends, &body}) {
+        m->color.r = active ? 1.0f : 0.2f;
+        m->color.g = active ? 0.1f : 0.6f;
+        m->color.b = active ? 0.1f : 1.0f;
+        m->color.a = 0.35f;
+      }
+      ends.scale.x = ends.scale.y = ends.scale.z = 2 * c.radius;
+      for (const auto* e : {&c.a, &c.b}) {
+        geometry_msgs::Point pt;
+        pt.x = e->x();
+        pt.y = e->y();
+        pt.z = e->z();
+        ends.points.push_back(pt);
+      }
+      const Eigen::Vector3d axis = c.b - c.a;
+      const double len = axis.norm();
+      const Eigen::Quaterniond qrot = len > 1e-9
+          ? Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / len)
+          : Eigen::Quaterniond::Identity();
+      body.pose.position.x = 0.5 * (c.a.x() + c.b.x());
+      body.pose.position.y = 0.5 * (c.a.y() + c.b.y());
+      body.pose.position.z = 0.5 * (c.a.z() + c.b.z());
+      body.pose.orientation.x = qrot.x();
+      body.pose.orientation.y = qrot.y();
+      body.pose.orientation.z = qrot.z();
+      body.pose.orientation.w = qrot.w();
+      body.scale.x = body.scale.y = 2 * c.radius;
+      body.scale.z = std::max(len, 1e-4);
+      arr.markers.push_back(ends);
+      arr.markers.push_back(body);
+      ++id;
+    }
+    id = 0;
+    for (const auto& oid : controller_->obstacleIds()) {
+      const st::ConvexObstacle* ob = controller_->obstacle(oid);
+      visualization_msgs::Marker m = base("bridge_obstacles", id++, visualization_msgs::Marker::TRIANGLE_LIST);
+      m.scale.x = m.scale.y = m.scale.z = 1.0;
+      m.color.r = 1.0f;
+      m.color.g = 0.6f;
+      m.color.a = 0.4f;
+      for (const auto& t : ob->triangles()) {
+        for (int k = 0; k < 3; ++k) {
+          geometry_msgs::Point pt;
+          pt.x = ob->vertices()[t[k]].x();
+          pt.y = ob->vertices()[t[k]].y();
+          pt.z = ob->vertices()[t[k]].z();
+          m.points.push_back(pt);
+        }
+      }
+      arr.markers.push_back(m);
+    }
+    visualization_msgs::Marker lines = base("bridge_closest_points", 0, visualization_msgs::Marker::LINE_LIST);
+    lines.scale.x = 0.005;
+    for (const auto& p : last_.pairs) {
+      if (!p.in_qp) continue;
+      std_msgs::ColorRGBA col;
+      col.r = 1.0f;
+      col.g = p.active ? 0.0f : 0.9f;
+      col.a = 1.0f;
+      for (const auto* e : {&p.point_a, &p.point_b}) {
+        geometry_msgs::Point pt;
+        pt.x = e->x();
+        pt.y = e->y();
+        pt.z = e->z();
+        lines.points.push_back(pt);
+        lines.colors.push_back(col);
+      }
+    }
+    if (lines.points.empty()) lines.action = visualization_msgs::Marker::DELETE;
+    arr.markers.push_back(lines);
+    marker_pub_.publish(arr);
+  }
+
+  ros::NodeHandle nh_, pnh_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  st::ControllerParams params_;
+  std::unique_ptr<st::Controller> controller_;
+  std::map<std::string, int> dof_index_;
+  std::vector<std::pair<std::string, std::vector<std::string>>> groups_;
+  std::vector<ros::Publisher> trajectory_pubs_;
+  ros::Publisher cmd_vel_pub_, joint_command_pub_, status_pub_, marker_pub_;
+  ros::Subscriber joint_sub_, ref_subs_[2], object_sub_;
+  ros::ServiceServer avoidance_srv_, clear_srv_;
+  ros::Timer control_timer_, status_timer_, marker_timer_, recover_timer_;
+  double rate_hz_ = 500, status_rate_hz_ = 50, marker_rate_hz_ = 10, command_timeout_s_ = 0.25;
+  double joint_state_timeout_s_ = 1.0, max_reference_jump_m_ = 0.25, trajectory_lead_s_ = 0.1;
+  std::string world_frame_ = "world";
+  Eigen::VectorXd q_, qdot_;
+  std::set<std::string> seen_;
+  bool started_ = false;
+  ros::Time start_time_;
+  Eigen::Isometry3d last_ref_[2] = {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
+  bool last_engaged_[2] = {false, false};
+  bool stale_[2] = {false, false};
+  ros::Time last_ref_time_[2];
+  std::map<std::string, HeldObject> objects_;
+  st::StepResult last_;
+  uint8_t state_ = ControllerStatus::WAITING_FOR_STATE;
+  std::string state_message_ = "waiting for /joint_states";
+  std::string last_bad_input_;
+  ros::Time last_bad_input_time_;
+};
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "safe_teleop_bridge");
+  BridgeNode node;
+  if (!node.init()) return 1;
+  ros::spin();
+  return 0;
+}

@@ -1,0 +1,169 @@
+#!/usr/bin/env python3
+"""rostest: the C++ bridge node takes obstacles and references, commands, and stops safely."""
+
+import math
+import sys
+import time
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+from geometry_msgs.msg import Point, Pose
+from moveit_msgs.msg import CollisionObject
+from safe_teleop_msgs.msg import CartesianReference, ControllerStatus
+from sensor_msgs.msg import JointState
+from shape_msgs.msg import Mesh, MeshTriangle, SolidPrimitive
+from std_srvs.srv import SetBool, Trigger
+from trajectory_msgs.msg import JointTrajectory
+
+from safe_teleop import controller as C
+
+
+def _pose(T):
+    from scipy.spatial.transform import Rotation
+
+    p = Pose()
+    p.position.x, p.position.y, p.position.z = T[:3, 3]
+    x, y, z, w = Rotation.from_matrix(T[:3, :3]).as_quat()
+    p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w = x, y, z, w
+    return p
+
+
+class BridgeTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_bridge")
+        import tf2_ros
+        from geometry_msgs.msg import TransformStamped
+
+        cls.tf_broadcaster = tf2_ros.StaticTransformBroadcaster()
+        world = TransformStamped()
+        world.header.stamp = rospy.Time.now()
+        world.header.frame_id, world.child_frame_id = "world", "base_footprint"
+        world.transform.rotation.w = 1.0
+        cls.tf_broadcaster.sendTransform(world)
+        cls.ctl = C.make_controller()
+        cls.q = C.nominal_q(cls.ctl)
+        cls.names = cls.ctl.joint_names()
+        cls.status = None
+        cls.commands = {}
+        cls.joint_command = None
+        rospy.Subscriber("/safe_teleop/controller_status", ControllerStatus, cls._on_status)
+        rospy.Subscriber("/safe_teleop/joint_command", JointState, cls._on_joint_command)
+        for group in ("arm_left_controller", "arm_right_controller", "torso_controller"):
+            rospy.Subscriber("/%s/command" % group, JointTrajectory, cls._on_command,
+                             callback_args=group)
+        cls.js_pub = rospy.Publisher("/joint_states", JointState, queue_size=1, latch=True)
+        cls.obj_pub = rospy.Publisher("/collision_object", CollisionObject, queue_size=10)
+        cls.ref_pub = {arm: rospy.Publisher("/safe_teleop/%s/reference" % arm,
+                                            CartesianReference, queue_size=10)
+                       for arm in ("left", "right")}
+        js = JointState(name=cls.names[3:], position=list(cls.q[3:]))
+        js.header.stamp = rospy.Time.now()
+        cls.js_pub.publish(js)
+
+    @classmethod
+    def _on_status(cls, msg):
+        cls.status = msg
+
+    @classmethod
+    def _on_joint_command(cls, msg):
+        cls.joint_command = msg
+
+    @classmethod
+    def _on_command(cls, msg, group):
+        cls.commands[group] = msg
+
+    def _wait(self, predicate, timeout=20.0, what="condition"):
+        deadline = time.time() + timeout
+        while time.time() < deadline and not rospy.is_shutdown():
+            if predicate():
+                return
+            rospy.sleep(0.05)
+        self.fail("timed out waiting for %s (last status: %s)" % (what, self.status))
+
+    def _stream(self, seconds, offset=(0.0, 0.0, 0.0), left_pose=None):
+        TL = self.ctl.link_pose(self.q, "hand_left_grasping_frame")
+        TR = self.ctl.link_pose(self.q, "hand_right_grasping_frame")
+        TL[:3, 3] += offset
+        end = time.time() + seconds
+        while time.time() < end:
+            for arm, T in (("left", TL), ("right", TR)):
+                msg = CartesianReference(arm=arm, engaged=True)
+                msg.header.frame_id = "world"
+                msg.header.stamp = rospy.Time.now()
+                msg.pose = left_pose if (arm == "left" and left_pose is not None) else _pose(T)
+                self.ref_pub[arm].publish(msg)
+            rospy.sleep(0.02)
+
+    def test_bridge(self):
+        # 1. Start from /joint_states: idle (nothing engaged).
+        self._wait(lambda: self.status is not None and self.status.state == ControllerStatus.IDLE,
+                   60.0, "IDLE after /joint_states")
+        self.assertTrue(self.status.avoidance_enabled)
+        self.assertGreater(self.status.min_self_distance_m, 0.0)
+
+        # 2. A box obstacle in base_footprint (tf2 to world), then a bad mesh (dropped).
+        TL = self.ctl.link_pose(self.q, "hand_left_grasping_frame")
+        box = CollisionObject(id="box", operation=CollisionObject.ADD)
+        box.header.frame_id = "base_footprint"
+        box.pose.orientation.w = 1.0
+        box.primitives = [SolidPrimitive(type=SolidPrimitive.BOX, dimensions=[0.1, 0.1, 0.1])]
+        pose = Pose()
+        pose.position.x, pose.position.y, pose.position.z = TL[:3, 3] + [0.25, 0.0, 0.0]
+        pose.orientation.w = 1.0
+        box.primitive_poses = [pose]
+        bad = CollisionObject(id="bad", operation=CollisionObject.ADD)
+        bad.header.frame_id = "world"
+        bad.pose.orientation.w = 1.0
+        bad.meshes = [Mesh(vertices=[Point(0, 0, 0)] * 4,
+                           triangles=[MeshTriangle(vertex_indices=[0, 1, 9])] * 4)]
+        rospy.sleep(0.5)
+        self.obj_pub.publish(box)
+        self.obj_pub.publish(bad)
+        self._wait(lambda: self.status.obstacle_count == 1, 10.0, "one obstacle")
+        self.assertLess(self.status.min_obstacle_distance_m, 0.5)
+
+        # 3. References: the node runs and commands every controller group.
+        self._stream(1.5, offset=(0.03, 0.0, 0.0))
+        self.assertEqual(self.status.state, ControllerStatus.RUNNING, self.status.message)
+        for group in ("arm_left_controller", "arm_right_controller", "torso_controller"):
+            self.assertIn(group, self.commands)
+            point = self.commands[group].points[0]
+            self.assertTrue(all(math.isfinite(v) for v in point.positions))
+        left = self.commands["arm_left_controller"]
+        self.assertEqual(left.joint_names, ["arm_left_%d_joint" % i for i in range(1, 8)])
+        q_cmd = dict(zip(self.joint_command.name, self.joint_command.position))
+        moved = np.linalg.norm([q_cmd[n] - v for n, v in zip(self.names, self.q)])
+        self.assertGreater(moved, 1e-3)
+        self.assertLess(self.status.solve_time_us, 5000.0)
+
+        # 4. Watchdog: the stream stops -> hold (zero velocity), stale-reference state.
+        self._wait(lambda: self.status.state == ControllerStatus.HALT_STALE_REFERENCE, 5.0,
+                   "HALT_STALE_REFERENCE")
+        rospy.sleep(0.1)
+        self.assertTrue(all(v == 0.0 for v in self.joint_command.velocity))
+
+        # 5. A NaN reference is dropped and reported; the node lives on.
+        nan_pose = Pose()
+        nan_pose.position.x = float("nan")
+        nan_pose.orientation.w = 1.0
+        self._stream(0.3, left_pose=nan_pose)
+        self._wait(lambda: "not finite" in self.status.message, 5.0, "bad-input report")
+        self._stream(0.5)  # valid references again: resumes cleanly
+        self.assertEqual(self.status.state, ControllerStatus.RUNNING, self.status.message)
+
+        # 6. Services.
+        rospy.wait_for_service("/safe_teleop/set_avoidance", 5.0)
+        resp = rospy.ServiceProxy("/safe_teleop/set_avoidance", SetBool)(False)
+        self.assertTrue(resp.success)
+        self._wait(lambda: not self.status.avoidance_enabled, 5.0, "avoidance off")
+        rospy.ServiceProxy("/safe_teleop/set_avoidance", SetBool)(True)
+        resp = rospy.ServiceProxy("/safe_teleop/clear_obstacles", Trigger)()
+        self.assertTrue(resp.success)
+        self._wait(lambda: self.status.obstacle_count == 0, 5.0, "obstacles cleared")
+
+
+if __name__ == "__main__":
+    rostest.rosrun("safe_teleop", "bridge", BridgeTest, sys.argv)
