@@ -11,13 +11,13 @@ import rospy
 import rostest
 from geometry_msgs.msg import Point, Pose
 from moveit_msgs.msg import CollisionObject
-from safe_teleop_msgs.msg import CartesianReference, ControllerStatus
 from sensor_msgs.msg import JointState
 from shape_msgs.msg import Mesh, MeshTriangle, SolidPrimitive
 from std_srvs.srv import SetBool, Trigger
 from trajectory_msgs.msg import JointTrajectory
 
 from safe_teleop import controller as C
+from safe_teleop_msgs.msg import CartesianReference, ControllerStatus
 
 
 def _pose(T):
