@@ -6,7 +6,9 @@ controller with avoidance off; the pinocchio DLS baseline when the C++ module is
 in which case the avoidance column is null). Prints per scene: collided with/without, min
 clearance (m) and tracking RMSE (m) of each run, and the summary against the goals: no collision
 with avoidance, >= 80% of scenes colliding without, tracking error away from obstacles within 10%
-of the run without avoidance.
+of the run without avoidance. "Away from obstacles": the instants at which the run without
+avoidance keeps every named obstacle >= 0.10 m from the robot; both runs' tracking errors are
+compared at those same instants.
 """
 
 import argparse
@@ -37,6 +39,7 @@ def _ratio(a: Optional[float], b: Optional[float]) -> Optional[float]:
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
     from safe_teleop.replay import ReplayParams, core_available, run_replay
+    from safe_teleop.sim.metrics import paired_free_tracking
     from safe_teleop.sim.scene import load_scene
 
     folder = Path(args.scenes)
@@ -52,18 +55,23 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
     rows: List[Dict[str, Any]] = []
     for path in files:
         scene = load_scene(path)
-        without, _, _ = run_replay(scene, avoidance=False, params=params)
+        without, without_metrics, _ = run_replay(scene, avoidance=False, params=params)
         row: Dict[str, Any] = {"name": scene.name, "collided_without_avoidance":
                                without["collided"],
                                "min_clearance_without_m": without["min_clearance_m"],
                                "tracking_rmse_without_m": without["tracking_rmse_m"],
                                "tracking_rmse_free_without_m": without["tracking_rmse_free_m"]}
         if controller == "core":
-            with_av, _, _ = run_replay(scene, avoidance=True, params=params)
+            row["tracking_rmse_free_without_m"] = None
+        if controller == "core":
+            with_av, with_metrics, _ = run_replay(scene, avoidance=True, params=params)
+            paired = paired_free_tracking(without_metrics, with_metrics)
+            row["tracking_rmse_free_without_m"] = paired["without_m"]
             row.update({"collided_with_avoidance": with_av["collided"],
                         "min_clearance_m": with_av["min_clearance_m"],
                         "tracking_rmse_m": with_av["tracking_rmse_m"],
-                        "tracking_rmse_free_m": with_av["tracking_rmse_free_m"],
+                        "tracking_rmse_free_m": paired["with_m"],
+                        "tracking_free_samples": paired["samples"],
                         "obstacles": [m["object"] for u in with_av.get("pipeline", [])
                                       for m in u.get("meshes", [])],
                         "not_found": [p for u in with_av.get("pipeline", [])

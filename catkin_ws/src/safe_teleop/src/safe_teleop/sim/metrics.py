@@ -13,9 +13,8 @@ import numpy as np
 
 from safe_teleop.sim.twin import Twin
 
-# samples farther than this from every named obstacle count as "away from obstacles" (m):
-# the controller's influence distance d_i (bridge.yaml), beyond which avoidance has no row
-FREE_SPACE_M = 0.15
+# samples farther than this from every named obstacle count as "away from obstacles" (m)
+FREE_SPACE_M = 0.10
 
 
 @dataclass
@@ -93,6 +92,20 @@ class RunMetrics:
             "steps": len(self.samples),
         }
         return out
+
+
+def paired_free_tracking(reference: RunMetrics, other: RunMetrics,
+                         free_m: float = FREE_SPACE_M) -> Dict[str, Optional[float]]:
+    """Tracking RMSE (m) of both runs at the same instants: those where ``reference`` (the run
+    without avoidance, i.e. the robot following the operator exactly) keeps every named
+    obstacle at least ``free_m`` away."""
+    ref_errors, other_errors = [], []
+    for a, b in zip(reference.samples, other.samples):
+        if a.named_clearance_m >= free_m and abs(a.t - b.t) < 1e-9:
+            ref_errors.extend(a.tracking_error_m.values())
+            other_errors.extend(b.tracking_error_m.values())
+    return {"samples": len(ref_errors), "without_m": _rms(ref_errors),
+            "with_m": _rms(other_errors)}
 
 
 def _rms(values: Sequence[float]) -> Optional[float]:
