@@ -93,3 +93,19 @@ def test_phonetic_similarity():
     assert similarity("monster", "mustard") >= 0.75
     assert similarity("mustard", "ketchup") < 0.5
     assert similarity("box", "bottle") < 0.75
+
+
+def test_random_word_salad_never_crashes():
+    import random
+
+    words = ("avoid remove stop not all the it and but except ketchup monster box boxes "
+             "evita quita la todo menos éviter n pas plus non più تجنب أزل لا كل و "
+             "don't both sauces yellow gray , . ! ? 42 🙂 \x00").split(" ")
+    rng = random.Random(0)
+    p = CommandParser(OBJECTS)
+    for _ in range(500):
+        text = " ".join(rng.choice(words) for _ in range(rng.randint(0, 12)))
+        r = p.parse(text)
+        assert isinstance(r.enable, list) and isinstance(r.disable, list)
+        assert not set(r.enable) & set(r.disable)
+        assert json.loads(r.raw) == {"enable": r.enable, "disable": r.disable}
