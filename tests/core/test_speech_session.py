@@ -119,3 +119,20 @@ def test_microphone_without_portaudio_is_a_clear_error():
         pass
     with pytest.raises(BadInput, match="libportaudio2"):
         microphone.open_input(16000, lambda x: None)
+
+
+def test_speech_node_config_validation():
+    from pathlib import Path
+
+    import yaml
+
+    from safe_teleop.speech.config import SpeechNodeConfig
+
+    shipped = Path(__file__).resolve().parents[2] / "catkin_ws/src/safe_teleop/config/speech.yaml"
+    cfg = SpeechNodeConfig.from_dict(yaml.safe_load(shipped.read_text()))
+    assert cfg.backend == "pocketsphinx" and cfg.audio_rate_hz == 16000
+    for bad in ({"backend": "vosk"}, {"source": "radio"}, {"trigger": "clap"},
+                {"audio_rate_hz": "fast"}, {"audio_rate_hz": 100}, {"max_seconds": 0},
+                {"settings": [1]}, {"vocabulary": "ketchup"}, {"sample_rate": 16000}):
+        with pytest.raises(BadInput):
+            SpeechNodeConfig.from_dict(bad)

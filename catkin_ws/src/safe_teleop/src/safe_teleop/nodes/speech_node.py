@@ -9,7 +9,7 @@ thread and publishes /safe_teleop/transcript (std_msgs/String). Status and error
 
 import json
 import time
-from typing import Any, Dict, List
+from typing import Any, List
 
 import numpy as np
 import rospy
@@ -17,6 +17,7 @@ from std_msgs.msg import Bool, Int16MultiArray, String
 
 from safe_teleop.errors import BadInput
 from safe_teleop.speech import make_recognizer, microphone
+from safe_teleop.speech.config import SpeechNodeConfig
 from safe_teleop.speech.session import PushToTalk, Transcriber, Utterance
 from safe_teleop.speech.types import Transcript
 
@@ -35,38 +36,36 @@ def object_names(spec: Any) -> List[str]:
 
 class SpeechNode:
     def __init__(self) -> None:
-        self.backend = rospy.get_param("~backend", "pocketsphinx")
-        settings: Dict[str, Any] = dict(rospy.get_param("~settings", {}) or {})
-        self.source = rospy.get_param("~source", "topic")
-        rate = int(rospy.get_param("~audio_rate_hz", 16000))
-        language = rospy.get_param("~language", "") or None
+        params = dict(rospy.get_param("~", {}) or {})
+        if "objects" not in params:
+            params["objects"] = rospy.get_param("/safe_teleop/objects", [])
+        cfg = SpeechNodeConfig.from_dict(params)
+        self.config = cfg
         self.status_pub = rospy.Publisher("~status", String, queue_size=10, latch=True)
         self.pub = rospy.Publisher("/safe_teleop/transcript", String, queue_size=10)
-        objects = object_names(rospy.get_param("~objects", rospy.get_param(
-            "/safe_teleop/objects", [])))
-        settings.setdefault("objects", objects)
-        self.recognizer = make_recognizer(self.backend, settings)
-        if rospy.get_param("~warm_up", True):
-            rospy.loginfo("speech_node: %s warmed up in %.2f s", self.backend,
+        settings = dict(cfg.settings)
+        settings.setdefault("objects", object_names(cfg.objects))
+        self.recognizer = make_recognizer(cfg.backend, settings)
+        if cfg.warm_up:
+            rospy.loginfo("speech_node: %s warmed up in %.2f s", cfg.backend,
                           self.recognizer.warm_up())
-        self.ptt = PushToTalk(rate, float(rospy.get_param("~max_seconds", 15.0)),
-                              rospy.get_param("~trigger", "ptt"))
+        self.ptt = PushToTalk(cfg.audio_rate_hz, cfg.max_seconds, cfg.trigger)
         self.transcriber = Transcriber(self.recognizer, self._on_result, self._on_error,
-                                       vocabulary=self._vocabulary, language=language)
+                                       vocabulary=self._vocabulary,
+                                       language=cfg.language or None)
         self.stream = None
-        if self.source == "microphone":
-            self.stream = microphone.open_input(rate, self._add,
-                                                rospy.get_param("~device", "") or None)
-        elif self.source != "topic":
-            raise BadInput("~source must be 'topic' or 'microphone', got %r" % self.source)
+        if cfg.source == "microphone":
+            self.stream = microphone.open_input(cfg.audio_rate_hz, self._add,
+                                                cfg.device or None)
         else:
             rospy.Subscriber("/safe_teleop/audio", Int16MultiArray, self._on_audio,
                              queue_size=200)
         rospy.Subscriber("/safe_teleop/ptt", Bool, self._on_ptt, queue_size=10)
-        self._status("ready", backend=self.backend, source=self.source, rate_hz=rate)
+        self._status("ready", backend=cfg.backend, source=cfg.source,
+                     rate_hz=cfg.audio_rate_hz)
 
     def _vocabulary(self) -> List[str]:
-        return object_names(rospy.get_param("~vocabulary", []))
+        return object_names(self.config.vocabulary)
 
     def _status(self, event: str, **fields: Any) -> None:
         fields["event"] = event
