@@ -36,7 +36,7 @@ int main() {
   std::vector<Eigen::Vector3d> a0(n), a1(n);
   for (int i = 0; i < n; ++i) {
     Eigen::Vector3d c(N(rng), N(rng), N(rng));
-    c = c.normalized() * (0.1 + 0.2 * std::abs(N(rng)));
+    c = c.normalized() * (0.25 + 0.1 * std::abs(N(rng)));  // separated: 0.25+ from the centre
     Eigen::Vector3d d(N(rng), N(rng), N(rng));
     a0[i] = c - 0.1 * d.normalized();
     a1[i] = c + 0.1 * d.normalized();
