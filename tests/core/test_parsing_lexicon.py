@@ -73,6 +73,14 @@ def test_garbage_gives_an_empty_or_literal_command(text):
     assert all(isinstance(n, str) and n for n in r.enable + r.disable)
 
 
+def test_scene_style_names_and_specs():
+    scene = [{"name": "yellow_box", "shape": "box", "size": [0.1, 0.1, 0.1]},
+             {"name": "ketchup", "description": "red sauce bottle", "shape": "cylinder"}]
+    r = parse("avoid the yellow box and the red sauce", scene)
+    assert r.enable == ["yellow_box", "ketchup"]
+    assert parse("remove the yellow_box", scene, ["yellow_box"]).disable == ["yellow_box"]
+
+
 def test_no_objects_known_keeps_phrases_as_spoken():
     r = parse("avoid the yellow tool and remove the box", [], ["box"])
     assert r.enable == ["yellow tool"]

@@ -9,7 +9,7 @@ from typing import List
 _ARABIC_DIACRITICS = re.compile("[\u064b-\u0652\u0670\u0640]")
 _ARABIC_LETTERS = str.maketrans({"\u0623": "\u0627", "\u0625": "\u0627", "\u0622": "\u0627",
                                  "\u0649": "\u064a", "\u0629": "\u0647"})
-_SPLIT = re.compile(r"[^\w]+", re.UNICODE)
+_SPLIT = re.compile(r"[^\w]+|_+", re.UNICODE)
 #: Arabic clitics glued to the front of a word: "wa-" (and), "bi-"/"li-"/"ka-"/"fa-" + "al-".
 _AR_PREFIXES = ("\u0648\u0627\u0644", "\u0628\u0627\u0644", "\u0641\u0627\u0644",
                 "\u0643\u0627\u0644", "\u0644\u0644", "\u0627\u0644")
