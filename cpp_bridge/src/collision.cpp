@@ -179,6 +179,17 @@ ConvexObstacle::ConvexObstacle(const std::vector<Eigen::Vector3d>& vertices_worl
 
 ConvexObstacle::~ConvexObstacle() = default;
 
+double ConvexObstacle::separationLowerBound(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
+                                            double radius) const {
+  Eigen::Vector3d u = 0.5 * (a0 + a1) - center_;
+  const double n = u.norm();
+  if (n < 1e-12) return -std::numeric_limits<double>::infinity();
+  u /= n;
+  double support = -std::numeric_limits<double>::infinity();
+  for (const auto& v : vertices_) support = std::max(support, u.dot(v));
+  return std::min(u.dot(a0), u.dot(a1)) - radius - support;
+}
+
 DistanceResult ConvexObstacle::distanceToCapsule(const Eigen::Vector3d& a0,
                                                  const Eigen::Vector3d& a1,
                                                  double radius) const {

@@ -423,6 +423,12 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
             std::min(res.min_obstacle_distance_m, std::max(lower_bound, d_i + gap.maxCoeff()));
         continue;
       }
+      // Third: the separating plane normal to the centre-to-capsule axis.
+      const double plane_bound = ob.separationLowerBound(c.a, c.b, c.spec.radius);
+      if (plane_bound > d_i) {
+        res.min_obstacle_distance_m = std::min(res.min_obstacle_distance_m, plane_bound);
+        continue;
+      }
       ++res.distance_queries;
       const DistanceResult d = ob.distanceToCapsule(c.a, c.b, c.spec.radius);
       res.min_obstacle_distance_m = std::min(res.min_obstacle_distance_m, d.distance);

@@ -208,3 +208,27 @@ def test_bad_params_are_rejected():
         C.load_params(no_such_gain=1.0)
     with pytest.raises(Exception, match="epsilon"):
         C.load_params(epsilon=2.0)
+
+
+def test_virtual_base_moves_only_when_enabled():
+    far_x = 0.8  # m ahead of the left hand: out of the arm's reach
+    for use_base in (False, True):
+        ctl = C.make_controller(C.load_params(use_base=use_base))
+        q = C.nominal_q(ctl)
+        TL, TR = _poses(ctl, q)
+        target_l, target_r = TL.copy(), TR.copy()
+        target_l[0, 3] += far_x
+        target_r[0, 3] += far_x
+        ctl.set_reference("left", target_l, np.zeros(6), True)
+        ctl.set_reference("right", target_r, np.zeros(6), True)
+        vmax = ctl.velocity_limits()
+        for _ in range(400):
+            r = ctl.step(q, DT)
+            assert r.status == "ok", r.message
+            assert np.all(np.abs(r.qdot[:3]) <= vmax[:3] + 1e-9)
+            q = q + r.qdot * DT
+        reached = np.linalg.norm(_poses(ctl, q)[0][:3, 3] - target_l[:3, 3])
+        if use_base:
+            assert q[0] > 0.5 and reached < 5e-3
+        else:
+            assert np.all(q[:3] == 0.0) and reached > 0.1

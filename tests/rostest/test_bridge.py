@@ -154,7 +154,31 @@ class BridgeTest(unittest.TestCase):
         self._stream(0.5)  # valid references again: resumes cleanly
         self.assertEqual(self.status.state, ControllerStatus.RUNNING, self.status.message)
 
-        # 6. Services.
+        # 6. MOVE the box 2 m away, APPEND a sphere, then REMOVE the object.
+        moved = CollisionObject(id="box", operation=CollisionObject.MOVE)
+        moved.header.frame_id = "world"
+        moved.pose.position.x = 2.0
+        moved.pose.orientation.w = 1.0
+        self.obj_pub.publish(moved)
+        self._wait(lambda: self.status.min_obstacle_distance_m > 1.0, 5.0, "box moved away")
+        sphere = CollisionObject(id="box", operation=CollisionObject.APPEND)
+        sphere.header.frame_id = "world"
+        sphere.pose.orientation.w = 1.0
+        sphere.primitives = [SolidPrimitive(type=SolidPrimitive.SPHERE, dimensions=[0.05])]
+        sphere_pose = Pose()
+        sphere_pose.position.x, sphere_pose.position.y, sphere_pose.position.z = (
+            TL[:3, 3] + [0.3, 0.0, 0.0])
+        sphere_pose.orientation.w = 1.0
+        sphere.primitive_poses = [sphere_pose]
+        self.obj_pub.publish(sphere)
+        self._wait(lambda: self.status.min_obstacle_distance_m < 0.5, 5.0, "appended sphere")
+        self.assertEqual(self.status.obstacle_count, 1)
+        self.obj_pub.publish(CollisionObject(id="box", operation=CollisionObject.REMOVE))
+        self._wait(lambda: self.status.obstacle_count == 0, 5.0, "box removed")
+        self.obj_pub.publish(box)
+        self._wait(lambda: self.status.obstacle_count == 1, 5.0, "box added again")
+
+        # 7. Services.
         rospy.wait_for_service("/safe_teleop/set_avoidance", 5.0)
         resp = rospy.ServiceProxy("/safe_teleop/set_avoidance", SetBool)(False)
         self.assertTrue(resp.success)

@@ -58,6 +58,11 @@ class ConvexObstacle {
   DistanceResult distanceToCapsule(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
                                    double radius) const;
 
+  // A lower bound on the capsule's distance (m): the gap along the axis from this obstacle's
+  // centre to the capsule's midpoint (a separating-plane bound; negative: no information).
+  double separationLowerBound(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
+                              double radius) const;
+
   const Eigen::Vector3d& center() const { return center_; }
   double boundingRadius() const { return bounding_radius_; }  // m, about center()
   const Eigen::Vector3d& boxMin() const { return box_min_; }  // axis-aligned bounds (m, world)
