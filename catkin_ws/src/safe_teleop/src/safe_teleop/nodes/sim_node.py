@@ -13,7 +13,8 @@ Publishes:
   (organized XYZRGB PointCloud2 in xtion_rgb_optical_frame, registered to the RGB image),
   /xtion/depth_registered/image_raw (32FC1, m), /sim/segmentation (32SC1 pybullet body ids),
   /sim/objects (std_msgs/String JSON, latched: body id -> name, description, shape, colour),
-  /sim/contacts (std_msgs/String JSON: robot-object contacts and the clearance, m).
+  /sim/contacts (std_msgs/String JSON: robot-object contacts (count: all, collisions: all but
+  with the object the task picks) and the clearance to those obstacles, m).
 With ~replay_operator true, sim_node also plays the scene's operator block (a replayed
 operator, e.g. for the demo), starting ~replay_delay_s after start-up:
   /safe_teleop/{left,right}/reference (safe_teleop_msgs/CartesianReference, world frame, at
@@ -26,13 +27,18 @@ operator, e.g. for the demo), starting ~replay_delay_s after start-up:
 Private parameters: ~scene (scene YAML, required), ~config (sim.yaml; default the package's),
 ~camera_rate_hz, ~rate_hz, ~camera_width, ~camera_height (override sim.yaml),
 ~replay_operator (false), ~replay_delay_s (3.0), ~speech_mode (transcript), ~set_objects_param
-(true: /safe_teleop/objects = the scene's objects as {name, description}, for command_node).
+(true: /safe_teleop/objects = the scene's objects as {name, description}, for command_node),
+~summary_path / ~report_dir (write the replay's summary JSON / a report with the clearance
+plot when the operator is done), ~shutdown_when_done (false: then the node exits, and a
+roslaunch with required="true" ends), ~settle_s (1.0, measured after the last waypoint).
 Bad input (NaN, unknown joints, malformed trajectories) is logged and dropped; the twin keeps
 its last valid state.
 """
 
 import json
+import queue
 import threading
+from pathlib import Path
 from typing import Any, Dict, List
 
 import numpy as np
@@ -160,6 +166,10 @@ class SimNode:
         self.replay_operator = bool(rospy.get_param("~replay_operator", False))
         self.replay_delay_s = float(rospy.get_param("~replay_delay_s", 3.0))
         self.speech_mode = str(rospy.get_param("~speech_mode", "transcript"))
+        self.summary_path = str(rospy.get_param("~summary_path", ""))
+        self.report_dir = str(rospy.get_param("~report_dir", ""))
+        self.shutdown_when_done = bool(rospy.get_param("~shutdown_when_done", False))
+        self.settle_s = float(rospy.get_param("~settle_s", 1.0))
         if self.speech_mode not in ("transcript", "audio", "none"):
             raise BadInput("~speech_mode must be transcript, audio or none, got %r"
                            % self.speech_mode)
@@ -253,9 +263,13 @@ class SimNode:
         with self.lock:
             contacts = self.twin.contacts()
             closest = self.twin.closest()
-        clearance = min([d for d, _ in closest.values()] or [self.twin.params.clearance_query_m])
+        pick = self.scene.task.pick
+        obstacles = {n: d for n, (d, _) in closest.items() if n != pick}
+        clearance = min(list(obstacles.values()) or [self.twin.params.clearance_query_m])
         self.pub_contacts.publish(self.String(data=json.dumps({
-            "stamp": stamp.to_sec(), "count": len(contacts), "min_clearance_m": round(clearance, 4),
+            "stamp": stamp.to_sec(), "count": len(contacts),
+            "collisions": sum(1 for c in contacts if c.object != pick),
+            "min_clearance_m": round(clearance, 4),
             "contacts": [{"object": c.object, "link": c.link, "distance_m": round(c.distance_m, 4)}
                          for c in contacts[:20]]})))
 
@@ -358,9 +372,36 @@ class SimNode:
                        "audio": rospy.Publisher("/safe_teleop/audio", Int16MultiArray,
                                                 queue_size=50)}
         status = rospy.Publisher("/sim/operator", self.String, queue_size=2, latch=True)
+        # one speaker: utterances are said one after the other, never overlapping
+        said: "queue.Queue[Any]" = queue.Queue()
+
+        def speaker() -> None:
+            while not rospy.is_shutdown():
+                try:
+                    entry = said.get(timeout=0.2)
+                except queue.Empty:
+                    continue
+                self._speak(entry, speech_pubs)
+                rospy.sleep(0.3)
+
+        threading.Thread(target=speaker, name="sim_speaker", daemon=True).start()
         rospy.sleep(self.replay_delay_s)
         op = self.scene.operator
         speech = list(self.scene.speech)
+        from safe_teleop.replay import obstacle_names
+        from safe_teleop.sim.generator import blockers
+        from safe_teleop.sim.metrics import RunMetrics
+
+        metrics = RunMetrics(obstacles=obstacle_names(self.scene), named=blockers(self.scene))
+        images: Dict[str, Any] = {}
+        if self.report_dir:
+            from safe_teleop.sim.report import overview_image
+
+            with self.lock:
+                images["scene"] = overview_image(self.twin)
+                images["head_camera"] = self.camera.render().rgb
+        record_every = max(1, int(round(op.rate_hz / 10.0)))
+        k = 0
         start = rospy.get_time()
         end = op.duration()
         status.publish(self.String(data=json.dumps({"state": "started", "scene": self.scene.name,
@@ -370,9 +411,7 @@ class SimNode:
         while not rospy.is_shutdown():
             t = rospy.get_time() - start
             while speech and speech[0].t <= t:
-                entry = speech.pop(0)
-                threading.Thread(target=self._speak, args=(entry, speech_pubs),
-                                 daemon=True).start()
+                said.put(speech.pop(0))
             for side in ("left", "right"):
                 ref = reference_at(op.track(side), t)
                 if ref is None:
@@ -392,14 +431,41 @@ class SimNode:
                 if ref.gripper != last_gripper[side]:
                     grippers[side].publish(self.Bool(data=ref.gripper == "closed"))
                     last_gripper[side] = ref.gripper
-            if t > end:
+            if k % record_every == 0:
+                refs = {side: reference_at(op.track(side), t) for side in ("left", "right")}
+                with self.lock:
+                    metrics.record(self.twin, t, op.frames,
+                                   {s: (r.position if r is not None and r.engaged else None)
+                                    for s, r in refs.items()})
+            k += 1
+            if t > end + self.settle_s:
                 break
             try:
                 rate.sleep()
             except rospy.ROSInterruptException:
                 return
+        summary: Dict[str, Any] = {"scene": self.scene.name, "mode": "live ROS graph"}
+        summary.update(metrics.summary())
+        summary["speech"] = [s.text or s.wav for s in self.scene.speech]
+        if self.report_dir:
+            from safe_teleop.sim.report import write_report
+
+            summary["report"] = str(write_report(Path(self.report_dir), self.scene,
+                                                 {"with avoidance": metrics},
+                                                 {"live": summary}, images))
+        if self.summary_path:
+            Path(self.summary_path).parent.mkdir(parents=True, exist_ok=True)
+            Path(self.summary_path).write_text(json.dumps(summary, indent=2))
+        rospy.loginfo("sim_node: operator done: collided %s, %d contacts, min clearance %s m"
+                      % (summary["collided"], summary["contacts"], summary["min_clearance_m"]))
         status.publish(self.String(data=json.dumps({"state": "done", "scene": self.scene.name,
-                                                    "duration_s": end})))
+                                                    "duration_s": end,
+                                                    "collided": summary["collided"],
+                                                    "min_clearance_m":
+                                                        summary["min_clearance_m"]})))
+        if self.shutdown_when_done:
+            rospy.sleep(0.5)
+            rospy.signal_shutdown("operator replay done")
 
 
 def main() -> None:
