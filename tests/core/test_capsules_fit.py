@@ -29,6 +29,17 @@ def test_each_capsule_contains_its_mesh(fits_and_meshes):
         assert fit.radius > 0
 
 
+def test_committed_capsules_contain_their_meshes(fits_and_meshes):
+    _, elements = fits_and_meshes
+    committed = capsules.load_capsules(C.CAPSULES_YAML)
+    assert len(committed) >= 20
+    for cap in committed:
+        index = int(cap["name"].rsplit("_", 1)[1]) if cap["name"] != cap["link"] else 0
+        points = elements[cap["link"]][index]
+        d = capsules.point_segment_distances(points, np.array(cap["p0"]), np.array(cap["p1"]))
+        assert np.all(d <= cap["radius"]), cap["name"]
+
+
 def test_capsule_is_tight_for_a_known_box():
     box = np.array([[x, y, z] for x in (-0.5, 0.5) for y in (-0.05, 0.05) for z in (-0.05, 0.05)])
     p0, p1, radius = capsules.fit_capsule(box)

@@ -3,7 +3,9 @@
 * A reference that drives the left gripper straight through a box never brings any link closer
   than d_s - 1 mm to the true box; with avoidance off the same reference penetrates it.
 * References that cross the two hands never let the hand capsules come closer than d_s - 1 mm.
-Kinematic integration q <- q + qdot dt through the pybind module (the C++ controller).
+Kinematic integration q <- q + qdot dt through the pybind module (the C++ controller). The box
+run is also measured on the real collision meshes of every link, placed by pinocchio (not the
+bridge's kinematics) and measured by coal.
 """
 
 import coal
@@ -11,6 +13,7 @@ import numpy as np
 import pytest
 
 from safe_teleop import controller as C
+from safe_teleop import robot_model
 
 DT = 0.01  # s
 MM = 1e-3  # m
@@ -44,7 +47,34 @@ def _robot_box_distance(ctl, q, box, box_tf):
                for c in ctl.capsules_at(q))
 
 
-def _drive_through_box(avoidance):
+class _LinkMeshes:
+    """Every collision geometry of the URDF (coal), placed with pinocchio's kinematics."""
+
+    def __init__(self, ctl):
+        import pinocchio as pin
+
+        self.pin = pin
+        path = str(robot_model.urdf_path())
+        self.model = pin.buildModelFromUrdf(path)
+        self.geom = pin.buildGeomFromUrdf(self.model, path, pin.COLLISION,
+                                          package_dirs=[str(robot_model.share_dir())])
+        self.data, self.gdata = self.model.createData(), pin.GeometryData(self.geom)
+        self.names = ctl.joint_names()
+
+    def distance(self, q, box, box_tf):
+        pin = self.pin
+        qp = pin.neutral(self.model)
+        for i, name in enumerate(self.names[3:], start=3):
+            qp[self.model.joints[self.model.getJointId(name)].idx_q] = q[i]
+        pin.updateGeometryPlacements(self.model, self.data, self.geom, self.gdata, qp)
+        best = np.inf
+        for i, obj in enumerate(self.geom.geometryObjects):
+            tf = coal.Transform3s(self.gdata.oMg[i].rotation, self.gdata.oMg[i].translation)
+            best = min(best, _distance(obj.geometry, tf, box, box_tf))
+        return best
+
+
+def _drive_through_box(avoidance, meshes=None):
     ctl = C.make_controller(C.load_params(avoidance=avoidance))
     q = C.nominal_q(ctl)
     TL = ctl.link_pose(q, "hand_left_grasping_frame")
@@ -56,7 +86,7 @@ def _drive_through_box(avoidance):
     box_tf.setTranslation(centre)
     ctl.set_reference("right", TR, np.zeros(6), True)
     speed, travel = 0.2, 0.6  # m/s, m: the reference ends beyond the box
-    closest, statuses = np.inf, set()
+    closest, closest_mesh, statuses = np.inf, np.inf, set()
     for k in range(int(4.0 / DT)):
         s = min(speed * k * DT, travel)
         ref = TL.copy()
@@ -67,17 +97,22 @@ def _drive_through_box(avoidance):
         statuses.add(r.status)
         q = q + r.qdot * DT
         closest = min(closest, _robot_box_distance(ctl, q, box, box_tf))
-    return closest, statuses, ctl.params.d_safety_m
+        if meshes is not None and k % 4 == 0:
+            closest_mesh = min(closest_mesh, meshes.distance(q, box, box_tf))
+    return closest, statuses, ctl.params.d_safety_m, closest_mesh
 
 
 def test_gripper_through_box_keeps_safety_distance():
-    closest, statuses, d_s = _drive_through_box(avoidance=True)
+    meshes = _LinkMeshes(C.make_controller())
+    closest, statuses, d_s, closest_mesh = _drive_through_box(avoidance=True, meshes=meshes)
     assert statuses == {"ok"}
-    assert closest >= d_s - 1 * MM
+    assert closest >= d_s - 1 * MM  # the capsules
+    assert closest_mesh >= d_s - 1 * MM  # the link meshes themselves
+    assert closest < d_s + 5 * MM  # the reference did push the hand up to the safety distance
 
 
 def test_gripper_through_box_penetrates_without_avoidance():
-    closest, statuses, _ = _drive_through_box(avoidance=False)
+    closest, statuses, _, _ = _drive_through_box(avoidance=False)
     assert statuses == {"ok"}
     assert closest < 0.0
 

@@ -41,8 +41,11 @@ class CapsuleFit:
 
     def as_dict(self) -> Dict[str, object]:
         """YAML/JSON-ready dict."""
+        # Coordinates are rounded to 1 um; the radius is rounded up and grown by 1 um so that
+        # the rounded capsule still contains the mesh.
         return {"name": self.name, "link": self.link, "p0": [round(v, 6) for v in self.p0],
-                "p1": [round(v, 6) for v in self.p1], "radius": round(self.radius, 6)}
+                "p1": [round(v, 6) for v in self.p1],
+                "radius": math.ceil(self.radius * 1e6 + 1.0) / 1e6}
 
 
 def _rpy_matrix(rpy: Sequence[float]) -> np.ndarray:
