@@ -203,7 +203,7 @@ def segment(items: List[Item]) -> List[Segment]:
         elif SEP in kinds and not (QUANT in kinds or PRON in kinds):
             close()
         elif NEG in kinds or NEG_AFTER in kinds:
-            pass
+            pass                                # a negation with nothing to negate
         else:
             np.append(it)
         k += 1
