@@ -56,7 +56,7 @@ def test_espeak_commands_through_pocketsphinx_and_the_parser(recognizer):
         report.append("%r -> %r -> +%s -%s %s" % (said, t.text, r.enable, r.disable,
                                                    "ok" if good else "WRONG"))
     print("\n".join(report))
-    assert words_right >= 5, report      # e.g. "catsup" for ketchup: the parser knows it
+    assert words_right >= 6, report
     assert commands_right >= 7, report
 
 

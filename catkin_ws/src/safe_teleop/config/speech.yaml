@@ -11,7 +11,7 @@ vocabulary: []             # extra phrases to recognise (besides ~objects / /saf
 settings:                  # backend settings (see docs/voice.md)
   search: grammar          # pocketsphinx: grammar (objects + verbs) | lm (general English)
   pad_s: 0.3               # pocketsphinx: dithered silence added each side (s)
-  bestpath: false          # pocketsphinx: lattice rescoring (more accurate, up to ~0.4 s more latency)
+  bestpath: false          # pocketsphinx: lattice rescoring (up to ~0.4 s more latency)
 # whisper example:
 # backend: whisper
 # settings: {model: /models/whisper-small, language: auto, max_new_tokens: 64, num_threads: 4}

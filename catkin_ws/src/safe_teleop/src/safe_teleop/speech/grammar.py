@@ -9,13 +9,17 @@ import re
 from typing import Callable, Iterable, List, Sequence, Tuple
 
 from safe_teleop.parsing import lexicon_data as L
-from safe_teleop.parsing.lexicon import profile
+from safe_teleop.parsing.lexicon import FUZZY_MIN, profile
+from safe_teleop.parsing.phonetic import similarity
 from safe_teleop.parsing.types import KnownObject, known_objects
 
 ENABLE_VERBS = ["avoid", "add", "watch out for", "be careful with", "keep away from", "mind"]
 DISABLE_VERBS = ["remove", "forget", "ignore", "delete", "stop avoiding", "no longer avoid",
                  "don't avoid", "do not avoid", "drop"]
 TARGET_WORDS = ["all", "everything", "all objects", "it", "them", "both"]
+DETERMINERS = ["the", "both", "both the", "all the", "all", "the two"]
+#: Kinds whose plural is worth recognising ("the sauces", "both boxes").
+SPOKEN_CATEGORIES = ("sauce", "bottle", "box", "tool", "fruit")
 #: Phrases when no objects are known yet: common colours and things.
 DEFAULT_NOUNS = ["box", "bottle", "cup", "mug", "can", "tool", "ball", "ketchup", "mustard"]
 
@@ -34,9 +38,10 @@ def object_phrases(objects: Iterable[KnownObject], extra: Sequence[str] = ()) ->
         if obj.description:
             phrases.append(obj.description)
         for phrase, concept in L.SYNONYMS.items():
-            if concept in prof.strong:
+            # a synonym that sounds like the name ("catsup", ketchup) only competes with it
+            if concept in prof.strong and similarity(phrase, obj.name) < FUZZY_MIN:
                 phrases.append(phrase)
-        for cat in prof.categories:
+        for cat in sorted(prof.categories & set(SPOKEN_CATEGORIES)):
             phrases.append(cat + ("es" if cat.endswith(("x", "s", "ch")) else "s"))
         for word in prof.name_words:
             if word in L.COLORS:
@@ -69,6 +74,7 @@ def build_jsgf(objects: Iterable[object], extra: Sequence[str] = (),
 
     nouns = keep(phrases) or keep(DEFAULT_NOUNS)
     enable, disable, targets = keep(ENABLE_VERBS), keep(DISABLE_VERBS), keep(TARGET_WORDS)
+    determiners = keep(DETERMINERS)
 
     def alt(items: List[str]) -> str:
         return " | ".join(items)
@@ -80,7 +86,7 @@ def build_jsgf(objects: Iterable[object], extra: Sequence[str] = (),
         "<clause> = <verb> <targets> | stop;",
         "<verb> = %s;" % alt(enable + disable),
         "<targets> = <target> [ and <target> [ and <target> ] ];",
-        "<target> = [the] <object> | %s;" % alt(targets),
+        "<target> = [%s] <object> | %s;" % (alt(determiners), alt(targets)),
         "<object> = %s;" % alt(nouns),
         "",
     ])

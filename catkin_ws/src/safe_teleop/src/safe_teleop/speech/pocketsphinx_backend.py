@@ -35,8 +35,8 @@ class PocketsphinxConfig:
     """hmm/dict: acoustic model directory and dictionary (empty: the wheel's en-us).
     search: "grammar" (objects + verbs, default) or "lm" (general English).
     pad_s: silence added each side before decoding (s). language: the model's language.
-    bestpath: rescore the lattice at the end (more accurate on espeak-ng tests, but adds up to
-    ~0.4 s CPU after release on a 3 s command; off by default for latency)."""
+    bestpath: rescore the lattice at the end (adds up to ~0.4 s CPU after release on a 3 s
+    command; off by default for latency)."""
 
     hmm: str = ""
     dict: str = ""
