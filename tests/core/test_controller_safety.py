@@ -144,3 +144,47 @@ def test_crossing_hands_keep_capsules_apart(avoidance):
         assert closest >= ctl.params.d_safety_m - 1 * MM
     else:
         assert closest < 0.0  # the test is not vacuous: without avoidance they collide
+
+
+def test_random_reaching_keeps_self_distance():
+    """30 random pairs of hand targets (3000 steps): always solvable, never below d_s - 1 mm."""
+    ctl = C.make_controller()
+    q = C.nominal_q(ctl)
+    rng = np.random.default_rng(0)
+    T0 = [ctl.link_pose(q, link) for link in ("hand_left_grasping_frame",
+                                               "hand_right_grasping_frame")]
+    targets = [T.copy() for T in T0]
+    closest = np.inf
+    for k in range(3000):
+        if k % 100 == 0:
+            for i in range(2):
+                targets[i] = T0[i].copy()
+                targets[i][:3, 3] += rng.uniform([-0.2, -0.5, -0.3], [0.3, 0.5, 0.3])
+        for i, arm in enumerate(("left", "right")):
+            ctl.set_reference(arm, targets[i], np.zeros(6), True)
+        r = ctl.step(q, DT)
+        assert r.status == "ok", r.message
+        q = q + r.qdot * DT
+        closest = min(closest, r.min_self_distance_m)
+    assert closest >= ctl.params.d_safety_m - 1 * MM
+
+
+def test_recovers_when_started_inside_the_safety_distance():
+    ctl = C.make_controller()
+    q = C.nominal_q(ctl)
+    TL = ctl.link_pose(q, "hand_left_grasping_frame")
+    hand = [c for c in ctl.capsules_at(q) if c["name"] == "hand_left_safety_box"][0]
+    # A box whose face is 1 cm from the hand capsule (d_s = 3 cm), in front of it along +x.
+    front = max(hand["a"][0], hand["b"][0]) + hand["radius"] + 0.01
+    V, F = C.box_mesh([front + 0.05, TL[1, 3], TL[2, 3]], [0.1, 0.3, 0.3])
+    ctl.set_obstacle("box", V, F)
+    ctl.set_reference("left", TL, np.zeros(6), True)
+    distances = []
+    for _ in range(100):
+        r = ctl.step(q, DT)
+        assert r.status == "ok", r.message
+        q = q + r.qdot * DT
+        distances.append(r.min_obstacle_distance_m)
+    assert distances[0] < ctl.params.d_safety_m
+    assert np.all(np.diff(distances) > -1e-6)  # never closer (up to round-off)
+    assert distances[-1] >= ctl.params.d_safety_m - 1 * MM  # pushed back out
