@@ -131,6 +131,10 @@ class SimNode:
         if not scene_path:
             raise BadInput("~scene (a scene YAML file) is required")
         self.scene = load_scene(scene_path)
+        if rospy.get_param("~set_objects_param", True):
+            # first thing: speech_node reads its vocabulary from here once, at its start-up
+            rospy.set_param("/safe_teleop/objects", [
+                {"name": o.name, "description": o.description} for o in self.scene.objects])
         self.lock = threading.Lock()
         self.twin = Twin(self.scene, self.config.twin)
         self.camera = Camera(self.twin, self.config.camera)
@@ -160,9 +164,6 @@ class SimNode:
                              callback_args=side, queue_size=5)
         self.Bool, self.String = Bool, String
         self.JointState, self.CameraInfo = JointState, CameraInfo
-        if rospy.get_param("~set_objects_param", True):
-            rospy.set_param("/safe_teleop/objects", [
-                {"name": o.name, "description": o.description} for o in self.scene.objects])
         self.replay_operator = bool(rospy.get_param("~replay_operator", False))
         self.replay_delay_s = float(rospy.get_param("~replay_delay_s", 3.0))
         self.speech_mode = str(rospy.get_param("~speech_mode", "transcript"))
