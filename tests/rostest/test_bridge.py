@@ -15,6 +15,7 @@ from sensor_msgs.msg import JointState
 from shape_msgs.msg import Mesh, MeshTriangle, SolidPrimitive
 from std_srvs.srv import SetBool, Trigger
 from trajectory_msgs.msg import JointTrajectory
+from visualization_msgs.msg import MarkerArray
 
 from safe_teleop import controller as C
 from safe_teleop_msgs.msg import CartesianReference, ControllerStatus
@@ -51,6 +52,8 @@ class BridgeTest(unittest.TestCase):
         cls.joint_command = None
         rospy.Subscriber("/safe_teleop/controller_status", ControllerStatus, cls._on_status)
         rospy.Subscriber("/safe_teleop/joint_command", JointState, cls._on_joint_command)
+        cls.markers = None
+        rospy.Subscriber("/safe_teleop/bridge_markers", MarkerArray, cls._on_markers)
         for group in ("arm_left_controller", "arm_right_controller", "torso_controller"):
             rospy.Subscriber("/%s/command" % group, JointTrajectory, cls._on_command,
                              callback_args=group)
@@ -66,6 +69,10 @@ class BridgeTest(unittest.TestCase):
     @classmethod
     def _on_status(cls, msg):
         cls.status = msg
+
+    @classmethod
+    def _on_markers(cls, msg):
+        cls.markers = msg
 
     @classmethod
     def _on_joint_command(cls, msg):
@@ -138,6 +145,10 @@ class BridgeTest(unittest.TestCase):
         moved = np.linalg.norm([q_cmd[n] - v for n, v in zip(self.names, self.q)])
         self.assertGreater(moved, 1e-3)
         self.assertLess(self.status.solve_time_us, 5000.0)
+        self._wait(lambda: self.markers is not None, 5.0, "markers")
+        namespaces = [m.ns for m in self.markers.markers]
+        self.assertEqual(namespaces.count("bridge_capsules"), len(self.ctl.capsules()))
+        self.assertIn("bridge_obstacles", namespaces)
 
         # 4. Watchdog: the stream stops -> hold (zero velocity), stale-reference state.
         self._wait(lambda: self.status.state == ControllerStatus.HALT_STALE_REFERENCE, 5.0,
