@@ -205,10 +205,15 @@ def test_mesh_command(tmp_path, capsys):
     from scipy.spatial.transform import Rotation
 
     pose = list(T[:3, 3]) + list(Rotation.from_matrix(T[:3, :3]).as_quat())
-    assert cli_main(["mesh", str(cam), "--camera-pose"] + [str(v) for v in pose]
-                    + ["--json"]) == 0
-    posed = json.loads(capsys.readouterr().out)
-    assert posed["volume"] == pytest.approx(result["volume"], rel=1e-6)
+    # without the range-dependent rim margin the camera position does not matter
+    params = tmp_path / "mesher.yaml"
+    params.write_text("mesher:\n  rim_margin_px: 0.0\n")
+    volumes = []
+    for cloud_file, extra in ((path, []), (cam, ["--camera-pose"] + [str(v) for v in pose])):
+        assert cli_main(["mesh", str(cloud_file), "--params", str(params), "--json"]
+                        + extra) == 0
+        volumes.append(json.loads(capsys.readouterr().out)["volume"])
+    assert volumes[0] == pytest.approx(volumes[1], rel=1e-6)
 
 
 def test_mesh_command_bad_input(tmp_path, capsys):

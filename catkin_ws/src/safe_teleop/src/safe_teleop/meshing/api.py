@@ -68,7 +68,7 @@ def _mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
                               "principal extent %.4f m)" % spread, stats)
         result = MeshResult(vertices_world=V, triangles=Tri, stats=stats)
     elif pipeline == "fast":
-        result = pipeline_fast.run(P_world, params, stats)
+        result = pipeline_fast.run(P_world, params, stats, T[:3, 3])
     else:
         result = pipeline_paper.run(P_cam, P_world, T, params, stats)
     if not np.isfinite(result.vertices_world).all():  # never hand out NaN

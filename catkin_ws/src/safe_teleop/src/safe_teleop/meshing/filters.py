@@ -31,10 +31,12 @@ from safe_teleop.meshing.voxels import VoxelGrid
 
 @dataclasses.dataclass
 class SupportPlane:
-    """A plane n . x + d = 0 in the world frame, n a unit vector pointing up (metres)."""
+    """A plane n . x + d = 0 in the world frame, n a unit vector pointing up (metres);
+    floor_m (<= 0): where the surface surely is, as a signed distance from the plane."""
 
     normal: np.ndarray
     offset: float
+    floor_m: float = 0.0
 
     def signed_distance(self, points: np.ndarray) -> np.ndarray:
         return points @ self.normal + self.offset
@@ -66,9 +68,19 @@ def density_mask(grid: VoxelGrid, params: MesherParams) -> np.ndarray:
 
 
 def component_mask(points: np.ndarray, grid: VoxelGrid, keep: np.ndarray,
-                   params: MesherParams) -> np.ndarray:
-    """Cells of the largest connected component (and of those at least cluster_keep_frac as
-    big), connectivity being 26-neighbourhood on a grid of edge cluster_voxel_m."""
+                   params: MesherParams, camera_world: Optional[np.ndarray] = None
+                   ) -> np.ndarray:
+    """Cells of the object's connected components, connectivity being 26-neighbourhood on a
+    grid of edge cluster_voxel_m.
+
+    The largest component (by points) is the object. Another one with at least
+    cluster_join_min_frac of its points is kept when it lies within cluster_join_m of it,
+    or, given the camera position, when its nearest cell is no farther from the camera than
+    cluster_join_depth_m beyond the object's farthest cell: a face of the same object cut
+    off by an occlusion. Small clumps go (speckle, remnants of flying pixels), and so does
+    the background seen past the object's silhouette. Without a camera position,
+    components with at least cluster_keep_frac of the object's points are kept too.
+    """
     idx = np.flatnonzero(keep)
     if len(idx) == 0:
         return keep
@@ -77,9 +89,29 @@ def component_mask(points: np.ndarray, grid: VoxelGrid, keep: np.ndarray,
     i, j = coarse.neighbour_pairs()
     graph = coo_matrix((np.ones(len(i), dtype=np.int8), (i, j)), shape=(m, m))
     n_comp, label = connected_components(graph, directed=False)
-    # component size in fine cells weighted by the points they hold
+    # component size in points
     weight = np.bincount(label[coarse.inverse], weights=grid.counts[idx], minlength=n_comp)
-    big = weight >= params.cluster_keep_frac * weight.max()
+    main = int(np.argmax(weight))
+    big = np.zeros(n_comp, dtype=bool)
+    big[main] = True
+    if camera_world is None:
+        big |= weight >= params.cluster_keep_frac * weight[main]
+    candidates = np.flatnonzero(~big & (weight >= params.cluster_join_min_frac * weight[main]))
+    if len(candidates):
+        from scipy.spatial import cKDTree
+
+        tree = cKDTree(coarse.centers[label == main])
+        if camera_world is not None:
+            ranges = np.linalg.norm(coarse.centers - camera_world, axis=1)
+            farthest = ranges[label == main].max()
+        for comp in candidates:
+            gap, _ = tree.query(coarse.centers[label == comp], k=1,
+                                distance_upper_bound=params.cluster_join_m)
+            join = bool(np.isfinite(gap).any())
+            if not join and camera_world is not None:
+                join = bool(ranges[label == comp].min()
+                            <= farthest + params.cluster_join_depth_m)
+            big[comp] = join
     out = np.zeros_like(keep)
     out[idx[big[label[coarse.inverse]]]] = True
     return out
@@ -100,8 +132,8 @@ def find_support_plane(centroids: np.ndarray, params: MesherParams) -> Optional[
     (|distance| <= support_band_m) holds between support_min_frac and support_max_frac of
     the cells and the cells below the band are at most support_max_below_ratio times as many
     as those in it (noise of a table band, not the cap of an object cut through its belly).
-    The best has the most band cells; it is refined by least squares on the lower half of its band
-    (the object's own bottom strip lies in the upper half).
+    The best has the most band cells; it is refined by least squares on the lower part of its
+    band, and its floor is put at the 5 % quantile of the band cells' heights.
     """
     m_all = len(centroids)
     if m_all < 40:  # too few cells to tell a table from the object's own faces
@@ -139,7 +171,7 @@ def find_support_plane(centroids: np.ndarray, params: MesherParams) -> Optional[
     if not valid.any():
         return None
     best = int(np.argmax(np.where(valid, inliers, -1)))
-    n, d = normal[best], offset[best]
+    n, d = normal[best], float(offset[best])
     for half in (band, 0.5 * band):  # refine on the lower part of the band, twice
         dist_now = cells @ n + d
         sel = cells[(dist_now >= -band) & (dist_now <= half)]
@@ -152,11 +184,19 @@ def find_support_plane(centroids: np.ndarray, params: MesherParams) -> Optional[
                 > params.support_max_below_ratio * (np.abs(dist_new) <= band).sum()):
             break  # keep the last plane that still qualifies
         n, d = n_new, d_new
-    return SupportPlane(normal=n, offset=float(d))
+    # the floor: below nearly all of the band's cells (the table's noise spreads both ways,
+    # the object's own cells only lie above it)
+    dist_now = cells @ n + d
+    floor = float(np.quantile(dist_now[np.abs(dist_now) <= band], 0.05))
+    return SupportPlane(normal=n, offset=float(d), floor_m=min(0.0, floor))
 
 
-def filter_leakage(points_world: np.ndarray, params: MesherParams) -> FilterResult:
-    """Run the leakage filters on (N, 3) world-frame points; see the module docstring."""
+def filter_leakage(points_world: np.ndarray, params: MesherParams,
+                   camera_world: Optional[np.ndarray] = None) -> FilterResult:
+    """Run the leakage filters on (N, 3) world-frame points; see the module docstring.
+
+    camera_world: the camera's position in the world frame (m), used to tell an occluded
+    part of the object (same range) from the background (farther)."""
     grid = VoxelGrid(points_world, params.filter_voxel_m)
     # a sparse cloud (few points, far away) is coarsened until its cells have neighbours,
     # at most twice: uniform noise stays isolated at 4 voxels and is still rejected
@@ -188,7 +228,7 @@ def filter_leakage(points_world: np.ndarray, params: MesherParams) -> FilterResu
     keep_cells &= allowed
     counts["voxels_above_support"] = int(keep_cells.sum())
     if not sparse:
-        keep_cells = component_mask(points_world, grid, keep_cells, params)
+        keep_cells = component_mask(points_world, grid, keep_cells, params, camera_world)
     counts["voxels_component"] = int(keep_cells.sum())
     if params.regrow_steps > 0 and keep_cells.any() and not sparse:
         keep_cells = grid.dilate(keep_cells, params.regrow_steps, allowed)

@@ -33,10 +33,13 @@ class MesherParams:
     min_kept_frac: float = 0.2           # the filters keep less than this fraction: noise
     regrow_steps: int = 2                # grow kept voxels back into occupied neighbours (rims)
     cluster_voxel_m: float = 0.01        # voxel edge of the connectivity grid (26-neighbours, m)
-    cluster_keep_frac: float = 0.3       # keep components with >= this fraction of the largest
+    cluster_join_min_frac: float = 0.02  # other components with >= this fraction of the
+    cluster_join_m: float = 0.05         # largest's points are kept within this of it (m)
+    cluster_join_depth_m: float = 0.25   # ... or at most this farther from the camera (m)
+    cluster_keep_frac: float = 0.3       # (no camera position) keep those >= this fraction
     support_enabled: bool = True         # remove a band of the supporting (horizontal) surface
     support_band_m: float = 0.008        # half-thickness of the removed band (m)
-    support_max_tilt_deg: float = 12.0   # a support plane's normal is within this of world +z
+    support_max_tilt_deg: float = 3.0    # a support plane's normal is within this of world +z
     support_min_frac: float = 0.03       # the band holds at least this fraction of voxels ...
     support_max_frac: float = 0.6        # ... and at most this fraction (else it is the object)
     support_max_below_ratio: float = 0.1  # voxels below the band <= this x voxels in it
@@ -48,6 +51,9 @@ class MesherParams:
     # --- hull (both pipelines) ---------------------------------------------------------------
     scale: float = 1.05                  # uniform scale about the centroid (paper: 1.05)
     margin_m: float = 0.0                # extra outward offset of every hull face (m)
+    rim_margin_px: float = 1.0           # ... plus this many pixel footprints at the object's
+    pixel_angle_rad: float = 0.0019      # range (one pixel of the Xtion: 1 / 525 rad); the
+    #                                      rim pixels are the ones flying pixels replace
     max_triangles: int = 5000            # the hull is bounded to this many triangles
     min_thickness_m: float = 0.01        # thinner than this along any axis: oriented box
 
@@ -81,8 +87,11 @@ class MesherParams:
                     "fallback_min_extent_m", "paper_voxel1_m", "paper_dbscan_eps_m",
                     "paper_voxel2_m", "paper_normal_radius_dense_m",
                     "paper_normal_radius_sparse_m", "min_thickness_m")
-        non_negative = ("support_extend_below_m", "margin_m", "fallback_margin_m", "density_rel")
-        fractions = ("min_kept_frac", "cluster_keep_frac", "support_min_frac", "support_max_frac",
+        non_negative = ("rim_margin_px", "pixel_angle_rad", "cluster_join_depth_m",
+                        "cluster_join_m", "support_extend_below_m", "margin_m",
+                        "fallback_margin_m", "density_rel")
+        fractions = ("min_kept_frac", "cluster_keep_frac", "cluster_join_min_frac",
+                     "support_min_frac", "support_max_frac",
                      "support_max_below_ratio", "paper_prune_quantile_dense",
                      "paper_prune_quantile_sparse")
         for f in dataclasses.fields(self):

@@ -8,23 +8,25 @@ the hull of any reconstruction that stays inside the points' hull.
 """
 
 import time
-from typing import Any, Dict
+from typing import Any, Dict, Optional
 
 import numpy as np
 
 from safe_teleop.meshing import hull
 from safe_teleop.meshing.filters import filter_leakage, require_object
-from safe_teleop.meshing.obstacle import box_fallback, conservative_hull
+from safe_teleop.meshing.obstacle import box_fallback, conservative_hull, median_range
 from safe_teleop.meshing.params import MesherParams
 from safe_teleop.meshing.result import MeshResult
 
 
-def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any]) -> MeshResult:
-    """Mesh finite world-frame (N, 3) points; ``stats`` gets stages, counts, fallback."""
+def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any],
+        camera_world: Optional[np.ndarray] = None) -> MeshResult:
+    """Mesh finite world-frame (N, 3) points; ``stats`` gets stages, counts, fallback.
+    camera_world: the camera position in the world frame (m), for the component filter."""
     stages = stats.setdefault("stages", {})
     counts = stats.setdefault("counts", {})
     t0 = time.perf_counter()
-    filt = filter_leakage(points_world, params)
+    filt = filter_leakage(points_world, params, camera_world)
     counts.update(filt.counts)
     t1 = time.perf_counter()
     stages["filters"] = t1 - t0
@@ -38,6 +40,7 @@ def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any]) -
         V, T = box_fallback(kept, params, "%d object points" % len(points),
                             stats)
     else:
-        V, T = conservative_hull(points, params, filt.support, stats)
+        V, T = conservative_hull(points, params, filt.support, stats,
+                                 range_m=median_range(kept, camera_world))
     stages["hull"] = time.perf_counter() - t2
     return MeshResult(vertices_world=V, triangles=T, stats=stats)

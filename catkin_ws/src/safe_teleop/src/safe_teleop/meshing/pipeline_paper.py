@@ -22,7 +22,7 @@ from typing import Any, Dict
 import numpy as np
 
 from safe_teleop.meshing.filters import filter_leakage, require_object
-from safe_teleop.meshing.obstacle import box_fallback, conservative_hull
+from safe_teleop.meshing.obstacle import box_fallback, conservative_hull, median_range
 from safe_teleop.meshing.params import MesherParams
 from safe_teleop.meshing.result import MeshResult
 from safe_teleop.meshing.voxels import VoxelGrid
@@ -45,7 +45,7 @@ def run(points_camera: np.ndarray, points_world: np.ndarray, T_world_camera: np.
         stages[name] = now - t
         t = now
 
-    filt = filter_leakage(points_world, params)
+    filt = filter_leakage(points_world, params, T_world_camera[:3, 3])
     counts.update(filt.counts)
     require_object(filt, params)
     P_cam = points_camera[filt.keep]
@@ -67,7 +67,8 @@ def run(points_camera: np.ndarray, points_world: np.ndarray, T_world_camera: np.
                                     "hull of the filtered points"
                                     % (len(grid1), params.paper_voxel1_m,
                                        params.paper_dbscan_min_points))
-        V, T = conservative_hull(P_world, params, filt.support, stats)
+        V, T = conservative_hull(P_world, params, filt.support, stats,
+                                 range_m=median_range(P_world, T_world_camera[:3, 3]))
         lap("hull")
         return MeshResult(vertices_world=V, triangles=T, stats=stats)
     largest = int(np.argmax(np.bincount(labels[labels >= 0])))
@@ -111,6 +112,7 @@ def run(points_camera: np.ndarray, points_world: np.ndarray, T_world_camera: np.
                             "Poisson left %d vertices" % len(V_world), stats)
     else:
         V, T = conservative_hull(V_world, params, filt.support, stats,
-                                 fallback_points=P_world[in_cluster])
+                                 fallback_points=P_world[in_cluster],
+                                 range_m=median_range(P_world, T_world_camera[:3, 3]))
     lap("hull")
     return MeshResult(vertices_world=V, triangles=T, stats=stats)

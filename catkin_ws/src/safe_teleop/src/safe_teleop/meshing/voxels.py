@@ -45,10 +45,13 @@ class VoxelGrid:
         self.size_m = float(size_m)
         self.origin, top = column_bounds(points)
         # the +1 shift and +3 leave room for the -1/+1 neighbour offsets without wrapping
-        self.dims = np.floor((top - self.origin) / self.size_m).astype(np.int64) + 3
+        # the same expression for the top corner and for every point (floating-point
+        # monotonic), so no cell index exceeds dims - 2
+        inv = 1.0 / self.size_m
+        self.dims = np.floor((top - self.origin) * inv).astype(np.int64) + 3
         if float(self.dims[0]) * float(self.dims[1]) * float(self.dims[2]) > 2.0 ** 62:
             raise ValueError("voxel grid too large: %s cells of %.4f m" % (self.dims, size_m))
-        ijk = np.floor((points - self.origin) * (1.0 / self.size_m)).astype(np.int64)
+        ijk = np.floor((points - self.origin) * inv).astype(np.int64)
         ijk += 1
         key = self._pack(ijk)
         n_cells = int(self.dims[0] * self.dims[1] * self.dims[2])
