@@ -229,9 +229,11 @@ DistanceResult ConvexObstacle::distanceToCapsule(const Eigen::Vector3d& a0,
     out.point_b = deepest + nf * (impl_->offsets[best_f] - nf.dot(deepest));
     return out;
   }
-  // 2. Separated segment: GJK (FCL, libccd, no EPA) on the capsule when it is clear of the polytope.
+  // 2. The axis is outside: GJK (FCL, libccd, no EPA) between the axis segment (a capsule of
+  //    radius 0) and the polytope gives the exact axis distance; the capsule's is that minus the
+  //    radius, separated or overlapping alike.
   if (length > 1e-9) {
-    fcl::Capsuled capsule(radius, length);
+    fcl::Capsuled segment(0.0, length);
     fcl::Transform3d tf = fcl::Transform3d::Identity();
     tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length)
                       .toRotationMatrix();
@@ -241,18 +243,19 @@ DistanceResult ConvexObstacle::distanceToCapsule(const Eigen::Vector3d& a0,
     solver.distance_tolerance = 1e-12;
     double dist = -1.0;
     fcl::Vector3d pa, pb;
-    const bool separated = solver.shapeDistance(capsule, tf, *impl_->convex,
+    const bool separated = solver.shapeDistance(segment, tf, *impl_->convex,
                                                 fcl::Transform3d::Identity(), &dist, &pa, &pb);
-    if (separated && dist > 1e-9) {
-      out.distance = dist;
-      out.point_a = pa;
+    if (separated && dist > 1e-7) {
+      const Eigen::Vector3d n = (pb - pa) / (pb - pa).norm();
+      out.distance = dist - radius;
+      out.normal = n;
+      out.point_a = pa + radius * n;
       out.point_b = pb;
-      out.normal = capsuleNormalAt(a0, a1, out.point_a, out.point_b - out.point_a);
       return out;
     }
   }
-  // 3. The segment is outside but the capsule overlaps (or a sphere): exact segment-polytope
-  //    distance over the boundary triangles, minus the radius.
+  // 3. A sphere, or the axis touching the surface: exact segment-polytope distance over the
+  //    boundary triangles, minus the radius.
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector3d best_seg = a0, best_poly = vertices_[0];
   auto consider = [&](const Eigen::Vector3d& ps, const Eigen::Vector3d& pp) {
