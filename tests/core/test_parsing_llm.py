@@ -159,14 +159,72 @@ def test_validate_directly():
         validate("{\"enable\": [1], \"disable\": []}", objs, [])
 
 
-def test_llama_cpp_backend_end_to_end(tmp_path):
-    llama_cpp = pytest.importorskip(
+def build_tiny_gguf(path):
+    """A 1-layer llama GGUF (d 32) whose vocabulary is SentencePiece byte fallback only.
+
+    Every token has the same embedding and the blocks are zero, so the hidden state is
+    constant and the output layer fixes one preference order over tokens: "]" > "}" > '"' >
+    "{" > "," > ":" > "[" > the rest. Under the JSON-schema grammar, greedy decoding must then
+    write {"enable":[],"disable":[]}: the grammar, not the random weights, makes it valid.
+    """
+    gguf = pytest.importorskip("gguf", reason="the gguf package is not installed")
+    import numpy as np
+
+    d, ff, heads = 32, 64, 2
+    tokens = [b"<unk>", b"<s>", b"</s>"] + [("<0x%02X>" % b).encode() for b in range(256)]
+    types = [2, 3, 3] + [6] * 256                   # unknown, control, control, byte
+    vocab = len(tokens)
+    w = gguf.GGUFWriter(str(path), "llama")
+    w.add_context_length(8192)
+    w.add_embedding_length(d)
+    w.add_block_count(1)
+    w.add_feed_forward_length(ff)
+    w.add_head_count(heads)
+    w.add_head_count_kv(heads)
+    w.add_rope_dimension_count(d // heads)
+    w.add_layer_norm_rms_eps(1e-5)
+    w.add_tokenizer_model("llama")
+    w.add_token_list(tokens)
+    w.add_token_scores([0.0] * vocab)
+    w.add_token_types(types)
+    w.add_unk_token_id(0)
+    w.add_bos_token_id(1)
+    w.add_eos_token_id(2)
+    f32 = np.float32
+    w.add_tensor("token_embd.weight", np.full((vocab, d), 0.5, f32))
+    w.add_tensor("output_norm.weight", np.ones(d, f32))
+    out = np.zeros((vocab, d), f32)
+    for rank, char in enumerate("]}\"{,:["):
+        out[3 + ord(char)] = (7.0 - rank) / d
+    w.add_tensor("output.weight", out)
+    for name, shape in [("attn_norm.weight", (d,)), ("ffn_norm.weight", (d,)),
+                        ("attn_q.weight", (d, d)), ("attn_k.weight", (d, d)),
+                        ("attn_v.weight", (d, d)), ("attn_output.weight", (d, d)),
+                        ("ffn_gate.weight", (ff, d)), ("ffn_up.weight", (ff, d)),
+                        ("ffn_down.weight", (d, ff))]:
+        value = np.ones(shape, f32) if name.endswith("norm.weight") else np.zeros(shape, f32)
+        w.add_tensor("blk.0." + name, value)
+    w.write_header_to_file()
+    w.write_kv_data_to_file()
+    w.write_tensors_to_file()
+    w.close()
+    return path
+
+
+def test_llama_cpp_backend_end_to_end_on_a_tiny_model(tmp_path):
+    pytest.importorskip(
         "llama_cpp", reason="llama-cpp-python is not installed (optional; builds from source)")
-    gguf = tmp_path / "missing.gguf"
-    r = parse("avoid the ketchup", OBJECTS, backend="llama_cpp",
-              config=ParserConfig(backend="llama_cpp", llama={"model_path": str(gguf)}))
-    assert r.backend == "lexicon" and "not found" in r.error
-    assert llama_cpp.LlamaGrammar is not None
+    gguf_path = build_tiny_gguf(tmp_path / "tiny.gguf")
+    cfg = ParserConfig(backend="llama_cpp", llama={"model_path": str(gguf_path),
+                                                   "n_ctx": 8192, "max_tokens": 64})
+    r = parse("avoid the ketchup", OBJECTS, backend="llama_cpp", config=cfg)
+    assert r.error is None, r.error
+    assert r.backend == "llama_cpp"
+    assert json.loads(r.raw) == {"enable": [], "disable": []}
+    assert r.enable == [] and r.disable == []
+    missing = ParserConfig(backend="llama_cpp", llama={"model_path": str(tmp_path / "no.gguf")})
+    r = parse("avoid the ketchup", OBJECTS, backend="llama_cpp", config=missing)
+    assert r.backend == "lexicon" and "not found" in r.error and r.enable == ["ketchup"]
 
 
 def test_llama_cpp_missing_package_is_a_clear_error(tmp_path):

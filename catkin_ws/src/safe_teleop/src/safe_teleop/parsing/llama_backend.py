@@ -2,6 +2,7 @@
 a grammar made from the JSON schema. llama-cpp-python is optional (it builds from source):
 it is imported only when this backend is used."""
 
+import atexit
 import json
 import threading
 from dataclasses import dataclass
@@ -38,6 +39,19 @@ def import_llama_cpp() -> Any:
 
 _CACHE: Dict[Tuple[str, int, int], Tuple[Any, Any]] = {}
 _LOCK = threading.Lock()
+
+
+@atexit.register
+def close_all() -> None:
+    """Free the loaded models before interpreter teardown (llama_cpp's own finaliser fails
+    when it runs after its module globals are gone)."""
+    with _LOCK:
+        for model, _ in _CACHE.values():
+            try:
+                model.close()
+            except Exception:  # already freed
+                pass
+        _CACHE.clear()
 
 
 def _load(config: LlamaConfig) -> Tuple[Any, Any]:
