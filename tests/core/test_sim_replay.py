@@ -141,3 +141,15 @@ def test_bench_pilot_fields():
                 "min_clearance_m", "tracking_rmse_m"):
         assert key in row
     assert row["collided_without_avoidance"] and not row["collided_with_avoidance"]
+
+
+@needs_core
+@pytest.mark.slow
+def test_pilot_study_goals_on_every_scene():
+    """bench pilot: no collision with avoidance anywhere, >= 80% of scenes collide without."""
+    result = _cli("bench", "pilot", "--json")
+    assert result.returncode == 0, result.stderr
+    summary = json.loads(result.stdout)["summary"]
+    assert summary["scenes"] >= 10
+    assert summary["goal_no_collision_with_avoidance"], summary
+    assert summary["goal_80pct_collide_without"], summary

@@ -457,8 +457,12 @@ class SimNode:
         if self.summary_path:
             Path(self.summary_path).parent.mkdir(parents=True, exist_ok=True)
             Path(self.summary_path).write_text(json.dumps(summary, indent=2))
-        rospy.loginfo("sim_node: operator done: collided %s, %d contacts, min clearance %s m"
-                      % (summary["collided"], summary["contacts"], summary["min_clearance_m"]))
+        rospy.loginfo("sim_node: operator done on %s: collided %s, %d contacts, min clearance "
+                      "%s m (%s), tracking RMSE %s m; summary %s, report %s"
+                      % (self.scene.name, summary["collided"], summary["contacts"],
+                         summary["min_clearance_m"], summary["min_clearance_object"],
+                         summary["tracking_rmse_m"], self.summary_path or "-",
+                         summary.get("report", "-")))
         status.publish(self.String(data=json.dumps({"state": "done", "scene": self.scene.name,
                                                     "duration_s": end,
                                                     "collided": summary["collided"],
