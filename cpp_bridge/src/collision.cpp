@@ -17,20 +17,6 @@ namespace {
 
 double clamp01(double v) { return std::min(1.0, std::max(0.0, v)); }
 
-// Outward unit normal of a capsule (segment [a0, a1], radius r) at the surface point p; the
-// fallback is used when p lies on the axis.
-Eigen::Vector3d capsuleNormalAt(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
-                                const Eigen::Vector3d& p, const Eigen::Vector3d& fallback) {
-  const Eigen::Vector3d d = a1 - a0;
-  const double len2 = d.squaredNorm();
-  const double s = len2 > 0 ? clamp01((p - a0).dot(d) / len2) : 0.0;
-  const Eigen::Vector3d n = p - (a0 + s * d);
-  const double norm = n.norm();
-  if (norm > 1e-9) return n / norm;
-  const double fn = fallback.norm();
-  return fn > 1e-12 ? Eigen::Vector3d(fallback / fn) : Eigen::Vector3d::UnitX();
-}
-
 }  // namespace
 
 void closestPointsSegments(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
