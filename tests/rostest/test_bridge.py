@@ -50,6 +50,7 @@ class BridgeTest(unittest.TestCase):
         cls.status = None
         cls.commands = {}
         cls.joint_command = None
+        cls.joint_command_count = 0
         rospy.Subscriber("/safe_teleop/controller_status", ControllerStatus, cls._on_status)
         rospy.Subscriber("/safe_teleop/joint_command", JointState, cls._on_joint_command)
         cls.markers = None
@@ -77,6 +78,7 @@ class BridgeTest(unittest.TestCase):
     @classmethod
     def _on_joint_command(cls, msg):
         cls.joint_command = msg
+        cls.joint_command_count += 1
 
     @classmethod
     def _on_command(cls, msg, group):
@@ -132,8 +134,12 @@ class BridgeTest(unittest.TestCase):
         self._wait(lambda: self.status.obstacle_count == 1, 10.0, "one obstacle")
         self.assertLess(self.status.min_obstacle_distance_m, 0.5)
 
-        # 3. References: the node runs and commands every controller group.
+        # 3. References: the node runs and commands every controller group, at ~rate_hz.
+        count0, t0 = self.joint_command_count, time.time()
         self._stream(1.5, offset=(0.03, 0.0, 0.0))
+        rate_hz = (self.joint_command_count - count0) / (time.time() - t0)
+        print("joint_command rate: %.0f Hz" % rate_hz)
+        self.assertGreater(rate_hz, 200.0)  # 500 Hz nominal; a loaded CI machine drops some
         self.assertEqual(self.status.state, ControllerStatus.RUNNING, self.status.message)
         for group in ("arm_left_controller", "arm_right_controller", "torso_controller"):
             self.assertIn(group, self.commands)
