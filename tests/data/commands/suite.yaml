@@ -211,3 +211,5 @@ cases:
   - {text: "cancel that", active: [mug], enable: [], disable: [mug], tags: [en, dialogue]}
   - {text: "evita el plátano y la taza azul", enable: [banana, mug], disable: [], tags: [es, compound]}
   - {text: "avoid the ketchup box", enable: [ketchup box], disable: [], tags: [en, new]}
+  - {text: "leave the mug alone", active: [mug], enable: [], disable: [mug], tags: [en]}
+  - {text: "take the banana away", active: [banana], enable: [], disable: [banana], tags: [en]}

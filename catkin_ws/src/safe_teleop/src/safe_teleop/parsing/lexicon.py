@@ -122,6 +122,7 @@ def lex(text: str) -> List[Item]:
         else:
             items.append(Item({WORD: ""}, [tokens[i]]))
             i += 1
+    items = _split_verbs(items)
     # "the clear bottle": a one-word verb right after an article is an adjective.
     for k in range(1, len(items)):
         it = items[k]
@@ -129,6 +130,28 @@ def lex(text: str) -> List[Item]:
                 and FUNC in items[k - 1].kinds:
             items[k] = Item({WORD: ""}, it.tokens)
     return items
+
+
+SPLIT_VERBS = {fold(k): {fold(p) for p in v} for k, v in L.SPLIT_VERBS.items()}
+LIST_WORDS = {tuple(fold(w).split()) for w in L.LIST_WORDS}
+
+
+def _split_verbs(items: List[Item]) -> List[Item]:
+    """"take X off (the list)" -> a disable verb before X; the particle and the list go."""
+    out = list(items)
+    for k, it in enumerate(items):
+        particles = SPLIT_VERBS.get(it.norm)
+        if not particles or WORD not in it.kinds:
+            continue
+        for j in range(k + 2, min(len(items), k + 7)):
+            if items[j].norm in particles:
+                out[k] = Item({VERB: L.DISABLE}, it.tokens)
+                out[j] = Item({FUNC: ""}, items[j].tokens)
+                for m in range(j + 1, min(len(items), j + 4)):
+                    if tuple(t.norm for t in items[m].tokens) in LIST_WORDS:
+                        out[m] = Item({FUNC: ""}, items[m].tokens)
+                break
+    return out
 
 
 @dataclass

@@ -103,6 +103,13 @@ GENERIC = ["thing", "things", "object", "objects", "item", "items", "stuff", "on
            # "avoid nothing" names nothing
            "nothing", "none", "nada", "ninguno", "rien", "aucun", "niente", "nessuno",
            "لا شيء"]
+#: Verbs split around their object ("take the mustard off the list", "leave the mug alone"):
+#: verb word -> particles that make it a disable verb when they follow within a few words.
+SPLIT_VERBS = {"take": ["off", "away", "out"], "leave": ["alone", "be"],
+               "put": ["away", "back"], "strike": ["off", "out"], "cross": ["off", "out"]}
+#: Nouns for the obstacle list itself ("off the list").
+LIST_WORDS = ["list", "set", "obstacle list", "obstacles list", "lista", "liste"]
+
 #: Container words that may follow a name without changing what it names ("mustard jar").
 CONTAINERS = ["jar", "pot", "tube", "bottle", "can", "tin", "pack", "package", "packet",
               "container", "box", "carton", "bag", "cup", "glass", "bowl"]
