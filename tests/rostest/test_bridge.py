@@ -170,6 +170,12 @@ class BridgeTest(unittest.TestCase):
         self._wait(lambda: "not finite" in self.status.message, 5.0, "bad-input report")
         self._stream(0.5)  # valid references again: resumes cleanly
         self.assertEqual(self.status.state, ControllerStatus.RUNNING, self.status.message)
+        TLj = self.ctl.link_pose(self.q, "hand_left_grasping_frame")
+        TLj[:3, 3] += [0.6, 0.0, 0.0]  # an absurd jump (> max_reference_jump_m)
+        self._stream(0.3, left_pose=_pose(TLj))
+        self._wait(lambda: "jumped" in self.status.message, 5.0, "jump report")
+        self._stream(0.5)
+        self.assertEqual(self.status.state, ControllerStatus.RUNNING, self.status.message)
 
         # 6. MOVE the box 2 m away, APPEND a sphere, then REMOVE the object.
         moved = CollisionObject(id="box", operation=CollisionObject.MOVE)
