@@ -198,11 +198,13 @@ def filter_leakage(points_world: np.ndarray, params: MesherParams,
     camera_world: the camera's position in the world frame (m), used to tell an occluded
     part of the object (same range) from the background (farther)."""
     grid = VoxelGrid(points_world, params.filter_voxel_m)
-    # a sparse cloud (few points, far away) is coarsened until its cells have neighbours,
-    # at most twice: uniform noise stays isolated at 4 voxels and is still rejected
+    # a sparse cloud (few points, far away, grazing views) is coarsened until its cells have
+    # neighbours and hold a few points each, at most twice: uniform noise stays isolated at
+    # 4 voxels and is still rejected
     for _ in range(params.filter_coarsen_steps):
-        if not params.filters_enabled or np.median(grid.neighbour_counts()) >= \
-                params.density_min_neighbors:
+        if not params.filters_enabled or (
+                np.median(grid.neighbour_counts()) >= params.density_min_neighbors
+                and len(points_world) >= params.filter_min_points_per_voxel * len(grid)):
             break
         grid = VoxelGrid(points_world, 2.0 * grid.size_m)
     counts: Dict[str, Any] = {"voxels": len(grid), "filter_voxel_m": grid.size_m}

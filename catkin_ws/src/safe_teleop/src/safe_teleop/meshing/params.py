@@ -27,11 +27,13 @@ class MesherParams:
     filters_enabled: bool = True
     filter_voxel_m: float = 0.005        # voxel edge of the density / support-plane grid (m)
     filter_min_points: int = 200         # fewer points: no density/component filter
-    filter_coarsen_steps: int = 2        # double the filter voxel while the cloud is sparse
+    filter_coarsen_steps: int = 2        # double the filter voxel while the cloud is sparse:
+    filter_min_points_per_voxel: float = 0.0  # fewer points per occupied voxel (or a median
+    #                                      below density_min_neighbors occupied neighbours)
     density_rel: float = 0.35            # keep voxels with >= density_rel * median occupied
     density_min_neighbors: int = 3       # ... and >= this many occupied voxels among their 26
     min_kept_frac: float = 0.2           # the filters keep less than this fraction: noise
-    regrow_steps: int = 2                # grow kept voxels back into occupied neighbours (rims)
+    regrow_steps: int = 3                # grow kept voxels back into occupied neighbours (rims)
     cluster_voxel_m: float = 0.01        # voxel edge of the connectivity grid (26-neighbours, m)
     cluster_join_min_frac: float = 0.02  # other components with >= this fraction of the
     cluster_join_m: float = 0.05         # largest's points are kept within this of it (m)
@@ -87,7 +89,8 @@ class MesherParams:
                     "fallback_min_extent_m", "paper_voxel1_m", "paper_dbscan_eps_m",
                     "paper_voxel2_m", "paper_normal_radius_dense_m",
                     "paper_normal_radius_sparse_m", "min_thickness_m")
-        non_negative = ("rim_margin_px", "pixel_angle_rad", "cluster_join_depth_m",
+        non_negative = ("filter_min_points_per_voxel", "rim_margin_px", "pixel_angle_rad",
+                        "cluster_join_depth_m",
                         "cluster_join_m", "support_extend_below_m", "margin_m",
                         "fallback_margin_m", "density_rel")
         fractions = ("min_kept_frac", "cluster_keep_frac", "cluster_join_min_frac",
