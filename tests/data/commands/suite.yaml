@@ -213,3 +213,5 @@ cases:
   - {text: "avoid the ketchup box", enable: [ketchup box], disable: [], tags: [en, new]}
   - {text: "leave the mug alone", active: [mug], enable: [], disable: [mug], tags: [en]}
   - {text: "take the banana away", active: [banana], enable: [], disable: [banana], tags: [en]}
+  - {text: "grab the mug", enable: [], disable: [], tags: [edge]}
+  - {text: "pick up the banana", enable: [], disable: [], tags: [edge]}

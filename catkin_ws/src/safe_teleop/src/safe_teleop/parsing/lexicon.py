@@ -469,6 +469,19 @@ def _split_match(words: List[str], intent: str, ctx: Context) -> List[str]:
     return out
 
 
+def _unknown_verb(np: List[Item]) -> bool:
+    """A phrase that opens with an unknown word and then an article ("grab the mug", "pick up
+    the banana") carries a verb we do not know: its intent is unknown."""
+    if len(np) < 2 or WORD not in np[0].kinds:
+        return False
+    for item in np[1:4]:
+        if item.norm in DETERMINERS:
+            return True
+        if FUNC not in item.kinds:
+            return False
+    return False
+
+
 @dataclass
 class LexiconAnswer:
     enable: List[str]
@@ -492,6 +505,8 @@ def parse_lexicon(text: str, objects: Sequence[KnownObject], active: Sequence[st
     order: List[str] = []
     referents: List[str] = []
     for seg in segment(lex(text)):
+        if seg.intent is None and seg.targets and _unknown_verb(seg.targets[0]):
+            continue                            # "grab the mug": not a command we know
         intent = seg.intent or L.ENABLE
         if intent == L.STOP:
             intent = L.DISABLE
