@@ -86,7 +86,7 @@ for test_file in tests/rostest/*.test; do
   errs=$(grep -E 'ERRORS: ' "$OUT/rostest-$name.log" | grep -oE '[0-9]+' | tail -1)
   fails=$(grep -E 'FAILURES: ' "$OUT/rostest-$name.log" | grep -oE '[0-9]+' | tail -1)
   bad=$(( ${errs:-0} + ${fails:-0} ))
-  if [ $rc -ne 0 ] || [ -z "$tests" ]; then
+  if [ $rc -ne 0 ] || [ -z "$tests" ] || [ $bad -gt 0 ]; then
     echo "---- rostest $name failed (rc $rc); last lines of its log:"
     tail -n 40 "$OUT/rostest-$name.log"
     RT_RC=1; [ $bad -eq 0 ] && bad=1
