@@ -74,7 +74,7 @@ def test_silence_noise_and_bad_input(recognizer):
     assert isinstance(noise.text, str)
     with pytest.raises(BadInput, match="NaN"):
         recognizer.transcribe(np.array([0.0, np.nan] * 800, dtype=np.float32), 16000)
-    with pytest.raises(BadInput, match="en model only"):
+    with pytest.raises(BadInput, match="the 'en' model only"):
         recognizer.transcribe(np.zeros(1600, np.float32), 16000, language="es")
 
 

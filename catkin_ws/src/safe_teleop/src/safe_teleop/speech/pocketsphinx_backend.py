@@ -102,8 +102,9 @@ class PocketsphinxRecognizer(Recognizer):
                    language: Optional[str] = None) -> Transcript:
         t0 = time.perf_counter()
         if language not in (None, "", "auto", self.config.language):
-            raise BadInput("pocketsphinx has a %s model only; language %r needs another model "
-                           "(hmm/dict) or the whisper backend" % (self.config.language, language))
+            raise BadInput("pocketsphinx has the %r model only; language %r needs another "
+                           "model (hmm/dict) or the whisper backend"
+                           % (self.config.language, language))
         x = audio.condition(samples, rate_hz, pad_s=self.config.pad_s)
         pcm = audio.to_pcm16(x).tobytes()
         with self._lock:
