@@ -95,6 +95,14 @@ def test_forced_language_and_exact_decoding(recognizer):
     assert t.seconds > 0
 
 
+@pytest.mark.parametrize("voice,said", [("it", "evita la senape"), ("ar", "تجنب الكاتشب"),
+                                        ("en", "avoid the ketchup")])
+def test_espeak_languages_through_whisper(recognizer, voice, said):
+    clip = espeak.synthesize(said, voice=voice)
+    t = recognizer.transcribe(clip.samples, clip.rate_hz, language=voice)
+    assert t.language == voice and set(t.text.split()) == {"avoid"}
+
+
 def test_auto_language_detection_and_prompt(recognizer):
     clip = espeak.synthesize("évite la moutarde", voice="fr")
     t = recognizer.transcribe(clip.samples, clip.rate_hz, vocabulary=["yellow box"],
