@@ -44,7 +44,7 @@ DEBIAN_PACKAGES=(
   python3-visualization-msgs python3-trajectory-msgs
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libshape-msgs-dev
   libvisualization-msgs-dev libtrajectory-msgs-dev
-  libtf2-ros-dev python3-tf2-ros ros-robot-state-publisher rviz
+  libtf2-ros-dev python3-tf2-ros ros-robot-state-publisher rviz libstd-srvs-dev python3-std-srvs
   # C++ core
   build-essential cmake libeigen3-dev liburdfdom-dev libfcl-dev pybind11-dev libgtest-dev
   # Python side (open3d needs libusb/libgl/libgomp)
@@ -54,8 +54,9 @@ DEBIAN_PACKAGES=(
 )
 NOETIC_PACKAGES=(
   ros-noetic-ros-base ros-noetic-robot-state-publisher ros-noetic-rviz ros-noetic-tf2-ros
-  ros-noetic-rostest ros-noetic-visualization-msgs ros-noetic-shape-msgs
-  build-essential cmake libeigen3-dev liburdfdom-dev libfcl-dev pybind11-dev libgtest-dev
+  ros-noetic-rostest ros-noetic-visualization-msgs ros-noetic-shape-msgs ros-noetic-std-srvs
+  ros-noetic-trajectory-msgs ros-noetic-fcl
+  build-essential cmake libeigen3-dev liburdfdom-dev pybind11-dev libgtest-dev
   python3-dev python3-venv libusb-1.0-0 libgl1 libgomp1
   xvfb imagemagick python3-pil espeak-ng sox iproute2
 )
