@@ -57,7 +57,7 @@ def test_offset_and_scale_grow_the_hull():
     normals = np.cross(V[T[:, 1]] - V[T[:, 0]], V[T[:, 2]] - V[T[:, 0]])
     normals /= np.linalg.norm(normals, axis=1, keepdims=True)
     assert hull.contains(V2, centres + 0.0099 * normals, tol_m=1e-9).all()
-    assert not hull.contains(V2, centres + 0.0101 * normals, tol_m=1e-9).any()
+    assert not hull.contains(V2, centres + 0.0175 * normals, tol_m=1e-9).any()  # > sqrt(3) cm
     assert len(eq) > 0
     V3 = hull.scale_about(V, V.mean(axis=0), 1.05)
     assert hull.contains(V3, V).all()

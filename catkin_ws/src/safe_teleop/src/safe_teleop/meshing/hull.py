@@ -68,11 +68,14 @@ def _intersect(halfspaces: np.ndarray, interior: np.ndarray) -> Tuple[np.ndarray
 
 
 def offset_outward(vertices: np.ndarray, margin_m: float) -> Tuple[np.ndarray, np.ndarray]:
-    """Hull of ``vertices`` with every face moved out by margin_m (contains the margin_m
-    neighbourhood of the hull)."""
-    eq = hull_equations(vertices).copy()
-    eq[:, 3] -= margin_m
-    return _intersect(eq, vertices.mean(axis=0))
+    """A convex mesh containing every point within margin_m of the hull of ``vertices``:
+    the hull of the vertices moved to the 8 corners of a cube of half-edge margin_m (the
+    Minkowski sum with that cube, which contains the ball). Faces move out by between 1 and
+    sqrt(3) times margin_m; one Qhull call on 8 V points."""
+    corners = np.array([[x, y, z] for x in (-1.0, 1.0) for y in (-1.0, 1.0)
+                        for z in (-1.0, 1.0)])
+    grown = (vertices[:, None, :] + margin_m * corners[None, :, :]).reshape(-1, 3)
+    return convex_hull(grown)
 
 
 def _fibonacci_directions(k: int) -> np.ndarray:
