@@ -50,7 +50,7 @@ DEBIAN_PACKAGES=(
   # Python side (open3d needs libusb/libgl/libgomp)
   python3-dev python3-venv libusb-1.0-0 libgl1 libgomp1
   # tests, demo and tools: virtual screen, screenshots, speech synthesis, audio, netns
-  xvfb imagemagick python3-pil espeak-ng sox iproute2
+  xvfb imagemagick python3-pil espeak-ng sox iproute2 libportaudio2
 )
 NOETIC_PACKAGES=(
   ros-noetic-ros-base ros-noetic-robot-state-publisher ros-noetic-rviz ros-noetic-tf2-ros
@@ -58,7 +58,7 @@ NOETIC_PACKAGES=(
   ros-noetic-trajectory-msgs ros-noetic-fcl
   build-essential cmake libeigen3-dev liburdfdom-dev pybind11-dev libgtest-dev
   python3-dev python3-venv libusb-1.0-0 libgl1 libgomp1
-  xvfb imagemagick python3-pil espeak-ng sox iproute2
+  xvfb imagemagick python3-pil espeak-ng sox iproute2 libportaudio2
 )
 
 if [ -d /opt/ros/noetic ]; then
