@@ -135,9 +135,16 @@ class VoxelGrid:
         (only into ``allowed`` cells when given)."""
         nbr = self.neighbours()
         out = mask.copy()
-        for _ in range(steps):
-            reached = nbr[out].ravel()
-            grown = out.copy()
-            grown[reached[reached >= 0]] = True
-            out = grown if allowed is None else (grown & allowed) | out
+        frontier = mask
+        for _ in range(steps):  # grow from the cells added last only
+            reached = nbr[frontier].ravel()
+            new = np.zeros(len(out), dtype=bool)
+            new[reached[reached >= 0]] = True
+            new &= ~out
+            if allowed is not None:
+                new &= allowed
+            if not new.any():
+                break
+            out |= new
+            frontier = new
         return out
