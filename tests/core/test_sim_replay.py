@@ -153,3 +153,25 @@ def test_pilot_study_goals_on_every_scene():
     assert summary["scenes"] >= 10
     assert summary["goal_no_collision_with_avoidance"], summary
     assert summary["goal_80pct_collide_without"], summary
+
+
+@needs_core
+def test_operator_poses_of_another_rigid_frame_are_converted():
+    from safe_teleop.errors import BadInput
+    from safe_teleop.sim.core_adapter import rigid_offset
+    from safe_teleop.sim.transforms import matrix_to_quat, pose_matrix
+
+    offsets = {s: rigid_offset("arm_%s_tool_link" % s, "hand_%s_grasping_frame" % s, "t")
+               for s in ("left", "right")}
+    assert np.linalg.norm(offsets["left"][:3, 3]) == pytest.approx(0.1523, abs=1e-3)
+    with pytest.raises(BadInput, match="not rigidly attached"):
+        rigid_offset("arm_left_3_link", "hand_left_grasping_frame", "t")
+    scene = load_scene(SCENE)
+    for side in ("left", "right"):  # the same operator, written as tool-link poses
+        inverse = np.linalg.inv(offsets[side])
+        for w in scene.operator.track(side):
+            M = pose_matrix(w.pose[:3], w.pose[3:]) @ inverse
+            w.pose = tuple(M[:3, 3]) + tuple(matrix_to_quat(M[:3, :3]))
+        scene.operator.frames[side] = "arm_%s_tool_link" % side
+    result, _, _ = run_replay(scene, avoidance=True, params=ReplayParams(record_every=3))
+    assert not result["collided"] and result["tracking_rmse_free_m"] < 0.005

@@ -21,6 +21,25 @@ from safe_teleop.sim.twin import Twin
 BASE_DOFS = 3
 
 
+def rigid_offset(frame: str, ee: str, scene_name: str) -> np.ndarray:
+    """T_frame_ee (4x4) when ``ee`` is rigidly attached to ``frame`` (BadInput otherwise)."""
+    from safe_teleop.sim.ik_baseline import PinocchioKinematics
+
+    kin = PinocchioKinematics()
+    offsets = []
+    rng = np.random.default_rng(0)
+    for _ in range(3):
+        q = {name: float(rng.uniform(-1.0, 1.0)) for name in kin.model.names[1:]
+             if name.startswith(("arm_", "torso"))}
+        q["torso_lift_joint"] = 0.1
+        kin.set_positions(q)
+        offsets.append(np.linalg.inv(kin.frame_pose(frame)) @ kin.frame_pose(ee))
+    if max(np.abs(o - offsets[0]).max() for o in offsets) > 1e-9:
+        raise BadInput("scene %s: operator frame %s is not rigidly attached to the controller's "
+                       "end effector %s" % (scene_name, frame, ee))
+    return offsets[0]
+
+
 class CoreAdapter:
     """Replay adapter around ``safe_teleop.controller.make_controller()``."""
 
@@ -32,10 +51,12 @@ class CoreAdapter:
         self.controller = ctl.make_controller(ctl.load_params(avoidance=bool(avoidance)))
         params = self.controller.params
         ee = {"left": params.left_ee_link, "right": params.right_ee_link}
+        # the operator's poses may be of another frame rigidly attached to the tracked one
+        # (e.g. arm_<side>_tool_link): T_world_ee = T_world_frame @ T_frame_ee
+        self.T_frame_ee: Dict[str, np.ndarray] = {}
         for side, link in scene.operator.frames.items():
             if ee[side] != link:
-                raise BadInput("scene %s: operator.frame.%s is %s but the controller tracks %s"
-                               % (scene.name, side, link, ee[side]))
+                self.T_frame_ee[side] = rigid_offset(link, ee[side], scene.name)
         self.twin = twin
         self.names = list(self.controller.joint_names())
         self.joint_names = self.names[BASE_DOFS:]
@@ -72,6 +93,8 @@ class CoreAdapter:
             T[:3, :3] = quat_to_matrix(ref.quaternion)
             T[:3, 3] = ref.position
             twist = np.concatenate([ref.linear_velocity, np.zeros(3)])
+            if side in self.T_frame_ee:
+                T = T @ self.T_frame_ee[side]
             self.controller.set_reference(side, T, twist, bool(ref.engaged))
         q = self.q()
         result = self.controller.step(q, dt)
