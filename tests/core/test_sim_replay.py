@@ -77,17 +77,37 @@ def test_replay_is_deterministic(runs):
 
 
 @needs_core
-def test_wav_speech_is_reported_as_skipped(tmp_path):
+def test_unusable_speech_changes_nothing(tmp_path):
     from safe_teleop.replay import make_adapter
     from safe_teleop.sim.twin import Twin
 
     scene = load_scene(SCENE)
     with Twin(scene) as twin:
         adapter = make_adapter("core", scene, twin, avoidance=True)
-        report = adapter.hear(SpeechEntry(t=0.1, wav=str(tmp_path / "x.wav")), twin)
-        assert "skipped" in report and report["obstacles"] == []
+        report = adapter.hear(SpeechEntry(t=0.1, wav=str(tmp_path / "missing.wav")), twin)
+        assert "ASR failed" in report["skipped"] and report["obstacles"] == []
         report = adapter.hear(SpeechEntry(t=0.2, text="avoid the unicorn"), twin)
         assert report["obstacles"] == []
+
+
+@needs_core
+def test_wav_speech_goes_through_the_asr(tmp_path):
+    from safe_teleop.speech import audio, espeak
+
+    if not espeak.available():
+        pytest.skip("espeak-ng is not installed")
+    scene = load_scene(SCENE)
+    entries = []
+    for i, said in enumerate(scene.speech):
+        path = tmp_path / ("utterance_%d.wav" % i)
+        audio.write_wav(path, espeak.synthesize(said.text))
+        entries.append(SpeechEntry(t=said.t, wav=str(path)))
+    texts = [s.text for s in scene.speech]
+    scene.speech = entries
+    result, _, _ = run_replay(scene, avoidance=True, params=ReplayParams(record_every=3))
+    assert [u["transcript"] for u in result["pipeline"]] == texts
+    assert sorted(m["object"] for u in result["pipeline"] for m in u["meshes"]) == ["soda", "tea"]
+    assert not result["collided"]
 
 
 def test_replay_cli_and_bad_input(tmp_path):

@@ -11,8 +11,9 @@ process on the twin's head camera so that a replay stays deterministic:
 3. ``safe_teleop.meshing.mesh_object`` makes a conservative convex hull in the world frame,
    which goes to the controller as an obstacle (``set_obstacle``); disabled names are removed.
 
-Speech given as a wav file is not transcribed here (the replay has no ASR in the loop yet): such
-an entry is reported as skipped.
+Speech given as a wav file is transcribed first, in process, with the offline ASR
+(``safe_teleop.speech``, pocketsphinx by default) and the scene's object names and descriptions
+as its vocabulary (separate phrases).
 """
 
 import time
@@ -32,7 +33,8 @@ class ObstaclePipeline:
     """Parser + oracle grounding + mesher on a twin; keeps the current obstacle set."""
 
     def __init__(self, scene: Scene, twin: Twin, camera_params: Optional[CameraParams] = None,
-                 parser_backend: str = "lexicon", mesh_pipeline: str = "fast") -> None:
+                 parser_backend: str = "lexicon", mesh_pipeline: str = "fast",
+                 asr_backend: str = "pocketsphinx") -> None:
         self.scene = scene
         self.twin = twin
         self.camera = Camera(twin, camera_params or CameraParams())
@@ -41,8 +43,25 @@ class ObstaclePipeline:
         self.known = [{"name": o.name, "description": o.description} for o in scene.objects]
         self.oracle_objects = [{"id": body, "name": obj.name, "description": obj.description}
                                for body, obj in twin.objects.items()]
+        self.asr_backend = asr_backend
+        self.recognizer: Optional[Any] = None
+        self.vocabulary = []
+        for o in scene.objects:
+            for phrase in (o.name, o.description):
+                if phrase and phrase not in self.vocabulary:
+                    self.vocabulary.append(phrase)
         self.active: List[str] = []
         self.meshes: Dict[str, Mesh] = {}
+
+    def transcribe(self, wav_path: str) -> str:
+        """The ASR's transcript of a wav file (BadInput if it cannot be read or recognised)."""
+        from safe_teleop.speech import audio, make_recognizer
+
+        if self.recognizer is None:
+            self.recognizer = make_recognizer(self.asr_backend, {})
+        clip = audio.load_wav(wav_path)
+        return self.recognizer.transcribe(clip.samples, clip.rate_hz,
+                                          vocabulary=self.vocabulary).text
 
     def hear(self, entry: SpeechEntry) -> Tuple[Dict[str, Any], Dict[str, Mesh], List[str]]:
         """Process one utterance: (report, meshes to add, names to remove)."""
@@ -51,12 +70,19 @@ class ObstaclePipeline:
         from safe_teleop.parsing.parser import parse
 
         report: Dict[str, Any] = {"t": entry.t, "text": entry.text}
-        if entry.text is None:
-            report["skipped"] = "wav speech is not transcribed in replay (give text)"
-            return report, {}, []
         t0 = time.perf_counter()
-        parsed = parse(entry.text, self.known, active=list(self.active),
-                       backend=self.parser_backend)
+        text = entry.text
+        if text is None:
+            try:
+                text = self.transcribe(str(entry.wav))
+            except BadInput as exc:
+                report.update({"wav": entry.wav, "skipped": "ASR failed: %s" % exc})
+                return report, {}, []
+            report.update({"wav": entry.wav, "transcript": text, "asr": self.asr_backend})
+            if not text:
+                report["skipped"] = "nothing recognised"
+                return report, {}, []
+        parsed = parse(text, self.known, active=list(self.active), backend=self.parser_backend)
         report.update({"enable": list(parsed.enable), "disable": list(parsed.disable),
                        "parser": parsed.backend})
         add: Dict[str, Mesh] = {}
