@@ -9,8 +9,8 @@ Controllers:
 
 * ``core``: the project's whole-body QP (C++, ``safe_teleop_core.Controller``) with the
   obstacles from the real pipeline (``sim/pipeline.py``: speech text (or wav -> ASR) ->
-  parser -> oracle grounding on the twin's camera -> mesher -> ``Controller.set_obstacle``), or none with
-  ``avoidance=False`` (the controller's avoidance switched off);
+  parser -> oracle grounding on the twin's camera -> mesher -> ``Controller.set_obstacle``),
+  or none with ``avoidance=False`` (the controller's avoidance switched off);
 * ``ik_baseline``: NO-AVOIDANCE BASELINE, straight pinocchio DLS tracking (sim/ik_baseline.py);
   used when the C++ module is not built, and by the tests.
 """
