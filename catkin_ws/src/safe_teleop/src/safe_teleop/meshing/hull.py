@@ -5,7 +5,7 @@ from outside. Units are those of the input (metres, world frame in this package)
 """
 
 import math
-from typing import Tuple
+from typing import Optional, Tuple
 
 import numpy as np
 from scipy.spatial import ConvexHull, HalfspaceIntersection, QhullError
@@ -120,32 +120,55 @@ def min_width(vertices: np.ndarray) -> float:
     return float(proj.max() - proj.min())
 
 
-def vertex_candidates(points: np.ndarray) -> np.ndarray:
+def vertex_candidates(points: np.ndarray, cell_of_point: Optional[np.ndarray] = None,
+                      cell_centers: Optional[np.ndarray] = None,
+                      cell_size_m: float = 0.0) -> np.ndarray:
     """(N,) bool: the points that may be vertices of the hull of ``points``.
 
     The extreme points along 26 directions (cube faces, edges, corners) span an inner
     polytope inside the hull; a point more than 10 micrometres inside it is no hull vertex.
     Handing only the others to Qhull gives the same hull, several times faster on dense
-    surface clouds. (float32 arithmetic; the 10 um slack covers its rounding.)
+    surface clouds. With the voxel cells of the points (``cell_of_point`` (N,) index into
+    ``cell_centers`` (M, 3), edge ``cell_size_m``), whole cells lying inside the inner
+    polytope are dropped first, without looking at their points. (float32 arithmetic; the
+    10 um slack covers its rounding.)
     """
-    if len(points) < 2000:
-        return np.ones(len(points), dtype=bool)
+    n = len(points)
+    if n < 2000:
+        return np.ones(n, dtype=bool)
+    ref = points[0].copy()
     # (3, N) layout: every product and reduction below runs along the long axis
-    local_t = np.ascontiguousarray((points - points.mean(axis=0)).T, dtype=np.float32)
-    extremes = np.unique((_DIRS_26 @ local_t).argmax(axis=1))
+    local_t = np.ascontiguousarray((points - ref).T, dtype=np.float32)
+    proj = _DIRS_13 @ local_t
+    extremes = np.unique(np.concatenate([proj.argmax(axis=1), proj.argmin(axis=1)]))
     try:
         eq = ConvexHull(local_t[:, extremes].T.astype(np.float64)).equations.astype(np.float32)
     except QhullError:
-        return np.ones(len(points), dtype=bool)
+        return np.ones(n, dtype=bool)
     normals, offsets = np.ascontiguousarray(eq[:, :3]), eq[:, 3:4]
-    out = np.empty(local_t.shape[1], dtype=bool)
-    for start in range(0, local_t.shape[1], 8192):  # chunks that stay in cache
-        signed = normals @ local_t[:, start:start + 8192]  # (F, chunk)
-        signed += offsets
-        out[start:start + 8192] = signed.max(axis=0) > -1e-5
+    todo = None
+    if cell_of_point is not None and cell_centers is not None:
+        # a cell is inside when its whole cube is: n . c + d + h |n|_1 < 0 for every face
+        slack = 0.5 * cell_size_m * np.abs(normals).sum(axis=1, keepdims=True)
+        centers_t = np.ascontiguousarray((cell_centers - ref).T, dtype=np.float32)
+        cell_out = ((normals @ centers_t) + offsets + slack).max(axis=0) > -1e-5
+        todo = np.flatnonzero(cell_out[cell_of_point])
+    out = np.zeros(n, dtype=bool)
+    if todo is None:
+        for start in range(0, n, 8192):  # chunks that stay in cache
+            signed = normals @ local_t[:, start:start + 8192]  # (F, chunk)
+            signed += offsets
+            out[start:start + 8192] = signed.max(axis=0) > -1e-5
+    else:
+        sub = np.ascontiguousarray(local_t[:, todo])
+        for start in range(0, len(todo), 8192):
+            signed = normals @ sub[:, start:start + 8192]
+            signed += offsets
+            out[todo[start:start + 8192]] = signed.max(axis=0) > -1e-5
     out[extremes] = True
     return out
 
 
-_DIRS_26 = np.array([[i, j, k] for i in (-1, 0, 1) for j in (-1, 0, 1) for k in (-1, 0, 1)
-                     if (i, j, k) != (0, 0, 0)], dtype=np.float32)
+# 13 directions (cube faces, edges, corners up to sign): argmax and argmin give all 26
+_DIRS_13 = np.array([[i, j, k] for i in (-1, 0, 1) for j in (-1, 0, 1) for k in (-1, 0, 1)
+                     if (i, j, k) > (0, 0, 0)], dtype=np.float32)

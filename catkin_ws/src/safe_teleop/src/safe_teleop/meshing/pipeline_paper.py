@@ -9,6 +9,8 @@ quadric decimation to at most 5000 triangles; vertex normals; convex hull, scale
 the centroid; camera -> world. The leakage filters of ``filters`` run first, as for the fast
 path, so that both are compared on the same points.
 
+The final hull is the shared one (``obstacle.conservative_hull``: extension down to the
+support plane the filters removed, scale, ``margin_m``) without the fast path's rim margin.
 With ``paper_hull_with_points`` (not the paper) the hull also takes the cluster's points, so
 the obstacle contains them whatever Poisson and the density pruning did.
 
@@ -111,8 +113,8 @@ def run(points_camera: np.ndarray, points_world: np.ndarray, T_world_camera: np.
         V, T = box_fallback(P_world[in_cluster], params,
                             "Poisson left %d vertices" % len(V_world), stats)
     else:
+        # the paper's own hull: scale 1.05 (and margin_m), no rim margin
         V, T = conservative_hull(V_world, params, filt.support, stats,
-                                 fallback_points=P_world[in_cluster],
-                                 range_m=median_range(P_world, T_world_camera[:3, 3]))
+                                 fallback_points=P_world[in_cluster])
     lap("hull")
     return MeshResult(vertices_world=V, triangles=T, stats=stats)
