@@ -142,7 +142,8 @@ def test_report_has_plots_and_renders(tmp_path):
                           params=ReplayParams(record_every=2))
     folder = Path(result["report"]).parent
     for name in ("index.html", "clearance.svg", "paths.svg", "scene.png", "head_camera.png",
-                 "results.json"):
+                 "results.json", "closest_approach_with_avoidance.png",
+                 "closest_approach_without_avoidance.png"):
         assert (folder / name).is_file() and (folder / name).stat().st_size > 200, name
     assert (folder / "scene.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     svg = (folder / "clearance.svg").read_text()

@@ -118,11 +118,12 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
     tw_params = twin_params or TwinParams(rate_hz=scene.operator.rate_hz)
     started = time.perf_counter()
     images: Dict[str, np.ndarray] = {}
+    from safe_teleop.sim.report import overview_image
+
     with Twin(scene, tw_params) as twin:
         adapter = make_adapter(prm.controller, scene, twin, avoidance)
         if capture_images:
             from safe_teleop.sim.camera import Camera
-            from safe_teleop.sim.report import overview_image
 
             images["scene"] = overview_image(twin)
             images["head_camera"] = Camera(twin).render().rgb
@@ -135,6 +136,7 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
         steps = int(round(duration * tw_params.rate_hz))
         dt = 1.0 / tw_params.rate_hz
         gripper_state: Dict[str, Optional[str]] = {side: None for side in SIDES}
+        closest_state: Tuple[float, Optional[Dict[str, float]]] = (float("inf"), None)
         for k in range(steps + 1):
             t = k * dt
             while avoidance and speech and speech[0].t <= t:
@@ -147,9 +149,11 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
                     twin.set_gripper(side, 1.0 if ref.gripper == "closed" else 0.0)
                     gripper_state[side] = ref.gripper
             if k % prm.record_every == 0 or k == steps:
-                metrics.record(twin, t, scene.operator.frames,
-                               {s: (r.position if r is not None and r.engaged else None)
-                                for s, r in refs.items()})
+                sample = metrics.record(twin, t, scene.operator.frames,
+                                        {s: (r.position if r is not None and r.engaged else None)
+                                         for s, r in refs.items()})
+                if capture_images and sample.clearance_m < closest_state[0]:
+                    closest_state = (sample.clearance_m, dict(twin.positions))
             if k == steps:
                 break
             command = adapter.step(refs, dt)
@@ -158,6 +162,10 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
                 metrics.solve_us.append(solve)
             twin.command_joints(command)
             twin.step(dt)
+        if capture_images and closest_state[1] is not None:
+            # the robot at its closest approach to an obstacle (a collision when < 0)
+            twin.set_joint_positions(closest_state[1])
+            images["closest_approach"] = overview_image(twin)
     result: Dict[str, Any] = {"scene": scene.name, "avoidance": bool(avoidance),
                               "controller": adapter.name}
     result.update(metrics.summary())
@@ -193,12 +201,22 @@ def replay_scene(scene: Scene, avoidance: bool = True, params: Optional[ReplayPa
     runs = {label: metrics}
     results = {label: result}
     prm = params or ReplayParams()
+    images = {("%s_%s" % (k, label.replace(" ", "_")) if k == "closest_approach" else k): v
+              for k, v in images.items()}
+    other_label = None
     if avoidance:
-        other, other_metrics, _ = run_replay(scene, False, prm, twin_params)
-        runs["without avoidance"], results["without avoidance"] = other_metrics, other
-    elif not avoidance and prm.controller != "ik_baseline" and core_available():
-        other, other_metrics, _ = run_replay(scene, True, prm, twin_params)
-        runs = {"with avoidance": other_metrics, label: metrics}
-        results = {"with avoidance": other, label: result}
+        other_label = "without avoidance"
+    elif prm.controller != "ik_baseline" and core_available():
+        other_label = "with avoidance"
+    if other_label is not None:
+        other, other_metrics, other_images = run_replay(scene, not avoidance, prm, twin_params,
+                                                        capture_images=True)
+        runs[other_label], results[other_label] = other_metrics, other
+        if "closest_approach" in other_images:
+            images["closest_approach_%s" % other_label.replace(" ", "_")] = \
+                other_images["closest_approach"]
+        order = ["with avoidance", "without avoidance"]
+        runs = {k: runs[k] for k in order if k in runs}
+        results = {k: results[k] for k in order if k in results}
     result["report"] = str(write_report(Path(report_dir), scene, runs, results, images))
     return result

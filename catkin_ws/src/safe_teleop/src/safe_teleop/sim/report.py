@@ -7,7 +7,8 @@
 * ``paths.svg``: top view (world x-y, m) of the working hand's reference and actual paths per
   run, over the objects' footprints;
 * ``scene.png``: an overview render of the scene at the start, ``head_camera.png``: the head
-  camera's view at the start;
+  camera's view at the start, ``closest_approach_<run>.png``: the robot at each run's closest
+  approach to an obstacle (inside it when the run collided);
 * ``results.json`` (every run's JSON) and ``index.html`` tying them together.
 """
 
