@@ -109,3 +109,27 @@ def test_big_clouds_both_pipelines(n_points):
         result = mesh_object(cloud.points_camera, cloud.T_world_camera, params,
                              pipeline=pipeline)
         _check(cloud, result)
+
+
+def test_random_views_sweep():
+    """Wider than the issue's setting: 20 random views per shape at 0.6-1.6 m, 1-5 px of
+    mask leakage, 30-100 % flying pixels at depth edges. At least 97 % of the clouds meet
+    the containment / volume / triangle criteria, and none loses more than 10 % of its
+    visible surface."""
+    results = []
+    for kind in synthetic.shapes():
+        for s in range(20):
+            rng = np.random.default_rng(100 + s)
+            cloud = synthetic.render(
+                kind, noise_m=rng.uniform(0.002, 0.005), seed=100 + s,
+                azimuth_deg=rng.uniform(-80, 80), elevation_deg=rng.uniform(15, 70),
+                yaw_deg=rng.uniform(0, 90), distance_m=rng.uniform(0.6, 1.6),
+                leak_px=int(rng.integers(1, 6)), flying_prob=rng.uniform(0.3, 1.0))
+            r = mesh_object(cloud.points_camera, cloud.T_world_camera)
+            inside = hull.contains(r.vertices_world, cloud.true_points_world).mean()
+            ratio = r.volume_m3 / cloud.true_hull_volume_m3
+            results.append((inside, ratio, len(r.triangles)))
+    inside, ratio, tris = (np.array(v) for v in zip(*results))
+    ok = (inside >= 0.99) & (ratio < 3.0) & (tris <= 5000)
+    assert ok.mean() >= 0.97, "%d of %d clouds fail" % ((~ok).sum(), len(ok))
+    assert inside.min() >= 0.9
