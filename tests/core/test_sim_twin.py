@@ -252,3 +252,31 @@ def test_commands_are_checked_and_velocity_limited(twin):
     twin.set_base(x0)
     twin.set_joint_positions({"arm_left_1_joint": start})
     twin.command_joints({"arm_left_1_joint": start})
+
+
+def test_closing_hand_carries_the_object_and_opening_releases_it():
+    q = {"torso_lift_joint": 0.2, "arm_right_1_joint": 0.2, "arm_right_2_joint": -0.3,
+         "arm_right_4_joint": 1.6}
+    with Twin(parse_scene({"robot": {"joints": q}})) as probe:
+        hand, _ = probe.link_pose("hand_right_grasping_frame")
+    ball = {"name": "ball", "shape": "sphere", "size": [0.03],
+            "pose": [float(hand[0]), float(hand[1]), float(hand[2]), 0, 0, 0, 1]}
+    far = {"name": "far", "shape": "sphere", "size": [0.03],
+           "pose": [float(hand[0]) + 0.5, float(hand[1]), float(hand[2]), 0, 0, 0, 1]}
+    with Twin(parse_scene({"robot": {"joints": q}, "objects": [ball, far]})) as tw:
+        tw.set_gripper("right", 1.0)
+        assert tw.held["right"][0] == "ball"
+        tw.command_joints({"arm_right_1_joint": 0.5})
+        for _ in range(30):
+            tw.step()
+        moved, _ = tw.object_pose("ball")
+        hand_now, _ = tw.link_pose("hand_right_grasping_frame")
+        assert np.linalg.norm(moved - hand) > 0.05
+        assert np.linalg.norm(moved - hand_now) < 1e-6
+        tw.set_gripper("right", 0.0)
+        assert "right" not in tw.held
+        tw.command_joints({"arm_right_1_joint": 0.2})
+        for _ in range(30):
+            tw.step()
+        assert np.linalg.norm(tw.object_pose("ball")[0] - moved) < 1e-9  # stays where released
+        assert np.linalg.norm(tw.object_pose("far")[0] - np.array(far["pose"][:3])) < 1e-9

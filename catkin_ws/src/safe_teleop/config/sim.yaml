@@ -3,6 +3,8 @@ twin:
   rate_hz: 50.0                  # control / step rate of the twin, Hz
   enforce_velocity_limits: true  # clamp each step's joint motion to the URDF velocity limit (bool)
   clearance_query_m: 0.30        # distances beyond this are reported as this value, m
+  attach_grasped: true           # a closing hand picks up the nearest small object (bool)
+  attach_distance_m: 0.12        # ... whose centre is within this of the grasp frame, m
 camera:                          # the head xtion (TIAGo: 640 x 480, ~58 deg horizontal FOV)
   width: 320                     # image width, px
   height: 240                    # image height, px

@@ -162,6 +162,10 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
                 metrics.solve_us.append(solve)
             twin.command_joints(command)
             twin.step(dt)
+        place_error = None
+        if scene.task.pick is not None and scene.task.place is not None:
+            final, _ = twin.object_pose(scene.task.pick)
+            place_error = float(np.linalg.norm(final - np.array(scene.task.place)))
         if capture_images and closest_state[1] is not None:
             # the robot at its closest approach to an obstacle (a collision when < 0)
             twin.set_joint_positions(closest_state[1])
@@ -175,6 +179,8 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
     else:
         result["solve_us_p50"] = None
         result["solve_us_p99"] = None
+    # task outcome: where the picked object ended (kinematic grasp, twin.attach_grasped)
+    result["place_error_m"] = round(place_error, 4) if place_error is not None else None
     if hasattr(adapter, "status_counts"):
         result["controller_status"] = adapter.status_counts()
     if avoidance:

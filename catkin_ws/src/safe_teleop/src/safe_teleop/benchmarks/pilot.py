@@ -60,6 +60,7 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
                                without["collided"],
                                "min_clearance_without_m": without["min_clearance_m"],
                                "tracking_rmse_without_m": without["tracking_rmse_m"],
+                               "place_error_without_m": without["place_error_m"],
                                "tracking_rmse_free_without_m": without["tracking_rmse_free_m"]}
         if controller == "core":
             row["tracking_rmse_free_without_m"] = None
@@ -76,6 +77,8 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
                                       for m in u.get("meshes", [])],
                         "not_found": [p for u in with_av.get("pipeline", [])
                                       for p in u.get("not_found", [])],
+                        "place_error_m": with_av["place_error_m"],
+                        "payload_collided_with_avoidance": with_av["payload_collided"],
                         "solve_us_p50": with_av["solve_us_p50"],
                         "solve_us_p99": with_av["solve_us_p99"]})
         else:

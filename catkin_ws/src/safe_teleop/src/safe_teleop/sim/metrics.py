@@ -15,6 +15,9 @@ from safe_teleop.sim.twin import Twin
 
 # samples farther than this from every named obstacle count as "away from obstacles" (m)
 FREE_SPACE_M = 0.10
+# a carried object "collides" when it sinks deeper than this into another one (m): it was
+# resting on the table when picked up, and the hand's tremor may graze the surface
+PAYLOAD_SLACK_M = 0.005
 
 
 @dataclass
@@ -39,7 +42,9 @@ class RunMetrics:
     samples: List[Sample] = field(default_factory=list)
     contact_events: List[Dict[str, object]] = field(default_factory=list)
     solve_us: List[float] = field(default_factory=list)
+    payload_events: List[Dict[str, object]] = field(default_factory=list)
     _touching: Dict[Tuple[str, str], bool] = field(default_factory=dict)
+    _payload_touching: Dict[Tuple[str, str], bool] = field(default_factory=dict)
 
     def record(self, twin: Twin, t: float, frames: Dict[str, str],
                references: Dict[str, Optional[np.ndarray]]) -> Sample:
@@ -59,6 +64,19 @@ class RunMetrics:
                                                 "link": c.link,
                                                 "depth_m": round(-c.distance_m, 4)})
         self._touching = touching
+        payload = {}
+        for held, _ in twin.held.values():
+            for name in self.obstacles:
+                if name == held or name not in twin.object_ids:
+                    continue
+                pts = twin.p.getClosestPoints(twin.object_ids[held], twin.object_ids[name],
+                                              distance=0.0, physicsClientId=twin.client)
+                if any(pt[8] <= -PAYLOAD_SLACK_M for pt in pts):
+                    payload[(held, name)] = True
+                    if (held, name) not in self._payload_touching:
+                        self.payload_events.append({"t": round(t, 3), "payload": held,
+                                                    "object": name})
+        self._payload_touching = payload
         errors, positions, refs = {}, {}, {}
         for side, ref in references.items():
             pos, _ = twin.link_pose(frames[side])
@@ -90,6 +108,9 @@ class RunMetrics:
             "tracking_rmse_free_m": _rms(free),
             "tracking_max_m": round(float(max(errors)), 4) if errors else None,
             "steps": len(self.samples),
+            # the carried object touching another one (not counted in "collided": the robot)
+            "payload_collided": bool(self.payload_events),
+            "payload_contact_events": self.payload_events[:20],
         }
         return out
 

@@ -103,6 +103,8 @@ class TwinParams:
     rate_hz: float = 50.0  # control/step rate, Hz
     enforce_velocity_limits: bool = True  # clamp each step's joint motion to |v_max| * dt
     clearance_query_m: float = 0.30  # distances beyond this are reported as this value, m
+    attach_grasped: bool = True  # a closing hand picks up the nearest small object (bool)
+    attach_distance_m: float = 0.12  # ... whose centre is this close to the grasp frame, m
 
     def validate(self) -> "TwinParams":
         if not (math.isfinite(self.rate_hz) and self.rate_hz > 0):
@@ -177,6 +179,7 @@ class Twin:
         self.set_base(self.base)
         self.set_joint_positions(scene.robot.joints, limit_velocity=False)
         self.command = dict(self.positions)
+        self.held: Dict[str, Tuple[str, np.ndarray]] = {}  # side -> (object, T_grasp_object)
         self.objects: Dict[int, ObjectSpec] = {}
         self.object_ids: Dict[str, int] = {}
         for obj in scene.objects:
@@ -275,6 +278,45 @@ class Twin:
                     targets[name] = closed * info.upper
         self.set_joint_positions(targets)
         self.command.update(targets)
+        if closed < 0.5:
+            self.held.pop(side, None)
+        elif self.params.attach_grasped and side not in self.held:
+            self._attach(side)
+
+    def _attach(self, side: str) -> None:
+        """Hold the small object nearest to the grasp frame (kinematic grasp)."""
+        frame = "hand_%s_grasping_frame" % side
+        if frame not in self.fixed_offsets and frame not in self.link_index:
+            return
+        pos, quat = self.link_pose(frame)
+        best, name = self.params.attach_distance_m, None
+        held = {n for n, _ in self.held.values()}
+        for obj in self.scene.objects:
+            if obj.name in held or obj.shape == "mesh" or max(obj.size or (1.0,)) > 0.3:
+                continue  # furniture and meshes are not picked up
+            opos, _ = self.object_pose(obj.name)
+            dist = float(np.linalg.norm(opos - pos))
+            if dist < best:
+                best, name = dist, obj.name
+        if name is None:
+            return
+        T_world_grasp = np.eye(4)
+        T_world_grasp[:3, :3], T_world_grasp[:3, 3] = quat_to_matrix(quat), pos
+        opos, oquat = self.object_pose(name)
+        T_world_object = np.eye(4)
+        T_world_object[:3, :3], T_world_object[:3, 3] = quat_to_matrix(oquat), opos
+        self.held[side] = (name, np.linalg.inv(T_world_grasp) @ T_world_object)
+
+    def _carry(self) -> None:
+        """Move the held objects with their hands."""
+        for side, (name, T_grasp_object) in self.held.items():
+            pos, quat = self.link_pose("hand_%s_grasping_frame" % side)
+            T = np.eye(4)
+            T[:3, :3], T[:3, 3] = quat_to_matrix(quat), pos
+            T = T @ T_grasp_object
+            self.p.resetBasePositionAndOrientation(self.object_ids[name], list(T[:3, 3]),
+                                                   list(matrix_to_quat(T[:3, :3])),
+                                                   physicsClientId=self.client)
 
     def command_joints(self, positions: Dict[str, float]) -> List[str]:
         """Store a joint position command (rad or m) applied by the next ``step``.
@@ -305,6 +347,8 @@ class Twin:
             vx, vy, wz = self.base_twist
             c, s = math.cos(yaw), math.sin(yaw)
             self.set_base([x + (c * vx - s * vy) * dt, y + (s * vx + c * vy) * dt, yaw + wz * dt])
+        if self.held:
+            self._carry()
         self.time_s += dt
 
     def link_pose(self, link: str) -> Tuple[np.ndarray, np.ndarray]:
