@@ -72,6 +72,7 @@ class VoxelGrid:
         self._points = points
         self._centroids: Optional[np.ndarray] = None
         self._neighbours: Optional[np.ndarray] = None
+        self._neighbour_counts: Optional[np.ndarray] = None
 
     @property
     def centroids(self) -> np.ndarray:
@@ -95,39 +96,41 @@ class VoxelGrid:
 
     def lookup(self, ijk: np.ndarray) -> np.ndarray:
         """Index of the occupied cell at each row of ``ijk`` (M', 3), or -1 where empty."""
-        key = self._pack(ijk)
-        if self._lut is not None:  # the padding keeps every 26-neighbour inside the grid
+        return self._lookup_key(self._pack(ijk))
+
+    def _lookup_key(self, key: np.ndarray) -> np.ndarray:
+        if self._lut is not None:
             return self._lut[key]
         pos = np.searchsorted(self.keys, key)
         pos = np.minimum(pos, len(self.keys) - 1)
         return np.where(self.keys[pos] == key, pos, -1)
 
-    def neighbour_pairs(self, subset: Optional[np.ndarray] = None):
-        """(i, j) index arrays of occupied 26-neighbour cell pairs (each pair once per side).
+    def _offset_keys(self) -> np.ndarray:
+        """Packed-key difference of each of the 26 neighbour offsets. Every occupied cell
+        lies at least one cell inside the grid, so key + offset never wraps."""
+        return (OFFSETS_26[:, 0] * self.dims[1] + OFFSETS_26[:, 1]) * self.dims[2] \
+            + OFFSETS_26[:, 2]
 
-        ``subset``: optional boolean mask (M,) restricting both ends of the pairs.
-        """
-        cells = np.arange(len(self)) if subset is None else np.flatnonzero(subset)
-        src, dst = [], []
-        for off in OFFSETS_26:
-            j = self.lookup(self.ijk[cells] + off)
-            ok = j >= 0
-            if subset is not None:
-                ok &= subset[np.maximum(j, 0)]
-            src.append(cells[ok])
-            dst.append(j[ok])
-        return np.concatenate(src), np.concatenate(dst)
+    def neighbour_pairs(self):
+        """(i, j) index arrays of occupied 26-neighbour cell pairs (each pair once per side)."""
+        nbr = self.neighbours()
+        i = np.repeat(np.arange(len(self)), nbr.shape[1])
+        j = nbr.ravel()
+        ok = j >= 0
+        return i[ok], j[ok]
 
     def neighbours(self) -> np.ndarray:
         """(M, 26) index of each cell's occupied 26-neighbours, -1 where empty (cached)."""
         if self._neighbours is None:
-            self._neighbours = np.stack([self.lookup(self.ijk + off) for off in OFFSETS_26],
-                                        axis=1)
+            keys = self.keys[:, None] + self._offset_keys()[None, :]  # (M, 26)
+            self._neighbours = self._lookup_key(keys.ravel()).reshape(keys.shape)
+            self._neighbour_counts = (self._neighbours >= 0).sum(axis=1)
         return self._neighbours
 
     def neighbour_counts(self) -> np.ndarray:
         """(M,) number of occupied cells among the 26 neighbours of each occupied cell."""
-        return (self.neighbours() >= 0).sum(axis=1)
+        self.neighbours()
+        return self._neighbour_counts
 
     def dilate(self, mask: np.ndarray, steps: int = 1,
                allowed: Optional[np.ndarray] = None) -> np.ndarray:
