@@ -160,3 +160,4 @@ def test_object_as_flat_as_the_band_is_kept_whole():
     cloud = synthetic.render(mesh=tablet, noise_m=0.002, seed=8, elevation_deg=50.0)
     result = mesh_object(cloud.points_camera, cloud.T_world_camera)
     assert hull.contains(result.vertices_world, cloud.true_points_world).mean() >= 0.99
+

@@ -29,7 +29,8 @@ def mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
     pipeline: "fast" (filters + exact hull) or "paper" (filters + Poisson pipeline).
 
     Returns a MeshResult in the world frame. Fewer than params.min_points finite points, a
-    planar or collinear set, or a failing reconstruction give the inflated oriented box
+    planar or collinear set, or a failing reconstruction (any exception inside a pipeline
+    other than BadInput) give the inflated oriented box
     (stats["fallback"] is True, stats["fallback_reason"] says why). Raises BadInput for an
     unusable input: wrong shape or dtype, empty, no finite point, a bad transform, a cloud
     wider than max_extent_m, or nothing but isolated points (noise).
@@ -67,10 +68,18 @@ def _mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
         V, Tri = box_fallback(P_world, params, "points collinear or coincident (second "
                               "principal extent %.4f m)" % spread, stats)
         result = MeshResult(vertices_world=V, triangles=Tri, stats=stats)
-    elif pipeline == "fast":
-        result = pipeline_fast.run(P_world, params, stats, T[:3, 3])
     else:
-        result = pipeline_paper.run(P_cam, P_world, T, params, stats)
+        try:
+            if pipeline == "fast":
+                result = pipeline_fast.run(P_world, params, stats, T[:3, 3])
+            else:
+                result = pipeline_paper.run(P_cam, P_world, T, params, stats)
+        except BadInput:
+            raise
+        except Exception as exc:  # a numerical failure deep in Qhull or Open3D: the safe box
+            V, Tri = box_fallback(P_world, params, "%s pipeline failed: %s: %s"
+                                  % (pipeline, type(exc).__name__, exc), stats)
+            result = MeshResult(vertices_world=V, triangles=Tri, stats=stats)
     if not np.isfinite(result.vertices_world).all():  # never hand out NaN
         V, Tri = box_fallback(P_world, params, "non-finite hull vertices", stats)
         result = MeshResult(vertices_world=V, triangles=Tri, stats=stats)

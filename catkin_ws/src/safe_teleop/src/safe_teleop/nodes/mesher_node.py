@@ -348,6 +348,11 @@ class MesherNode:
                                    object_id, exc)
                 self._status({"event": "rejected", "id": object_id, "reason": str(exc)})
                 continue
+            except Exception as exc:  # a bug must not cost the other objects or the set
+                self.rospy.logerr("mesher_node: %r failed, obstacle set kept: %s: %s",
+                                  object_id, type(exc).__name__, exc)
+                self._status({"event": "error", "id": object_id, "reason": str(exc)})
+                continue
             entry = self.registry.put(object_id, result)
             self._publish_add(entry)
             s = result.stats
