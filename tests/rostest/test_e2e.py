@@ -1,0 +1,225 @@
+#!/usr/bin/env python3
+"""rostest (e2e.test): voice -> parser -> oracle grounding -> mesher -> bridge -> twin.
+
+Spoken commands are espeak-ng wavs made here, streamed as push-to-talk audio
+(std_msgs/Int16MultiArray, 16 kHz mono) to speech_node. Asserted:
+  * both named objects reach the bridge (ControllerStatus.obstacle_count, the bridge's
+    ``bridge_obstacles`` markers) before the replayed operator starts moving;
+  * the robot never touches them while the operator drives its careless path through them
+    (/sim/contacts, and sim_node's own summary says no collision);
+  * the status topic reports them (obstacle_count, a finite min_obstacle_distance_m);
+  * "stop avoiding the tea" (by voice) removes the tea: CollisionObject REMOVE id "tea", the
+    bridge's obstacle_count and markers drop to 1.
+"""
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import unittest
+from typing import Any, Dict, List
+
+import rospy
+import rostest
+from moveit_msgs.msg import CollisionObject
+from std_msgs.msg import Bool, Int16MultiArray, String
+from visualization_msgs.msg import MarkerArray
+
+from safe_teleop.speech import audio as audio_utils
+from safe_teleop_msgs.msg import ControllerStatus, ObstacleCommand
+
+NAMED = ("tea", "soda")       # what the test asks to avoid (scene pick_place_000)
+CHUNK = 1600                  # audio samples per message (0.1 s at 16 kHz)
+
+
+def espeak_pcm16(text: str) -> List[int]:
+    """``text`` spoken by espeak-ng into a wav file, as 16 kHz 16-bit PCM samples."""
+    with tempfile.TemporaryDirectory() as tmp:
+        wav = os.path.join(tmp, "utterance.wav")
+        subprocess.run(["espeak-ng", "-v", "en-us", "-s", "140", "-w", wav, text],
+                       check=True, capture_output=True, timeout=30)
+        sound = audio_utils.load_wav(wav)
+    pcm = audio_utils.to_pcm16(audio_utils.resample(sound.samples, sound.rate_hz))
+    return [int(v) for v in pcm]
+
+
+class Recorder:
+    """Everything the test looks at, with arrival times (time.monotonic(), s)."""
+
+    def __init__(self) -> None:
+        self.lock = threading.Lock()
+        self.status: List[Any] = []          # (t, ControllerStatus)
+        self.objects: List[Any] = []         # (t, operation, id)
+        self.bridge_obstacles: List[Any] = []  # (t, number of bridge_obstacles markers)
+        self.contacts: List[Any] = []        # (t, contact dict) for the named objects
+        self.contact_msgs = 0
+        self.transcripts: List[Any] = []     # (t, text)
+        self.commands: List[Any] = []        # (t, enable, disable)
+        self.operator: Dict[str, Any] = {}   # state -> (t, data)
+        self.speech_status: List[Dict[str, Any]] = []
+        rospy.Subscriber("/safe_teleop/controller_status", ControllerStatus, self._on_status)
+        rospy.Subscriber("/collision_object", CollisionObject, self._on_object, queue_size=50)
+        rospy.Subscriber("/safe_teleop/bridge_markers", MarkerArray, self._on_markers)
+        rospy.Subscriber("/sim/contacts", String, self._on_contacts)
+        rospy.Subscriber("/safe_teleop/transcript", String, self._on_transcript)
+        rospy.Subscriber("/safe_teleop/obstacle_command", ObstacleCommand, self._on_command)
+        rospy.Subscriber("/sim/operator", String, self._on_operator)
+        rospy.Subscriber("/speech_node/status", String, self._on_speech_status)
+
+    def _on_status(self, msg: ControllerStatus) -> None:
+        with self.lock:
+            self.status.append((time.monotonic(), msg))
+
+    def _on_object(self, msg: CollisionObject) -> None:
+        with self.lock:
+            self.objects.append((time.monotonic(), msg.operation, msg.id))
+
+    def _on_markers(self, msg: MarkerArray) -> None:
+        n = sum(1 for m in msg.markers if m.ns == "bridge_obstacles" and m.action == m.ADD)
+        with self.lock:
+            self.bridge_obstacles.append((time.monotonic(), n))
+
+    def _on_contacts(self, msg: String) -> None:
+        data = json.loads(msg.data)
+        with self.lock:
+            self.contact_msgs += 1
+            for c in data["contacts"]:
+                if c["object"] in NAMED:
+                    self.contacts.append((time.monotonic(), c))
+
+    def _on_transcript(self, msg: String) -> None:
+        with self.lock:
+            self.transcripts.append((time.monotonic(), msg.data))
+
+    def _on_command(self, msg: ObstacleCommand) -> None:
+        with self.lock:
+            self.commands.append((time.monotonic(), list(msg.enable), list(msg.disable)))
+
+    def _on_operator(self, msg: String) -> None:
+        data = json.loads(msg.data)
+        with self.lock:
+            self.operator.setdefault(data["state"], (time.monotonic(), data))
+
+    def _on_speech_status(self, msg: String) -> None:
+        with self.lock:
+            self.speech_status.append(json.loads(msg.data))
+
+    def wait(self, predicate, timeout_s: float, poll_s: float = 0.1) -> bool:
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline and not rospy.is_shutdown():
+            with self.lock:
+                if predicate():
+                    return True
+            time.sleep(poll_s)
+        with self.lock:
+            return bool(predicate())
+
+    def count(self) -> int:
+        return self.status[-1][1].obstacle_count if self.status else -1
+
+
+class E2ETest(unittest.TestCase):
+    def setUp(self) -> None:
+        self.rec = Recorder()
+        self.ptt = rospy.Publisher("/safe_teleop/ptt", Bool, queue_size=5)
+        self.audio = rospy.Publisher("/safe_teleop/audio", Int16MultiArray, queue_size=200)
+
+    def say(self, text: str) -> None:
+        """Hold push-to-talk, stream the espeak-ng wav of ``text``, release."""
+        pcm = espeak_pcm16(text)
+        self.ptt.publish(Bool(data=True))
+        rospy.sleep(0.2)
+        for k in range(0, len(pcm), CHUNK):
+            self.audio.publish(Int16MultiArray(data=pcm[k:k + CHUNK]))
+            rospy.sleep(0.05)
+        rospy.sleep(0.2)
+        self.ptt.publish(Bool(data=False))
+
+    def say_until_command(self, text: str, check, tries: int = 2) -> None:
+        """Say ``text`` until command_node publishes a command that satisfies ``check``."""
+        rec = self.rec
+        for _ in range(tries):
+            with rec.lock:
+                n = len(rec.commands)
+            self.say(text)
+            if rec.wait(lambda: any(check(e, d) for _, e, d in rec.commands[n:]), 15.0):
+                return
+        with rec.lock:
+            self.fail("%r never became the expected command; transcripts %s, commands %s, "
+                      "speech_node status %s" % (text, rec.transcripts, rec.commands,
+                                                 rec.speech_status[-4:]))
+
+    def test_voice_to_avoidance_and_back(self) -> None:
+        rec = self.rec
+        t0 = time.monotonic()
+        ready = rec.wait(lambda: any(s.get("event") == "ready" for s in rec.speech_status)
+                         and self.audio.get_num_connections() > 0
+                         and self.ptt.get_num_connections() > 0 and rec.status, 90.0)
+        self.assertTrue(ready, "speech_node or the bridge never came up")
+        rospy.sleep(1.0)  # subscriber connections settle
+        rospy.loginfo("e2e: graph up after %.1f s", time.monotonic() - t0)
+
+        # 1. two voice commands -> two obstacles in the bridge, before the operator moves
+        self.say_until_command("avoid the tea", lambda e, d: "tea" in e)
+        self.say_until_command("avoid the blue soda can", lambda e, d: "soda" in e)
+        held = rec.wait(lambda: rec.count() >= 2, 20.0)
+        with rec.lock:
+            self.assertTrue(held, "the bridge never held 2 obstacles (count %d); collision "
+                            "objects seen: %s" % (rec.count(), rec.objects))
+            t_held = time.monotonic()
+            started = rec.operator.get("started")
+            self.assertTrue(started is None or started[0] > t_held - 0.5,
+                            "the operator started moving before the obstacles were held "
+                            "(machine too loaded for replay_delay_s?)")
+            adds = {i for _, op, i in rec.objects if op == CollisionObject.ADD}
+            self.assertTrue(set(NAMED) <= adds, adds)
+        self.assertTrue(rec.wait(lambda: rec.bridge_obstacles and
+                                 rec.bridge_obstacles[-1][1] >= 2, 5.0),
+                        "the bridge's markers never showed 2 obstacle hulls")
+        rospy.loginfo("e2e: 2 obstacles held %.1f s after start", t_held - t0)
+
+        # 2. the operator's careless path: the robot never touches them
+        done = rec.wait(lambda: "done" in rec.operator, 90.0, poll_s=0.3)
+        with rec.lock:
+            self.assertTrue(done, "the replayed operator never finished")
+            summary = rec.operator["done"][1]
+            t_start = rec.operator["started"][0]
+            self.assertFalse(summary["collided"], summary)
+            self.assertEqual(rec.contacts, [], "the robot touched a named obstacle")
+            self.assertGreater(rec.contact_msgs, 20, "too few /sim/contacts messages")
+            during = [s for t, s in rec.status if t_start <= t <= rec.operator["done"][0]]
+            self.assertGreater(len(during), 50)
+            self.assertTrue(all(s.obstacle_count == 2 for s in during),
+                            sorted({s.obstacle_count for s in during}))
+            dists = [s.min_obstacle_distance_m for s in during]
+            self.assertTrue(all(d == d and d < float("inf") for d in dists[len(dists) // 2:]),
+                            "min_obstacle_distance_m not reported")
+            self.assertGreater(min(dists), 0.0, "a link reached an obstacle (bridge's view)")
+            self.assertTrue(any(s.state == ControllerStatus.RUNNING for s in during))
+        rospy.loginfo("e2e: careless path done, no contact; bridge min obstacle distance "
+                      "%.3f m", min(dists))
+
+        # 3. "stop avoiding the tea" removes it everywhere
+        with rec.lock:
+            n_objects = len(rec.objects)
+        self.say_until_command("stop avoiding the tea", lambda e, d: "tea" in d)
+        removed = rec.wait(lambda: rec.count() == 1, 15.0)
+        with rec.lock:
+            self.assertTrue(removed, "obstacle_count did not drop to 1 (now %d)" % rec.count())
+            self.assertIn((CollisionObject.REMOVE, "tea"),
+                          [(op, i) for _, op, i in rec.objects[n_objects:]])
+        self.assertTrue(rec.wait(lambda: rec.bridge_obstacles[-1][1] == 1, 5.0),
+                        "the bridge's markers still show the removed hull")
+        # and it stays removed (the mesher re-sends only what it holds)
+        rospy.sleep(3.0)
+        with rec.lock:
+            self.assertEqual(rec.count(), 1)
+        rospy.loginfo("e2e: passed in %.1f s", time.monotonic() - t0)
+
+
+if __name__ == "__main__":
+    rospy.init_node("test_e2e")
+    rostest.rosrun("safe_teleop", "e2e", E2ETest, sys.argv)
