@@ -145,7 +145,7 @@ class E2ETest(unittest.TestCase):
             with rec.lock:
                 n = len(rec.commands)
             self.say(text)
-            if rec.wait(lambda: any(check(e, d) for _, e, d in rec.commands[n:]), 15.0):
+            if rec.wait(lambda n=n: any(check(e, d) for _, e, d in rec.commands[n:]), 15.0):
                 return
         with rec.lock:
             self.fail("%r never became the expected command; transcripts %s, commands %s, "
