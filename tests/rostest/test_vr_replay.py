@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """rostest: vr_node (replay backend) publishes what the VR core makes of the CSV stream.
 
-The test publishes static tf world -> arm_{left,right}_tool_link (the "robot"), which vr_node
+The test publishes static tf world -> hand_{left,right}_grasping_frame (the "robot"), which vr_node
 waits for before it starts the replay; then it records every reference, gripper and PTT message.
 """
 
@@ -55,7 +55,7 @@ def publish_tools():
         t = TransformStamped()
         t.header.stamp = rospy.Time.now()
         t.header.frame_id = "world"
-        t.child_frame_id = "arm_%s_tool_link" % arm
+        t.child_frame_id = "hand_%s_grasping_frame" % arm
         t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = p
         (t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z,
          t.transform.rotation.w) = q

@@ -2,9 +2,10 @@
 # frame (OpenVR standing universe: y up, metres) is rotated into the robot world frame.
 rate_hz: 100.0                 # Hz, reference publishing rate of the fixed-rate loop (>= 90)
 world_frame: world             # frame id of the published references (poses and twists)
-tool_frames:                   # tf frames of the end effectors (re-engagement starts from them)
-  left: arm_left_tool_link
-  right: arm_right_tool_link
+tool_frames:                   # tf frames of the end effectors (re-engagement starts from them);
+                               # the frames the bridge tracks (bridge.yaml left_ee_link/right_ee_link)
+  left: hand_left_grasping_frame
+  right: hand_right_grasping_frame
 position_scale: 0.7            # robot metres per controller metre (dimensionless, 0.5 .. 1.0)
 q_world_vr: [0.5, -0.5, -0.5, 0.5]  # rotation VR frame -> world (quaternion x y z w): the operator
                                # facing the robot's +x: VR -z -> world +x, VR +x -> world -y, VR +y -> world +z

@@ -181,7 +181,7 @@ class VrParams:
     rate_hz: float = 100.0                      # reference publishing rate (Hz), >= 90
     world_frame: str = "world"                  # frame of the published references
     tool_frames: Dict[str, str] = field(default_factory=lambda: {
-        "left": "arm_left_tool_link", "right": "arm_right_tool_link"})
+        "left": "hand_left_grasping_frame", "right": "hand_right_grasping_frame"})
     position_scale: float = 0.7                 # robot m per controller m, in [0.5, 1.0]
     q_world_vr: List[float] = field(default_factory=lambda: [0.5, -0.5, -0.5, 0.5])
     home: Dict[str, List[float]] = field(default_factory=lambda: {
