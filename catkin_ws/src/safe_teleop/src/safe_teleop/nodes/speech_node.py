@@ -5,6 +5,10 @@ Records while /safe_teleop/ptt (std_msgs/Bool) is true, from audio on /safe_tele
 (~source: microphone, needs sounddevice + PortAudio), transcribes on release in a worker
 thread and publishes /safe_teleop/transcript (std_msgs/String). Status and errors as JSON on
 ~status (std_msgs/String). Parameters: config/speech.yaml.
+
+The known objects (~objects, else /safe_teleop/objects) are re-read for every utterance, as
+command_node does: sim_node or a perception stage may set them after this node started. The
+recogniser rebuilds its grammar only when the set changed.
 """
 
 import json
@@ -19,33 +23,31 @@ from safe_teleop.errors import BadInput
 from safe_teleop.speech import make_recognizer, microphone
 from safe_teleop.speech.config import SpeechNodeConfig
 from safe_teleop.speech.session import PushToTalk, Transcriber, Utterance
-from safe_teleop.speech.types import Transcript
+from safe_teleop.speech.types import Transcript, object_specs
 
 
-def object_names(spec: Any) -> List[str]:
-    """Names (and descriptions as "name=description") from the ~objects parameter."""
-    out = []
-    for item in spec or []:
-        if isinstance(item, dict) and item.get("name"):
-            desc = item.get("description") or ""
-            out.append("%s=%s" % (item["name"], desc) if desc else str(item["name"]))
-        elif isinstance(item, str) and item.strip():
-            out.append(item.strip())
-    return out
+def objects_param() -> Any:
+    """The known objects now: ~objects if set, else /safe_teleop/objects (None if neither)."""
+    spec = rospy.get_param("~objects", None)
+    if spec is None:
+        spec = rospy.get_param("/safe_teleop/objects", None)
+    return spec
 
 
 class SpeechNode:
     def __init__(self) -> None:
         params = dict(rospy.get_param("~", {}) or {})
         if "objects" not in params:
-            params["objects"] = rospy.get_param("/safe_teleop/objects", [])
+            params["objects"] = rospy.get_param("/safe_teleop/objects", []) or []
         cfg = SpeechNodeConfig.from_dict(params)
         self.config = cfg
         self.status_pub = rospy.Publisher("~status", String, queue_size=10, latch=True)
         self.pub = rospy.Publisher("/safe_teleop/transcript", String, queue_size=10)
         settings = dict(cfg.settings)
-        settings.setdefault("objects", object_names(cfg.objects))
+        settings.setdefault("objects", object_specs(cfg.objects))
         self.recognizer = make_recognizer(cfg.backend, settings)
+        rospy.loginfo("speech_node: %d known objects at start: %s", len(self.recognizer.objects),
+                      ", ".join(self.recognizer.objects) or "none yet")
         if cfg.warm_up:
             rospy.loginfo("speech_node: %s warmed up in %.2f s", cfg.backend,
                           self.recognizer.warm_up())
@@ -65,7 +67,23 @@ class SpeechNode:
                      rate_hz=cfg.audio_rate_hz)
 
     def _vocabulary(self) -> List[str]:
-        return object_names(self.config.vocabulary)
+        """Called by the transcriber before each utterance: refresh the known objects (a
+        parameter-server read; the grammar is rebuilt only if they changed), then the extra
+        phrases of ~vocabulary."""
+        try:
+            spec = objects_param()
+        except (OSError, rospy.ROSException) as exc:   # master gone: keep what we have
+            rospy.logwarn_throttle(10.0, "speech_node: cannot read the objects: %s" % exc)
+            spec = None
+        if spec is not None and not isinstance(spec, list):
+            rospy.logwarn_throttle(10.0, "speech_node: the objects parameter is not a list "
+                                   "(%s): kept the previous objects" % type(spec).__name__)
+            spec = None
+        if spec is not None and self.recognizer.set_objects(spec):
+            rospy.loginfo("speech_node: known objects now %s",
+                          ", ".join(self.recognizer.objects) or "none")
+            self._status("objects", objects=list(self.recognizer.objects))
+        return [str(v) for v in self.config.vocabulary if str(v).strip()]
 
     def _status(self, event: str, **fields: Any) -> None:
         fields["event"] = event

@@ -1,12 +1,15 @@
 """JSGF grammar for the embedded recogniser: the command verbs and the known objects.
 
 Only words of the recogniser's pronunciation dictionary can be used; phrases with unknown words
-are left out (and reported). Up to two clauses of up to three objects each:
+are left out (and reported). Extra vocabulary entries may be plain phrases ("blue mug") or objects
+in the ``name=description`` form ("tea=brown tea box"): an object's name and its description are
+separate phrases of the grammar (with the object's synonyms and plural categories), never one
+run-together phrase. Up to two clauses of up to three objects each:
 "avoid the ketchup and the yellow box then remove the mustard".
 """
 
 import re
-from typing import Callable, Iterable, List, Sequence, Tuple
+from typing import Any, Callable, Iterable, List, Sequence, Tuple
 
 from safe_teleop.parsing import lexicon_data as L
 from safe_teleop.parsing.lexicon import FUZZY_MIN, profile
@@ -29,10 +32,39 @@ def _clean(phrase: str) -> str:
     return re.sub(r"[^a-z' ]+", " ", phrase).strip()
 
 
-def object_phrases(objects: Iterable[KnownObject], extra: Sequence[str] = ()) -> List[str]:
-    """Spoken forms of the objects: names, descriptions, synonyms, plural categories."""
+def split_vocabulary(extra: Sequence[Any]) -> Tuple[List[KnownObject], List[str]]:
+    """(objects, plain phrases) of extra vocabulary entries: ``"name=description"`` strings and
+    ``{name, description}`` mappings are objects; other strings are phrases. An entry with an
+    empty name ("=red cup") keeps its description as a phrase; non-text entries are ignored."""
+    objs: List[KnownObject] = []
     phrases: List[str] = []
-    for obj in objects:
+    for item in extra or ():
+        if isinstance(item, KnownObject):
+            objs.append(item)
+        elif isinstance(item, dict):
+            name = str(item.get("name", "") or "").strip()
+            desc = str(item.get("description", "") or "").strip()
+            if name:
+                objs.append(KnownObject(name, desc))
+            elif desc:
+                phrases.append(desc)
+        elif isinstance(item, str) and "=" in item:
+            name, _, desc = item.partition("=")
+            if name.strip():
+                objs.append(KnownObject(name.strip(), desc.strip()))
+            elif desc.strip():
+                phrases.append(desc.strip())
+        elif isinstance(item, str):
+            phrases.append(item)
+    return objs, phrases
+
+
+def object_phrases(objects: Iterable[KnownObject], extra: Sequence[Any] = ()) -> List[str]:
+    """Spoken forms of the objects (and of the ``name=description`` entries of ``extra``):
+    names, descriptions, synonyms, plural categories; then extra's plain phrases."""
+    extra_objs, extra_phrases = split_vocabulary(extra)
+    phrases: List[str] = []
+    for obj in list(objects) + extra_objs:
         prof = profile(obj)
         phrases.append(obj.name)
         if obj.description:
@@ -46,7 +78,7 @@ def object_phrases(objects: Iterable[KnownObject], extra: Sequence[str] = ()) ->
         for word in prof.name_words:
             if word in L.COLORS:
                 phrases.append(word + " one")
-    phrases.extend(extra)
+    phrases.extend(extra_phrases)
     out = []
     for p in phrases:
         c = _clean(p)
@@ -55,7 +87,7 @@ def object_phrases(objects: Iterable[KnownObject], extra: Sequence[str] = ()) ->
     return out
 
 
-def build_jsgf(objects: Iterable[object], extra: Sequence[str] = (),
+def build_jsgf(objects: Iterable[object], extra: Sequence[Any] = (),
                known_word: Callable[[str], bool] = lambda w: True) -> Tuple[str, List[str]]:
     """(JSGF text, phrases left out because a word is not in the dictionary)."""
     objs = known_objects(objects)

@@ -10,13 +10,13 @@ import logging
 import threading
 import time
 from dataclasses import dataclass
-from typing import Any, Dict, List, Optional, Sequence
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
 from safe_teleop.errors import BadInput
 from safe_teleop.speech import audio, grammar
-from safe_teleop.speech.types import Recognizer, Transcript
+from safe_teleop.speech.types import Recognizer, Transcript, object_specs
 
 LOG = logging.getLogger("safe_teleop.speech")
 #: Words a grammar path can dangle on when the utterance ends early ("... mustard and").
@@ -77,15 +77,30 @@ class PocketsphinxRecognizer(Recognizer):
         self._lock = threading.Lock()
         self._searches: Dict[str, str] = {}
         self._active = ""
-        self.objects = list(self.config.objects)
+        #: (objects, vocabulary) -> search key: the grammar is rebuilt only when they change
+        self._keys: Dict[Tuple[Tuple[str, ...], Tuple[str, ...]], str] = {}
+        self.objects = object_specs(list(self.config.objects))
         self.dropped: List[str] = []
+        self.grammar_builds = 0
 
     def _known(self, word: str) -> bool:
         return self._decoder.lookup_word(word) is not None
 
     def _activate(self, vocabulary: Sequence[str]) -> None:
-        jsgf, dropped = grammar.build_jsgf(self.objects, vocabulary, self._known)
+        objects = list(self.objects)   # set_objects may replace it from another thread
+        inputs = (tuple(objects), tuple(str(v) for v in vocabulary))
+        key = self._keys.get(inputs, "")
+        if key:
+            if self._active != key:
+                self._decoder.activate_search("g" + key)
+                self._active = key
+            return
+        jsgf, dropped = grammar.build_jsgf(objects, vocabulary, self._known)
+        self.grammar_builds += 1
         key = hashlib.sha1(jsgf.encode()).hexdigest()[:12]
+        if len(self._keys) > 64:        # an ever-changing object list must not grow memory
+            self._keys.clear()
+        self._keys[inputs] = key
         if key not in self._searches:
             if dropped:
                 LOG.warning("pocketsphinx: no pronunciation for %s; left out of the grammar",

@@ -1,9 +1,11 @@
 """The ASR interface: a Recognizer turns 16 kHz-ready audio into a Transcript."""
 
 from dataclasses import dataclass, field
-from typing import Any, Dict, Optional, Sequence
+from typing import Any, Dict, List, Optional, Sequence
 
 import numpy as np
+
+from safe_teleop.errors import BadInput
 
 
 @dataclass
@@ -24,6 +26,29 @@ class Transcript:
         return out
 
 
+def object_specs(objects: Any) -> List[str]:
+    """Known objects as ``"name"`` / ``"name=description"`` strings, in order, without
+    repeated names, from a list of such strings, ``{name, description}`` mappings or
+    KnownObjects (the ``/safe_teleop/objects`` parameter's forms). Entries that are not objects
+    (no name, not text or mapping) are skipped; ``None`` or a non-list is no objects."""
+    if not isinstance(objects, (list, tuple)):
+        return []
+    from safe_teleop.parsing.types import KnownObject
+
+    out: List[str] = []
+    seen = set()
+    for item in objects:
+        try:
+            obj = KnownObject.parse(item)
+        except BadInput:
+            continue
+        if obj.name in seen:
+            continue
+        seen.add(obj.name)
+        out.append("%s=%s" % (obj.name, obj.description) if obj.description else obj.name)
+    return out
+
+
 class Recognizer:
     """Base of the ASR backends.
 
@@ -33,6 +58,17 @@ class Recognizer:
     """
 
     name = "base"
+    #: The known objects ("name" / "name=description"); see set_objects.
+    objects: List[str] = []
+
+    def set_objects(self, objects: Any) -> bool:
+        """Replace the known objects (list of names, "name=description" or mappings); returns
+        True when the set changed. Cheap when it did not (speech_node calls it per utterance)."""
+        specs = object_specs(objects)
+        if specs == list(self.objects):
+            return False
+        self.objects = specs
+        return True
 
     def transcribe(self, samples: np.ndarray, rate_hz: int,
                    vocabulary: Optional[Sequence[str]] = None,

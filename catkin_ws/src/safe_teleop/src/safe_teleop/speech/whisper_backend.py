@@ -14,7 +14,7 @@ import numpy as np
 
 from safe_teleop.errors import BadInput
 from safe_teleop.speech import audio
-from safe_teleop.speech.types import Recognizer, Transcript
+from safe_teleop.speech.types import Recognizer, Transcript, object_specs
 
 _LANG_TOKEN = re.compile(r"<\|([a-z]{2,3}(?:_[a-z]+)?)\|>")
 
@@ -68,7 +68,7 @@ class WhisperRecognizer(Recognizer):
                                                      str(exc).splitlines()[0])) from None
         self.model.to(self.config.device).eval()
         self._lock = threading.Lock()
-        self.objects = [getattr(o, "name", o) for o in self.config.objects]
+        self.objects = object_specs(list(self.config.objects))
 
     def _detect(self, feats: Any) -> str:
         """The language Whisper hears (ISO code), from its language-token probabilities."""

@@ -1,0 +1,61 @@
+"""Every scene's speech lines through the live voice path, in process: espeak-ng (the voice and
+rate sim_node's audio mode uses) -> pocketsphinx with the scene's objects as the known objects
+(what speech_node gets from /safe_teleop/objects) -> the lexicon parser. The parsed enable and
+disable must equal those of parsing the line's text directly, for every line of every scene in
+catkin_ws/src/safe_teleop/scenes/. The objects are also given the CLI way, as
+``name=description`` vocabulary entries."""
+
+from pathlib import Path
+from typing import List, Tuple
+
+import pytest
+
+from safe_teleop.parsing.parser import parse
+from safe_teleop.sim.scene import load_scene
+from safe_teleop.speech import espeak, make_recognizer
+
+pytestmark = pytest.mark.skipif(not espeak.available(), reason="espeak-ng not installed")
+
+SCENES = sorted((Path(__file__).resolve().parents[2] / "catkin_ws" / "src" / "safe_teleop"
+                 / "scenes").glob("*.yaml"))
+
+
+def scene_lines() -> List[Tuple[str, list, str]]:
+    out = []
+    for path in SCENES:
+        scene = load_scene(path)
+        objects = [{"name": o.name, "description": o.description} for o in scene.objects]
+        for entry in scene.speech:
+            if entry.text is not None:
+                out.append((path.name, objects, entry.text))
+    return out
+
+
+def test_there_are_scene_lines():
+    assert len(SCENES) >= 12
+    assert len(scene_lines()) >= len(SCENES)
+
+
+@pytest.mark.parametrize("form", ["objects", "vocabulary"])
+def test_every_scene_line_parses_the_same_after_asr(form):
+    recognizer = make_recognizer("pocketsphinx", {})
+    lines = scene_lines()
+    report, wrong = [], 0
+    for name, objects, text in lines:
+        if form == "objects":           # speech_node: the known objects, re-read per utterance
+            recognizer.set_objects(objects)
+            vocabulary: list = []
+        else:                           # the CLI: --vocabulary name=description ...
+            recognizer.set_objects([])
+            vocabulary = ["%s=%s" % (o["name"], o["description"]) for o in objects]
+        clip = espeak.synthesize(text)
+        heard = recognizer.transcribe(clip.samples, clip.rate_hz, vocabulary=vocabulary).text
+        want, got = parse(text, objects), parse(heard, objects)
+        good = (got.enable, got.disable) == (want.enable, want.disable)
+        wrong += not good
+        report.append("%s %r -> %r: +%s -%s %s" % (name, text, heard, got.enable, got.disable,
+                                                   "ok" if good else "WRONG, want +%s -%s"
+                                                   % (want.enable, want.disable)))
+    print("\n".join(report))
+    print("%d/%d scene lines parse as intended (%s)" % (len(lines) - wrong, len(lines), form))
+    assert wrong == 0, "\n".join(report)
