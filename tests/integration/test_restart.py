@@ -63,7 +63,7 @@ rospy.Subscriber("/safe_teleop/joint_command", JointState, lambda m: emit(
     queue_size=1)
 rospy.Subscriber("/safe_teleop/left/reference", CartesianReference, lambda m: emit(
     "ref", 0.05, x=m.pose.position.x, y=m.pose.position.y, z=m.pose.position.z,
-    engaged=m.engaged), queue_size=1)
+    engaged=m.engaged, age=time.time() - m.header.stamp.to_sec()), queue_size=1)
 rospy.Subscriber("/collision_object", CollisionObject, lambda m: emit(
     "co", op=m.operation, id=m.id), queue_size=50)
 rospy.Subscriber("/safe_teleop/mesher_status", String, lambda m: emit(
