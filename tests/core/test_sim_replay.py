@@ -162,6 +162,19 @@ def test_bench_pilot_fields():
                 "min_clearance_m", "tracking_rmse_m"):
         assert key in row
     assert row["collided_without_avoidance"] and not row["collided_with_avoidance"]
+    # both "away from obstacles" definitions, side by side
+    for key in ("tracking_rmse_free_m", "tracking_rmse_free_without_m", "tracking_away_rmse_m",
+                "tracking_away_rmse_without_m", "tracking_away_ratio", "tracking_away_instants",
+                "tracking_away_arm_ratio", "tracking_away_arm_local_ratio"):
+        assert key in row, key
+    summary = data["summary"]
+    for key in ("tracking_free_ratio_max", "goal_tracking_free_within_10pct",
+                "tracking_away_ratio_max", "goal_tracking_away_within_10pct",
+                "tracking_away_arm_ratio_max", "tracking_away_by_settle_s", "definitions"):
+        assert key in summary, key
+    # pick_place_000 has instants away from both blockers; there the arm tracks as without
+    assert row["tracking_away_instants"] > 50
+    assert row["tracking_away_rmse_m"] < 0.002 and row["tracking_away_ratio"] < 1.5
 
 
 @needs_core

@@ -201,6 +201,35 @@ def test_camera_params_are_validated(twin):
     assert CameraParams(width=640, height=480).fx == pytest.approx(577.0, abs=5.0)
 
 
+def test_link_culling_renders_the_same_frame(twin):
+    """Hiding the robot links outside the frustum changes no pixel of RGB, depth or labels, and
+    the links are visible again afterwards (an unculled render after a culled one is equal)."""
+    plain = Camera(twin, CameraParams(cull_links=False))
+    culled = Camera(twin, CameraParams(cull_links=True))
+    rng = np.random.default_rng(3)
+    start = dict(twin.positions)
+    hidden_counts = []
+    try:
+        for k in range(3):
+            if k:
+                twin.set_joint_positions({
+                    n: float(rng.uniform(max(j.lower, -2.0), min(j.upper, 2.0)))
+                    for n, j in twin.joints.items() if n.startswith(("arm_", "head_"))})
+            hidden_counts.append(len(culled.culler.outside(culled.pose())))
+            a, b, again = plain.render(), culled.render(), plain.render()
+            assert np.array_equal(a.rgb, b.rgb) and np.array_equal(a.rgb, again.rgb)
+            assert np.array_equal(a.segmentation, b.segmentation)
+            assert np.array_equal(np.isnan(a.depth_m), np.isnan(b.depth_m))
+            assert np.array_equal(np.nan_to_num(a.depth_m), np.nan_to_num(b.depth_m))
+    finally:
+        twin.set_joint_positions(start)
+    assert max(hidden_counts) > 0  # something was culled
+    with pytest.raises(BadInput, match="cull_margin_m"):
+        CameraParams(cull_margin_m=-1.0).validate()
+    with pytest.raises(BadInput, match="cull_links"):
+        CameraParams(cull_links="yes").validate()
+
+
 def test_hand_pushed_into_a_box_reports_contact():
     q = {"torso_lift_joint": 0.2, "arm_right_1_joint": 0.2, "arm_right_2_joint": -0.3,
          "arm_right_4_joint": 1.6}

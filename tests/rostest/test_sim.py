@@ -65,10 +65,12 @@ class SimNodeTest(unittest.TestCase):
                         90.0), "sim_node published nothing"
 
     def test_1_rates(self):
-        time.sleep(4.0)
+        # camera topics: the mean rate over 8 s (a loaded machine delays single frames; the
+        # bar stays 5 Hz)
+        time.sleep(9.0)
         self.assertGreaterEqual(self.joints.rate_hz(3.0), 20.0)
         for rec in (self.rgb, self.info, self.points, self.seg):
-            self.assertGreaterEqual(rec.rate_hz(3.5), 5.0)
+            self.assertGreaterEqual(rec.rate_hz(8.0), 5.0)
         self.assertGreaterEqual(self.contacts.rate_hz(3.0), 5.0)
 
     def test_2_cloud_is_organized_and_registered(self):

@@ -11,10 +11,14 @@ camera:                          # the head xtion (TIAGo: 640 x 480, ~58 deg hor
   hfov_deg: 58.0                 # horizontal field of view, degrees
   near_m: 0.05                   # near clip plane, m
   far_m: 5.0                     # far clip plane, m
+  cull_links: true               # hide robot links outside the view while rendering (same image, faster) (bool)
+  cull_margin_m: 0.10            # the culling bounding spheres are grown by this, m
 replay:
   settle_s: 0.5                  # time simulated after the operator's last waypoint, s
   controller: auto               # auto (core when built) | core | ik_baseline
   record_every: 1                # measure clearance/contacts every n-th step (-)
+  away_settle_s: 1.0             # bench pilot "away from obstacles": time since the last tight
+                                 # velocity-damping constraint, s (5 / K_C, K_C = 5 1/s)
 node:
   camera_rate_hz: 8.0            # head camera topics (image, camera_info, points, segmentation), Hz
   joint_state_rate_hz: 50.0      # /joint_states and /tf, Hz

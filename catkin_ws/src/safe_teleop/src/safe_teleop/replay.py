@@ -24,7 +24,7 @@ import numpy as np
 
 from safe_teleop.errors import BadInput
 from safe_teleop.sim.ik_baseline import DLSBaseline, PinocchioKinematics
-from safe_teleop.sim.metrics import RunMetrics
+from safe_teleop.sim.metrics import RunMetrics, note_constraints
 from safe_teleop.sim.scene import Reference, Scene, reference_at
 from safe_teleop.sim.twin import Twin, TwinParams
 
@@ -39,6 +39,9 @@ class ReplayParams:
     settle_s: float = 0.5  # extra time after the operator's last waypoint, s
     controller: str = "auto"  # auto | core | ik_baseline
     record_every: int = 1  # measure every n-th step (1 = every step)
+    # "away from obstacles" (bench pilot): time after the last tight velocity-damping
+    # constraint before an instant counts, s
+    away_settle_s: float = 1.0
 
     def validate(self) -> "ReplayParams":
         if self.controller not in CONTROLLERS:
@@ -46,6 +49,8 @@ class ReplayParams:
                            % (", ".join(CONTROLLERS), self.controller))
         if not self.settle_s >= 0:
             raise BadInput("replay settle_s must be >= 0, got %r" % self.settle_s)
+        if not (isinstance(self.away_settle_s, (int, float)) and self.away_settle_s >= 0):
+            raise BadInput("replay away_settle_s must be >= 0, got %r" % (self.away_settle_s,))
         if int(self.record_every) < 1:
             raise BadInput("replay record_every must be >= 1, got %r" % self.record_every)
         return self
@@ -160,6 +165,8 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
             solve = adapter.solve_us()
             if solve is not None:
                 metrics.solve_us.append(solve)
+            if hasattr(adapter, "constraints") and (k % prm.record_every == 0):
+                note_constraints(metrics, adapter.constraints())
             twin.command_joints(command)
             twin.step(dt)
         place_error = None

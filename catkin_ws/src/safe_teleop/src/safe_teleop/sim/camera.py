@@ -9,11 +9,19 @@ at integer coordinates, as in ROS CameraInfo, so ``cx = (width - 1) / 2``.
 nothing was hit), the segmentation (int32 pybullet body ids, -1 background) and the organized
 point cloud (HxWx3 float32, metres, in the optical frame; NaN where there is no depth), i.e. a
 depth image registered to the RGB image by construction.
+
+Speed: TinyRenderer (CPU) transforms every triangle of every visual shape, and the TIAGo++'s
+meshes cost most of a frame although most of the robot (base, torso, the arms when lowered) is
+outside the head camera's view. With ``cull_links`` each robot link whose bounding sphere (its
+collision AABB's, which holds the visual mesh on this robot, grown by ``cull_margin_m``) lies
+entirely outside the view frustum is hidden for the render and shown again right after, so the
+image, depth and segmentation are the same as without culling (tests/core/test_sim_twin.py
+compares them pixel for pixel), only faster.
 """
 
 import math
 from dataclasses import dataclass
-from typing import Optional, Tuple
+from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 
@@ -34,8 +42,14 @@ class CameraParams:
     near_m: float = 0.05  # near clip plane, m
     far_m: float = 5.0  # far clip plane, m (the xtion's range is about 0.4-4 m)
     frame: str = OPTICAL_FRAME
+    cull_links: bool = True  # hide robot links outside the view frustum while rendering (bool)
+    cull_margin_m: float = 0.10  # the culling spheres are grown by this, m
 
     def validate(self) -> "CameraParams":
+        if not isinstance(self.cull_links, bool):
+            raise BadInput("camera cull_links must be true or false, got %r" % (self.cull_links,))
+        if not (isinstance(self.cull_margin_m, (int, float)) and self.cull_margin_m >= 0):
+            raise BadInput("camera cull_margin_m must be >= 0, got %r" % (self.cull_margin_m,))
         if int(self.width) < 8 or int(self.height) < 8:
             raise BadInput("camera width/height must be >= 8 px, got %rx%r"
                            % (self.width, self.height))
@@ -75,6 +89,65 @@ class Frame:
     K: np.ndarray  # 3x3 intrinsics
 
 
+class LinkCuller:
+    """Hides the robot links that cannot appear in a view (frustum culling), then restores them.
+
+    A link is culled only when it has a collision shape (its AABB bounds it) and the sphere
+    around that AABB, grown by ``margin_m``, is entirely outside one frustum plane."""
+
+    def __init__(self, twin: Twin, params: "CameraParams") -> None:
+        p = twin.p
+        self.twin = twin
+        self.margin_m = float(params.cull_margin_m)
+        self.near_m, self.far_m = params.near_m, params.far_m
+        tx = math.tan(math.radians(params.hfov_deg) / 2.0)
+        ty = math.tan(math.radians(params.vfov_deg) / 2.0)
+        # unit normals (optical frame) of the four side planes through the origin, pointing out
+        self.side_normals = np.array([[1.0, 0.0, -tx], [-1.0, 0.0, -tx],
+                                      [0.0, 1.0, -ty], [0.0, -1.0, -ty]])
+        self.side_normals /= np.linalg.norm(self.side_normals, axis=1, keepdims=True)
+        shapes: Dict[int, List[Tuple[float, ...]]] = {}
+        for entry in p.getVisualShapeData(twin.robot, physicsClientId=twin.client):
+            shapes.setdefault(int(entry[1]), []).append(tuple(entry[7]))
+        self.links: Dict[int, List[Tuple[float, ...]]] = {}
+        for link, colors in shapes.items():
+            if p.getCollisionShapeData(twin.robot, link, physicsClientId=twin.client):
+                self.links[link] = colors
+
+    def outside(self, T_world_camera: np.ndarray) -> List[int]:
+        """The robot links entirely outside the frustum of a camera at ``T_world_camera``."""
+        p, tw = self.twin.p, self.twin
+        T_cam_world = np.linalg.inv(T_world_camera)
+        out = []
+        for link in self.links:
+            lo, hi = p.getAABB(tw.robot, link, physicsClientId=tw.client)
+            lo, hi = np.asarray(lo), np.asarray(hi)
+            r = 0.5 * float(np.linalg.norm(hi - lo)) + self.margin_m
+            c = T_cam_world[:3, :3] @ (0.5 * (lo + hi)) + T_cam_world[:3, 3]
+            if (c[2] + r < self.near_m or c[2] - r > self.far_m
+                    or float(np.max(self.side_normals @ c)) > r):
+                out.append(link)
+        return out
+
+    def hide(self, links: List[int]) -> None:
+        p, tw = self.twin.p, self.twin
+        for link in links:
+            p.changeVisualShape(tw.robot, link, rgbaColor=[0.0, 0.0, 0.0, 0.0],
+                                physicsClientId=tw.client)
+
+    def show(self, links: List[int]) -> None:
+        p, tw = self.twin.p, self.twin
+        for link in links:
+            colors = self.links[link]
+            if len(set(colors)) == 1:
+                p.changeVisualShape(tw.robot, link, rgbaColor=list(colors[0]),
+                                    physicsClientId=tw.client)
+            else:
+                for i, color in enumerate(colors):
+                    p.changeVisualShape(tw.robot, link, shapeIndex=i, rgbaColor=list(color),
+                                        physicsClientId=tw.client)
+
+
 class Camera:
     """Renders the twin's head camera."""
 
@@ -88,6 +161,7 @@ class Camera:
         self.projection = p.computeProjectionMatrixFOV(
             fov=self.params.vfov_deg, aspect=self.params.width / float(self.params.height),
             nearVal=self.params.near_m, farVal=self.params.far_m)
+        self.culler = LinkCuller(twin, self.params) if self.params.cull_links else None
 
     def pose(self) -> np.ndarray:
         """T_world_camera (4x4) of the optical frame, now."""
@@ -107,10 +181,17 @@ class Camera:
         """Render RGB, depth, segmentation and the organized cloud at the current state."""
         p, prm = self.twin.p, self.params
         T = self.pose()
-        _, _, rgba, depth_buffer, seg = p.getCameraImage(
-            prm.width, prm.height, viewMatrix=self.view_matrix(T),
-            projectionMatrix=self.projection, renderer=p.ER_TINY_RENDERER,
-            physicsClientId=self.twin.client)
+        hidden = self.culler.outside(T) if self.culler is not None else []
+        if hidden:
+            self.culler.hide(hidden)
+        try:
+            _, _, rgba, depth_buffer, seg = p.getCameraImage(
+                prm.width, prm.height, viewMatrix=self.view_matrix(T),
+                projectionMatrix=self.projection, renderer=p.ER_TINY_RENDERER,
+                physicsClientId=self.twin.client)
+        finally:
+            if hidden:
+                self.culler.show(hidden)
         rgba = np.asarray(rgba, dtype=np.uint8).reshape(prm.height, prm.width, 4)
         buf = np.asarray(depth_buffer, dtype=np.float64).reshape(prm.height, prm.width)
         seg = np.asarray(seg, dtype=np.int64).reshape(prm.height, prm.width)

@@ -40,6 +40,37 @@ def rigid_offset(frame: str, ee: str, scene_name: str) -> np.ndarray:
     return offsets[0]
 
 
+def capsule_group(name: str) -> str:
+    """"left" / "right" for a capsule of that arm (arm links, hand), "body" otherwise."""
+    for side in ("left", "right"):
+        if "_%s_" % side in name or name.endswith("_" + side):
+            return side
+    return "body"
+
+
+def constraint_counts(pairs: Any) -> Dict[str, int]:
+    """Velocity-damping pairs of one controller step (``StepResult.pairs``): how many are tight
+    at the solution (self / obstacle), obstacle pairs in the QP (closer than d_i), and per
+    capsule group (left, right, body) ``tight_<g>`` / ``obstacle_in_qp_<g>``."""
+    out = {"active_self": 0, "active_obstacle": 0, "obstacle_in_qp": 0}
+    for g in ("left", "right", "body"):
+        out["tight_" + g] = 0
+        out["obstacle_in_qp_" + g] = 0
+    for pair in pairs:
+        groups = {capsule_group(pair.a)}
+        if not pair.obstacle:
+            groups.add(capsule_group(pair.b))
+        if pair.active:
+            out["active_obstacle" if pair.obstacle else "active_self"] += 1
+            for g in groups:
+                out["tight_" + g] += 1
+        if pair.obstacle and pair.in_qp:
+            out["obstacle_in_qp"] += 1
+            for g in groups:
+                out["obstacle_in_qp_" + g] += 1
+    return out
+
+
 class CoreAdapter:
     """Replay adapter around ``safe_teleop.controller.make_controller()``."""
 
@@ -67,6 +98,7 @@ class CoreAdapter:
         self.statuses: Counter = Counter()
         self.last_solve_us: Optional[float] = None
         self.min_obstacle_distance_m = float("inf")
+        self.last_constraints: Optional[Dict[str, int]] = None
 
     def q(self) -> np.ndarray:
         """The controller's q from the twin's state."""
@@ -100,10 +132,20 @@ class CoreAdapter:
         result = self.controller.step(q, dt)
         self.statuses[result.status] += 1
         self.last_solve_us = float(result.step_time_us)
+        self.last_constraints = constraint_counts(result.pairs)
         if result.status not in ("ok", "idle"):
             return {}
         q_new = q + np.asarray(result.qdot) * dt
         return dict(zip(self.joint_names, (float(v) for v in q_new[BASE_DOFS:])))
+
+    def constraints(self) -> Optional[Dict[str, int]]:
+        """Velocity-damping pairs of the last step: tight self / obstacle pairs, obstacle pairs
+        in the QP (closer than d_i)."""
+        return self.last_constraints
+
+    def d_influence_m(self) -> float:
+        """The controller's influence distance d_i (m)."""
+        return float(self.controller.params.d_influence_m)
 
     def solve_us(self) -> Optional[float]:
         return self.last_solve_us

@@ -20,6 +20,18 @@ FREE_SPACE_M = 0.10
 PAYLOAD_SLACK_M = 0.005
 
 
+GROUPS = ("left", "right", "body")
+
+
+def link_group(link: str) -> str:
+    """"left" / "right" for a link of that arm or hand, "body" for the rest (torso, head,
+    base)."""
+    for side in ("left", "right"):
+        if "_%s_" % side in link or link.endswith("_" + side):
+            return side
+    return "body"
+
+
 @dataclass
 class Sample:
     """One replay step."""
@@ -31,6 +43,13 @@ class Sample:
     tracking_error_m: Dict[str, float]  # per engaged arm, m
     positions: Dict[str, Tuple[float, float, float]]  # per arm, the frame's world position, m
     references: Dict[str, Tuple[float, float, float]]  # per arm, the reference position, m
+    # the controller's constraint state at this step (None: no controller report, e.g. the
+    # ik_baseline or the last sample): counts of velocity-damping pairs tight at the solution
+    # (self / obstacle), obstacle pairs in the QP (closer than d_i, capsule distance)
+    constraints: Optional[Dict[str, int]] = None
+    # min over the named obstacles per link group: "left" / "right" (that arm's and hand's
+    # links), "body" (torso, head, base), m
+    named_clearance_by_group_m: Dict[str, float] = field(default_factory=dict)
 
 
 @dataclass
@@ -86,7 +105,18 @@ class RunMetrics:
                 errors[side] = float(np.linalg.norm(pos - ref))
         named = [closest[n][0] for n in self.named if n in closest]
         named_clearance = min(named) if named else clearance
-        sample = Sample(t, clearance, nearest, named_clearance, errors, positions, refs)
+        by_group = {g: twin.params.clearance_query_m for g in GROUPS}
+        for name in self.named:
+            if name not in twin.object_ids or closest.get(name, (0.0, ""))[0] >= \
+                    twin.params.clearance_query_m:
+                continue
+            for pt in twin.p.getClosestPoints(twin.robot, twin.object_ids[name],
+                                              distance=twin.params.clearance_query_m,
+                                              physicsClientId=twin.client):
+                g = link_group(twin.link_name.get(pt[3], ""))
+                by_group[g] = min(by_group[g], float(pt[8]))
+        sample = Sample(t, clearance, nearest, named_clearance, errors, positions, refs,
+                        named_clearance_by_group_m=by_group)
         self.samples.append(sample)
         return sample
 
@@ -127,6 +157,131 @@ def paired_free_tracking(reference: RunMetrics, other: RunMetrics,
             other_errors.extend(b.tracking_error_m.values())
     return {"samples": len(ref_errors), "without_m": _rms(ref_errors),
             "with_m": _rms(other_errors)}
+
+
+def note_constraints(metrics: RunMetrics, counts: Optional[Dict[str, int]]) -> None:
+    """Attach the controller's constraint counts of the step just solved to the last sample."""
+    if metrics.samples and counts is not None:
+        metrics.samples[-1].constraints = dict(counts)
+
+
+def away_mask(without: RunMetrics, with_av: RunMetrics, d_influence_m: float,
+              settle_s: float) -> List[bool]:
+    """Per instant: is the run WITH avoidance away from obstacles (the issue's meaning)?
+
+    True at instant t when all of these hold:
+
+    1. the run with avoidance: every robot link (the twin's URDF collision geometry) is at least
+       ``d_influence_m`` (d_i) from every named obstacle, and the controller has no obstacle
+       pair in its QP (its capsules are farther than d_i from every obstacle mesh);
+    2. the reference pose is away too: the run without avoidance, which follows the reference
+       to a few mm, keeps every link at least d_i from every named obstacle;
+    3. no velocity-damping constraint (self or obstacle pair) was tight at the controller's
+       solution at any step in [t - settle_s, t] (the arm has had ``settle_s`` to catch up
+       after the last one released it).
+
+    Instants with no controller report count as not away. Both runs are sampled at the same
+    instants (lockstep replay of the same operator)."""
+    n = min(len(without.samples), len(with_av.samples))
+    last_active = -float("inf")
+    mask: List[bool] = []
+    for i in range(n):
+        a, b = without.samples[i], with_av.samples[i]
+        c = b.constraints
+        if c is None and i > 0:
+            c = with_av.samples[i - 1].constraints  # the final sample: no step after it
+        if c is None:
+            mask.append(False)
+            continue
+        if c.get("active_self", 0) or c.get("active_obstacle", 0):
+            last_active = b.t
+        ok = (abs(a.t - b.t) < 1e-9
+              and a.named_clearance_m >= d_influence_m and b.named_clearance_m >= d_influence_m
+              and c.get("obstacle_in_qp", 0) == 0 and b.t - last_active > settle_s + 1e-9)
+        mask.append(bool(ok))
+    return mask
+
+
+def away_mask_per_arm(without: RunMetrics, with_av: RunMetrics, d_influence_m: float,
+                      settle_s: float, side: str, local: bool = False) -> List[bool]:
+    """``away_mask`` for one arm: instants at which that arm's links (twin geometry) are >= d_i
+    from every named obstacle in both runs, no obstacle pair of that arm's or the body's
+    capsules is in the QP, and no velocity-damping pair was tight for ``settle_s`` -- anywhere
+    on the robot, or with ``local`` only pairs touching that arm's or the body's capsules
+    (torso, head, base: shared by both arms' chains). The other arm may be next to an obstacle
+    meanwhile (its non-tight rows do not change the QP's solution; its tight ones do, through
+    the shared torso: ``local`` shows how much)."""
+    n = min(len(without.samples), len(with_av.samples))
+    last_active = -float("inf")
+    mask: List[bool] = []
+    for i in range(n):
+        a, b = without.samples[i], with_av.samples[i]
+        c = b.constraints
+        if c is None and i > 0:
+            c = with_av.samples[i - 1].constraints
+        if c is None:
+            mask.append(False)
+            continue
+        if local:
+            tight = c.get("tight_" + side, 0) or c.get("tight_body", 0)
+        else:
+            tight = c.get("active_self", 0) or c.get("active_obstacle", 0)
+        if tight:
+            last_active = b.t
+        far = min(a.named_clearance_by_group_m.get(side, a.named_clearance_m),
+                  b.named_clearance_by_group_m.get(side, b.named_clearance_m))
+        ok = (abs(a.t - b.t) < 1e-9 and far >= d_influence_m
+              and c.get("obstacle_in_qp_" + side, 0) == 0
+              and c.get("obstacle_in_qp_body", 0) == 0
+              and b.t - last_active > settle_s + 1e-9)
+        mask.append(bool(ok))
+    return mask
+
+
+def paired_away_tracking_per_arm(without: RunMetrics, with_av: RunMetrics,
+                                 d_influence_m: float, settle_s: float, local: bool = False
+                                 ) -> Dict[str, Optional[float]]:
+    """Like ``paired_away_tracking`` with each arm's error counted at that arm's own away
+    instants (``away_mask_per_arm``)."""
+    w_errors: List[float] = []
+    a_errors: List[float] = []
+    instants = 0
+    for side in ("left", "right"):
+        mask = away_mask_per_arm(without, with_av, d_influence_m, settle_s, side, local)
+        for keep, a, b in zip(mask, without.samples, with_av.samples):
+            if keep and side in a.tracking_error_m and side in b.tracking_error_m:
+                instants += 1
+                w_errors.append(a.tracking_error_m[side])
+                a_errors.append(b.tracking_error_m[side])
+    return _paired(w_errors, a_errors, instants, len(with_av.samples))
+
+
+def _paired(w_errors: List[float], a_errors: List[float], instants: int,
+            total: int) -> Dict[str, Optional[float]]:
+    with_m, without_m = _rms(a_errors), _rms(w_errors)
+    ratio = (round(with_m / without_m, 3) if with_m is not None and without_m
+             else None)
+    return {"instants": int(instants), "instants_total": int(total),
+            "samples": len(a_errors), "with_m": with_m, "without_m": without_m,
+            "ratio": ratio,
+            "diff_m": (round(with_m - without_m, 6) if with_m is not None
+                       and without_m is not None else None),
+            "with_max_m": round(max(a_errors), 5) if a_errors else None,
+            "errors_with": a_errors, "errors_without": w_errors}
+
+
+def paired_away_tracking(without: RunMetrics, with_av: RunMetrics, d_influence_m: float,
+                         settle_s: float) -> Dict[str, Optional[float]]:
+    """Tracking RMSE (m) of both runs at the instants of ``away_mask`` (the run with avoidance
+    away from obstacles, no constraint tight for ``settle_s``), their ratio and difference."""
+    mask = away_mask(without, with_av, d_influence_m, settle_s)
+    w_errors, a_errors = [], []
+    for keep, a, b in zip(mask, without.samples, with_av.samples):
+        if keep:
+            arms = sorted(set(a.tracking_error_m) & set(b.tracking_error_m))
+            w_errors.extend(a.tracking_error_m[s] for s in arms)
+            a_errors.extend(b.tracking_error_m[s] for s in arms)
+    return _paired(w_errors, a_errors, int(sum(mask)), len(mask))
 
 
 def _rms(values: Sequence[float]) -> Optional[float]:
