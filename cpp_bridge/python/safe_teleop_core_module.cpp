@@ -119,6 +119,10 @@ PYBIND11_MODULE(safe_teleop_core, m) {
       .def_readwrite("d_safety_m", &ControllerParams::d_safety_m)
       .def_readwrite("epsilon", &ControllerParams::epsilon)
       .def_readwrite("max_pairs", &ControllerParams::max_pairs)
+      .def_readwrite("max_separation_velocity_mps",
+                     &ControllerParams::max_separation_velocity_mps)
+      .def_readwrite("violation_weight", &ControllerParams::violation_weight)
+      .def_readwrite("max_recovery_depth_m", &ControllerParams::max_recovery_depth_m)
       .def("validate", &ControllerParams::validate, "Raises ValueError naming the first bad value.");
 
   py::class_<PairInfo>(m, "PairInfo")
@@ -149,6 +153,7 @@ PYBIND11_MODULE(safe_teleop_core, m) {
       .def_readonly("min_self_distance_m", &StepResult::min_self_distance_m)
       .def_readonly("min_obstacle_distance_m", &StepResult::min_obstacle_distance_m)
       .def_readonly("constraint_rows", &StepResult::constraint_rows)
+      .def_readonly("relaxed_rows", &StepResult::relaxed_rows)
       .def_readonly("active_pairs", &StepResult::active_pairs)
       .def_readonly("pairs", &StepResult::pairs)
       .def_property_readonly("ok", [](const StepResult& r) { return r.status == "ok"; });

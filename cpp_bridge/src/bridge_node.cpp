@@ -95,6 +95,10 @@ st::ControllerParams loadParams(ros::NodeHandle& pnh) {
   c.param("d_safety_m", p.d_safety_m, p.d_safety_m);
   c.param("epsilon", p.epsilon, p.epsilon);
   c.param("max_pairs", p.max_pairs, p.max_pairs);
+  c.param("max_separation_velocity_mps", p.max_separation_velocity_mps,
+          p.max_separation_velocity_mps);
+  c.param("violation_weight", p.violation_weight, p.violation_weight);
+  c.param("max_recovery_depth_m", p.max_recovery_depth_m, p.max_recovery_depth_m);
   std::map<std::string, double> nominal;
   if (c.getParam("q_nominal", nominal)) p.q_nominal = nominal;
   p.validate();
@@ -684,7 +688,10 @@ class BridgeNode {
       qdot_ = last_.qdot;
       q_ += qdot_ * dt;
       state_ = ControllerStatus::RUNNING;
-      state_message_.clear();
+      state_message_ = last_.message;  // empty, or which violated rows were relaxed
+      if (last_.relaxed_rows > 0) {
+        ROS_WARN_THROTTLE(1.0, "safe_teleop_bridge: %s", last_.message.c_str());
+      }
     } else {
       qdot_.setZero();
       if (last_.status == "idle") {

@@ -131,6 +131,12 @@ void ControllerParams::validate() const {
           "d_influence_m must be > d_safety_m");
   require(epsilon > 0 && epsilon <= 1.0, "epsilon must be in (0, 1]");
   require(max_pairs >= 0, "max_pairs must be >= 0");
+  require(max_separation_velocity_mps > 0 && std::isfinite(max_separation_velocity_mps),
+          "max_separation_velocity_mps must be > 0");
+  require(violation_weight > 0 && std::isfinite(violation_weight),
+          "violation_weight must be > 0");
+  require(max_recovery_depth_m >= 0 && std::isfinite(max_recovery_depth_m),
+          "max_recovery_depth_m must be >= 0");
   for (const auto& kv : q_nominal) {
     require(std::isfinite(kv.second), "q_nominal[" + kv.first + "] must be finite");
   }
@@ -485,6 +491,8 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
   std::vector<int> row_of_kept(nc, -1);
   int nrows = 2 * na;
   std::string dropped;
+  std::string deep;                // the first pair too deep to relax, for the failure message
+  std::vector<bool> relaxable;     // per QP damping row: inside d_s but recoverable
   {
     Matrix3Xd Ja, Jb;
     for (int r = 0; r < nc; ++r) {
@@ -497,7 +505,16 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
       }
       Eigen::RowVectorXd g_row(na);
       for (int j = 0; j < na; ++j) g_row[j] = g_full[active_[j]];
-      const double rhs = params_.epsilon * (row.distance - params_.d_safety_m) / dt;
+      // Velocity damping; a pair already inside d_s (but not deeper than max_recovery_depth_m
+      // into the other body) is asked to separate at most max_separation_velocity_mps.
+      double rhs = params_.epsilon * (row.distance - params_.d_safety_m) / dt;
+      const bool recoverable = row.distance >= -params_.max_recovery_depth_m;
+      if (recoverable) rhs = std::max(rhs, -params_.max_separation_velocity_mps);
+      if (!recoverable && deep.empty()) {
+        deep = res.pairs[row.pair_index].a + "|" + res.pairs[row.pair_index].b + " is " +
+               std::to_string(static_cast<int>(std::round(-row.distance * 1000))) +
+               " mm inside (deeper than max_recovery_depth_m: not relaxed)";
+      }
       if (g_row.norm() < 1e-9) {
         // The pair cannot move relative to each other with the active dofs: nothing to constrain.
         if (rhs < 0) dropped = res.pairs[row.pair_index].a + "|" + res.pairs[row.pair_index].b;
@@ -505,6 +522,7 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
       }
       G.row(nrows) = g_row;
       h[nrows] = rhs;
+      relaxable.push_back(recoverable && rhs < 0);
       row_of_kept[r] = nrows;
       res.pairs[row.pair_index].in_qp = true;
       res.active_pairs.push_back(res.pairs[row.pair_index].a + "|" + res.pairs[row.pair_index].b);
@@ -522,14 +540,63 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
   qp1_.g = -A.transpose() * b;
   qp1_.G = G;
   qp1_.h = h;
-  const QpStatus s1 = solver1_.solve(qp1_.H, qp1_.g, G, h, qp1_.x);
+  QpStatus s1 = solver1_.solve(qp1_.H, qp1_.g, G, h, qp1_.x);
   qp1_.status = qpStatusName(s1);
-  res.qp1_us = microsSince(t0);
   res.qp_status = qp1_.status;
+  if (s1 == QpStatus::kInfeasible) {
+    // Rows with rhs < 0 (pairs inside d_s) exclude qdot = 0, the only other rows (limits,
+    // pairs outside d_s) all admit it: soften just the violated rows, keeping "do not
+    // approach" hard, and solve again. That problem is feasible whenever 0 is within the limits.
+    std::vector<int> soft;
+    bool any_deep = false;
+    for (int r = 2 * na; r < nrows; ++r) {
+      if (relaxable[r - 2 * na]) soft.push_back(r);
+      any_deep = any_deep || (h[r] < 0 && !relaxable[r - 2 * na]);
+    }
+    if (!soft.empty() && !any_deep) {
+      const int ns = static_cast<int>(soft.size());
+      const double w = params_.violation_weight;
+      Eigen::MatrixXd Hr = Eigen::MatrixXd::Zero(na + ns, na + ns);
+      Eigen::VectorXd gr = Eigen::VectorXd::Zero(na + ns);
+      Hr.topLeftCorner(na, na) = qp1_.H;
+      gr.head(na) = qp1_.g;
+      Eigen::MatrixXd Gr = Eigen::MatrixXd::Zero(nrows + 2 * ns, na + ns);
+      Eigen::VectorXd hr(nrows + 2 * ns);
+      Gr.topLeftCorner(nrows, na) = G;
+      hr.head(nrows) = h;
+      for (int i = 0; i < ns; ++i) {
+        Hr(na + i, na + i) = w;
+        Gr(soft[i], na + i) = -1.0;       // g qdot - s <= rhs
+        Gr(nrows + i, na + i) = -1.0;     // s >= 0
+        hr[nrows + i] = 0.0;
+        Gr(nrows + ns + i, na + i) = 1.0;  // s <= -rhs, i.e. g qdot <= 0
+        hr[nrows + ns + i] = -h[soft[i]];
+      }
+      Eigen::VectorXd xr;
+      const QpStatus sr = solver1r_.solve(Hr, gr, Gr, hr, xr);
+      if (sr == QpStatus::kOptimal) {
+        s1 = sr;
+        qp1_.x = xr.head(na);
+        std::string names;
+        for (int i = 0; i < ns; ++i) {
+          h[soft[i]] += std::max(0.0, xr[na + i]);  // later levels keep this relaxation
+          names += (i ? ", " : "") + res.active_pairs[soft[i] - 2 * na];
+        }
+        res.relaxed_rows = ns;
+        res.qp_status = "relaxed";
+        res.message = "level 1 QP infeasible with " + std::to_string(ns) +
+                      " pair(s) inside d_s; their rows relaxed (no approach): " + names;
+      } else {
+        res.qp_status += "; relaxed: " + std::string(qpStatusName(sr));
+      }
+    }
+  }
+  res.qp1_us = microsSince(t0);
   if (s1 != QpStatus::kOptimal) {
     res.status = s1 == QpStatus::kInfeasible ? "qp_infeasible" : "qp_failed";
-    res.message = std::string("level 1 QP: ") + qp1_.status +
-                  (dropped.empty() ? "" : "; immovable pair below d_s: " + dropped);
+    res.message = std::string("level 1 QP: ") + res.qp_status +
+                  (dropped.empty() ? "" : "; immovable pair below d_s: " + dropped) +
+                  (deep.empty() ? "" : "; " + deep);
     qp2_ = QpProblem();
     res.step_time_us = microsSince(t_start);
     res.step_cpu_us = threadCpuMicros() - cpu_start;
@@ -589,7 +656,7 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
   for (int j = 0; j < na; ++j) res.qdot[active_[j]] = x[j];
   res.status = "ok";
   res.step_time_us = microsSince(t_start);
-    res.step_cpu_us = threadCpuMicros() - cpu_start;
+  res.step_cpu_us = threadCpuMicros() - cpu_start;
   return res;
 }
 

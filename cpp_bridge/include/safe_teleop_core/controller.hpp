@@ -60,6 +60,19 @@ struct ControllerParams {
   double d_safety_m = 0.03;            // d_s: the distance never to cross (m)
   double epsilon = 0.5;                // damping gain eps (-), in (0, 1]
   int max_pairs = 40;                  // most constraint rows kept (closest first)
+  // A pair already closer than d_s (an obstacle that arrived around a link, an overshoot) is
+  // asked to separate at eps (d_s - d) / dt, capped to this speed (m/s), so the demand does not
+  // grow with the rate (at 500 Hz a 45 mm violation would ask for 11 m/s).
+  double max_separation_velocity_mps = 0.1;
+  // Only pairs at most this deep inside an obstacle or another capsule (d >= -depth) get the cap
+  // and the relaxation below; a deeper pair (an obstacle placed on the robot, a wrong frame)
+  // keeps the uncapped row, so the QP is infeasible and the robot stops and says why (m).
+  double max_recovery_depth_m = 0.10;
+  // When the level-1 QP is infeasible, the rows of pairs closer than d_s become soft: slack s
+  // with 0 <= s <= -rhs (the pair may not approach: n^T J qdot <= 0 stays hard) and cost
+  // violation_weight * s^2 / 2 (s in m/s; quadratic only: a linear term made the arm race at
+  // its velocity limits for a few um/s of extra separation); every other row stays hard. (-)
+  double violation_weight = 1e4;
 
   static ControllerParams tiagoDefaults();
   // Throws std::invalid_argument naming the first bad value.
@@ -97,6 +110,7 @@ struct StepResult {
   double min_obstacle_distance_m = 0;  // smallest capsule-obstacle distance (m); inf if none;
                                        // exact below d_i, a lower bound above it
   int constraint_rows = 0;
+  int relaxed_rows = 0;     // damping rows made soft because the hard QP was infeasible
   std::vector<std::string> active_pairs;  // "a|b" of the rows in the QP
   std::vector<PairInfo> pairs;            // every pair evaluated this step
 };
@@ -194,7 +208,7 @@ class Controller {
   Eigen::VectorXd q_lower_, q_upper_, v_max_, q_nominal_;
   std::vector<int> active_;  // dof indices that are QP variables
   Eigen::VectorXd q_;        // last q
-  DenseQpSolver solver1_, solver2_;
+  DenseQpSolver solver1_, solver1r_, solver2_;
   QpProblem qp1_, qp2_;
 };
 

@@ -27,6 +27,9 @@ controller:
   d_safety_m: 0.03               # d_s: distance the velocity damping never lets a pair cross (m)
   epsilon: 0.5                   # velocity damping gain eps (-), in (0, 1]
   max_pairs: 40                  # most constraint rows kept, closest first (-)
+  max_separation_velocity_mps: 0.1  # a pair already inside d_s is asked to separate at most this fast (m/s)
+  max_recovery_depth_m: 0.10     # only pairs at most this deep inside get the cap and the relaxation; deeper: stop (m)
+  violation_weight: 10000.0      # infeasible level 1: penalty on the slack of the rows inside d_s (-, slack in m/s)
   q_nominal:                     # postural task target (rad, torso m); missing joints: mid-range
     torso_lift_joint: 0.15
     arm_left_1_joint: 0.37
