@@ -9,10 +9,11 @@ What is checked:
   * killing and restarting the bridge: the new bridge gets the obstacle back (it asks the
     mesher's /safe_teleop/get_collision_objects at start, and the mesher re-sends);
   * killing and restarting the mesher: the bridge keeps its set;
-  * then restarting the bridge too: KNOWN BUG (xfail, strict) — a restarted mesher starts with
-    an empty registry, so the restarted bridge recovers nothing and the obstacle is gone (and
-    "stop avoiding" it can no longer remove it from the old bridge: the mesher answers
-    not_held). See docs/integration.md.
+  * KNOWN BUG (xfail, strict), a restarted mesher starts with an empty registry:
+    - "stop avoiding" an object meshed before the restart answers not_held, no REMOVE is sent,
+      and the bridge keeps avoiding it;
+    - a bridge restarted after the mesher recovers nothing: the obstacles are gone.
+    See docs/integration.md.
 
 The helpers (free port, JSON-lines probe of the graph, cloud publisher) are also used by
 test_two_machines.py.
@@ -111,10 +112,18 @@ print("published", oid, len(pts), "points", pub.get_num_connections(), "subscrib
 
 # Calls /safe_teleop/get_collision_objects once and prints the ids as JSON.
 GET_OBJECTS = r'''
-import json, rospy
+import json, time, rospy
 from safe_teleop_msgs.srv import GetCollisionObjects
-rospy.wait_for_service("/safe_teleop/get_collision_objects", timeout=15)
-res = rospy.ServiceProxy("/safe_teleop/get_collision_objects", GetCollisionObjects)()
+deadline = time.time() + 30  # a crashed server stays registered until its successor registers
+while True:
+    try:
+        rospy.wait_for_service("/safe_teleop/get_collision_objects", timeout=5)
+        res = rospy.ServiceProxy("/safe_teleop/get_collision_objects", GetCollisionObjects)()
+        break
+    except (rospy.ROSException, rospy.ServiceException, OSError):
+        if time.time() > deadline:
+            raise
+        time.sleep(0.5)
 print(json.dumps(sorted(o.id for o in res.objects)))
 '''
 
@@ -220,8 +229,28 @@ class LocalGraph:
         self.procs[name] = proc
         return proc
 
-    def kill(self, name: str) -> None:
-        """SIGKILL the whole process group (roslaunch and its node): a crash."""
+    def node_pid(self, node: str) -> int:
+        """Process id of a running ROS node, asked over XML-RPC (its getPid)."""
+        import xmlrpc.client
+
+        import rosgraph
+
+        master = rosgraph.Master("/restart_test", master_uri=self.env["ROS_MASTER_URI"])
+        code, _, pid = xmlrpc.client.ServerProxy(master.lookupNode(node)).getPid(
+            "/restart_test")
+        assert code == 1, "getPid of %s failed" % node
+        return int(pid)
+
+    def kill(self, name: str, node: str) -> None:
+        """A crash: SIGKILL the node (roslaunch runs each node in its own session, so killing
+        the launch's group alone would leave it running), then its roslaunch."""
+        pid = self.node_pid(node)
+        os.kill(pid, signal.SIGKILL)
+        deadline = time.time() + 10
+        while time.time() < deadline and os.path.exists("/proc/%d" % pid):
+            if open("/proc/%d/stat" % pid).read().split()[2] == "Z":
+                break  # a zombie until roslaunch reaps it: dead
+            time.sleep(0.05)
         stop_group(self.procs.pop(name), signal.SIGKILL)
 
     def run(self, script: str, *args: str, timeout_s: float = 40.0) -> str:
@@ -280,9 +309,12 @@ def graph(tmp_path_factory):
         g.close()
 
 
+NODES = {"bridge": "/safe_teleop_bridge", "mesher": "/mesher_node"}
+
+
 def restart(g: LocalGraph, name: str, launch: str) -> float:
-    """Kill ``name`` (SIGKILL) and start it again; returns the restart time (wall, s)."""
-    g.kill(name)
+    """Kill ``name``'s node (SIGKILL) and start it again; returns the restart time (wall, s)."""
+    g.kill(name, NODES[name])
     time.sleep(1.0)
     t = time.time()
     g.start(name, roslaunch(launch))
@@ -311,17 +343,36 @@ def test_mesher_restart_bridge_keeps_its_set(graph):
     assert st and all(s["count"] == 1 for s in st), sorted({s["count"] for s in st})
 
 
+MESHER_REGISTRY_BUG = ("mesher_node keeps its registry in memory only: a restarted mesher holds "
+                       "nothing (docs/integration.md, 'Node restarts')")
+
+
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="mesher_node keeps its registry in memory only: after a "
-                   "mesher restart the registry is empty, so a bridge restarted next recovers "
-                   "nothing (docs/integration.md, 'Node restarts')")
+@pytest.mark.xfail(strict=True, reason=MESHER_REGISTRY_BUG + "; so 'stop avoiding' an object "
+                   "meshed before the restart answers not_held and the bridge keeps avoiding it")
+def test_disable_after_mesher_restart_removes_it_from_the_bridge(graph):
+    # depends on the previous test: the mesher has been restarted, the bridge holds the crate
+    t = time.time()
+    graph.run("disable", "crate")
+    gone = graph.events.wait(lambda: (graph.events.last_status(t) or {}).get("count") == 0, 5.0)
+    assert gone, "bridge still avoids the crate; mesher said %s" % [
+        e.get("event") for e in graph.events.of("mesher", t)]
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason=MESHER_REGISTRY_BUG + "; so a bridge restarted after it "
+                   "recovers nothing")
 def test_mesher_then_bridge_restart_loses_no_obstacle(graph):
-    # depends on the previous test: the mesher has been restarted, the bridge still holds it
+    t = time.time()
+    before = graph.events.last_status()["count"]
+    graph.run("pub_cloud", "bin", "1.3", "0.5", "1.0", str(CRATE_EDGE_M))
+    assert graph.events.wait(lambda: (graph.events.last_status(t) or {}).get("count")
+                             == before + 1, 20.0), "the bridge never held the bin"
+    restart(graph, "mesher", "mesher.launch")
     held = json.loads(graph.run("get_objects"))
     t = restart(graph, "bridge", "bridge.launch")
-    graph.events.wait(lambda: [s for s in graph.events.of("status", t)
-                               if s["state"] not in (2, 4)], 40.0)
-    time.sleep(3.0)
+    graph.events.wait(lambda: bridge_running(graph.events, t), 40.0)
+    time.sleep(3.0)  # longer than the mesher's re-send period (2 s)
     last = graph.events.last_status(t)
-    assert held == ["crate"], "restarted mesher holds %s" % held
-    assert last is not None and last["count"] == 1, "restarted bridge holds %s" % last
+    assert "bin" in held, "restarted mesher holds %s" % held
+    assert last is not None and last["count"] == before + 1, "restarted bridge holds %s" % last
