@@ -10,6 +10,7 @@ from typing import List, Tuple
 
 import pytest
 
+from safe_teleop.errors import BadInput
 from safe_teleop.parsing.parser import parse
 from safe_teleop.sim.scene import load_scene
 from safe_teleop.speech import espeak, make_recognizer
@@ -59,3 +60,34 @@ def test_every_scene_line_parses_the_same_after_asr(form):
     print("\n".join(report))
     print("%d/%d scene lines parse as intended (%s)" % (len(lines) - wrong, len(lines), form))
     assert wrong == 0, "\n".join(report)
+
+
+#: Other espeak-ng voices and rates (words/min) than sim_node's en-us at 140, and the fewest of
+#: the 19 scene lines each must get right (measured 19 each with wip 0.02; 18/19, 18/19,
+#: 19/19, 18/19 with pocketsphinx's default wip 0.65). The female variant en-us+f3 is far off
+#: the acoustic model (7-8/19) and is not required.
+VARIANTS = [("en-us", 120, 18), ("en-us", 175, 18), ("en", 140, 18), ("en-us+m3", 160, 18)]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("voice,wpm,least", VARIANTS)
+def test_scene_lines_in_other_voices_and_rates(voice, wpm, least):
+    recognizer = make_recognizer("pocketsphinx", {})
+    lines = scene_lines()
+    right, report = 0, []
+    for _, objects, text in lines:
+        recognizer.set_objects(objects)
+        clip = espeak.synthesize(text, voice=voice, words_per_minute=wpm)
+        heard = recognizer.transcribe(clip.samples, clip.rate_hz).text
+        want, got = parse(text, objects), parse(heard, objects)
+        good = (got.enable, got.disable) == (want.enable, want.disable)
+        right += good
+        report.append("%r -> %r %s" % (text, heard, "ok" if good else "WRONG"))
+    print("%s at %d wpm: %d/%d scene lines" % (voice, wpm, right, len(lines)))
+    assert right >= least, "\n".join(report)
+
+
+def test_bad_insertion_penalty_is_rejected():
+    for wip in (0.0, -1.0, 2.0, float("nan"), "lots"):
+        with pytest.raises(BadInput, match="wip"):
+            make_recognizer("pocketsphinx", {"wip": wip})

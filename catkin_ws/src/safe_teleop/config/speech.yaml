@@ -12,6 +12,7 @@ settings:                  # backend settings (see docs/voice.md)
   search: grammar          # pocketsphinx: grammar (objects + verbs) | lm (general English)
   pad_s: 0.3               # pocketsphinx: dithered silence added each side (s)
   bestpath: false          # pocketsphinx: lattice rescoring (up to ~0.4 s more latency)
+  wip: 0.02                # pocketsphinx: word insertion penalty (probability, (0, 1]; lower = fewer extra words)
 # whisper example:
 # backend: whisper
 # settings: {model: /models/whisper-small, language: auto, max_new_tokens: 64, num_threads: 4}

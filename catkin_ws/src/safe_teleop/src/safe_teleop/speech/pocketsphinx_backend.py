@@ -36,7 +36,11 @@ class PocketsphinxConfig:
     search: "grammar" (objects + verbs, default) or "lm" (general English).
     pad_s: silence added each side before decoding (s). language: the model's language.
     bestpath: rescore the lattice at the end (adds up to ~0.4 s CPU after release on a 3 s
-    command; off by default for latency)."""
+    command; off by default for latency). wip: word insertion penalty of the grammar search
+    (probability, (0, 1]); pocketsphinx's 0.65 lets the grammar append words to a short
+    command on its trailing sound ("avoid the cereal and all"); 0.02 removes those insertions
+    on the espeak-ng scene tests (121/133 lines over 7 voices and rates instead of 113) and
+    keeps multi-object commands."""
 
     hmm: str = ""
     dict: str = ""
@@ -44,11 +48,18 @@ class PocketsphinxConfig:
     pad_s: float = 0.3
     language: str = "en"
     bestpath: bool = False
+    wip: float = 0.02
     objects: Sequence[Any] = ()
 
     def __post_init__(self) -> None:
         if self.search not in ("grammar", "lm"):
             raise BadInput("pocketsphinx search must be 'grammar' or 'lm', got %r" % self.search)
+        try:
+            self.wip = float(self.wip)
+        except (TypeError, ValueError):
+            raise BadInput("pocketsphinx wip must be a number, got %r" % (self.wip,)) from None
+        if not 0.0 < self.wip <= 1.0:      # also rejects NaN
+            raise BadInput("pocketsphinx wip must be in (0, 1], got %r" % self.wip)
 
 
 def import_pocketsphinx() -> Any:
@@ -73,6 +84,7 @@ class PocketsphinxRecognizer(Recognizer):
             kwargs["dict"] = self.config.dict
         if self.config.search == "grammar":
             kwargs["lm"] = None
+            kwargs["wip"] = self.config.wip     # the lm search keeps the model's tuned default
         self._decoder = ps.Decoder(**kwargs)
         self._lock = threading.Lock()
         self._searches: Dict[str, str] = {}
