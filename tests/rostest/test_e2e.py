@@ -208,8 +208,8 @@ class E2ETest(unittest.TestCase):
             self.assertTrue(any(s.state == ControllerStatus.RUNNING for s in during))
         rospy.loginfo("e2e: careless path done, no contact with %s; bridge min obstacle "
                       "distance %.3f m; sim_node summary %s; contacts with objects not "
-                      "named (the picked one, the table: not obstacles, not asserted): %s", NAMED, min(dists), summary,
-                      others or "none")
+                      "named (the picked one, the table: not obstacles, not asserted): %s",
+                      NAMED, min(dists), summary, others or "none")
 
         # 3. "stop avoiding the tea" removes it everywhere
         with rec.lock:
