@@ -25,7 +25,7 @@ operator, e.g. for the demo), starting ~replay_delay_s after start-up:
   (std_msgs/Int16MultiArray, 16 kHz mono); "none" stays silent. /sim/operator (std_msgs/String
   JSON) says "started" and "done".
 Private parameters: ~scene (scene YAML, required), ~config (sim.yaml; default the package's),
-~camera_rate_hz, ~rate_hz, ~camera_width, ~camera_height (override sim.yaml),
+~camera_rate_hz, ~rate_hz, ~camera_width, ~camera_height, ~camera_cull_links (override sim.yaml),
 ~replay_operator (false), ~replay_delay_s (3.0), ~speech_mode (transcript), ~set_objects_param
 (true: /safe_teleop/objects = the scene's objects as {name, description}, for command_node),
 ~summary_path / ~report_dir (write the replay's summary JSON / a report with the clearance
@@ -124,6 +124,8 @@ class SimNode:
         self.config.camera.width = int(rospy.get_param("~camera_width", self.config.camera.width))
         self.config.camera.height = int(rospy.get_param("~camera_height",
                                                         self.config.camera.height))
+        self.config.camera.cull_links = rospy.get_param("~camera_cull_links",
+                                                        self.config.camera.cull_links)
         node.validate()
         self.config.twin.validate()
         self.config.camera.validate()
