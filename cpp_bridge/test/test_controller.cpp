@@ -216,6 +216,58 @@ TEST(Controller, TracksAndFailsSafe) {
   EXPECT_THROW(ctl.setReference("middle", ref), std::invalid_argument);
 }
 
+// Obstacles arriving with the forearm already inside d_s (issue 3 follow-up): the demanded
+// separation is capped (feasible at 500 Hz), and opposite pairs are relaxed, never approached.
+TEST(Controller, PairsInsideSafetyDistance) {
+  Controller ctl(kTwoArmUrdf, tinyParams(), tinyCapsules(), {{"left_forearm", "right_forearm"}});
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(ctl.dof());
+  q[3] = 0.1;
+  q[4] = 0.3;
+  q[6] = -0.3;
+  ArmReference ref;
+  ref.T_world_ee = ctl.linkPose(q, "l_ee");
+  ref.engaged = true;
+  ctl.setReference("left", ref);
+  const auto caps = ctl.capsulesAt(q);
+  const Eigen::Vector3d mid = 0.5 * (caps[0].a + caps[0].b);
+  const double r = caps[0].radius;
+  std::vector<Eigen::Vector3d> V;
+  std::vector<Eigen::Vector3i> F;
+  // A box under the forearm, its top 15 mm above the capsule's lowest point.
+  boxMesh(mid - Eigen::Vector3d(0, 0, r - 0.015 + 0.05), Eigen::Vector3d(0.05, 0.05, 0.1), V, F);
+  ctl.setObstacle("under", V, F);
+  StepResult res = ctl.step(q, 0.002);
+  ASSERT_EQ(res.status, "ok") << res.message;
+  EXPECT_EQ(res.qp_status, "optimal");
+  const double d0 = res.min_obstacle_distance_m;
+  EXPECT_LT(d0, -0.01);  // inside the box (deeper than 15 mm: the forearm is tilted)
+  for (int k = 0; k < 100; ++k) {
+    res = ctl.step(q, 0.002);
+    ASSERT_EQ(res.status, "ok") << res.message;
+    q += res.qdot * 0.002;
+  }
+  // Out at about the cap (0.1 m/s for 0.2 s), not at the joint limits.
+  EXPECT_GT(res.min_obstacle_distance_m, d0 + 0.5 * 0.1 * 0.2);
+  EXPECT_LT(res.min_obstacle_distance_m, d0 + 1.5 * 0.1 * 0.2 + 1e-3);
+  // Sandwiched: a second box above, 10 mm clear: the capped rows conflict -> relaxed.
+  const auto caps2 = ctl.capsulesAt(q);
+  const Eigen::Vector3d mid2 = 0.5 * (caps2[0].a + caps2[0].b);
+  ctl.clearObstacles();
+  boxMesh(mid2 - Eigen::Vector3d(0, 0, r + 0.01 + 0.01), Eigen::Vector3d(0.02, 0.02, 0.02), V, F);
+  ctl.setObstacle("under", V, F);
+  boxMesh(mid2 + Eigen::Vector3d(0, 0, r + 0.01 + 0.01), Eigen::Vector3d(0.02, 0.02, 0.02), V, F);
+  ctl.setObstacle("over", V, F);
+  res = ctl.step(q, 0.002);
+  ASSERT_EQ(res.status, "ok") << res.message;
+  EXPECT_EQ(res.qp_status, "relaxed");
+  EXPECT_EQ(res.relaxed_rows, 2);
+  const QpProblem& qp = ctl.lastQp(1);
+  const Eigen::VectorXd gx = qp.G * qp.x;
+  for (int i = 0; i < gx.size(); ++i) {
+    EXPECT_LE(gx[i], std::max(qp.h[i], 0.0) + 1e-6) << "row " << i;  // hard, or no approach
+  }
+}
+
 TEST(Controller, PairPatterns) {
   const auto caps = tinyCapsules();
   const auto pairs = expandPairPatterns(caps, {{"left_*", "right_*"}, {"*", "*"}}, {});
