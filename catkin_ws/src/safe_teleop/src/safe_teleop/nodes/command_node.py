@@ -20,10 +20,19 @@ from safe_teleop_msgs.msg import ObstacleCommand
 
 
 def objects_param() -> List[Any]:
+    """The known objects: ~objects, else /safe_teleop/objects (a list; empty when unset).
+
+    Raises BadInput when the parameter is not a list, OSError when the master is unreachable.
+    """
     spec = rospy.get_param("~objects", None)
     if spec is None:
         spec = rospy.get_param("/safe_teleop/objects", [])
-    return list(spec or [])
+    if spec is None:
+        return []
+    if not isinstance(spec, (list, tuple)):
+        raise BadInput("known objects must be a list of names or {name, description}, not %s"
+                       % type(spec).__name__)
+    return list(spec)
 
 
 class CommandNode:
@@ -44,13 +53,23 @@ class CommandNode:
         fields["event"] = event
         self.status_pub.publish(String(data=json.dumps(fields)))
 
+    def _refresh_objects(self) -> None:
+        """Re-read the known objects; on a bad parameter or no master keep the previous set."""
+        try:
+            self.parser.set_objects(objects_param())
+        except (BadInput, OSError, rospy.ROSException) as exc:
+            rospy.logwarn("command_node: known objects not updated (%s); keeping the previous %d",
+                          exc, len(self.parser.objects))
+            self._status("objects_kept", message=str(exc),
+                         objects=[o.name for o in self.parser.objects])
+
     def _on_transcript(self, msg: String) -> None:
         text = msg.data
         if not text.strip():
             rospy.loginfo("command_node: empty transcript ignored")
             return
+        self._refresh_objects()
         try:
-            self.parser.set_objects(objects_param())
             result = self.parser.parse(text)
         except BadInput as exc:
             rospy.logwarn("command_node: %r dropped: %s", text[:200], exc)
