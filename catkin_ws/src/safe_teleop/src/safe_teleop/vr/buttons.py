@@ -17,10 +17,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Dict, List, Optional, Tuple
 
-import yaml
-
 from safe_teleop.errors import BadInput
 from safe_teleop.vr.params import ARMS
+from safe_teleop.yaml_file import read_yaml
 
 #: Inputs the OpenVR backend can read from a Vive controller (see backends/openvr_backend.py).
 OPENVR_SOURCES = ("trigger", "grip", "menu", "trackpad", "trackpad_touch", "trackpad_x",
@@ -141,14 +140,7 @@ def default_mapping_path() -> Path:
 
 def load_mapping(path: Optional[str] = None) -> ButtonMapping:
     """The mapping from a YAML file (None or "": the package default)."""
-    p = Path(path) if path else default_mapping_path()
-    if not p.is_file():
-        raise BadInput("button mapping file %s does not exist" % p)
-    try:
-        data = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as exc:
-        raise BadInput("button mapping %s is not valid YAML: %s" % (p, exc)) from None
-    return mapping_from_dict(data)
+    return mapping_from_dict(read_yaml(path or default_mapping_path(), "button mapping file"))
 
 
 class PressDetector:

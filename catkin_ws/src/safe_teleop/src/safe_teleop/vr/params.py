@@ -7,12 +7,10 @@ falls back to a default.
 
 import math
 from dataclasses import asdict, dataclass, field, fields
-from pathlib import Path
 from typing import Any, Dict, List, Optional
 
-import yaml
-
 from safe_teleop.errors import BadInput
+from safe_teleop.yaml_file import read_yaml
 
 ARMS = ("left", "right")
 BACKENDS = ("openvr", "replay", "scripted")
@@ -236,11 +234,4 @@ def load_params(path: Optional[str] = None) -> VrParams:
     """Parameters from a YAML file (None: the defaults)."""
     if not path:
         return VrParams.from_dict({})
-    p = Path(path)
-    if not p.is_file():
-        raise BadInput("VR parameter file %s does not exist" % p)
-    try:
-        data = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as exc:
-        raise BadInput("VR parameter file %s is not valid YAML: %s" % (p, exc)) from None
-    return VrParams.from_dict(data or {})
+    return VrParams.from_dict(read_yaml(path, "VR parameter file") or {})

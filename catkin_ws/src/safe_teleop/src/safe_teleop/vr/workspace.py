@@ -23,6 +23,7 @@ import numpy as np
 import yaml
 
 from safe_teleop.errors import BadInput
+from safe_teleop.yaml_file import read_yaml
 
 
 @dataclass
@@ -118,14 +119,7 @@ def box_from_dict(data: Any, where: str = "workspace") -> Box:
 
 
 def load_box(path: str) -> Box:
-    p = Path(path)
-    if not p.is_file():
-        raise BadInput("workspace file %s does not exist" % p)
-    try:
-        data = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as exc:
-        raise BadInput("workspace file %s is not valid YAML: %s" % (p, exc)) from None
-    return box_from_dict(data, "workspace file %s" % p)
+    return box_from_dict(read_yaml(path, "workspace file"), "workspace file %s" % path)
 
 
 def haptic_intensity(distance_inside_m: float, margin_m: float) -> float:
