@@ -5,9 +5,10 @@ unit); ``GroundingParams.from_dict`` reads it (unknown keys are an error, so typ
 """
 
 import math
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass
 from typing import Any, Dict, Mapping
 
+from safe_teleop.dataclass_params import check_known_keys
 from safe_teleop.errors import BadInput
 
 BACKENDS = ("oracle", "transformers")
@@ -84,11 +85,7 @@ class GroundingParams:
     @classmethod
     def from_dict(cls, values: Mapping[str, Any]) -> "GroundingParams":
         """From a mapping (YAML, ROS params); unknown keys raise BadInput."""
-        known = {f.name for f in fields(cls)}
-        unknown = sorted(set(values) - known)
-        if unknown:
-            raise BadInput("unknown grounding parameter(s) %s; known: %s"
-                           % (", ".join(unknown), ", ".join(sorted(known))))
+        check_known_keys(cls, values, "grounding")
         try:
             return cls(**dict(values))
         except TypeError as exc:

@@ -9,6 +9,7 @@ import dataclasses
 import math
 from typing import Any, Dict, Mapping, Optional
 
+from safe_teleop.dataclass_params import check_known_keys
 from safe_teleop.errors import BadInput
 
 PIPELINES = ("fast", "paper")
@@ -137,10 +138,7 @@ class MesherParams:
     def from_dict(cls, values: Optional[Mapping[str, Any]]) -> "MesherParams":
         """Build from a mapping (YAML, rosparam); unknown keys are an error. Validated."""
         values = dict(values or {})
-        known = {f.name: f for f in dataclasses.fields(cls)}
-        unknown = sorted(set(values) - set(known))
-        if unknown:
-            raise BadInput("unknown mesher parameter(s): %s" % ", ".join(unknown))
+        check_known_keys(cls, values, "mesher")
         kwargs = {}  # type: Dict[str, Any]
         for name, value in values.items():
             default = getattr(cls, name)

@@ -1,8 +1,9 @@
 """speech_node's parameters, validated once (config/speech.yaml documents each)."""
 
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from typing import Any, Dict, List
 
+from safe_teleop.dataclass_params import check_known_keys
 from safe_teleop.errors import BadInput
 
 
@@ -53,8 +54,5 @@ class SpeechNodeConfig:
     @classmethod
     def from_dict(cls, params: Dict[str, Any]) -> "SpeechNodeConfig":
         """From a parameter dict; unknown keys are an error (a typo should not pass)."""
-        names = {f.name for f in fields(cls)}
-        unknown = sorted(set(params) - names)
-        if unknown:
-            raise BadInput("unknown speech_node parameter(s): %s" % ", ".join(unknown))
+        check_known_keys(cls, params, "speech_node")
         return cls(**params)
