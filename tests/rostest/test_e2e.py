@@ -51,6 +51,49 @@ def espeak_pcm16(text: str) -> List[int]:
     return [int(v) for v in pcm]
 
 
+def hull_containment(co: Any, name: str) -> Any:
+    """How much of the scene's true object lies inside the mesher's hull (diagnostics):
+    (fraction of surface sample points inside, largest distance outside, m)."""
+    import numpy as np
+    import rospkg
+    import yaml
+
+    if co is None or not co.meshes:
+        return None
+    scene = yaml.safe_load(open(os.path.join(rospkg.RosPack().get_path("safe_teleop"),
+                                             "scenes", "pick_place_000.yaml")))
+    obj = [o for o in scene["objects"] if o["name"] == name][0]
+    V = np.array([[p.x, p.y, p.z] for p in co.meshes[0].vertices])
+    T = np.array([t.vertex_indices for t in co.meshes[0].triangles])
+    n = np.cross(V[T[:, 1]] - V[T[:, 0]], V[T[:, 2]] - V[T[:, 0]])
+    n /= np.linalg.norm(n, axis=1, keepdims=True)
+    d = np.einsum("ij,ij->i", n, V[T[:, 0]])
+    u = np.linspace(0, 1, 24)
+    if obj["shape"] == "cylinder":
+        r, h = obj["size"]
+        a, z = np.meshgrid(2 * np.pi * u, (u - 0.5) * h)
+        local = np.stack([r * np.cos(a).ravel(), r * np.sin(a).ravel(), z.ravel()], axis=1)
+    elif obj["shape"] == "box":
+        a, b = np.meshgrid(u - 0.5, u - 0.5)
+        faces = []
+        for axis in range(3):
+            for side in (-0.5, 0.5):
+                p = np.zeros((a.size, 3))
+                p[:, axis] = side
+                p[:, (axis + 1) % 3], p[:, (axis + 2) % 3] = a.ravel(), b.ravel()
+                faces.append(p)
+        local = np.vstack(faces) * np.asarray(obj["size"])
+    else:
+        return "shape %s not checked" % obj["shape"]
+    x, y, z, qx, qy, qz, qw = obj["pose"]
+    R = np.array([[1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw)],
+                  [2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)],
+                  [2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)]])
+    pts = local @ R.T + [x, y, z]
+    out = (pts @ n.T - d).max(axis=1)
+    return round(float((out <= 1e-4).mean()), 3), round(float(max(out.max(), 0.0)), 4)
+
+
 class Recorder:
     """Everything the test looks at, with arrival times (time.monotonic(), s)."""
 
@@ -58,6 +101,7 @@ class Recorder:
         self.lock = threading.Lock()
         self.status: List[Any] = []          # (t, ControllerStatus)
         self.objects: List[Any] = []         # (t, operation, id)
+        self.meshes: Dict[str, Any] = {}     # id -> last ADD CollisionObject
         self.bridge_obstacles: List[Any] = []  # (t, number of bridge_obstacles markers)
         self.contacts: List[Any] = []        # (t, contact dict) for the named objects
         self.other_contacts: List[Any] = []  # (t, contact dict) with anything else
@@ -82,6 +126,8 @@ class Recorder:
     def _on_object(self, msg: CollisionObject) -> None:
         with self.lock:
             self.objects.append((time.monotonic(), msg.operation, msg.id))
+            if msg.operation == CollisionObject.ADD:
+                self.meshes[msg.id] = msg
 
     def _on_markers(self, msg: MarkerArray) -> None:
         n = sum(1 for m in msg.markers if m.ns == "bridge_obstacles" and m.action == m.ADD)
@@ -194,7 +240,17 @@ class E2ETest(unittest.TestCase):
             self.assertTrue(done, "the replayed operator never finished")
             summary = rec.operator["done"][1]
             t_start = rec.operator["started"][0]
-            self.assertEqual(rec.contacts, [], "the robot touched a named obstacle")
+            contained = {name: hull_containment(rec.meshes.get(name), name) for name in NAMED}
+            rospy.loginfo("e2e: true object surface inside the mesher's hull (fraction, largest "
+                          "distance outside m): %s", contained)
+            if rec.contacts:
+                t_c = rec.contacts[0][0]
+                near = [(round(t - t_c, 2), round(st.min_obstacle_distance_m, 4),
+                         [p for p in st.active_pairs if "obstacle" in p][:3])
+                        for t, st in rec.status if abs(t - t_c) < 0.3][::5]
+                self.fail("the robot touched a named obstacle: %s; the bridge's status around "
+                          "it (dt, min obstacle distance, obstacle pairs): %s; hull containment "
+                          "of the true objects: %s" % (rec.contacts[:3], near, contained))
             others = sorted({c["object"] for _, c in rec.other_contacts})
             self.assertGreater(rec.contact_msgs, 20, "too few /sim/contacts messages")
             during = [s for t, s in rec.status if t_start <= t <= rec.operator["done"][0]]
