@@ -9,11 +9,9 @@ What is checked:
   * killing and restarting the bridge: the new bridge gets the obstacle back (it asks the
     mesher's /safe_teleop/get_collision_objects at start, and the mesher re-sends);
   * killing and restarting the mesher: the bridge keeps its set;
-  * KNOWN BUG (xfail, strict), a restarted mesher starts with an empty registry:
-    - "stop avoiding" an object meshed before the restart answers not_held, no REMOVE is sent,
-      and the bridge keeps avoiding it;
-    - a bridge restarted after the mesher recovers nothing: the obstacles are gone.
-    See docs/integration.md.
+  * a restarted mesher holds what it held before (its set is kept on the parameter server,
+    ~held): "stop avoiding" an object meshed before the restart removes it from the bridge, and
+    a bridge restarted after the mesher recovers every obstacle.
 
 The helpers (free port, JSON-lines probe of the graph, cloud publisher) are also used by
 test_two_machines.py.
@@ -343,13 +341,7 @@ def test_mesher_restart_bridge_keeps_its_set(graph):
     assert st and all(s["count"] == 1 for s in st), sorted({s["count"] for s in st})
 
 
-MESHER_REGISTRY_BUG = ("mesher_node keeps its registry in memory only: a restarted mesher holds "
-                       "nothing (docs/integration.md, 'Node restarts')")
-
-
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason=MESHER_REGISTRY_BUG + "; so 'stop avoiding' an object "
-                   "meshed before the restart answers not_held and the bridge keeps avoiding it")
 def test_disable_after_mesher_restart_removes_it_from_the_bridge(graph):
     # depends on the previous test: the mesher has been restarted, the bridge holds the crate
     t = time.time()
@@ -360,8 +352,6 @@ def test_disable_after_mesher_restart_removes_it_from_the_bridge(graph):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason=MESHER_REGISTRY_BUG + "; so a bridge restarted after it "
-                   "recovers nothing")
 def test_mesher_then_bridge_restart_loses_no_obstacle(graph):
     t = time.time()
     before = graph.events.last_status()["count"]

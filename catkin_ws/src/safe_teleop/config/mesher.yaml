@@ -8,6 +8,8 @@ resend_period_s: 2.0        # re-publish every held obstacle this often (s); 0 =
 tf_timeout_s: 0.5           # wait this long for the camera -> world transform (s)
 queue_size: 8               # segmented-object arrays waiting for the worker; oldest dropped
 marker_alpha: 0.4           # opacity of the hull markers in rviz (0..1)
+persist: true               # keep the held set on the parameter server (~held) so a restarted
+                            # mesher still holds, re-sends and can remove it (bool)
 
 mesher:                     # safe_teleop.meshing.MesherParams
   max_points: 5000000       # clouds with more points are refused (count)

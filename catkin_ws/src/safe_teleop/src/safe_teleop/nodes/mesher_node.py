@@ -31,7 +31,7 @@ import numpy as np
 from safe_teleop.errors import BadInput
 from safe_teleop.meshing import MesherParams, MeshResult, mesh_object
 from safe_teleop.meshing.params import PIPELINES
-from safe_teleop.meshing.registry import Entry, Registry
+from safe_teleop.meshing.registry import Entry, Registry, entries_to_plain, meshes_from_plain
 
 MARKER_NS = "safe_teleop_obstacles"
 _PC2_FLOAT = {7: np.float32, 8: np.float64}  # sensor_msgs/PointField FLOAT32, FLOAT64
@@ -253,6 +253,11 @@ class MesherNode:
         queue_size = int(rospy.get_param("~queue_size", 8))
         self.params = MesherParams.from_dict(rospy.get_param("~mesher", {}))
         self.registry = Registry()
+        # The held set lives on the parameter server too (~held), so that a restarted mesher
+        # (crash, respawn) still holds, re-sends and can remove what it meshed before.
+        self.persist = bool(rospy.get_param("~persist", True))
+        if self.persist:
+            self._restore()
         self.queue: "queue.Queue[Tuple[str, Any]]" = queue.Queue(maxsize=max(1, queue_size))
         self.tf_buffer = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
@@ -309,6 +314,24 @@ class MesherNode:
                                   exc)
                 self._status({"event": "error", "kind": kind, "reason": str(exc)})
 
+    def _restore(self) -> None:
+        saved = self.rospy.get_param("~held", None)
+        if not saved:
+            return
+        try:
+            meshes = meshes_from_plain(saved)
+        except BadInput as exc:
+            self.rospy.logerr("mesher_node: saved obstacle set ignored: %s", exc)
+            return
+        for object_id, mesh in sorted(meshes.items()):
+            self.registry.put(object_id, mesh)
+        self.rospy.loginfo("mesher_node: restored %d obstacle(s) from ~held: %s", len(meshes),
+                           ", ".join(sorted(meshes)))
+
+    def _save(self) -> None:
+        if self.persist:
+            self.rospy.set_param("~held", entries_to_plain(self.registry.snapshot()))
+
     def _status(self, event: Dict[str, Any]) -> None:
         self.pub_status.publish(self._String(data=json.dumps(event)))
 
@@ -354,6 +377,7 @@ class MesherNode:
                 self._status({"event": "error", "id": object_id, "reason": str(exc)})
                 continue
             entry = self.registry.put(object_id, result)
+            self._save()
             self._publish_add(entry)
             s = result.stats
             self.rospy.loginfo("mesher_node: %r: %d points -> %d triangles, %.4f m^3, %.1f ms%s",
@@ -369,8 +393,13 @@ class MesherNode:
         for name in msg.disable:
             entry = self.registry.remove(name)
             if entry is None:
+                # Still tell the bridge: it may hold an object this mesher no longer knows
+                # (the bridge ignores a REMOVE of an id it does not hold).
+                self.pub_objects.publish(remove_collision_object(name, self.world_frame,
+                                                                 self.rospy.Time.now()))
                 self._status({"event": "not_held", "id": name})
                 continue
+            self._save()
             self.pub_objects.publish(remove_collision_object(name, self.world_frame,
                                                              self.rospy.Time.now()))
             self.pub_markers.publish(self._MarkerArray(
