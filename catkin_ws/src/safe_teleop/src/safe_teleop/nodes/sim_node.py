@@ -2,9 +2,14 @@
 
 Subscribes (as the real robot's controllers do):
   /arm_left_controller/command, /arm_right_controller/command, /torso_controller/command,
-  /head_controller/command   trajectory_msgs/JointTrajectory (the last point's positions)
+  /head_controller/command   trajectory_msgs/JointTrajectory (the last point's positions;
+                             ignored while /safe_teleop/joint_command streams, see below)
   /mobile_base_controller/cmd_vel   geometry_msgs/Twist (base frame; dropped after ~command_timeout)
-  /safe_teleop/joint_command   sensor_msgs/JointState (positions by name; the bridge's stream)
+  /safe_teleop/joint_command   sensor_msgs/JointState (positions by name; the bridge's stream).
+      The bridge's trajectory points lie `trajectory_lead_s` ahead (q + q_dot * lead, to be
+      reached at time_from_start); applying them at once would put the twin up to
+      lead * speed ahead of the controller's own state, so while joint_command arrives (within
+      JOINT_COMMAND_FRESH_S) the trajectories are not applied.
   /safe_teleop/{left,right}/gripper   std_msgs/Bool (true = close the hand)
 Publishes:
   /joint_states (sensor_msgs/JointState), /tf world -> base_footprint (the robot's links come
@@ -48,6 +53,10 @@ from safe_teleop.errors import BadInput
 CONTROLLERS = ("arm_left_controller", "arm_right_controller", "torso_controller",
                "head_controller")
 
+
+
+# s: while /safe_teleop/joint_command arrived this recently, trajectory commands are not applied
+JOINT_COMMAND_FRESH_S = 0.2
 
 def pointcloud2_xyzrgb(cloud: np.ndarray, rgb: np.ndarray, header: Any) -> Any:
     """Organized PointCloud2 (x, y, z float32 + rgb packed float32) from HxWx3 arrays."""
@@ -141,6 +150,7 @@ class SimNode:
         self.twin = Twin(self.scene, self.config.twin)
         self.camera = Camera(self.twin, self.config.camera)
         self.last_twist_time = None
+        self.last_joint_command_time = None
         self.rejected = 0
 
         self.pub_joints = rospy.Publisher("/joint_states", JointState, queue_size=5)
@@ -183,6 +193,9 @@ class SimNode:
         self.rospy.logwarn_throttle(2.0, "sim_node: dropped %s: %s" % (what, exc))
 
     def _on_trajectory(self, msg: Any, controller: str) -> None:
+        last = self.last_joint_command_time
+        if last is not None and self.rospy.get_time() - last < JOINT_COMMAND_FRESH_S:
+            return  # the bridge's exact state stream wins (see the module docstring)
         try:
             positions = trajectory_positions(msg)
             with self.lock:
@@ -199,6 +212,7 @@ class SimNode:
                 raise BadInput("%d positions for %d names" % (len(msg.position), len(msg.name)))
             with self.lock:
                 self.twin.command_joints(dict(zip(msg.name, (float(v) for v in msg.position))))
+            self.last_joint_command_time = self.rospy.get_time()
         except (BadInput, ValueError, TypeError) as exc:
             self._reject("/safe_teleop/joint_command", exc)
 
