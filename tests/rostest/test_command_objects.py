@@ -24,13 +24,16 @@ class CommandObjectsTest(unittest.TestCase):
             cls.commands.append(msg)
             cls.event.set()
 
-        rospy.Subscriber("/safe_teleop/obstacle_command", ObstacleCommand, on_command)
+        cls.sub = rospy.Subscriber("/safe_teleop/obstacle_command", ObstacleCommand, on_command)
         rospy.Subscriber("/command_node/status", String,
                          lambda m: cls.statuses.append(json.loads(m.data)))
         cls.pub = rospy.Publisher("/safe_teleop/transcript", String, queue_size=10)
         deadline = rospy.Time.now() + rospy.Duration(30.0)
-        while cls.pub.get_num_connections() == 0 and rospy.Time.now() < deadline:
+        # both directions connected, else the first command can be lost in the handshake
+        while (cls.pub.get_num_connections() == 0 or cls.sub.get_num_connections() == 0) \
+                and rospy.Time.now() < deadline:
             rospy.sleep(0.1)
+        rospy.sleep(0.5)
 
     def say(self, text):
         self.event.clear()
