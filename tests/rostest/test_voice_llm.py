@@ -46,11 +46,14 @@ class VoiceLlmTest(unittest.TestCase):
         threading.Thread(target=cls.server.serve_forever, daemon=True).start()
         cls.commands = []
         cls.cond = threading.Condition()
-        rospy.Subscriber("/safe_teleop/obstacle_command", ObstacleCommand, cls._cb)
+        cls.sub = rospy.Subscriber("/safe_teleop/obstacle_command", ObstacleCommand, cls._cb)
         cls.pub = rospy.Publisher("/safe_teleop/transcript", String, queue_size=10)
         deadline = time.monotonic() + 30.0
-        while cls.pub.get_num_connections() == 0 and time.monotonic() < deadline:
+        # both directions connected, else the first command can be lost in the handshake
+        while (cls.pub.get_num_connections() == 0 or cls.sub.get_num_connections() == 0) \
+                and time.monotonic() < deadline:
             time.sleep(0.1)
+        time.sleep(0.5)
 
     @classmethod
     def _cb(cls, msg):
