@@ -39,7 +39,8 @@ class CameraHarness(unittest.TestCase):
         cls.results = []
         cls.status = []
         cls.cond = threading.Condition()
-        rospy.Subscriber("/safe_teleop/segmented_objects", SegmentedObjectArray, cls._on_result)
+        cls.result_sub = rospy.Subscriber("/safe_teleop/segmented_objects",
+                                          SegmentedObjectArray, cls._on_result)
         rospy.Subscriber("/segmentation_node/status", String, cls._on_status)
         cls.cmd_pub = rospy.Publisher("/safe_teleop/obstacle_command", ObstacleCommand,
                                       queue_size=5)
@@ -107,7 +108,9 @@ class CameraHarness(unittest.TestCase):
                               backend="test")
         deadline = rospy.get_time() + timeout_s
         while not rospy.is_shutdown() and rospy.get_time() < deadline:
-            if self.cmd_pub.get_num_connections() > 0:
+            # both directions connected, else the command or its answer is lost in the handshake
+            if self.cmd_pub.get_num_connections() > 0 \
+                    and self.result_sub.get_num_connections() > 0:
                 break
             rospy.sleep(0.1)
         self.cmd_pub.publish(cmd)
