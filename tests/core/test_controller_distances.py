@@ -3,29 +3,10 @@
 import coal
 import numpy as np
 import pytest
+from coal_oracle import coal_capsule
 from scipy.spatial import ConvexHull
 
 import safe_teleop_core
-
-
-def _coal_capsule(a0, a1, radius):
-    axis = a1 - a0
-    length = np.linalg.norm(axis)
-    shape = coal.Capsule(radius, length)
-    tf = coal.Transform3s()
-    z = np.array([0.0, 0.0, 1.0])
-    u = axis / length
-    v = np.cross(z, u)
-    s, c = np.linalg.norm(v), float(z @ u)
-    if s < 1e-12:
-        R = np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])
-    else:
-        k = v / s
-        K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-        R = np.eye(3) + s * K + (1 - c) * K @ K
-    tf.setRotation(R)
-    tf.setTranslation(0.5 * (a0 + a1))
-    return shape, tf
 
 
 def _coal_convex(vertices, triangles):
@@ -60,8 +41,8 @@ def test_capsule_capsule_matches_coal():
         a0, a1, b0, b1 = (rng.uniform(-0.4, 0.4, 3) for _ in range(4))
         ra, rb = rng.uniform(0.01, 0.15, 2)
         ours = safe_teleop_core.capsule_capsule_distance(a0, a1, ra, b0, b1, rb)
-        s1, t1 = _coal_capsule(a0, a1, ra)
-        s2, t2 = _coal_capsule(b0, b1, rb)
+        s1, t1 = coal_capsule(a0, a1, ra)
+        s2, t2 = coal_capsule(b0, b1, rb)
         d, p1, p2 = _coal_distance(s1, t1, s2, t2)
         worst = max(worst, abs(ours["distance"] - d))
         if d > 1e-3:  # witness points are unique for separated capsules
@@ -85,7 +66,7 @@ def test_capsule_convex_matches_coal():
         a0, a1 = rng.uniform(-0.6, 0.6, 3), rng.uniform(-0.6, 0.6, 3)
         r = rng.uniform(0.02, 0.12)
         ours = safe_teleop_core.capsule_convex_distance(a0, a1, r, V, F)
-        s1, t1 = _coal_capsule(a0, a1, r)
+        s1, t1 = coal_capsule(a0, a1, r)
         d, p1, p2 = _coal_distance(s1, t1, _coal_convex(V, F), coal.Transform3s())
         if d > 0:
             counts["separated"] += 1

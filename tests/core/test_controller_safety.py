@@ -11,6 +11,7 @@ bridge's kinematics) and measured by coal.
 import coal
 import numpy as np
 import pytest
+from coal_oracle import coal_capsule
 
 from safe_teleop import controller as C
 from safe_teleop import robot_model
@@ -19,31 +20,12 @@ DT = 0.01  # s
 MM = 1e-3  # m
 
 
-def _coal_capsule(a, b, radius):
-    axis = b - a
-    length = np.linalg.norm(axis)
-    u = axis / length
-    z = np.array([0.0, 0.0, 1.0])
-    v = np.cross(z, u)
-    s, c = np.linalg.norm(v), float(z @ u)
-    if s < 1e-12:
-        R = np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])
-    else:
-        k = v / s
-        K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-        R = np.eye(3) + s * K + (1 - c) * K @ K
-    tf = coal.Transform3s()
-    tf.setRotation(R)
-    tf.setTranslation(0.5 * (a + b))
-    return coal.Capsule(radius, length), tf
-
-
 def _distance(s1, t1, s2, t2):
     return coal.distance(s1, t1, s2, t2, coal.DistanceRequest(), coal.DistanceResult())
 
 
 def _robot_box_distance(ctl, q, box, box_tf):
-    return min(_distance(*_coal_capsule(c["a"], c["b"], c["radius"]), box, box_tf)
+    return min(_distance(*coal_capsule(c["a"], c["b"], c["radius"]), box, box_tf)
                for c in ctl.capsules_at(q))
 
 
@@ -137,8 +119,8 @@ def test_crossing_hands_keep_capsules_apart(avoidance):
         assert r.status == "ok", r.message
         q = q + r.qdot * DT
         hands = [c for c in ctl.capsules_at(q) if c["name"] in names]
-        d = _distance(*_coal_capsule(hands[0]["a"], hands[0]["b"], hands[0]["radius"]),
-                      *_coal_capsule(hands[1]["a"], hands[1]["b"], hands[1]["radius"]))
+        d = _distance(*coal_capsule(hands[0]["a"], hands[0]["b"], hands[0]["radius"]),
+                      *coal_capsule(hands[1]["a"], hands[1]["b"], hands[1]["radius"]))
         closest = min(closest, d)
     if avoidance:
         assert closest >= ctl.params.d_safety_m - 1 * MM
