@@ -165,6 +165,15 @@ def note_constraints(metrics: RunMetrics, counts: Optional[Dict[str, int]]) -> N
         metrics.samples[-1].constraints = dict(counts)
 
 
+def _constraints_at(run: RunMetrics, i: int) -> Optional[Dict[str, int]]:
+    """The controller's constraint report for sample ``i`` (the final sample has no step after
+    it: the previous one's report stands for it); None when there is none."""
+    c = run.samples[i].constraints
+    if c is None and i > 0:
+        c = run.samples[i - 1].constraints
+    return c
+
+
 def away_mask(without: RunMetrics, with_av: RunMetrics, d_influence_m: float,
               settle_s: float) -> List[bool]:
     """Per instant: is the run WITH avoidance away from obstacles (the issue's meaning)?
@@ -187,9 +196,7 @@ def away_mask(without: RunMetrics, with_av: RunMetrics, d_influence_m: float,
     mask: List[bool] = []
     for i in range(n):
         a, b = without.samples[i], with_av.samples[i]
-        c = b.constraints
-        if c is None and i > 0:
-            c = with_av.samples[i - 1].constraints  # the final sample: no step after it
+        c = _constraints_at(with_av, i)
         if c is None:
             mask.append(False)
             continue
@@ -216,9 +223,7 @@ def away_mask_per_arm(without: RunMetrics, with_av: RunMetrics, d_influence_m: f
     mask: List[bool] = []
     for i in range(n):
         a, b = without.samples[i], with_av.samples[i]
-        c = b.constraints
-        if c is None and i > 0:
-            c = with_av.samples[i - 1].constraints
+        c = _constraints_at(with_av, i)
         if c is None:
             mask.append(False)
             continue
