@@ -1,4 +1,5 @@
-"""The command suite (tests/data/commands/suite.yaml): load it and score a parser on it."""
+"""The command suites: the development set (tests/data/commands/suite.yaml) and the frozen
+evaluation set (tests/data/commands/eval.yaml); load one and score a parser on it."""
 
 from pathlib import Path
 from typing import Any, Dict, List, Optional
@@ -12,6 +13,23 @@ from safe_teleop.parsing.parser import ParserConfig, parse
 def default_path() -> Path:
     """tests/data/commands/suite.yaml of the source tree this package lives in."""
     return Path(__file__).resolve().parents[6] / "tests" / "data" / "commands" / "suite.yaml"
+
+
+def eval_path() -> Path:
+    """tests/data/commands/eval.yaml: the frozen evaluation set (never-seen commands)."""
+    return default_path().with_name("eval.yaml")
+
+
+def case_objects(data: Dict[str, Any], case: Dict[str, Any]) -> List[Any]:
+    """The known objects of one case: ``objects`` names an entry of ``object_sets`` (default:
+    the file's ``objects``). BadInput for an unknown set name."""
+    name = case.get("objects")
+    if name is None:
+        return list(data.get("objects", []))
+    sets = data.get("object_sets") or {}
+    if name not in sets:
+        raise BadInput("case %r names unknown object set %r" % (case.get("text"), name))
+    return list(sets[name])
 
 
 def load(path: Optional[Path] = None) -> Dict[str, Any]:
@@ -30,11 +48,13 @@ def evaluate(data: Dict[str, Any], backend: str = "lexicon",
     """Exact-match accuracy (enable and disable compared as sets) and the failures."""
     failures: List[Dict[str, Any]] = []
     seconds: List[float] = []
+    answered_by: List[str] = []
     by_tag: Dict[str, List[int]] = {}
     for case in data["cases"]:
-        result = parse(case["text"], data.get("objects", []), case.get("active", []),
+        result = parse(case["text"], case_objects(data, case), case.get("active", []),
                        backend=backend, config=config, last=case.get("last", []))
         seconds.append(result.seconds)
+        answered_by.append(result.backend)
         good = (set(result.enable) == set(case["enable"])
                 and set(result.disable) == set(case["disable"]))
         for tag in case.get("tags", []):
@@ -46,7 +66,10 @@ def evaluate(data: Dict[str, Any], backend: str = "lexicon",
                              "expected": {"enable": case["enable"], "disable": case["disable"]},
                              "got": {"enable": result.enable, "disable": result.disable}})
     n = len(data["cases"])
-    return {"cases": n, "correct": n - len(failures),
+    backends: Dict[str, int] = {}
+    for name in answered_by:
+        backends[name] = backends.get(name, 0) + 1
+    return {"cases": n, "answered_by": backends, "correct": n - len(failures),
             "accuracy": (n - len(failures)) / n if n else 0.0,
             "by_tag": {t: {"correct": c, "cases": k} for t, (c, k) in sorted(by_tag.items())},
             "failures": failures, "seconds": seconds}
