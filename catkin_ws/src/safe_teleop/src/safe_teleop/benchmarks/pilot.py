@@ -34,6 +34,26 @@ HELP = "replay every repo scene with and without avoidance; collisions, clearanc
 SCENES_DIR = Path(__file__).resolve().parents[3] / "scenes"
 AWAY_SETTLE_SWEEP_S = (0.0, 0.5, 1.0, 2.0)  # settling windows reported besides the configured one
 
+# The evaluation set and goals, declared before the code that measures them (docs/sim.md, "The
+# pilot study's evaluation set and goals"): every seed of this range, none dropped; a seed the
+# generator cannot synthesize counts as a failed scene on every goal.
+SEED_RANGE = range(0, 32)
+CONTROL_RATE_HZ = 500.0  # the bridge's rate: every replay and reactive run steps at this
+GOALS = {
+    "no_collision_with_avoidance": "0 collisions with avoidance (self-contacts and the table "
+                                   "included) on every scene, reactive runs and careless "
+                                   "replays alike",
+    "reactive_replayed_without_collide_80pct": "the reactive operator's recorded commands "
+                                               "replayed without avoidance collide in >= 80% "
+                                               "of the scenes",
+    "task_success_90pct": "task success (every picked object within 3 cm of its place) of the "
+                          "reactive runs with avoidance in >= 90% of the scenes",
+    "tracking_ratio_reported": "per arm tracking RMSE over the instants where no obstacle is "
+                               "within d_i of that arm's reference position, with / without "
+                               "avoidance, reported per scene",
+}
+TASK_SUCCESS_M = 0.03  # a picked object within this of its place (m)
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--scenes", type=Path, default=SCENES_DIR,
