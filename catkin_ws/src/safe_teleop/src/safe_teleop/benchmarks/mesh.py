@@ -1,4 +1,12 @@
-"""``safe-teleop bench mesh``: per-object time of the paper pipeline and the fast path.
+"""``safe-teleop bench mesh``: per-object time, containment and volume of the mesher.
+
+``--set sizes`` (default): the size sweep below. ``--set eval|dev`` (single views) and
+``--set mv|mvdev`` (several views of one object): the whole-object evaluation set of
+``safe_teleop.meshing.evalset``; for every case and pipeline, side by side in one run:
+containment of the true visible surface AND of the object's whole true surface, hull volume /
+true convex hull volume, wall and CPU time (p50). Multi-view baselines mesh the merged
+world-frame points of all views with the fast path (``fast_merged``) and keep the largest
+single-view fast hull (``fast_best_view``, the obstacle a single-view mesher would hold).
 
 Clouds come from the virtual depth camera (``safe_teleop.meshing.synthetic``): one object on
 a table, single view, with sensor noise, flying pixels and a leaked band of table, at
@@ -31,6 +39,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--paper-repeats", type=int, default=3,
                         help="runs of the paper pipeline per size (it takes seconds)")
     parser.add_argument("--noise-m", type=float, default=0.003, help="depth noise sigma (m)")
+    parser.add_argument("--set", dest="case_set", default="sizes",
+                        choices=("sizes", "eval", "dev", "mv", "mvdev"),
+                        help="sizes: the size sweep of --shape; eval/dev: single-view "
+                             "whole-object cases; mv/mvdev: multi-view cases")
+    parser.add_argument("--points", type=int, default=100000,
+                        help="object points per view for --set eval/dev/mv/mvdev (default 100000)")
+    parser.add_argument("--pipelines", default="",
+                        help="comma-separated pipelines to run for the case sets (default: all)")
+    parser.add_argument("--cases", default="",
+                        help="only cases whose name contains this text (e.g. sphere/side)")
 
 
 def _measure(cloud, pipeline: str, repeats: int) -> Dict[str, Any]:
@@ -58,6 +76,9 @@ def _measure(cloud, pipeline: str, repeats: int) -> Dict[str, Any]:
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
     from safe_teleop.meshing import synthetic
+
+    if args.case_set != "sizes":
+        return run_cases(args)
 
     try:
         sizes = [int(s) for s in args.sizes.split(",") if s.strip()]
@@ -92,3 +113,153 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
                                                  >= r["paper"]["containment"])
     return {"shape": args.shape, "noise_m": args.noise_m, "sizes": rows, "goal": goal,
             "machine": {"cpus": os.cpu_count(), "loadavg_1min": os.getloadavg()[0]}}
+
+
+# --- the whole-object evaluation set (issue 16) ------------------------------------------
+
+SINGLE_PIPELINES = ("fast", "paper")
+MULTI_PIPELINES = ("fast_merged", "fast_best_view")
+
+
+def _timed(fn, repeats: int):
+    times_ms: List[float] = []
+    cpu_ms: List[float] = []
+    result = None
+    for _ in range(max(1, repeats)):
+        t0 = time.perf_counter()
+        c0 = time.process_time()
+        result = fn()
+        times_ms.append((time.perf_counter() - t0) * 1e3)
+        cpu_ms.append((time.process_time() - c0) * 1e3)
+    return result, times_ms, cpu_ms
+
+
+def _score(result, visible, whole, true_volume: float, times_ms, cpu_ms) -> Dict[str, Any]:
+    from safe_teleop.meshing import hull
+
+    return {"visible_containment": round(float(hull.contains(result.vertices_world,
+                                                             visible).mean()), 5),
+            "whole_containment": round(float(hull.contains(result.vertices_world,
+                                                           whole).mean()), 5),
+            "volume_ratio": round(float(result.volume_m3 / true_volume), 3),
+            "p50_ms": round(float(percentiles(times_ms)["p50_ms"]), 2),
+            "cpu_p50_ms": round(float(percentiles(cpu_ms)["p50_ms"]), 2),
+            "fallback": bool(result.fallback), "triangles": int(len(result.triangles))}
+
+
+def _single_runners(cloud) -> Dict[str, Any]:
+    from safe_teleop.meshing import mesh_object
+
+    return {"fast": lambda: mesh_object(cloud.points_camera, cloud.T_world_camera,
+                                        pipeline="fast"),
+            "paper": lambda: mesh_object(cloud.points_camera, cloud.T_world_camera,
+                                         pipeline="paper")}
+
+
+def _multi_runners(clouds) -> Dict[str, Any]:
+    import numpy as np
+
+    from safe_teleop.meshing import mesh_object
+
+    def merged():
+        pts = np.vstack([c.points_camera @ c.T_world_camera[:3, :3].T + c.T_world_camera[:3, 3]
+                         for c in clouds])
+        return mesh_object(pts, np.eye(4), pipeline="fast")
+
+    def best_view():
+        results = [mesh_object(c.points_camera, c.T_world_camera, pipeline="fast")
+                   for c in clouds]
+        return max(results, key=lambda r: r.volume_m3)
+
+    return {"fast_merged": merged, "fast_best_view": best_view}
+
+
+def run_cases(args: argparse.Namespace) -> Dict[str, Any]:
+    """Every case of the chosen set, every pipeline side by side; summaries per shape and
+    angle; the goals of issue 16 checked on the pipelines that claim them."""
+    import numpy as np
+
+    from safe_teleop.meshing import evalset
+
+    lists = {"eval": evalset.eval_cases, "dev": evalset.dev_cases,
+             "mv": evalset.multiview_cases, "mvdev": evalset.dev_multiview_cases}
+    cases = [c for c in lists[args.case_set]() if args.cases in c.name]
+    if not cases:
+        raise BadInput("no case of --set %s matches --cases %r" % (args.case_set, args.cases))
+    if args.points < 100 or args.repeats < 1:
+        raise BadInput("--points must be >= 100 and --repeats >= 1")
+    multi = args.case_set in ("mv", "mvdev")
+    rows: Dict[str, Any] = {}
+    for case in cases:
+        rc = evalset.render_case(case, n_points=args.points)
+        runners = _multi_runners(rc.clouds) if multi else _single_runners(rc.clouds[0])
+        wanted = [p for p in args.pipelines.split(",") if p] or list(runners)
+        unknown = [p for p in wanted if p not in runners]
+        if unknown:
+            raise BadInput("unknown pipeline(s) %s; have %s" % (", ".join(unknown),
+                                                                ", ".join(runners)))
+        visible = np.vstack([c.true_points_world for c in rc.clouds])
+        row: Dict[str, Any] = {"shape": case.shape, "angle": case.angle,
+                               "views": len(rc.clouds),
+                               "points": [int(len(c.points_camera)) for c in rc.clouds]}
+        for name in wanted:
+            reps = args.paper_repeats if name == "paper" else args.repeats
+            if reps < 1:
+                continue
+            try:
+                result, t_ms, c_ms = _timed(runners[name], reps)
+                row[name] = _score(result, visible, rc.whole_surface_world,
+                                   rc.true_hull_volume_m3, t_ms, c_ms)
+            except BadInput as exc:  # a case that cannot run counts as failed
+                row[name] = {"error": str(exc), "visible_containment": 0.0,
+                             "whole_containment": 0.0, "volume_ratio": float("inf")}
+        rows[case.name] = row
+    return {"set": args.case_set, "points_per_view": args.points, "cases": rows,
+            "summary": summarize(rows), "goal": goals(rows, multi),
+            "machine": {"cpus": os.cpu_count(), "loadavg_1min": os.getloadavg()[0]}}
+
+
+def summarize(rows: Dict[str, Any]) -> Dict[str, Any]:
+    """Per pipeline and shape (and shape/angle): min visible and whole containment, max
+    volume ratio, max p50 time."""
+    out: Dict[str, Any] = {}
+    for row in rows.values():
+        for name, res in row.items():
+            if not isinstance(res, dict):
+                continue
+            for key in (row["shape"], "%s/%s" % (row["shape"], row["angle"]), "all"):
+                s = out.setdefault(name, {}).setdefault(key, {
+                    "cases": 0, "min_visible_containment": 1.0, "min_whole_containment": 1.0,
+                    "max_volume_ratio": 0.0, "max_p50_ms": 0.0})
+                s["cases"] += 1
+                s["min_visible_containment"] = min(s["min_visible_containment"],
+                                                   res["visible_containment"])
+                s["min_whole_containment"] = min(s["min_whole_containment"],
+                                                 res["whole_containment"])
+                s["max_volume_ratio"] = max(s["max_volume_ratio"], res["volume_ratio"])
+                s["max_p50_ms"] = max(s["max_p50_ms"], res.get("p50_ms", float("inf")))
+    return out
+
+
+def goals(rows: Dict[str, Any], multi: bool) -> Dict[str, Any]:
+    """Issue 16's goals, per pipeline: single view: whole containment >= 0.95 at volume
+    ratio <= 3 for every case, p50 <= 40 ms per 100k-point object (the time goal is read on
+    the cases' own point counts); several views: >= 0.99 at <= 2."""
+    need_c, need_v = (0.99, 2.0) if multi else (0.95, 3.0)
+    out: Dict[str, Any] = {"whole_containment_min": need_c, "volume_ratio_max": need_v}
+    names = sorted({n for r in rows.values() for n, v in r.items() if isinstance(v, dict)})
+    for name in names:
+        res = [r[name] for r in rows.values() if name in r]
+        fails = [case for case, r in rows.items() if name in r and not (
+            r[name]["whole_containment"] >= need_c and r[name]["volume_ratio"] <= need_v)]
+        g = {"cases": len(res), "cases_met": len(res) - len(fails),
+             "all_met": not fails, "failed_cases": fails}
+        # time: p50 <= 40 ms for an object of up to 100k points (scaled up for larger ones)
+        slow = [c for c, rr in rows.items() if name in rr and "p50_ms" in rr[name]
+                and rr[name]["p50_ms"] > 40.0 * max(1.0, sum(rr["points"]) / 100000.0)]
+        g["max_p50_ms"] = max((rr[name].get("p50_ms", float("inf")) for rr in rows.values()
+                               if name in rr), default=None)
+        g["time_met_40ms_per_100k"] = not slow
+        g["slow_cases"] = slow
+        out[name] = g
+    return out
