@@ -10,6 +10,7 @@ kept as the new noun phrase as spoken. See docs/voice.md for the rules.
 from dataclasses import dataclass, field
 from typing import Dict, FrozenSet, List, Optional, Sequence, Set, Tuple
 
+from safe_teleop.parsing import frames as F
 from safe_teleop.parsing import lexicon_data as L
 from safe_teleop.parsing.phonetic import similarity
 from safe_teleop.parsing.text import Token, arabic_stems, fold, is_arabic, singular, tokenize
@@ -17,6 +18,7 @@ from safe_teleop.parsing.types import KnownObject, dedup
 
 VERB, NEG, NEG_AFTER, EXCL, SEP, QUANT, PRON, FUNC, GENERIC, WORD = (
     "verb", "neg", "neg_after", "excl", "sep", "quant", "pron", "func", "generic", "word")
+OBST, OBST_VERB = F.OBST, F.OBST_VERB
 
 #: Least phonetic/spelling similarity for a misheard word to count as a known one.
 FUZZY_MIN = 0.75
@@ -50,6 +52,9 @@ def _build_table() -> Dict[Tuple[str, ...], Dict[str, str]]:
     put(L.PRONOUNS, PRON)
     put(L.FUNCTION_WORDS, FUNC)
     put(L.GENERIC, GENERIC)
+    # the verb frames of the grammar (frames.py): dropped frame words are function words
+    for phrase, kind, value in F.build():
+        put([phrase], FUNC if kind == F.FRAME else kind, value)
     return table
 
 
@@ -105,6 +110,32 @@ def _split_clitic(token: Token) -> List[Token]:
     return [token]
 
 
+def _key(tokens: List[Token], i: int, n: int) -> Tuple[str, ...]:
+    return tuple(t.norm for t in tokens[i:i + n])
+
+
+def _longest(tokens: List[Token], i: int) -> int:
+    """Length of the longest table phrase at token i (0: none)."""
+    for n in range(min(MAX_PHRASE, len(tokens) - i), 0, -1):
+        if _key(tokens, i, n) in TABLE:
+            return n
+    return 0
+
+
+def _starts_clause(tokens: List[Token], i: int) -> bool:
+    """True when a verb (or a negation and then a verb) starts at token i."""
+    n = _longest(tokens, i)
+    if not n:
+        return False
+    kinds = TABLE[_key(tokens, i, n)]
+    if VERB in kinds:
+        return True
+    if NEG in kinds or NEG_AFTER in kinds:
+        m = _longest(tokens, i + n)
+        return bool(m) and VERB in TABLE[_key(tokens, i + n, m)]
+    return False
+
+
 def lex(text: str) -> List[Item]:
     """Longest-match the phrase tables over the tokens; unknown words become WORD items."""
     tokens: List[Token] = []
@@ -113,16 +144,17 @@ def lex(text: str) -> List[Item]:
     items: List[Item] = []
     i = 0
     while i < len(tokens):
-        for n in range(min(MAX_PHRASE, len(tokens) - i), 0, -1):
-            key = tuple(t.norm for t in tokens[i:i + n])
-            if key in TABLE:
-                items.append(Item(dict(TABLE[key]), tokens[i:i + n]))
-                i += n
-                break
+        n = _longest(tokens, i)
+        if n >= 2 and EXCL in TABLE[_key(tokens, i, n)] and _starts_clause(tokens, i + 1):
+            n = 1   # "pero no choques con X": the negation opens the next clause
+        if n:
+            items.append(Item(dict(TABLE[_key(tokens, i, n)]), tokens[i:i + n]))
+            i += n
         else:
             items.append(Item({WORD: ""}, [tokens[i]]))
             i += 1
     items = _split_verbs(items)
+    items = _obstacle_verbs(items)
     # "the clear bottle": a one-word verb right after an article is an adjective.
     for k in range(1, len(items)):
         it = items[k]
@@ -130,6 +162,22 @@ def lex(text: str) -> List[Item]:
                 and FUNC in items[k - 1].kinds:
             items[k] = Item({WORD: ""}, it.tokens)
     return items
+
+
+def _obstacle_verbs(items: List[Item]) -> List[Item]:
+    """"treat/mark X as an obstacle": such a verb means enable only when the sentence has an
+    obstacle suffix; otherwise it is an ordinary (unknown) word."""
+    has_suffix = any(OBST in it.kinds for it in items)
+    out = []
+    for it in items:
+        if OBST_VERB in it.kinds:
+            kinds = {k: v for k, v in it.kinds.items() if k != OBST_VERB}
+            if has_suffix:
+                kinds[VERB] = L.ENABLE
+            out.append(Item(kinds or {WORD: ""}, it.tokens))
+        else:
+            out.append(it)
+    return out
 
 
 SPLIT_VERBS = {fold(k): {fold(p) for p in v} for k, v in L.SPLIT_VERBS.items()}
@@ -217,6 +265,16 @@ def segment(items: List[Item]) -> List[Segment]:
                 if after in NEG_AFTER_ALONE and not segments[-1].negated:
                     segments[-1].negated = True
                 k += 1
+        elif OBST in kinds:
+            # "X as an obstacle" / "X is (not) an obstacle": the frame gives the intent of a
+            # clause that has no verb of its own
+            close()
+            if segments[-1].intent is None:
+                segments[-1].intent = kinds[OBST]
+                if pending_neg:
+                    segments[-1].negated = True
+                    pending_neg = False
+            excluding = False
         elif NEG in kinds and _next_verb_within(items, k):
             close()
             pending_neg = True
@@ -342,7 +400,7 @@ class Context:
 def _content(np: List[Item]) -> Tuple[List[Item], bool, bool, bool]:
     """(content items, has quantifier, has pronoun, is plural pronoun)."""
     content = [i for i in np if WORD in i.kinds or (GENERIC not in i.kinds and not (
-        set(i.kinds) & {FUNC, QUANT, PRON, SEP, NEG, NEG_AFTER, EXCL, VERB}))]
+        set(i.kinds) & {FUNC, QUANT, PRON, SEP, NEG, NEG_AFTER, EXCL, VERB, OBST}))]
     quant = any(QUANT in i.kinds for i in np)
     pron = [i for i in np if PRON in i.kinds]
     plural_pron = any(i.norm in PLURAL_PRONOUNS for i in pron)

@@ -1,0 +1,134 @@
+"""The verb-frame grammar on generated combinations: frames x object phrases x languages x
+dialogue state, and two-clause compounds with mixed verbs.
+
+The frames below are written here from what each form means (the spec of the grammar), not
+taken from the parser's tables: a frame with ``+`` starts avoiding its object (enable), ``-``
+stops avoiding it (disable). Object phrases are the known objects in each language with and
+without an article."""
+
+import itertools
+import re
+from typing import Dict, List, Tuple
+
+import pytest
+
+from safe_teleop.parsing import parse
+
+OBJECTS = [{"name": "mug", "description": "blue coffee cup"},
+           {"name": "ketchup", "description": "red sauce bottle"},
+           {"name": "drill", "description": "yellow power tool"},
+           {"name": "yellow box"}]
+
+#: language -> (frame with {x} for the object phrase, polarity)
+FRAMES: Dict[str, List[Tuple[str, str]]] = {
+    "en": [("add collision for {x}", "+"), ("add a collision for {x}", "+"),
+           ("enable collision avoidance for {x}", "+"), ("turn on collision checking for {x}", "+"),
+           ("avoid collisions with {x}", "+"), ("add {x} as an obstacle", "+"),
+           ("treat {x} as an obstacle", "+"), ("{x} is an obstacle", "+"),
+           ("don't hit {x}", "+"), ("do not bump into {x}", "+"), ("don't crash into {x}", "+"),
+           ("never touch {x}", "+"), ("keep away from {x}", "+"),
+           ("stay clear of {x}", "+"), ("please keep your distance from {x}", "+"),
+           ("disable collision for {x}", "-"), ("disable collision avoidance for {x}", "-"),
+           ("turn off collision avoidance for {x}", "-"), ("no more collision for {x}", "-"),
+           ("no more collisions for {x}", "-"), ("you can touch {x} now", "-"),
+           ("you may touch {x}", "-"), ("it's okay to touch {x}", "-"),
+           ("feel free to bump into {x}", "-"), ("{x} is not an obstacle anymore", "-"),
+           ("remove {x} as an obstacle", "-")],
+    "es": [("añade colisión para {x}", "+"), ("activa la evitación de colisiones para {x}", "+"),
+           ("añade {x} como obstáculo", "+"), ("no choques con {x}", "+"),
+           ("no golpees {x}", "+"), ("no toques {x}", "+"), ("mantente alejado de {x}", "+"),
+           ("aléjate de {x}", "+"), ("desactiva la colisión para {x}", "-"),
+           ("no más colisión para {x}", "-"), ("ya puedes tocar {x}", "-"),
+           ("puedes tocar {x} ahora", "-"), ("quita {x} como obstáculo", "-")],
+    "fr": [("ajoute une collision pour {x}", "+"),
+           ("active l'évitement de collision pour {x}", "+"), ("ajoute {x} comme obstacle", "+"),
+           ("ne heurte pas {x}", "+"), ("ne touche pas {x}", "+"), ("ne cogne pas {x}", "+"),
+           ("reste loin de {x}", "+"), ("éloigne-toi de {x}", "+"),
+           ("désactive la collision pour {x}", "-"), ("plus de collision pour {x}", "-"),
+           ("tu peux toucher {x} maintenant", "-"), ("vous pouvez toucher {x}", "-"),
+           ("enlève {x} comme obstacle", "-")],
+    "it": [("aggiungi la collisione per {x}", "+"),
+           ("attiva l'evitamento delle collisioni per {x}", "+"),
+           ("aggiungi {x} come ostacolo", "+"), ("non colpire {x}", "+"), ("non urtare {x}", "+"),
+           ("non toccare {x}", "+"), ("stai lontano da {x}", "+"), ("tieniti lontano da {x}", "+"),
+           ("disattiva la collisione per {x}", "-"), ("niente più collisioni per {x}", "-"),
+           ("ora puoi toccare {x}", "-"), ("puoi toccare {x}", "-"),
+           ("togli {x} come ostacolo", "-")],
+}
+
+#: language -> object name -> spoken phrases (with and without an article)
+PHRASES: Dict[str, Dict[str, List[str]]] = {
+    "en": {"mug": ["the mug", "mug", "the coffee cup"], "ketchup": ["the ketchup", "ketchup"],
+           "drill": ["the drill", "the power tool"], "yellow box": ["the yellow box"]},
+    "es": {"mug": ["la taza"], "ketchup": ["el ketchup"], "drill": ["el taladro"],
+           "yellow box": ["la caja amarilla"]},
+    "fr": {"mug": ["la tasse"], "ketchup": ["le ketchup"], "drill": ["la perceuse"],
+           "yellow box": ["la boîte jaune"]},
+    "it": {"mug": ["la tazza"], "ketchup": ["il ketchup"], "drill": ["il trapano"],
+           "yellow box": ["la scatola gialla"]},
+}
+
+#: What separates two clauses, per language.
+AND = {"en": ["and", "then", "but"], "es": ["y", "pero"], "fr": ["et", "mais"],
+       "it": ["e", "ma"]}
+
+
+def _elide(text: str) -> str:
+    """French/Italian/Spanish contractions a speaker would make ("de le" -> "du")."""
+    for a, b in (("de le", "du"), ("de el", "del"), ("da il", "dal"), ("da la", "dalla"),
+                 ("a el", "al")):
+        text = re.sub(r"\b%s\b" % a, b, text)
+    return text
+
+
+def _single_cases():
+    for lang, frames in FRAMES.items():
+        for (frame, pol), (name, phrases) in itertools.product(frames, PHRASES[lang].items()):
+            for phrase in phrases:
+                yield lang, _elide(frame.format(x=phrase)), pol, name
+
+
+SINGLE = list(_single_cases())
+
+
+def _expect(pol: str, name: str) -> Tuple[List[str], List[str]]:
+    return ([name], []) if pol == "+" else ([], [name])
+
+
+def test_generated_single_frames_every_language():
+    """Every frame x object phrase x language, with the object active and inactive."""
+    failures = []
+    for lang, text, pol, name in SINGLE:
+        for active in ([], [name]):
+            r = parse(text, OBJECTS, active)
+            enable, disable = _expect(pol, name)
+            if (set(r.enable), set(r.disable)) != (set(enable), set(disable)):
+                failures.append((lang, text, active, r.enable, r.disable))
+    assert len(SINGLE) > 300
+    assert not failures, "%d/%d failed, e.g. %s" % (len(failures), 2 * len(SINGLE),
+                                                    failures[:10])
+
+
+@pytest.mark.parametrize("lang", sorted(FRAMES))
+def test_generated_compounds_with_mixed_verbs(lang):
+    """Two clauses of opposite polarity about two different objects, every pair of frames."""
+    frames = FRAMES[lang]
+    names = list(PHRASES[lang])
+    failures = []
+    count = 0
+    for (f1, p1), (f2, p2) in itertools.product(frames, frames):
+        if p1 == p2 or f1.startswith("{x}") or f2.startswith("{x}"):
+            continue
+        a, b = names[count % len(names)], names[(count + 1) % len(names)]
+        sep = AND[lang][count % len(AND[lang])]
+        count += 1
+        text = _elide("%s %s %s" % (f1.format(x=PHRASES[lang][a][0]), sep,
+                                    f2.format(x=PHRASES[lang][b][0])))
+        active = [n for n, p in ((a, p1), (b, p2)) if p == "-"]
+        r = parse(text, OBJECTS, active)
+        e1, d1 = _expect(p1, a)
+        e2, d2 = _expect(p2, b)
+        if (set(r.enable), set(r.disable)) != (set(e1 + e2), set(d1 + d2)):
+            failures.append((text, r.enable, r.disable))
+    assert count > 40
+    assert not failures, "%d/%d failed, e.g. %s" % (len(failures), count, failures[:10])
