@@ -8,7 +8,7 @@ kept as the new noun phrase as spoken. See docs/voice.md for the rules.
 """
 
 from dataclasses import dataclass, field
-from typing import Dict, FrozenSet, List, Optional, Sequence, Set, Tuple
+from typing import Any, Callable, Dict, FrozenSet, List, Optional, Sequence, Set, Tuple
 
 from safe_teleop.parsing import frames as F
 from safe_teleop.parsing import lexicon_data as L
@@ -388,6 +388,11 @@ class Context:
     active: List[str]
     last: List[str]
     profiles: List[Profile] = field(default_factory=list)
+    #: Optional semantic resolver: (phrase, objects) -> a Match (semantic.py) whose ``name``
+    #: is None when nothing is similar enough; asked only for phrases the lexicon cannot
+    #: resolve. Its matches are logged in ``semantic_log``.
+    semantic: Optional[Callable[[str, List[KnownObject]], Any]] = None
+    semantic_log: List[Any] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         self.profiles = [profile(o) for o in self.objects]
@@ -448,7 +453,13 @@ def resolve(np: List[Item], intent: str, ctx: Context) -> List[str]:
     if not candidates:
         start = np.index(content[0])
         end = np.index(content[-1])
-        return [" ".join(i.spoken for i in np[start:end + 1])]
+        phrase = " ".join(i.spoken for i in np[start:end + 1])
+        if ctx.semantic is not None and ctx.objects:
+            match = ctx.semantic(phrase, ctx.objects)
+            ctx.semantic_log.append(match)
+            if match.name is not None:
+                return [match.name]
+        return [phrase]
     return _choose(candidates, plural, intent, ctx)
 
 
@@ -545,20 +556,24 @@ class LexiconAnswer:
     enable: List[str]
     disable: List[str]
     referents: List[str]
+    semantic: List[Any] = field(default_factory=list)
 
 
 def parse_lexicon(text: str, objects: Sequence[KnownObject], active: Sequence[str],
-                  last: Sequence[str] = ()) -> LexiconAnswer:
+                  last: Sequence[str] = (),
+                  semantic: Optional[Callable[[str, List[KnownObject]], Any]] = None
+                  ) -> LexiconAnswer:
     """Parse one transcript. ``active``: names currently avoided, oldest first; ``last``: the
-    names the previous command referred to ("it"). Returns enable/disable and the names this
-    command referred to (the next command's "it")."""
+    names the previous command referred to ("it"); ``semantic``: see Context. Returns
+    enable/disable, the names this command referred to (the next command's "it") and the
+    semantic resolver's matches."""
     known = list(objects)
     names = {o.name for o in known}
     for name in active:
         if name not in names:
             known.append(KnownObject(name))
             names.add(name)
-    ctx = Context(known, list(active), list(last))
+    ctx = Context(known, list(active), list(last), semantic=semantic)
     state: Dict[str, str] = {}  # name -> "enable" | "disable", the last word wins
     order: List[str] = []
     referents: List[str] = []
@@ -595,7 +610,7 @@ def parse_lexicon(text: str, objects: Sequence[KnownObject], active: Sequence[st
     order = dedup(order)
     enable = [n for n in order if state[n] == L.ENABLE]
     disable = [n for n in order if state[n] == L.DISABLE]
-    return LexiconAnswer(enable, disable, referents)
+    return LexiconAnswer(enable, disable, referents, list(ctx.semantic_log))
 
 
 def vocabulary_words(objects: Sequence[KnownObject]) -> FrozenSet[str]:

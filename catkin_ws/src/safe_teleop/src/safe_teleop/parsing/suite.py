@@ -43,6 +43,12 @@ def load(path: Optional[Path] = None) -> Dict[str, Any]:
     return data
 
 
+def correct(case: Dict[str, Any], result: Any) -> bool:
+    """Exact match of a parse result with a case: enable and disable compared as sets."""
+    return (set(result.enable) == set(case["enable"])
+            and set(result.disable) == set(case["disable"]))
+
+
 def evaluate(data: Dict[str, Any], backend: str = "lexicon",
              config: Optional[ParserConfig] = None) -> Dict[str, Any]:
     """Exact-match accuracy (enable and disable compared as sets) and the failures."""
@@ -55,8 +61,7 @@ def evaluate(data: Dict[str, Any], backend: str = "lexicon",
                        backend=backend, config=config, last=case.get("last", []))
         seconds.append(result.seconds)
         answered_by.append(result.backend)
-        good = (set(result.enable) == set(case["enable"])
-                and set(result.disable) == set(case["disable"]))
+        good = correct(case, result)
         for tag in case.get("tags", []):
             by_tag.setdefault(tag, [0, 0])
             by_tag[tag][0] += int(good)

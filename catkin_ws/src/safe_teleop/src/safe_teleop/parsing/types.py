@@ -78,6 +78,9 @@ class ParseResult:
     requested: str = ""
     error: Optional[str] = None
     extra: Dict[str, Any] = field(default_factory=dict)
+    #: how the lexicon resolved object phrases: "lexicon" or "semantic" (embeddings); "" when
+    #: an LLM answered
+    resolver: str = ""
 
     def as_dict(self) -> Dict[str, Any]:
         out = {"enable": list(self.enable), "disable": list(self.disable),
@@ -85,6 +88,10 @@ class ParseResult:
                "requested": self.requested or self.backend}  # type: Dict[str, Any]
         if self.error:
             out["error"] = self.error
+        if self.resolver:
+            out["resolver"] = self.resolver
+        if self.extra.get("semantic"):
+            out["semantic"] = list(self.extra["semantic"])
         return out
 
     def command_json(self) -> str:
