@@ -105,6 +105,7 @@ PYBIND11_MODULE(safe_teleop_core, m) {
       .def_readwrite("max_position_error_m", &ControllerParams::max_position_error_m)
       .def_readwrite("max_orientation_error_rad", &ControllerParams::max_orientation_error_rad)
       .def_readwrite("damping_level1", &ControllerParams::damping_level1)
+      .def_readwrite("hold_weight_scale", &ControllerParams::hold_weight_scale)
       .def_readwrite("posture_gain", &ControllerParams::posture_gain)
       .def_readwrite("posture_weight", &ControllerParams::posture_weight)
       .def_readwrite("posture_weight_base", &ControllerParams::posture_weight_base)
@@ -193,6 +194,15 @@ PYBIND11_MODULE(safe_teleop_core, m) {
            py::arg("arm"), py::arg("T_world_ee"),
            py::arg("twist") = Eigen::Matrix<double, 6, 1>::Zero(), py::arg("engaged") = true,
            "arm 'left'|'right'; T_world_ee 4x4 (m); twist [v (m/s), w (rad/s)] world frame.")
+      .def("hold", &Controller::holdArm, py::arg("arm"),
+           "Hold an arm: an engaged arm holds its measured pose from the next step; a held arm "
+           "keeps its hold (what the node does on a bad, jumped, stale or unresolvable reference).")
+      .def("arm_engaged", &Controller::armEngaged, py::arg("arm"))
+      .def("held_pose",
+           [](const Controller& c, const std::string& arm) {
+             return Eigen::Matrix4d(c.heldPose(arm).matrix());
+           },
+           py::arg("arm"), "The arm's current target T_world_ee (4x4): its hold when disengaged.")
       .def("clear_references", &Controller::clearReferences)
       .def("set_obstacle",
            [](Controller& c, const std::string& id, const RowMatrixXd& V, const RowMatrixXi& F) {

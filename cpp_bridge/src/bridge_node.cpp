@@ -82,6 +82,7 @@ st::ControllerParams loadParams(ros::NodeHandle& pnh) {
   c.param("max_position_error_m", p.max_position_error_m, p.max_position_error_m);
   c.param("max_orientation_error_rad", p.max_orientation_error_rad, p.max_orientation_error_rad);
   c.param("damping_level1", p.damping_level1, p.damping_level1);
+  c.param("hold_weight_scale", p.hold_weight_scale, p.hold_weight_scale);
   c.param("posture_gain", p.posture_gain, p.posture_gain);
   c.param("posture_weight", p.posture_weight, p.posture_weight);
   c.param("posture_weight_base", p.posture_weight_base, p.posture_weight_base);
@@ -488,9 +489,8 @@ class BridgeNode {
   }
 
   void holdArm(int arm) {
-    st::ArmReference hold;  // engaged = false: the controller latches the current pose
-    hold.engaged = false;
-    controller_->setReference(arm == 0 ? "left" : "right", hold);
+    // An engaged arm holds its measured pose from the next step; a held arm keeps its hold.
+    controller_->holdArm(arm == 0 ? "left" : "right");
     last_engaged_[arm] = false;
   }
 

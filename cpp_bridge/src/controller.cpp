@@ -116,6 +116,8 @@ void ControllerParams::validate() const {
   require(max_orientation_error_rad > 0 && std::isfinite(max_orientation_error_rad),
           "max_orientation_error_rad must be > 0");
   require(damping_level1 > 0 && std::isfinite(damping_level1), "damping_level1 must be > 0");
+  require(hold_weight_scale > 0 && std::isfinite(hold_weight_scale),
+          "hold_weight_scale must be > 0");
   require(damping_level2 > 0 && std::isfinite(damping_level2), "damping_level2 must be > 0");
   require(finite_nonneg(posture_gain), "posture_gain must be >= 0");
   require(finite_nonneg(posture_weight) && finite_nonneg(posture_weight_base),
@@ -248,9 +250,35 @@ void Controller::setReference(const std::string& arm, const ArmReference& refere
       std::abs(R.determinant() - 1.0) > 1e-6) {
     throw std::invalid_argument("reference for the " + arm + " arm is not a rigid transform");
   }
-  ref_[k] = reference;
-  ref_[k].valid = true;
-  if (reference.engaged) latched_[k] = false;
+  if (reference.engaged) {
+    ref_[k] = reference;
+    ref_[k].valid = true;
+    latched_[k] = false;
+    return;
+  }
+  // Disengaged: the pose of the message is never a target. An arm that was engaged is released
+  // here and holds the pose it has at the next step; an arm already held keeps its hold.
+  holdArm(arm);
+}
+
+void Controller::holdArm(const std::string& arm) {
+  const int k = armIndex(arm);
+  if (ref_[k].valid && ref_[k].engaged) {
+    ref_[k].engaged = false;
+    latched_[k] = false;  // latchHeldArms() takes the measured pose at the next step
+  } else if (!ref_[k].valid) {
+    ref_[k].engaged = false;  // never referenced: latched at the next step
+  }
+}
+
+bool Controller::armEngaged(const std::string& arm) const {
+  const int k = armIndex(arm);
+  return ref_[k].valid && ref_[k].engaged;
+}
+
+Eigen::Isometry3d Controller::heldPose(const std::string& arm) const {
+  const int k = armIndex(arm);
+  return ref_[k].T_world_ee;
 }
 
 void Controller::clearReferences() {
@@ -373,7 +401,8 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
                      params_.gain_orientation *
                          saturate(orientationError(r.T_world_ee.linear(), T.linear()),
                                   params_.max_orientation_error_rad);
-    const double sw = std::sqrt(k == 0 ? params_.weight_left : params_.weight_right);
+    const double held = (r.valid && r.engaged) ? 1.0 : params_.hold_weight_scale;
+    const double sw = std::sqrt(held * (k == 0 ? params_.weight_left : params_.weight_right));
     for (int row = 0; row < 6; ++row) {
       const double w = sw * (row < 3 ? 1.0 : sw_or);
       for (int j = 0; j < na; ++j) A(6 * k + row, j) = w * J(row, active_[j]);

@@ -43,6 +43,9 @@ struct ControllerParams {
   double max_position_error_m = 0.10;  // feedback error is saturated to this norm (m)
   double max_orientation_error_rad = 0.5;  // (rad)
   double damping_level1 = 1e-3;        // lambda_1 (-)
+  // A held (disengaged) arm's task weight is its weight times this factor, so an engaged arm
+  // that moves the torso does not drag the held hand along (-).
+  double hold_weight_scale = 10.0;
   // Level 2.
   double posture_gain = 1.0;           // (1/s)
   double posture_weight = 1.0;         // weight of the postural rows of the arms/torso/head (-)
@@ -151,8 +154,20 @@ class Controller {
   // Dofs that move ("active"): base when use_base, head when use_head, all controlled joints.
   std::vector<bool> activeMask() const;
 
-  // arm: "left" or "right". Throws std::invalid_argument on a bad arm or non-finite input.
+  // Hold semantics (docs/controller.md, "Hold"):
+  //  * an engaged reference is the arm's target (pose + feedforward twist);
+  //  * a disengaged reference releases an engaged arm: from the next step it holds the pose it
+  //    has then (measured), with zero twist; for an arm already held it changes nothing (its
+  //    pose is never a target);
+  //  * holdArm() orders the same for a bad, jumped, stale or unresolvable reference: an engaged
+  //    arm holds its current measured pose, a held arm keeps its hold.
+  // arm: "left" or "right". Throws std::invalid_argument on a bad arm or non-finite input
+  // (the stored reference is unchanged then).
   void setReference(const std::string& arm, const ArmReference& reference);
+  void holdArm(const std::string& arm);
+  bool armEngaged(const std::string& arm) const;
+  // The held target (world) of a disengaged arm once latched; the target of an engaged arm.
+  Eigen::Isometry3d heldPose(const std::string& arm) const;
   void clearReferences();
   void setObstacle(const std::string& id, const std::vector<Eigen::Vector3d>& vertices_world,
                    const std::vector<Eigen::Vector3i>& triangles);

@@ -14,6 +14,7 @@ controller:
   max_position_error_m: 0.10     # the fed-back position error is saturated to this (m)
   max_orientation_error_rad: 0.5 # the fed-back orientation error is saturated to this (rad)
   damping_level1: 0.001          # level-1 damping lambda_1 on ||qdot||^2 (-)
+  hold_weight_scale: 10.0        # a held (disengaged) arm's task weight = its weight x this (-)
   posture_gain: 1.0              # postural task gain toward q_nominal (1/s)
   posture_weight: 1.0            # weight of the postural rows of torso/arms/head (-)
   posture_weight_base: 0.0       # weight of the postural rows of the base (-)

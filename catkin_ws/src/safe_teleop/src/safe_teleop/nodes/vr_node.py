@@ -24,7 +24,7 @@ from safe_teleop.errors import BadInput
 from safe_teleop.vr.backends import make_backend
 from safe_teleop.vr.backends.openvr_backend import VrRuntimeUnavailable
 from safe_teleop.vr.buttons import load_mapping
-from safe_teleop.vr.core import Pose, StepOutput, VrCore
+from safe_teleop.vr.core import Pose, StepOutput, VrCore, outgoing_reference
 from safe_teleop.vr.data import Reference
 from safe_teleop.vr.params import ARMS, VrParams
 from safe_teleop.vr.workspace import load_box
@@ -135,7 +135,9 @@ class VrNode:
             self.handle(out, arm)
         stamp = rospy.Time.now()
         for arm, ref in self.core.references().items():
-            self.ref_pub[arm].publish(reference_msg(ref, self.params.world_frame, stamp))
+            # released clutch: the current end-effector pose, never the last engaged one
+            out = outgoing_reference(ref, self.tools.get(arm))
+            self.ref_pub[arm].publish(reference_msg(out, self.params.world_frame, stamp))
 
     def spin(self) -> None:
         if self.params.wait_for_tf_s > 0 and not self.tools.wait(self.params.wait_for_tf_s):

@@ -49,6 +49,23 @@ def _check_pose(pose: Optional[Pose], what: str) -> Optional[Pose]:
     return p, rotations.normalize(pose[1])
 
 
+def outgoing_reference(ref: Reference, ee_pose: Optional[Pose]) -> Reference:
+    """The reference to publish for ``ref``: while the clutch is released, never the held pose.
+
+    An engaged reference goes out as it is. A disengaged one goes out with the end effector's
+    current pose (world, when known) and a zero twist, so it never points back to where the
+    arm was last engaged; the bridge holds a released arm where it was released whatever pose
+    a disengaged message carries (docs/controller.md, "Hold"), and this keeps every message on
+    the wire consistent with that. Without an end-effector pose the held pose is sent (it is
+    flagged disengaged).
+    """
+    if ref.engaged or ee_pose is None:
+        return ref
+    return Reference(ref.t, ref.arm, np.asarray(ee_pose[0], float).copy(),
+                     rotations.normalize(np.asarray(ee_pose[1], float)), np.zeros(3),
+                     np.zeros(3), False, False)
+
+
 class ArmPipeline:
     """Everything about one arm: tracking, filters, buttons, clutch, clamp, haptics."""
 
