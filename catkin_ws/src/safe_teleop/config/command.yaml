@@ -3,6 +3,9 @@ backend: lexicon           # parser: lexicon (embedded, offline) | openai (chat 
 active: []                 # names avoided at start (dialogue state), oldest first
 # objects: known objects; when absent, the global /safe_teleop/objects is used (re-read per command)
 #   - {name: ketchup, description: red sauce bottle}
+objects_file: ""           # YAML file of known objects (config/objects.yaml format), used when neither is set
+resolver: auto             # object phrases the lexicon cannot resolve: auto (semantic if installed) | semantic | lexicon
+semantic: {}               # semantic resolver: threshold, margin (cosine; defaults calibrated on the dev set), model (use_m3)
 openai:                    # OpenAI-compatible endpoint (Ollama / llama.cpp server / vLLM)
   base_url: http://127.0.0.1:11434/v1   # up to and including /v1
   model: llama3:8b         # model name on that server

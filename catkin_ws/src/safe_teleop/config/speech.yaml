@@ -8,6 +8,7 @@ language: ""               # "" = the backend's default; auto or an ISO 639-1 co
 warm_up: true              # decode one second of silence at start so the first command is fast
 device: ""                 # microphone: PortAudio device name or index ("" = default input)
 vocabulary: []             # extra phrases to recognise (besides ~objects / /safe_teleop/objects)
+objects_file: ""           # YAML file of known objects (config/objects.yaml format), used when neither ~objects nor /safe_teleop/objects is set
 settings:                  # backend settings (see docs/voice.md)
   search: grammar          # pocketsphinx: grammar (objects + verbs) | lm (general English)
   pad_s: 0.3               # pocketsphinx: dithered silence added each side (s)

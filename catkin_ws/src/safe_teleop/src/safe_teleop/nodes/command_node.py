@@ -1,7 +1,8 @@
 """command_node: transcript -> ObstacleCommand.
 
-Subscribes /safe_teleop/transcript (std_msgs/String); with the known objects (~objects, or
-/safe_teleop/objects: a list of {name, description} or names, re-read for every command) and
+Subscribes /safe_teleop/transcript (std_msgs/String); with the known objects (~objects, else
+/safe_teleop/objects: a list of {name, description, synonyms, color} or names, re-read for
+every command; else the objects of ~objects_file, a YAML file read at start) and
 its own dialogue state (what is avoided, what "it" is), publishes
 /safe_teleop/obstacle_command (safe_teleop_msgs/ObstacleCommand, raw = the parser's JSON).
 A failing or garbage LLM answer is logged and the lexicon answers instead. Status and errors as
@@ -9,26 +10,29 @@ JSON on ~status. Parameters: config/command.yaml.
 """
 
 import json
-from typing import Any, Dict, List
+import time
+from typing import Any, Dict, List, Sequence
 
 import rospy
 from std_msgs.msg import String
 
 from safe_teleop.errors import BadInput
 from safe_teleop.parsing import CommandParser, ParserConfig, known_objects
+from safe_teleop.parsing.objects_file import load_objects_file
 from safe_teleop_msgs.msg import ObstacleCommand
 
 
-def objects_param() -> List[Any]:
-    """The known objects: ~objects, else /safe_teleop/objects (a list; empty when unset).
+def objects_param(file_objects: Sequence[Any] = ()) -> List[Any]:
+    """The known objects: ~objects, else /safe_teleop/objects, else ``file_objects`` (those of
+    ~objects_file).
 
     Raises BadInput when the parameter is not a list, OSError when the master is unreachable.
     """
     spec = rospy.get_param("~objects", None)
     if spec is None:
-        spec = rospy.get_param("/safe_teleop/objects", [])
+        spec = rospy.get_param("/safe_teleop/objects", None)
     if spec is None:
-        return []
+        return list(file_objects)
     if not isinstance(spec, (list, tuple)):
         raise BadInput("known objects must be a list of names or {name, description}, not %s"
                        % type(spec).__name__)
@@ -39,14 +43,27 @@ class CommandNode:
     def __init__(self) -> None:
         config = ParserConfig(backend=rospy.get_param("~backend", "lexicon"),
                               openai=dict(rospy.get_param("~openai", {}) or {}),
-                              llama=dict(rospy.get_param("~llama", {}) or {}))
-        self.parser = CommandParser(known_objects(objects_param()), config)
+                              llama=dict(rospy.get_param("~llama", {}) or {}),
+                              resolver=str(rospy.get_param("~resolver", "auto")),
+                              semantic=dict(rospy.get_param("~semantic", {}) or {}))
+        path = str(rospy.get_param("~objects_file", "") or "")
+        self.file_objects = load_objects_file(path) if path else []
+        if path:
+            rospy.loginfo("command_node: %d objects in %s", len(self.file_objects), path)
+        self.parser = CommandParser(known_objects(objects_param(self.file_objects)), config)
+        if self.parser.resolver is not None:
+            t0 = time.perf_counter()
+            self.parser.resolver.scores("warm up", self.parser.objects or
+                                        known_objects(["warm up"]))
+            rospy.loginfo("command_node: semantic resolver ready in %.2f s",
+                          time.perf_counter() - t0)
         self.parser.state.active = list(rospy.get_param("~active", []) or [])
         self.pub = rospy.Publisher("/safe_teleop/obstacle_command", ObstacleCommand,
                                    queue_size=10)
         self.status_pub = rospy.Publisher("~status", String, queue_size=10, latch=True)
         rospy.Subscriber("/safe_teleop/transcript", String, self._on_transcript, queue_size=10)
         self._status("ready", backend=config.backend,
+                     resolver="semantic" if self.parser.resolver is not None else "lexicon",
                      objects=[o.name for o in self.parser.objects])
 
     def _status(self, event: str, **fields: Any) -> None:
@@ -56,7 +73,7 @@ class CommandNode:
     def _refresh_objects(self) -> None:
         """Re-read the known objects; on a bad parameter or no master keep the previous set."""
         try:
-            self.parser.set_objects(objects_param())
+            self.parser.set_objects(objects_param(self.file_objects))
         except (BadInput, OSError, rospy.ROSException) as exc:
             rospy.logwarn("command_node: known objects not updated (%s); keeping the previous %d",
                           exc, len(self.parser.objects))

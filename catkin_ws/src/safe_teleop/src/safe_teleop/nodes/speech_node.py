@@ -6,9 +6,10 @@ Records while /safe_teleop/ptt (std_msgs/Bool) is true, from audio on /safe_tele
 thread and publishes /safe_teleop/transcript (std_msgs/String). Status and errors as JSON on
 ~status (std_msgs/String). Parameters: config/speech.yaml.
 
-The known objects (~objects, else /safe_teleop/objects) are re-read for every utterance, as
-command_node does: sim_node or a perception stage may set them after this node started. The
-recogniser rebuilds its grammar only when the set changed.
+The known objects (~objects, else /safe_teleop/objects, else the objects of ~objects_file, a
+YAML file read at start) are re-read for every utterance, as command_node does: sim_node or a
+perception stage may set them after this node started. The recogniser rebuilds its grammar only
+when the set changed.
 """
 
 import json
@@ -20,25 +21,31 @@ import rospy
 from std_msgs.msg import Bool, Int16MultiArray, String
 
 from safe_teleop.errors import BadInput
+from safe_teleop.parsing.objects_file import load_objects_file
 from safe_teleop.speech import make_recognizer, microphone
 from safe_teleop.speech.config import SpeechNodeConfig
 from safe_teleop.speech.session import PushToTalk, Transcriber, Utterance
 from safe_teleop.speech.types import Transcript, object_specs
 
 
-def objects_param() -> Any:
-    """The known objects now: ~objects if set, else /safe_teleop/objects (None if neither)."""
+def objects_param(file_objects: Any = None) -> Any:
+    """The known objects now: ~objects if set, else /safe_teleop/objects, else
+    ``file_objects`` (those of ~objects_file; None if none of them)."""
     spec = rospy.get_param("~objects", None)
     if spec is None:
         spec = rospy.get_param("/safe_teleop/objects", None)
+    if spec is None:
+        spec = file_objects
     return spec
 
 
 class SpeechNode:
     def __init__(self) -> None:
         params = dict(rospy.get_param("~", {}) or {})
+        path = str(params.get("objects_file", "") or "")
+        self.file_objects = load_objects_file(path) if path else None
         if "objects" not in params:
-            params["objects"] = rospy.get_param("/safe_teleop/objects", []) or []
+            params["objects"] = objects_param(self.file_objects) or []
         cfg = SpeechNodeConfig.from_dict(params)
         self.config = cfg
         self.status_pub = rospy.Publisher("~status", String, queue_size=10, latch=True)
@@ -71,7 +78,7 @@ class SpeechNode:
         parameter-server read; the grammar is rebuilt only if they changed), then the extra
         phrases of ~vocabulary."""
         try:
-            spec = objects_param()
+            spec = objects_param(self.file_objects)
         except (OSError, rospy.ROSException) as exc:   # master gone: keep what we have
             rospy.logwarn_throttle(10.0, "speech_node: cannot read the objects: %s" % exc)
             spec = None

@@ -320,6 +320,11 @@ def profile(obj: KnownObject) -> Profile:
     desc_words = _gloss_words(obj.description)
     strong = set(name_words)
     medium = set(desc_words)
+    for syn in obj.synonyms:            # the object's own other names ("table")
+        words = _gloss_words(syn)
+        (strong if len(words) == 1 else medium).update(words)
+    if obj.color:
+        medium.update(_gloss_words(obj.color))
     joined_name = " ".join(name_words)
     for phrase, concept in L.SYNONYMS.items():
         words = [singular(w) for w in phrase.split()]

@@ -84,6 +84,9 @@ def object_texts(obj: KnownObject) -> List[str]:
     if obj.description:
         texts.append("%s, %s" % (name, obj.description))
         texts.append(obj.description)
+    texts.extend(obj.synonyms)
+    if obj.color:
+        texts.append("%s %s" % (obj.color, name))
     return texts
 
 

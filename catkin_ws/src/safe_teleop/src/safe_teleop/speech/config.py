@@ -12,7 +12,9 @@ class SpeechNodeConfig:
     """backend: ASR backend. source: topic | microphone. audio_rate_hz: input rate (Hz).
     trigger: ptt | vad. max_seconds: longest utterance (s). language: "" (backend default),
     auto or ISO 639-1. warm_up: decode silence at start. device: microphone device ("" default).
-    vocabulary: extra phrases. settings: backend settings."""
+    vocabulary: extra phrases. settings: backend settings. objects: known objects.
+    objects_file: a YAML file of known objects (config/objects.yaml), used when neither
+    ~objects nor /safe_teleop/objects is set."""
 
     backend: str = "pocketsphinx"
     source: str = "topic"
@@ -25,6 +27,7 @@ class SpeechNodeConfig:
     vocabulary: List[str] = field(default_factory=list)
     settings: Dict[str, Any] = field(default_factory=dict)
     objects: List[Any] = field(default_factory=list)
+    objects_file: str = ""
 
     def __post_init__(self) -> None:
         from safe_teleop.speech import BACKENDS

@@ -69,6 +69,7 @@ def object_phrases(objects: Iterable[KnownObject], extra: Sequence[Any] = ()) ->
         phrases.append(obj.name)
         if obj.description:
             phrases.append(obj.description)
+        phrases.extend(obj.synonyms)
         for phrase, concept in L.SYNONYMS.items():
             # a synonym that sounds like the name ("catsup", ketchup) only competes with it
             if concept in prof.strong and similarity(phrase, obj.name) < FUZZY_MIN:

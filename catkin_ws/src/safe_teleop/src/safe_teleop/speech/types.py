@@ -27,7 +27,7 @@ class Transcript:
 
 
 def object_specs(objects: Any) -> List[str]:
-    """Known objects as ``"name"`` / ``"name=description"`` strings, in order, without
+    """Known objects as ``"name"`` / ``"name=description[|synonym...]"`` strings, in order, without
     repeated names, from a list of such strings, ``{name, description}`` mappings or
     KnownObjects (the ``/safe_teleop/objects`` parameter's forms). Entries that are not objects
     (no name, not text or mapping) are skipped; ``None`` or a non-list is no objects."""
@@ -45,7 +45,7 @@ def object_specs(objects: Any) -> List[str]:
         if obj.name in seen:
             continue
         seen.add(obj.name)
-        out.append("%s=%s" % (obj.name, obj.description) if obj.description else obj.name)
+        out.append(obj.spec())
     return out
 
 
