@@ -205,11 +205,18 @@ PYBIND11_MODULE(safe_teleop_core, m) {
            py::arg("arm"), "The arm's current target T_world_ee (4x4): its hold when disengaged.")
       .def("clear_references", &Controller::clearReferences)
       .def("set_obstacle",
-           [](Controller& c, const std::string& id, const RowMatrixXd& V, const RowMatrixXi& F) {
-             c.setObstacle(id, toVertices(V), toTriangles(F));
+           [](Controller& c, const std::string& id, const RowMatrixXd& V, const RowMatrixXi& F,
+              py::object d_safety_m) {
+             const double ds = d_safety_m.is_none() ? std::numeric_limits<double>::quiet_NaN()
+                                                    : d_safety_m.cast<double>();
+             c.setObstacle(id, toVertices(V), toTriangles(F), ds);
            },
            py::arg("id"), py::arg("vertices_world"), py::arg("triangles"),
-           "Add or replace a convex obstacle: vertices N x 3 (m, world), triangles M x 3.")
+           py::arg("d_safety_m") = py::none(),
+           "Add or replace a convex obstacle: vertices N x 3 (m, world), triangles M x 3; "
+           "d_safety_m: its own safety distance (m, in [0, d_influence_m)), None = the global.")
+      .def("obstacle_d_safety", &Controller::obstacleSafetyDistance, py::arg("id"),
+           "The safety distance (m) used for an obstacle: its own or the global d_safety_m.")
       .def("remove_obstacle", &Controller::removeObstacle, py::arg("id"))
       .def("clear_obstacles", &Controller::clearObstacles)
       .def("obstacle_ids", &Controller::obstacleIds)

@@ -334,6 +334,23 @@ class BridgeNode {
     n.param("max_reference_jump_m", max_reference_jump_m_, 0.25);
     n.param("trajectory_lead_s", trajectory_lead_s_, 0.1);
     n.param<std::string>("world_frame", world_frame_, "world");
+    // Per-object safety distances (object id -> m); every other object: controller/d_safety_m.
+    obstacle_d_safety_ = {{"support_surface", 0.01}};
+    if (n.hasParam("obstacle_d_safety_m")) {
+      std::map<std::string, double> own;
+      if (!n.getParam("obstacle_d_safety_m", own)) {
+        ROS_FATAL("safe_teleop_bridge: ~node/obstacle_d_safety_m must map object ids to metres");
+        return false;
+      }
+      obstacle_d_safety_ = own;
+    }
+    for (const auto& kv : obstacle_d_safety_) {
+      if (!(std::isfinite(kv.second) && kv.second >= 0 && kv.second < params_.d_influence_m)) {
+        ROS_FATAL("safe_teleop_bridge: ~node/obstacle_d_safety_m[%s] = %g is not in "
+                  "[0, d_influence_m)", kv.first.c_str(), kv.second);
+        return false;
+      }
+    }
     if (!(rate_hz_ > 0 && rate_hz_ <= 5000 && status_rate_hz_ > 0 && marker_rate_hz_ > 0 &&
           command_timeout_s_ > 0 && max_reference_jump_m_ > 0 && trajectory_lead_s_ > 0)) {
       ROS_FATAL("safe_teleop_bridge: ~node rates, timeouts and jumps must be > 0");
@@ -544,7 +561,11 @@ class BridgeNode {
     }
     removeFromController(id);
     for (size_t k = 0; k < obj.shapes.size(); ++k) {
-      controller_->setObstacle(id + "#" + std::to_string(k), world[k], obj.shapes[k].triangles);
+      auto own = obstacle_d_safety_.find(id);
+      controller_->setObstacle(id + "#" + std::to_string(k), world[k], obj.shapes[k].triangles,
+                               own == obstacle_d_safety_.end()
+                                   ? std::numeric_limits<double>::quiet_NaN()
+                                   : own->second);
     }
   }
 
@@ -878,6 +899,7 @@ class BridgeNode {
   double rate_hz_ = 500, status_rate_hz_ = 50, marker_rate_hz_ = 10, command_timeout_s_ = 0.25;
   double joint_state_timeout_s_ = 1.0, max_reference_jump_m_ = 0.25, trajectory_lead_s_ = 0.1;
   std::string world_frame_ = "world";
+  std::map<std::string, double> obstacle_d_safety_;  // object id -> own d_s (m)
   Eigen::VectorXd q_, qdot_;
   std::set<std::string> seen_;
   bool started_ = false;

@@ -290,14 +290,35 @@ void Controller::clearReferences() {
 
 void Controller::setObstacle(const std::string& id,
                              const std::vector<Eigen::Vector3d>& vertices_world,
-                             const std::vector<Eigen::Vector3i>& triangles) {
+                             const std::vector<Eigen::Vector3i>& triangles, double d_safety_m) {
   if (id.empty()) throw std::invalid_argument("obstacle id must not be empty");
+  if (!std::isnan(d_safety_m) &&
+      !(std::isfinite(d_safety_m) && d_safety_m >= 0 && d_safety_m < params_.d_influence_m)) {
+    throw std::invalid_argument("obstacle " + id + ": d_safety_m must be in [0, d_influence_m)");
+  }
   std::unique_ptr<ConvexObstacle> ob(new ConvexObstacle(vertices_world, triangles));
   obstacles_[id] = std::move(ob);
+  if (std::isnan(d_safety_m)) {
+    obstacle_d_safety_.erase(id);
+  } else {
+    obstacle_d_safety_[id] = d_safety_m;
+  }
 }
 
-bool Controller::removeObstacle(const std::string& id) { return obstacles_.erase(id) > 0; }
-void Controller::clearObstacles() { obstacles_.clear(); }
+double Controller::obstacleSafetyDistance(const std::string& id) const {
+  if (!obstacles_.count(id)) throw std::invalid_argument("no obstacle " + id);
+  auto it = obstacle_d_safety_.find(id);
+  return it == obstacle_d_safety_.end() ? params_.d_safety_m : it->second;
+}
+
+bool Controller::removeObstacle(const std::string& id) {
+  obstacle_d_safety_.erase(id);
+  return obstacles_.erase(id) > 0;
+}
+void Controller::clearObstacles() {
+  obstacles_.clear();
+  obstacle_d_safety_.clear();
+}
 
 std::vector<std::string> Controller::obstacleIds() const {
   std::vector<std::string> ids;
@@ -430,11 +451,13 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
     res.pairs.push_back(info);
     if (d.distance < d_i) {
       rows.push_back({d.distance, pr.first, pr.second, d.point_a, d.point_b, d.normal,
-                      res.pairs.size() - 1});
+                      res.pairs.size() - 1, params_.d_safety_m});
     }
   }
   for (const auto& kv : obstacles_) {
     const ConvexObstacle& ob = *kv.second;
+    const auto own = obstacle_d_safety_.find(kv.first);
+    const double d_s_ob = own == obstacle_d_safety_.end() ? params_.d_safety_m : own->second;
     for (int ci = 0; ci < static_cast<int>(caps_.size()); ++ci) {
       const Capsule& c = caps_[ci];
       // Broad phase: obstacle bounding sphere against the capsule.
@@ -476,7 +499,8 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
       info.point_b = d.point_b;
       res.pairs.push_back(info);
       if (d.distance < d_i) {
-        rows.push_back({d.distance, ci, -1, d.point_a, d.point_b, d.normal, res.pairs.size() - 1});
+        rows.push_back({d.distance, ci, -1, d.point_a, d.point_b, d.normal, res.pairs.size() - 1,
+                        d_s_ob});
       }
     }
   }
@@ -536,7 +560,7 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
       for (int j = 0; j < na; ++j) g_row[j] = g_full[active_[j]];
       // Velocity damping; a pair already inside d_s (but not deeper than max_recovery_depth_m
       // into the other body) is asked to separate at most max_separation_velocity_mps.
-      double rhs = params_.epsilon * (row.distance - params_.d_safety_m) / dt;
+      double rhs = params_.epsilon * (row.distance - row.d_safety) / dt;
       const bool recoverable = row.distance >= -params_.max_recovery_depth_m;
       if (recoverable) rhs = std::max(rhs, -params_.max_separation_velocity_mps);
       if (!recoverable && deep.empty()) {

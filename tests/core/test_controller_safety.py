@@ -170,3 +170,35 @@ def test_recovers_when_started_inside_the_safety_distance():
     assert distances[0] < ctl.params.d_safety_m
     assert np.all(np.diff(distances) > -1e-6)  # never closer (up to round-off)
     assert distances[-1] >= ctl.params.d_safety_m - 1 * MM  # pushed back out
+
+
+def test_per_obstacle_safety_distance():
+    """An obstacle with its own d_s (the support surface's 1 cm) lets the hand come to that
+    distance and no closer; the global d_s still holds for the others. Measured with coal."""
+    ctl = C.make_controller()
+    q = C.nominal_q(ctl)
+    TL = ctl.link_pose(q, "hand_left_grasping_frame")
+    TR = ctl.link_pose(q, "hand_right_grasping_frame")
+    centre, size = TL[:3, 3] + [0.30, 0.0, 0.0], np.array([0.15, 0.15, 0.15])
+    V, F = C.box_mesh(centre, size)
+    own = C.obstacle_d_safety()["support_surface"]
+    ctl.set_obstacle("support_surface", V, F, own)
+    assert ctl.obstacle_d_safety("support_surface") == pytest.approx(0.01)
+    ctl.set_obstacle("far", V + [0.0, 0.0, 3.0], F)
+    assert ctl.obstacle_d_safety("far") == ctl.params.d_safety_m
+    with pytest.raises(ValueError):
+        ctl.set_obstacle("bad", V, F, ctl.params.d_influence_m)
+    box, box_tf = coal.Box(*size), coal.Transform3s()
+    box_tf.setTranslation(centre)
+    ctl.set_reference("right", TR, np.zeros(6), True)
+    closest = np.inf
+    for k in range(int(4.0 / DT)):
+        s = min(0.2 * k * DT, 0.6)
+        ref = TL.copy()
+        ref[:3, 3] += [s, 0.0, 0.0]
+        ctl.set_reference("left", ref, np.zeros(6), True)
+        r = ctl.step(q, DT)
+        assert r.status == "ok", r.message
+        q = q + r.qdot * DT
+        closest = min(closest, _robot_box_distance(ctl, q, box, box_tf))
+    assert own - 1 * MM <= closest < own + 5 * MM  # down to its own d_s, not the global 3 cm

@@ -19,6 +19,7 @@
 
 #include <Eigen/Dense>
 
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -169,8 +170,13 @@ class Controller {
   // The held target (world) of a disengaged arm once latched; the target of an engaged arm.
   Eigen::Isometry3d heldPose(const std::string& arm) const;
   void clearReferences();
+  // d_safety_m: this obstacle's own safety distance (m, in [0, d_influence_m)); NaN (the
+  // default) means the global params().d_safety_m. Throws std::invalid_argument otherwise.
   void setObstacle(const std::string& id, const std::vector<Eigen::Vector3d>& vertices_world,
-                   const std::vector<Eigen::Vector3i>& triangles);
+                   const std::vector<Eigen::Vector3i>& triangles,
+                   double d_safety_m = std::numeric_limits<double>::quiet_NaN());
+  // The safety distance used for an obstacle (m): its own, or the global d_s.
+  double obstacleSafetyDistance(const std::string& id) const;
   bool removeObstacle(const std::string& id);
   void clearObstacles();
   std::vector<std::string> obstacleIds() const;
@@ -207,6 +213,7 @@ class Controller {
     int capsule_b;  // -1 for an obstacle
     Eigen::Vector3d point_a, point_b, normal;
     size_t pair_index;
+    double d_safety;  // m: the pair's safety distance
   };
   void updateCapsules();
   void latchHeldArms();
@@ -217,6 +224,7 @@ class Controller {
   std::vector<CapsuleSpec> capsules_;
   std::vector<std::pair<int, int>> self_pairs_;
   std::map<std::string, std::unique_ptr<ConvexObstacle>> obstacles_;
+  std::map<std::string, double> obstacle_d_safety_;  // own d_s of an obstacle (m), if any
   ArmReference ref_[2];
   bool latched_[2] = {false, false};
   int ee_link_[2] = {-1, -1};

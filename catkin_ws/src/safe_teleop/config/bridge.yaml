@@ -58,3 +58,5 @@ node:
   max_reference_jump_m: 0.25     # a reference this far from the previous one is dropped (m)
   trajectory_lead_s: 0.1         # time_from_start of the single JointTrajectory point (s)
   world_frame: world             # frame of the references and of the obstacles (tf2)
+  obstacle_d_safety_m:           # own safety distance of these CollisionObject ids (m); others: d_safety_m
+    support_surface: 0.01

@@ -67,6 +67,22 @@ def node_params(path: Path = BRIDGE_YAML) -> Dict[str, Any]:
     return dict(data.get("node") or {})
 
 
+def obstacle_d_safety(path: Path = BRIDGE_YAML) -> Dict[str, float]:
+    """Per-obstacle safety distances (object id -> m) of ``node.obstacle_d_safety_m``.
+
+    The node gives these ids their own d_s (``set_obstacle(..., d_safety_m=...)``); every other
+    obstacle uses ``controller.d_safety_m``. Default when the key is absent:
+    ``{"support_surface": 0.01}`` (the node's default too).
+    """
+    raw = node_params(path).get("obstacle_d_safety_m", {"support_surface": 0.01})
+    if not isinstance(raw, dict):
+        raise BadInput("%s: node.obstacle_d_safety_m must map object ids to metres" % path)
+    try:
+        return {str(k): float(v) for k, v in raw.items()}
+    except (TypeError, ValueError) as exc:
+        raise BadInput("%s: node.obstacle_d_safety_m: %s" % (path, exc)) from exc
+
+
 def load_capsules(path: Path = CAPSULES_YAML) -> List[Any]:
     """``safe_teleop_core.Capsule`` list from capsules.yaml."""
     core = _core()

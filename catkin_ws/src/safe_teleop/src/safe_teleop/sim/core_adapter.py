@@ -95,6 +95,8 @@ class CoreAdapter:
         if missing:
             raise BadInput("controller joints missing in the twin: %s" % missing)
         self.pipeline = ObstaclePipeline(scene, twin) if avoidance else None
+        #: own safety distances (object id -> m), as the node's ~node/obstacle_d_safety_m
+        self.obstacle_d_safety: Dict[str, float] = ctl.obstacle_d_safety()
         self.statuses: Counter = Counter()
         self.last_solve_us: Optional[float] = None
         self.min_obstacle_distance_m = float("inf")
@@ -113,7 +115,8 @@ class CoreAdapter:
         for name in remove:
             self.controller.remove_obstacle(name)
         for name, (vertices, triangles) in add.items():
-            self.controller.set_obstacle(name, vertices, triangles)
+            self.controller.set_obstacle(name, vertices, triangles,
+                                         self.obstacle_d_safety.get(name))
         report["obstacles"] = list(self.controller.obstacle_ids())
         return report
 
