@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test suite of safe_teleop and exits non-zero when anything fails:
-#   vermin (Python 3.8 syntax), ruff (lint), pytest (core, no roscore), ctest (C++ core),
+#   vermin (Python 3.8 syntax), ruff (lint), pip dry run (requirements-noetic.txt for 3.8),
+#   pytest (core, no roscore), ctest (C++ core),
 #   rostest (nodes against a real roscore).
 # Runs scripts/setup.sh first (quick when nothing changed). Options:
 #   --slow      also run the tests marked slow (SAFE_TELEOP_SLOW=1 does the same)
@@ -55,6 +56,16 @@ ruff check --quiet "${PY_SOURCES[@]}" >"$OUT/ruff.log" 2>&1
 rc=$?
 if [ $rc -eq 0 ]; then record ruff 0 1 0 "no lint errors"
 else cat "$OUT/ruff.log"; record ruff $rc 0 1 "lint errors"; fi
+
+echo "== pip dry run (requirements-noetic.txt for CPython 3.8, manylinux x86-64; PyPI only)"
+# ~35 s with a warm pip cache, ~1 GB of wheels downloaded on a cold one; times out at 300 s.
+timeout 360 python scripts/pip_dry_run_py38.py requirements-noetic.txt --timeout 300 \
+  >"$OUT/pip-dry-run-py38.json" 2>&1
+rc=$?
+summary=$(python -c 'import json,sys; d=json.load(open(sys.argv[1])); print("%(packages)d packages in %(seconds)s s, skipped for 3.8: %(skipped)s %(reason)s" % d)' "$OUT/pip-dry-run-py38.json" 2>/dev/null || tail -c 300 "$OUT/pip-dry-run-py38.json")
+if [ $rc -eq 0 ]; then record pip-py38 0 1 0 "resolves: $summary"
+elif [ $rc -eq 3 ]; then record pip-py38 0 0 0 "skipped: PyPI unreachable"
+else record pip-py38 $rc 0 1 "does not resolve (rc $rc): $summary"; fi
 
 echo "== pytest (core, no roscore)"
 python -m pytest -q -rs "${PYTEST_ARGS[@]}" --junitxml="$OUT/pytest.xml" 2>&1 | tee "$OUT/pytest.log"
