@@ -240,3 +240,28 @@ def test_llama_cpp_missing_package_is_a_clear_error(tmp_path):
     assert r.backend == "lexicon"
     assert "needs llama-cpp-python" in r.error and "pip install" in r.error
     assert r.enable == ["ketchup"]
+
+
+def test_benchmark_labels_answers_and_scores_nothing_for_a_fallback(server):
+    """bench --stage parse: every answer carries the backend that produced it; lexicon
+    fallbacks are counted and score nothing for the LLM; an unreachable LLM says so."""
+    from safe_teleop.benchmarks import stage_parse
+
+    data = {"objects": OBJECTS, "cases": [
+        {"text": "avoid the ketchup", "enable": ["ketchup"], "disable": []},
+        {"text": "avoid the mustard", "enable": ["mustard"], "disable": []}]}
+    # a server that always answers ketchup: one LLM answer right, one wrong, no fallback
+    server.content = json.dumps({"enable": ["ketchup"], "disable": []})
+    r = stage_parse.score(data, "openai", config(server))
+    assert r["answered_by"] == {"openai": 2} and r["fallbacks"] == 0
+    assert r["accuracy"] == 0.5 and r["llm_reachable"]
+    # garbage: the lexicon answers both right, but that is not the LLM's score
+    server.content = "not json"
+    r = stage_parse.score(data, "openai", config(server))
+    assert r["answered_by"] == {"lexicon": 2} and r["fallbacks"] == 2
+    assert r["accuracy"] == 0.0 and r["accuracy_with_fallback"] == 1.0
+    unreachable = ParserConfig(backend="openai", openai={"base_url": "http://127.0.0.1:9/v1",
+                                                         "timeout_s": 0.3})
+    r = stage_parse.score(data, "openai", unreachable)
+    assert not r["llm_reachable"] and r["accuracy"] == 0.0
+    assert all(f["backend"] == "lexicon" for f in r["failures"])

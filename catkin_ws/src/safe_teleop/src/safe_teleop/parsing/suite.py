@@ -55,13 +55,16 @@ def evaluate(data: Dict[str, Any], backend: str = "lexicon",
     failures: List[Dict[str, Any]] = []
     seconds: List[float] = []
     answered_by: List[str] = []
+    correct_by: Dict[str, int] = {}
     by_tag: Dict[str, List[int]] = {}
     for case in data["cases"]:
         result = parse(case["text"], case_objects(data, case), case.get("active", []),
                        backend=backend, config=config, last=case.get("last", []))
         seconds.append(result.seconds)
         answered_by.append(result.backend)
+        correct_by.setdefault(result.backend, 0)
         good = correct(case, result)
+        correct_by[result.backend] += int(good)
         for tag in case.get("tags", []):
             by_tag.setdefault(tag, [0, 0])
             by_tag[tag][0] += int(good)
@@ -69,12 +72,14 @@ def evaluate(data: Dict[str, Any], backend: str = "lexicon",
         if not good:
             failures.append({"text": case["text"], "active": case.get("active", []),
                              "expected": {"enable": case["enable"], "disable": case["disable"]},
-                             "got": {"enable": result.enable, "disable": result.disable}})
+                             "got": {"enable": result.enable, "disable": result.disable},
+                             "backend": result.backend})
     n = len(data["cases"])
     backends: Dict[str, int] = {}
     for name in answered_by:
         backends[name] = backends.get(name, 0) + 1
-    return {"cases": n, "answered_by": backends, "correct": n - len(failures),
+    return {"cases": n, "answered_by": backends, "correct_by": correct_by,
+            "correct": n - len(failures),
             "accuracy": (n - len(failures)) / n if n else 0.0,
             "by_tag": {t: {"correct": c, "cases": k} for t, (c, k) in sorted(by_tag.items())},
             "failures": failures, "seconds": seconds}
