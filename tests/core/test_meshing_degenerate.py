@@ -7,7 +7,7 @@ from safe_teleop.errors import BadInput
 from safe_teleop.meshing import MesherParams, hull, mesh_object, synthetic
 from safe_teleop.meshing.result import mesh_volume
 
-PIPELINES = ("fast", "paper")
+PIPELINES = ("fast", "paper", "complete")
 EYE = np.eye(4)
 
 

@@ -4,8 +4,9 @@
 ``--set mv|mvdev`` (several views of one object): the whole-object evaluation set of
 ``safe_teleop.meshing.evalset``; for every case and pipeline, side by side in one run:
 containment of the true visible surface AND of the object's whole true surface, hull volume /
-true convex hull volume, wall and CPU time (p50). Multi-view baselines mesh the merged
-world-frame points of all views with the fast path (``fast_merged``) and keep the largest
+true convex hull volume, wall and CPU time (p50). Single views: ``fast``, ``paper`` and
+``complete`` (occlusion-aware completion). Several views: ``fused`` (``mesh_views``) against
+the fast path on the merged world-frame points of all views (``fast_merged``) and the largest
 single-view fast hull (``fast_best_view``, the obstacle a single-view mesher would hold).
 
 Clouds come from the virtual depth camera (``safe_teleop.meshing.synthetic``): one object on
@@ -117,8 +118,8 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
 
 # --- the whole-object evaluation set (issue 16) ------------------------------------------
 
-SINGLE_PIPELINES = ("fast", "paper")
-MULTI_PIPELINES = ("fast_merged", "fast_best_view")
+SINGLE_PIPELINES = ("fast", "paper", "complete")
+MULTI_PIPELINES = ("fast_merged", "fast_best_view", "fused")
 
 
 def _timed(fn, repeats: int):
@@ -153,7 +154,9 @@ def _single_runners(cloud) -> Dict[str, Any]:
     return {"fast": lambda: mesh_object(cloud.points_camera, cloud.T_world_camera,
                                         pipeline="fast"),
             "paper": lambda: mesh_object(cloud.points_camera, cloud.T_world_camera,
-                                         pipeline="paper")}
+                                         pipeline="paper"),
+            "complete": lambda: mesh_object(cloud.points_camera, cloud.T_world_camera,
+                                            pipeline="complete")}
 
 
 def _multi_runners(clouds) -> Dict[str, Any]:
@@ -171,7 +174,19 @@ def _multi_runners(clouds) -> Dict[str, Any]:
                    for c in clouds]
         return max(results, key=lambda r: r.volume_m3)
 
-    return {"fast_merged": merged, "fast_best_view": best_view}
+    def fused():
+        from safe_teleop.meshing import mesh_views
+
+        return mesh_views([(c.points_camera, c.T_world_camera) for c in clouds])
+
+    return {"fast_merged": merged, "fast_best_view": best_view, "fused": fused}
+
+
+def _contains_fast(result, fast) -> bool:
+    """Does the obstacle contain the fast path's hull of the same cloud (within 1 um)?"""
+    from safe_teleop.meshing import hull
+
+    return bool(hull.contains(result.vertices_world, fast.vertices_world, tol_m=1e-6).all())
 
 
 def run_cases(args: argparse.Namespace) -> Dict[str, Any]:
@@ -210,6 +225,11 @@ def run_cases(args: argparse.Namespace) -> Dict[str, Any]:
                 result, t_ms, c_ms = _timed(runners[name], reps)
                 row[name] = _score(result, visible, rc.whole_surface_world,
                                    rc.true_hull_volume_m3, t_ms, c_ms)
+                if "visible_union_volume_m3" in result.stats:  # fused: the fast hulls' floor
+                    row[name]["fast_hulls_union_volume_ratio"] = round(
+                        result.stats["visible_union_volume_m3"] / rc.true_hull_volume_m3, 3)
+                if name == "complete" and "completion" in result.stats:
+                    row[name]["contains_fast_hull"] = _contains_fast(result, runners["fast"]())
             except BadInput as exc:  # a case that cannot run counts as failed
                 row[name] = {"error": str(exc), "visible_containment": 0.0,
                              "whole_containment": 0.0, "volume_ratio": float("inf")}

@@ -10,9 +10,9 @@ No rospy here; the ROS node is ``safe_teleop.nodes.mesher_node``. Guide: docs/me
 """
 
 from safe_teleop.errors import BadInput
-from safe_teleop.meshing.api import DEFAULT_PIPELINE, mesh_object
+from safe_teleop.meshing.api import DEFAULT_PIPELINE, mesh_object, mesh_views
 from safe_teleop.meshing.params import PIPELINES, MesherParams
 from safe_teleop.meshing.result import MeshResult
 
 __all__ = ["BadInput", "DEFAULT_PIPELINE", "MeshResult", "MesherParams", "PIPELINES",
-           "mesh_object"]
+           "mesh_object", "mesh_views"]

@@ -6,7 +6,7 @@ from typing import Optional
 import numpy as np
 
 from safe_teleop.errors import BadInput
-from safe_teleop.meshing import pipeline_fast, pipeline_paper
+from safe_teleop.meshing import pipeline_complete, pipeline_fast, pipeline_paper
 from safe_teleop.meshing.blas import single_threaded
 from safe_teleop.meshing.obstacle import box_fallback
 from safe_teleop.meshing.params import PIPELINES, MesherParams
@@ -26,7 +26,10 @@ def mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
     T_world_camera: (4, 4) rigid transform taking camera-frame points to the world frame.
     params: MesherParams (defaults: the paper's values + the leakage filters).
     stats["seconds"] is wall time, stats["cpu_seconds"] the process CPU time (all threads).
-    pipeline: "fast" (filters + exact hull) or "paper" (filters + Poisson pipeline).
+    pipeline: "fast" (filters + exact hull), "paper" (filters + Poisson pipeline) or
+    "complete" (the fast hull plus the occluded space behind it along the camera rays: the
+    whole object from one view; T_world_camera must be the real camera pose, since the rays
+    start at its origin).
 
     Returns a MeshResult in the world frame. Fewer than params.min_points finite points, a
     planar or collinear set, or a failing reconstruction (any exception inside a pipeline
@@ -72,6 +75,8 @@ def _mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
         try:
             if pipeline == "fast":
                 result = pipeline_fast.run(P_world, params, stats, T[:3, 3])
+            elif pipeline == "complete":
+                result = pipeline_complete.run(P_world, params, stats, T[:3, 3])
             else:
                 result = pipeline_paper.run(P_cam, P_world, T, params, stats)
         except BadInput:
@@ -100,3 +105,35 @@ def _second_extent(points: np.ndarray) -> float:
     _, vecs = np.linalg.eigh(centered.T @ centered)
     proj = centered @ vecs[:, 1]  # eigh sorts ascending: column 1 is the middle axis
     return float(proj.max() - proj.min())
+
+
+def mesh_views(views, params: Optional[MesherParams] = None) -> MeshResult:
+    """Fuse several views of one unmoved object into one world-frame obstacle.
+
+    views: a sequence of (points_camera (N, 3), T_world_camera (4, 4)) pairs, or of
+    ``fusion.ViewHulls`` from earlier ``mesh_object(..., pipeline="complete").view``.
+    Each cloud is meshed with the pipeline "complete"; the completions are intersected (the
+    free space seen from each view carves the others' occluded space) and joined with every
+    view's visible hull (``fusion.fuse``). A view whose cloud gives a fallback box joins by
+    its box (visible = completed = the box). Raises BadInput as mesh_object does.
+    """
+    from safe_teleop.meshing.fusion import ViewHulls, fuse
+
+    params = (params or MesherParams()).validate()
+    t0 = time.perf_counter()
+    hulls = []
+    for item in views:
+        if isinstance(item, ViewHulls):
+            hulls.append(item)
+            continue
+        points, T = item
+        res = mesh_object(points, T, params, pipeline="complete")
+        hulls.append(res.view if res.view is not None else ViewHulls(
+            camera_world=np.asarray(T, float)[:3, 3], visible=res.vertices_world,
+            completed=res.vertices_world))
+    if not hulls:
+        raise BadInput("mesh_views: no view")
+    with single_threaded():
+        result = fuse(hulls, params)
+    result.stats["seconds"] = time.perf_counter() - t0
+    return result

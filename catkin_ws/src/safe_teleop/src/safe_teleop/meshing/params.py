@@ -12,7 +12,7 @@ from typing import Any, Dict, Mapping, Optional
 from safe_teleop.dataclass_params import check_known_keys
 from safe_teleop.errors import BadInput
 
-PIPELINES = ("fast", "paper")
+PIPELINES = ("fast", "paper", "complete")
 
 
 @dataclasses.dataclass
@@ -67,6 +67,19 @@ class MesherParams:
     # --- fast path ---------------------------------------------------------------------------
     # (uses the filter grid; the hull is exact over the original points of the kept voxels)
 
+    # --- occlusion-aware completion (pipeline "complete", multi-view fusion) -----------------
+    complete_depth_factor: float = 1.5   # the object reaches at most this x its largest extent
+    #                                      across the view behind its nearest visible point
+    complete_min_depth_m: float = 0.02   # ... at least this deep (m)
+    complete_max_depth_m: float = 0.6    # ... at most this deep (m)
+    complete_ray_samples: int = 1500     # rays completed besides the hull candidates' (count)
+    complete_cell_px: float = 3.0        # silhouette grid cell, in median point spacings
+    complete_grid_points: int = 20000    # at most this many points build the grid (count)
+    fuse_max_views: int = 8              # views of one object kept for fusion (count)
+    fuse_min_overlap: float = 0.9        # a new view joins when this share of its visible
+    #                                      hull's vertices lies inside the held hull grown by
+    fuse_overlap_margin_m: float = 0.03  # ... this much (m); else the object moved: restart
+
     # --- the paper's pipeline ----------------------------------------------------------------
     paper_voxel1_m: float = 0.02          # first voxel downsample (m)
     paper_dbscan_eps_m: float = 0.10      # DBSCAN epsilon (m)
@@ -89,15 +102,16 @@ class MesherParams:
         positive = ("max_extent_m", "filter_voxel_m", "cluster_voxel_m", "support_band_m", "scale",
                     "fallback_min_extent_m", "paper_voxel1_m", "paper_dbscan_eps_m",
                     "paper_voxel2_m", "paper_normal_radius_dense_m",
-                    "paper_normal_radius_sparse_m", "min_thickness_m")
+                    "paper_normal_radius_sparse_m", "min_thickness_m", "complete_depth_factor",
+                    "complete_min_depth_m", "complete_max_depth_m", "complete_cell_px")
         non_negative = ("filter_min_points_per_voxel", "rim_margin_px", "pixel_angle_rad",
                         "cluster_join_depth_m",
                         "cluster_join_m", "support_extend_below_m", "margin_m",
-                        "fallback_margin_m", "density_rel")
+                        "fallback_margin_m", "density_rel", "fuse_overlap_margin_m")
         fractions = ("min_kept_frac", "cluster_keep_frac", "cluster_join_min_frac",
                      "support_min_frac", "support_max_frac",
                      "support_max_below_ratio", "paper_prune_quantile_dense",
-                     "paper_prune_quantile_sparse")
+                     "paper_prune_quantile_sparse", "fuse_min_overlap")
         for f in dataclasses.fields(self):
             value = getattr(self, f.name)
             if isinstance(value, float) and not math.isfinite(value):
@@ -130,6 +144,12 @@ class MesherParams:
             raise BadInput("Poisson depths must be in [1, 16]")
         if not 0 <= self.filter_coarsen_steps <= 6:
             raise BadInput("filter_coarsen_steps must be in [0, 6]")
+        if self.complete_min_depth_m > self.complete_max_depth_m:
+            raise BadInput("complete_min_depth_m must be <= complete_max_depth_m")
+        if (self.complete_ray_samples < 1 or self.fuse_max_views < 1
+                or self.complete_grid_points < 100):
+            raise BadInput("complete_ray_samples and fuse_max_views must be >= 1, "
+                           "complete_grid_points >= 100")
         if self.support_ransac_iters < 1:
             raise BadInput("support_ransac_iters must be >= 1")
         return self

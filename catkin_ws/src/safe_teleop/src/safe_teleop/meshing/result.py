@@ -1,7 +1,7 @@
 """``MeshResult``: the conservative convex obstacle that ``mesh_object`` returns."""
 
 import dataclasses
-from typing import Any, Dict
+from typing import Any, Dict, Optional
 
 import numpy as np
 
@@ -16,11 +16,14 @@ class MeshResult:
     stats: what happened: ``pipeline``, ``seconds`` (total), ``stages`` (seconds per stage, in
         order), ``counts`` (points/voxels after each stage), ``fallback`` (bool) and
         ``fallback_reason`` (str, "" when no fallback was needed), ``volume_m3``.
+    view: the pipeline "complete" only: the ``fusion.ViewHulls`` of this view (its visible
+        hull, its completion, its camera), what multi-view fusion combines; else None.
     """
 
     vertices_world: np.ndarray
     triangles: np.ndarray
     stats: Dict[str, Any] = dataclasses.field(default_factory=dict)
+    view: Optional[Any] = None
 
     @property
     def fallback(self) -> bool:
