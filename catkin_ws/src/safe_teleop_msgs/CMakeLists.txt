@@ -8,6 +8,6 @@ add_message_files(FILES
   SegmentedObject.msg
   SegmentedObjectArray.msg
   ControllerStatus.msg)
-add_service_files(FILES GetCollisionObjects.srv)
+add_service_files(FILES GetCollisionObjects.srv LookAgain.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs moveit_msgs)
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs moveit_msgs)
