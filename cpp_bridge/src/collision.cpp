@@ -6,6 +6,8 @@
 #include <fcl/narrowphase/detail/gjk_solver_libccd.h>
 #include <fcl/narrowphase/distance.h>
 
+#include "safe_teleop_core/fcl_compat.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -159,8 +161,8 @@ ConvexObstacle::ConvexObstacle(const std::vector<Eigen::Vector3d>& vertices_worl
       }
     }
   }
-  impl_->convex = std::make_shared<fcl::Convexd>(verts, static_cast<int>(triangles_.size()),
-                                                 faces, false);
+  impl_->convex = fcl_compat::makeConvex<double>(verts, static_cast<int>(triangles_.size()),
+                                                 faces);  // FCL 0.6.1 and 0.7 (fcl_compat.hpp)
 }
 
 ConvexObstacle::~ConvexObstacle() = default;
