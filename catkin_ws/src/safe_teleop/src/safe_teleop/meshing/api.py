@@ -115,7 +115,7 @@ def mesh_views(views, params: Optional[MesherParams] = None) -> MeshResult:
     Each cloud is meshed with the pipeline "complete"; the completions are intersected (the
     free space seen from each view carves the others' occluded space) and joined with every
     view's visible hull (``fusion.fuse``). A view whose cloud gives a fallback box joins by
-    its box (visible = completed = the box). Raises BadInput as mesh_object does.
+    its box (which it must contain; it carves nothing). Raises BadInput as mesh_object does.
     """
     from safe_teleop.meshing.fusion import ViewHulls, fuse
 
@@ -130,7 +130,7 @@ def mesh_views(views, params: Optional[MesherParams] = None) -> MeshResult:
         res = mesh_object(points, T, params, pipeline="complete")
         hulls.append(res.view if res.view is not None else ViewHulls(
             camera_world=np.asarray(T, float)[:3, 3], visible=res.vertices_world,
-            completed=res.vertices_world))
+            completed=None))
     if not hulls:
         raise BadInput("mesh_views: no view")
     with single_threaded():

@@ -27,12 +27,13 @@ from safe_teleop.meshing.result import MeshResult, mesh_volume
 class ViewHulls:
     """One view of an object: camera_world (3,) its camera position; visible (V, 3) the
     vertices of its visible (fast-path) hull; completed (W, 3) the vertices of its
-    completion; support: the support plane it found (or None); range_m: the object's
-    median range in that view (m)."""
+    completion, or None when the view has none (a fast / paper hull, a fallback box, a
+    restored obstacle: it only adds what it must contain); support: the support plane it
+    found (or None); range_m: the object's median range in that view (m)."""
 
     camera_world: np.ndarray
     visible: np.ndarray
-    completed: np.ndarray
+    completed: Optional[np.ndarray]
     support: Optional[Any] = None
     range_m: float = 0.0
 
@@ -69,11 +70,12 @@ def fuse(views: List[ViewHulls], params: Optional[MesherParams] = None) -> MeshR
     stats: Dict[str, Any] = {"pipeline": "fused", "views": len(views), "fallback": False,
                              "fallback_reason": ""}
     visible = np.vstack([v.visible for v in views])
-    if len(views) == 1:
-        V, T = hull.convex_hull(views[0].completed)
-        stats["fusion"] = "single"
+    completions = [v.completed for v in views if v.completed is not None]
+    if len(completions) <= 1:
+        V, T = hull.convex_hull(np.vstack(completions + [visible]))
+        stats["fusion"] = "single" if completions else "visible"
     else:
-        eq = np.vstack([ConvexHull(v.completed).equations for v in views])
+        eq = np.vstack([ConvexHull(c).equations for c in completions])
         guesses = [visible.mean(axis=0)] + [v.visible.mean(axis=0) for v in views]
         inner = _interior_point(eq, guesses)
         pts = None
@@ -84,7 +86,7 @@ def fuse(views: List[ViewHulls], params: Optional[MesherParams] = None) -> MeshR
             except QhullError:
                 pts = None
         if pts is None or not np.isfinite(pts).all():
-            pts = np.vstack([v.completed for v in views])
+            pts = np.vstack(completions)
             stats["fusion"] = "union"
         V, T = hull.convex_hull(np.vstack([pts, visible]))
     V, T = hull.limit_triangles(V, T, params.max_triangles)
@@ -94,6 +96,11 @@ def fuse(views: List[ViewHulls], params: Optional[MesherParams] = None) -> MeshR
                   "visible_union_volume_m3": mesh_volume(Vv, Tv),
                   "seconds": time.perf_counter() - t0})
     return MeshResult(vertices_world=V, triangles=T, stats=stats)
+
+
+def region(views: List[ViewHulls]) -> np.ndarray:
+    """Vertices of everything the views hold: completions, else visible hulls (m)."""
+    return np.vstack([v.completed if v.completed is not None else v.visible for v in views])
 
 
 def overlap(held: np.ndarray, visible: np.ndarray, margin_m: float) -> float:

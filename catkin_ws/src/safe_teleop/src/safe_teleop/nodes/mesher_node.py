@@ -12,6 +12,13 @@ Publishes
   /safe_teleop/mesher_status      std_msgs/String, one JSON object per event
 Serves
   /safe_teleop/get_collision_objects  safe_teleop_msgs/GetCollisionObjects (the held set)
+  /safe_teleop/look_again             safe_teleop_msgs/LookAgain: pan the head around a held
+                                      obstacle (/head_controller/command), mesh the new views
+                                      of /xtion/depth_registered/points near it and fuse them
+                                      (pipeline "complete"); markers ns safe_teleop_hull_before
+                                      keep the hull from before
+With ~pipeline complete and ~fuse_views, a new cloud of a held id whose visible hull lies in
+the held hull (the object did not move) is fused with the views held for it.
 
 Callbacks only queue messages; one worker thread meshes them, in arrival order. Bad input
 (NaN cloud, noise, unknown frame) is logged and reported on the status topic; the obstacle
@@ -34,6 +41,7 @@ from safe_teleop.meshing.params import PIPELINES
 from safe_teleop.meshing.registry import Entry, Registry, entries_to_plain, meshes_from_plain
 
 MARKER_NS = "safe_teleop_obstacles"
+BEFORE_NS = "safe_teleop_hull_before"
 _PC2_FLOAT = {7: np.float32, 8: np.float64}  # sensor_msgs/PointField FLOAT32, FLOAT64
 
 
@@ -212,6 +220,19 @@ def markers_for(entry: Entry, frame_id: str, stamp=None, alpha: float = 0.4) -> 
     return [hull, text]
 
 
+def before_markers(entry: Entry, frame_id: str, stamp=None) -> List[Any]:
+    """The hull an obstacle had before a look again (ns safe_teleop_hull_before, blue, the
+    same marker ids as its live hull), for rviz's before / after."""
+    from std_msgs.msg import ColorRGBA
+
+    hull, text = markers_for(entry, frame_id, stamp, alpha=0.25)
+    for m in (hull, text):
+        m.ns = BEFORE_NS
+    hull.color = ColorRGBA(r=0.2, g=0.4, b=1.0, a=0.25)
+    text.text = entry.object_id + " (before)"
+    return [hull, text]
+
+
 def delete_markers(entry: Entry, frame_id: str) -> List[Any]:
     """DELETE markers for both markers of ``entry``."""
     from visualization_msgs.msg import Marker
@@ -253,6 +274,17 @@ class MesherNode:
         queue_size = int(rospy.get_param("~queue_size", 8))
         self.params = MesherParams.from_dict(rospy.get_param("~mesher", {}))
         self.registry = Registry()
+        # views of each held object (pipeline "complete"), fused into its hull
+        self.views: Dict[str, List[Any]] = {}
+        self.views_lock = threading.Lock()
+        self.fuse_views = bool(rospy.get_param("~fuse_views", True))
+        self.look_pan_rad = float(rospy.get_param("~look_again_pan_rad", 0.3))
+        self.look_margin_m = float(rospy.get_param("~look_again_margin_m", 0.05))
+        self.look_timeout_s = float(rospy.get_param("~look_again_timeout_s", 6.0))
+        self.head_topic = str(rospy.get_param("~head_topic", "/head_controller/command"))
+        self.camera_topic = str(rospy.get_param("~camera_topic",
+                                                "/xtion/depth_registered/points"))
+        self.look_lock = threading.Lock()
         # The held set lives on the parameter server too (~held), so that a restarted mesher
         # (crash, respawn) still holds, re-sends and can remove what it meshed before.
         self.persist = bool(rospy.get_param("~persist", True))
@@ -271,6 +303,12 @@ class MesherNode:
         self.worker.start()
         self.srv = rospy.Service("/safe_teleop/get_collision_objects", GetCollisionObjects,
                                  self._on_get)
+        from trajectory_msgs.msg import JointTrajectory
+
+        from safe_teleop_msgs.srv import LookAgain
+
+        self.pub_head = rospy.Publisher(self.head_topic, JointTrajectory, queue_size=2)
+        self.look_srv = rospy.Service("/safe_teleop/look_again", LookAgain, self._on_look_again)
         self.sub_objects = rospy.Subscriber("/safe_teleop/segmented_objects",
                                             SegmentedObjectArray, self._enqueue("objects"),
                                             queue_size=4, buff_size=1 << 26)
@@ -366,6 +404,7 @@ class MesherNode:
                 frame = obj.cloud.header.frame_id or obj.header.frame_id or msg.header.frame_id
                 T = self._lookup(frame, obj.cloud.header.stamp)
                 result = mesh_object(points, T, self.params, pipeline=self.pipeline)
+                result = self._fuse_new_view(object_id, result)
             except BadInput as exc:
                 self.rospy.logwarn("mesher_node: %r rejected, obstacle set kept: %s",
                                    object_id, exc)
@@ -387,11 +426,15 @@ class MesherNode:
             self._status({"event": "added", "id": object_id, "triangles": s["triangles"],
                           "volume_m3": s["volume_m3"], "seconds": s["seconds"],
                           "wall_seconds": time.perf_counter() - t0, "fallback": s["fallback"],
-                          "fallback_reason": s["fallback_reason"]})
+                          "fallback_reason": s["fallback_reason"],
+                          "pipeline": s.get("pipeline", self.pipeline),
+                          "views": int(s.get("views", 1))})
 
     def _handle_command(self, msg) -> None:
         for name in msg.disable:
             entry = self.registry.remove(name)
+            with self.views_lock:
+                self.views.pop(name, None)
             if entry is None:
                 # Still tell the bridge: it may hold an object this mesher no longer knows
                 # (the bridge ignores a REMOVE of an id it does not hold).
@@ -406,6 +449,171 @@ class MesherNode:
                 markers=delete_markers(entry, self.world_frame)))
             self.rospy.loginfo("mesher_node: %r removed", name)
             self._status({"event": "removed", "id": name})
+
+    # --- several views ----------------------------------------------------------------
+    def _fuse_new_view(self, object_id: str, result: MeshResult) -> MeshResult:
+        """Fuse a new view (pipeline "complete") with the views held for ``object_id`` when
+        it shows the same, unmoved object; else it starts a new view list. Other pipelines
+        (no view) replace the hull as before."""
+        from safe_teleop.meshing.fusion import fuse, overlap
+
+        if result.view is None:
+            with self.views_lock:
+                self.views.pop(object_id, None)
+            return result
+        with self.views_lock:
+            held = self.views.get(object_id, [])
+            entry = self.registry.get(object_id)
+            if (self.fuse_views and held and entry is not None
+                    and overlap(entry.mesh.vertices_world, result.view.visible,
+                                self.params.fuse_overlap_margin_m)
+                    >= self.params.fuse_min_overlap):
+                views = (held + [result.view])[-self.params.fuse_max_views:]
+            else:
+                views = [result.view]
+            self.views[object_id] = views
+        if len(views) == 1:
+            return result
+        fused = fuse(views, self.params)
+        fused.stats["counts"] = result.stats.get("counts", {})
+        return fused
+
+    def _on_look_again(self, request):
+        """/safe_teleop/look_again: see the module docstring. One look at a time."""
+        from safe_teleop_msgs.srv import LookAgainResponse
+
+        object_id = str(request.id)
+        entry = self.registry.get(object_id)
+        if entry is None:
+            return LookAgainResponse(success=False, message="%r is not held" % object_id)
+        if not self.look_lock.acquire(blocking=False):
+            return LookAgainResponse(success=False, message="already looking at an object")
+        before = entry.mesh.volume_m3
+        try:
+            pan = float(request.pan_rad) if request.pan_rad > 0 else self.look_pan_rad
+            added, message = self._look(object_id, entry, pan)
+        except Exception as exc:  # a failed look keeps the obstacle as it was
+            self.rospy.logwarn("mesher_node: look_again %r failed: %s", object_id, exc)
+            self._status({"event": "look_again_failed", "id": object_id, "reason": str(exc)})
+            return LookAgainResponse(success=False, message=str(exc),
+                                     volume_before_m3=before, volume_after_m3=before)
+        finally:
+            self.look_lock.release()
+        now = self.registry.get(object_id)
+        after = now.mesh.volume_m3 if now is not None else 0.0
+        with self.views_lock:
+            n_views = len(self.views.get(object_id, []))
+        self._status({"event": "looked_again", "id": object_id, "views": n_views,
+                      "new_views": added, "volume_before_m3": before,
+                      "volume_after_m3": after, "message": message})
+        return LookAgainResponse(success=added > 0, message=message, views=n_views,
+                                 volume_before_m3=before, volume_after_m3=after)
+
+    def _look(self, object_id: str, entry: Entry, pan_rad: float) -> Tuple[int, str]:
+        """Turn the head to each pose of the look, mesh the object in each new cloud, fuse,
+        publish; the head goes back to where it was. Returns (views added, message)."""
+        from sensor_msgs.msg import JointState, PointCloud2
+
+        from safe_teleop.meshing import look_again
+        from safe_teleop.meshing.fusion import ViewHulls, fuse
+        from safe_teleop.meshing.fusion import region as fusion_region
+
+        rospy = self.rospy
+        state = rospy.wait_for_message("/joint_states", JointState, timeout=self.look_timeout_s)
+        names = list(state.name)
+        if not all(j in names for j in look_again.HEAD_JOINTS):
+            raise BadInput("/joint_states has no head joints")
+        home = tuple(float(state.position[names.index(j)]) for j in look_again.HEAD_JOINTS)
+        cloud = rospy.wait_for_message(self.camera_topic, PointCloud2, timeout=self.look_timeout_s)
+        T_now = self._lookup(cloud.header.frame_id, cloud.header.stamp)
+        held_V = entry.mesh.vertices_world
+        centre = look_again.centre_head(held_V.mean(axis=0), T_now, home)
+        before_entry = entry
+        with self.views_lock:
+            if not self.views.get(object_id):
+                # the held hull is the first view (a fast / paper hull, or restored)
+                self.views[object_id] = [ViewHulls(camera_world=T_now[:3, 3].copy(),
+                                                   visible=held_V, completed=None)]
+        added, notes = 0, []
+        for pose in look_again.pan_poses(centre, pan_rad):
+            self._move_head(pose)
+            try:
+                points, T = self._settled_cloud(pose)
+            except BadInput as exc:
+                notes.append(str(exc))
+                continue
+            P_world = points @ T[:3, :3].T + T[:3, 3]
+            with self.views_lock:
+                held_region = fusion_region(self.views[object_id])
+            near = look_again.crop(P_world, held_region, self.look_margin_m)
+            try:
+                res = mesh_object(points[near], T, self.params, pipeline="complete")
+            except BadInput as exc:
+                notes.append("view at pan %.2f: %s" % (pose[0], exc))
+                continue
+            if res.view is None:
+                notes.append("view at pan %.2f: %s" % (pose[0], res.stats.get(
+                    "fallback_reason", "no view")))
+                continue
+            with self.views_lock:
+                views = (self.views[object_id] + [res.view])[-self.params.fuse_max_views:]
+                self.views[object_id] = views
+            added += 1
+        self._move_head(home)
+        if added == 0:
+            return 0, "no new view: " + "; ".join(notes)
+        with self.views_lock:
+            views = list(self.views[object_id])
+        fused = fuse(views, self.params)
+        new_entry = self.registry.put(object_id, fused)
+        self._save()
+        self._publish_add(new_entry)
+        self.pub_markers.publish(self._MarkerArray(markers=before_markers(
+            before_entry, self.world_frame, rospy.Time.now())))
+        return added, "%d new view(s), %d fused (%s)" % (added, len(views),
+                                                         fused.stats.get("fusion"))
+
+    def _move_head(self, pose: Tuple[float, float]) -> None:
+        from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+        from safe_teleop.meshing.look_again import HEAD_JOINTS
+
+        traj = JointTrajectory()
+        traj.header.stamp = self.rospy.Time.now()
+        traj.joint_names = list(HEAD_JOINTS)
+        traj.points = [JointTrajectoryPoint(positions=[float(pose[0]), float(pose[1])],
+                                            velocities=[0.0, 0.0],
+                                            time_from_start=self.rospy.Duration(1.0))]
+        self.pub_head.publish(traj)
+
+    def _settled_cloud(self, pose: Tuple[float, float]) -> Tuple[np.ndarray, np.ndarray]:
+        """Wait until the head reached ``pose`` (1 deg) and still, then return the next
+        camera cloud (camera-frame points, T_world_camera at its stamp)."""
+        from sensor_msgs.msg import JointState, PointCloud2
+
+        from safe_teleop.meshing.look_again import HEAD_JOINTS
+
+        rospy = self.rospy
+        deadline = time.monotonic() + self.look_timeout_s
+        while True:
+            if time.monotonic() > deadline:
+                raise BadInput("head did not reach pan %.2f tilt %.2f" % pose)
+            state = rospy.wait_for_message("/joint_states", JointState,
+                                           timeout=self.look_timeout_s)
+            names = list(state.name)
+            q = [state.position[names.index(j)] for j in HEAD_JOINTS]
+            if max(abs(q[0] - pose[0]), abs(q[1] - pose[1])) < 0.0175:
+                break
+            self._move_head(pose)  # a trajectory may have been dropped
+            rospy.sleep(0.1)
+        settled = rospy.Time.now()
+        while time.monotonic() < deadline:
+            cloud = rospy.wait_for_message(self.camera_topic, PointCloud2,
+                                           timeout=self.look_timeout_s)
+            if cloud.header.stamp > settled:
+                T = self._lookup(cloud.header.frame_id, cloud.header.stamp)
+                return pointcloud2_to_xyz(cloud), T
+        raise BadInput("no camera cloud after the head settled")
 
     def _publish_add(self, entry: Entry) -> None:
         stamp = self.rospy.Time.now()
