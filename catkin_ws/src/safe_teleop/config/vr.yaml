@@ -1,7 +1,8 @@
 # vr_node / vr_calibrate parameters (safe_teleop.vr.params.VrParams). Frames: the VR tracking
 # frame (OpenVR standing universe: y up, metres) is rotated into the robot world frame.
 rate_hz: 100.0                 # Hz, reference publishing rate of the fixed-rate loop (>= 90)
-world_frame: world             # frame id of the published references (poses and twists)
+# world_frame: unset here: the shared /safe_teleop/world_frame (world in the twin, odom on the
+#              robot: config/robot.yaml) names the frame of the published references
 tool_frames:                   # tf frames of the end effectors (re-engagement starts from them);
                                # the frames the bridge tracks (bridge.yaml left_ee_link/right_ee_link)
   left: hand_left_grasping_frame

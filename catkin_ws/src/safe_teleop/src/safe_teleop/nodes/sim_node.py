@@ -12,7 +12,8 @@ Subscribes (as the real robot's controllers do):
       JOINT_COMMAND_FRESH_S) the trajectories are not applied.
   /safe_teleop/{left,right}/gripper   std_msgs/Bool (true = close the hand)
 Publishes:
-  /joint_states (sensor_msgs/JointState), /tf world -> base_footprint (the robot's links come
+  /joint_states (sensor_msgs/JointState), /tf <world_frame> -> base_footprint (world_frame:
+  safe_teleop.frames, default world; the robot's links come
   from robot_state_publisher, started by sim.launch),
   /xtion/rgb/image_raw (rgb8), /xtion/rgb/camera_info, /xtion/depth_registered/points
   (organized XYZRGB PointCloud2 in xtion_rgb_optical_frame, registered to the RGB image),
@@ -49,6 +50,7 @@ from typing import Any, Dict, List
 import numpy as np
 
 from safe_teleop.errors import BadInput
+from safe_teleop.frames import world_frame
 
 CONTROLLERS = ("arm_left_controller", "arm_right_controller", "torso_controller",
                "head_controller")
@@ -125,6 +127,8 @@ class SimNode:
         from safe_teleop.sim.twin import Twin
 
         self.rospy = rospy
+        # The world frame the twin's tf and replayed references use (shared by every node).
+        self.world_frame = world_frame(rospy.get_param)
         config_path = rospy.get_param("~config", "") or None
         self.config = load_sim_config(config_path)
         node = self.config.node
@@ -249,7 +253,7 @@ class SimNode:
         self.pub_joints.publish(msg)
         t = TransformStamped()
         t.header.stamp = stamp
-        t.header.frame_id = "world"
+        t.header.frame_id = self.world_frame
         t.child_frame_id = "base_footprint"
         t.transform.translation.x, t.transform.translation.y = x, y
         t.transform.rotation.z, t.transform.rotation.w = np.sin(yaw / 2), np.cos(yaw / 2)
@@ -435,7 +439,7 @@ class SimNode:
                     continue
                 msg = CartesianReference()
                 msg.header.stamp = rospy.Time.now()
-                msg.header.frame_id = "world"
+                msg.header.frame_id = self.world_frame
                 msg.arm = side
                 (msg.pose.position.x, msg.pose.position.y,
                  msg.pose.position.z) = (float(v) for v in ref.position)

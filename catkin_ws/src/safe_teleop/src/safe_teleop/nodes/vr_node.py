@@ -21,6 +21,7 @@ from geometry_msgs.msg import Twist
 from std_msgs.msg import Bool, String
 
 from safe_teleop.errors import BadInput
+from safe_teleop.frames import world_frame
 from safe_teleop.vr.backends import make_backend
 from safe_teleop.vr.backends.openvr_backend import VrRuntimeUnavailable
 from safe_teleop.vr.buttons import load_mapping
@@ -35,6 +36,8 @@ def read_params(exclude=()) -> VrParams:
     """VrParams from the node's private parameters (keys of config/vr.yaml)."""
     raw = rospy.get_param("~", {}) or {}
     raw = {k: v for k, v in raw.items() if k not in exclude}
+    # ~world_frame, else the shared /safe_teleop/world_frame, else world (safe_teleop.frames).
+    raw["world_frame"] = world_frame(rospy.get_param)
     return VrParams.from_dict(raw)
 
 
