@@ -123,3 +123,32 @@ def test_head_pan_views_fuse_and_contain_the_visible_surface():
     fused = mesh_views([(c.points_camera, c.T_world_camera) for c in clouds])
     for c in clouds:
         assert hull.contains(fused.vertices_world, c.true_points_world).mean() >= 0.99
+
+
+def test_mesh_command_complete_and_fused_views(tmp_path, capsys):
+    import json
+
+    import trimesh
+
+    from safe_teleop.cli import main as cli_main
+
+    def pose(T):
+        q = trimesh.transformations.quaternion_from_matrix(T)  # w, x, y, z
+        return ["%.6f" % v for v in (*T[:3, 3], q[1], q[2], q[3], q[0])]
+
+    a = synthetic.render("sphere", azimuth_deg=0.0, seed=1)
+    b = synthetic.render("sphere", azimuth_deg=90.0, seed=2)
+    np.save(tmp_path / "a.npy", a.points_camera)
+    np.save(tmp_path / "b.npy", b.points_camera)
+    base = ["mesh", str(tmp_path / "a.npy"), "--camera-pose"] + pose(a.T_world_camera)
+    assert cli_main(["mesh", str(tmp_path / "a.npy"), "--pipeline", "complete", "--json"]) == 2
+    assert "--camera-pose" in capsys.readouterr().err
+    assert cli_main(base + ["--pipeline", "complete", "--json"]) == 0
+    single = json.loads(capsys.readouterr().out)
+    assert single["pipeline"] == "complete" and single["convex"] and single["watertight"]
+    assert cli_main(base + ["--also", str(tmp_path / "b.npy")] + pose(b.T_world_camera)
+                    + ["--json"]) == 0
+    fused = json.loads(capsys.readouterr().out)
+    assert fused["pipeline"] == "fused" and fused["counts"]["views"] == 2 and fused["convex"]
+    # the second view carves the first one's occluded space
+    assert fused["volume"] < single["volume"]
