@@ -124,6 +124,12 @@ PYBIND11_MODULE(safe_teleop_core, m) {
                      &ControllerParams::max_separation_velocity_mps)
       .def_readwrite("violation_weight", &ControllerParams::violation_weight)
       .def_readwrite("max_recovery_depth_m", &ControllerParams::max_recovery_depth_m)
+      .def_readwrite("command_horizon_s", &ControllerParams::command_horizon_s)
+      .def_readwrite("command_check_tolerance_m", &ControllerParams::command_check_tolerance_m)
+      .def_readwrite("max_joint_acceleration", &ControllerParams::max_joint_acceleration)
+      .def_readwrite("max_feedforward_linear_mps", &ControllerParams::max_feedforward_linear_mps)
+      .def_readwrite("max_feedforward_angular_radps",
+                     &ControllerParams::max_feedforward_angular_radps)
       .def("validate", &ControllerParams::validate, "Raises ValueError naming the first bad value.");
 
   py::class_<PairInfo>(m, "PairInfo")
@@ -155,6 +161,11 @@ PYBIND11_MODULE(safe_teleop_core, m) {
       .def_readonly("min_obstacle_distance_m", &StepResult::min_obstacle_distance_m)
       .def_readonly("constraint_rows", &StepResult::constraint_rows)
       .def_readonly("relaxed_rows", &StepResult::relaxed_rows)
+      .def_readonly("q_command", &StepResult::q_command)
+      .def_readonly("command_horizon_s", &StepResult::command_horizon_s)
+      .def_readonly("command_scale", &StepResult::command_scale)
+      .def_readonly("min_command_margin_m", &StepResult::min_command_margin_m)
+      .def_readonly("certify_us", &StepResult::certify_us)
       .def_readonly("active_pairs", &StepResult::active_pairs)
       .def_readonly("pairs", &StepResult::pairs)
       .def_property_readonly("ok", [](const StepResult& r) { return r.status == "ok"; });

@@ -100,6 +100,11 @@ st::ControllerParams loadParams(ros::NodeHandle& pnh) {
           p.max_separation_velocity_mps);
   c.param("violation_weight", p.violation_weight, p.violation_weight);
   c.param("max_recovery_depth_m", p.max_recovery_depth_m, p.max_recovery_depth_m);
+  c.param("command_check_tolerance_m", p.command_check_tolerance_m, p.command_check_tolerance_m);
+  c.param("max_joint_acceleration", p.max_joint_acceleration, p.max_joint_acceleration);
+  c.param("max_feedforward_linear_mps", p.max_feedforward_linear_mps, p.max_feedforward_linear_mps);
+  c.param("max_feedforward_angular_radps", p.max_feedforward_angular_radps,
+          p.max_feedforward_angular_radps);
   std::map<std::string, double> nominal;
   if (c.getParam("q_nominal", nominal)) p.q_nominal = nominal;
   p.validate();
@@ -308,6 +313,12 @@ class BridgeNode {
   bool init() {
     try {
       params_ = loadParams(pnh_);
+      // What is published is what was certified: the controller writes its rows over the
+      // trajectory lead and checks the point q + qdot * lead (docs/controller.md).
+      double lead = 0.1;
+      pnh_.param("node/trajectory_lead_s", lead, lead);
+      if (!(lead > 0 && lead <= 1.0)) throw std::invalid_argument("~node/trajectory_lead_s must be in (0, 1] s");
+      params_.command_horizon_s = lead;
       std::string description_param;
       pnh_.param<std::string>("robot_description_param", description_param, "/robot_description");
       std::string urdf;
@@ -358,6 +369,7 @@ class BridgeNode {
     }
     q_ = Eigen::VectorXd::Zero(controller_->dof());
     qdot_ = Eigen::VectorXd::Zero(controller_->dof());
+    q_cmd_ = q_;
     const auto names = controller_->jointNames();
     for (int i = 0; i < static_cast<int>(names.size()); ++i) dof_index_[names[i]] = i;
     groups_ = {{"arm_left_controller", {}}, {"arm_right_controller", {}},
@@ -707,6 +719,7 @@ class BridgeNode {
     last_ = controller_->step(q_, dt);
     if (last_.status == "ok") {
       qdot_ = last_.qdot;
+      q_cmd_ = last_.q_command;  // q + qdot * lead: the point the controller certified
       q_ += qdot_ * dt;
       state_ = ControllerStatus::RUNNING;
       state_message_ = last_.message;  // empty, or which violated rows were relaxed
@@ -715,6 +728,7 @@ class BridgeNode {
       }
     } else {
       qdot_.setZero();
+      q_cmd_ = q_;  // hold where it is
       if (last_.status == "idle") {
         state_ = stale_any ? ControllerStatus::HALT_STALE_REFERENCE : ControllerStatus::IDLE;
         state_message_ = stale_any ? "reference stream stale: holding" : last_.message;
@@ -743,7 +757,7 @@ class BridgeNode {
       trajectory_msgs::JointTrajectoryPoint pt;
       for (const auto& j : groups_[g].second) {
         const int i = dof_index_[j];
-        pt.positions.push_back(q_[i] + qdot_[i] * trajectory_lead_s_);
+        pt.positions.push_back(q_cmd_[i]);
         pt.velocities.push_back(qdot_[i]);
       }
       pt.time_from_start = ros::Duration(trajectory_lead_s_);
@@ -901,6 +915,7 @@ class BridgeNode {
   std::string world_frame_ = "world";
   std::map<std::string, double> obstacle_d_safety_;  // object id -> own d_s (m)
   Eigen::VectorXd q_, qdot_;
+  Eigen::VectorXd q_cmd_;  // the published trajectory point (certified), size dof
   std::set<std::string> seen_;
   bool started_ = false;
   ros::Time start_time_;

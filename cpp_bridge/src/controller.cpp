@@ -139,6 +139,14 @@ void ControllerParams::validate() const {
           "violation_weight must be > 0");
   require(max_recovery_depth_m >= 0 && std::isfinite(max_recovery_depth_m),
           "max_recovery_depth_m must be >= 0");
+  require(finite_nonneg(command_horizon_s) && command_horizon_s <= 1.0,
+          "command_horizon_s must be in [0, 1] s");
+  require(finite_nonneg(command_check_tolerance_m), "command_check_tolerance_m must be >= 0");
+  require(finite_nonneg(max_joint_acceleration), "max_joint_acceleration must be >= 0");
+  require(max_feedforward_linear_mps >= 0 && std::isfinite(max_feedforward_linear_mps),
+          "max_feedforward_linear_mps must be >= 0");
+  require(max_feedforward_angular_radps >= 0 && std::isfinite(max_feedforward_angular_radps),
+          "max_feedforward_angular_radps must be >= 0");
   for (const auto& kv : q_nominal) {
     require(std::isfinite(kv.second), "q_nominal[" + kv.first + "] must be finite");
   }
@@ -213,6 +221,7 @@ Controller::Controller(const std::string& urdf_xml, const ControllerParams& para
   }
   setUseBase(params_.use_base);
   q_ = Eigen::VectorXd::Zero(n);
+  qdot_prev_ = Eigen::VectorXd::Zero(n);
 }
 
 std::vector<bool> Controller::activeMask() const {
@@ -377,6 +386,58 @@ Matrix6Xd Controller::linkJacobian(const Eigen::VectorXd& q, const std::string& 
 }
 
 StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
+  StepResult res = stepImpl(q, dt);
+  // Acceleration limits start from what was commanded; after a failure that is zero.
+  qdot_prev_ = res.status == "ok" ? res.qdot : Eigen::VectorXd::Zero(model_.dof());
+  const double horizon = std::isfinite(dt) && dt > 0 ? std::max(dt, params_.command_horizon_s)
+                                                      : params_.command_horizon_s;
+  res.command_horizon_s = horizon;
+  if (q.size() == model_.dof() && q.allFinite()) {
+    res.q_command = q + res.qdot * horizon;
+  } else {
+    res.q_command = Eigen::VectorXd::Zero(model_.dof());
+  }
+  return res;
+}
+
+double Controller::commandMargin(const Eigen::VectorXd& q, const std::vector<double>& self_now,
+                                 const std::vector<std::vector<double>>& obstacle_now) {
+  model_.update(q);
+  updateCapsules();
+  const double tol = params_.command_check_tolerance_m;
+  double margin = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < self_pairs_.size(); ++i) {
+    const Capsule& ca = caps_[self_pairs_[i].first];
+    const Capsule& cb = caps_[self_pairs_[i].second];
+    const double required = std::min(params_.d_safety_m, self_now[i]) - tol;
+    // Cheap bound first: segment distance minus radii is exact for capsules, so compute it.
+    const DistanceResult d =
+        capsuleCapsuleDistance(ca.a, ca.b, ca.spec.radius, cb.a, cb.b, cb.spec.radius);
+    margin = std::min(margin, d.distance - required);
+  }
+  size_t k = 0;
+  for (const auto& kv : obstacles_) {
+    const ConvexObstacle& ob = *kv.second;
+    const auto own = obstacle_d_safety_.find(kv.first);
+    const double d_s = own == obstacle_d_safety_.end() ? params_.d_safety_m : own->second;
+    for (size_t ci = 0; ci < caps_.size(); ++ci) {
+      const Capsule& c = caps_[ci];
+      const double required = std::min(d_s, obstacle_now[k][ci]) - tol;
+      double s = 0, t = 0;
+      closestPointsSegments(c.a, c.b, ob.center(), ob.center(), s, t);
+      const double lower_bound =
+          (c.a + s * (c.b - c.a) - ob.center()).norm() - c.spec.radius - ob.boundingRadius();
+      if (lower_bound - required > margin || lower_bound > required + d_s) continue;
+      const double plane_bound = ob.separationLowerBound(c.a, c.b, c.spec.radius);
+      if (plane_bound - required > margin || plane_bound > required + d_s) continue;
+      margin = std::min(margin, ob.distanceToCapsule(c.a, c.b, c.spec.radius).distance - required);
+    }
+    ++k;
+  }
+  return margin;
+}
+
+StepResult Controller::stepImpl(const Eigen::VectorXd& q, double dt) {
   const auto t_start = Clock::now();
   const double cpu_start = threadCpuMicros();
   const int n = model_.dof();
@@ -414,11 +475,13 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
     model_.pointJacobian(ee_link_[k], T.translation(), J);
     const ArmReference& r = ref_[k];
     Eigen::Matrix<double, 6, 1> xdot;
-    xdot.head<3>() = r.twist.head<3>() +
+    const Eigen::Vector3d v_ff = saturate(r.twist.head<3>(), params_.max_feedforward_linear_mps);
+    const Eigen::Vector3d w_ff = saturate(r.twist.tail<3>(), params_.max_feedforward_angular_radps);
+    xdot.head<3>() = v_ff +
                      params_.gain_position *
                          saturate(r.T_world_ee.translation() - T.translation(),
                                   params_.max_position_error_m);
-    xdot.tail<3>() = r.twist.tail<3>() +
+    xdot.tail<3>() = w_ff +
                      params_.gain_orientation *
                          saturate(orientationError(r.T_world_ee.linear(), T.linear()),
                                   params_.max_orientation_error_rad);
@@ -436,12 +499,18 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
   t0 = Clock::now();
   std::vector<Row> rows;
   const double d_i = params_.d_influence_m;
+  const double inf_d = std::numeric_limits<double>::infinity();
+  std::vector<double> self_now(self_pairs_.size(), inf_d);
+  std::vector<std::vector<double>> obstacle_now(obstacles_.size(),
+                                                std::vector<double>(caps_.size(), inf_d));
+  size_t obstacle_k = 0;
   for (const auto& pr : self_pairs_) {
     const Capsule& ca = caps_[pr.first];
     const Capsule& cb = caps_[pr.second];
     const DistanceResult d =
         capsuleCapsuleDistance(ca.a, ca.b, ca.spec.radius, cb.a, cb.b, cb.spec.radius);
     res.min_self_distance_m = std::min(res.min_self_distance_m, d.distance);
+    self_now[res.pairs.size()] = d.distance;
     PairInfo info;
     info.a = ca.spec.name;
     info.b = cb.spec.name;
@@ -489,6 +558,7 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
       }
       ++res.distance_queries;
       const DistanceResult d = ob.distanceToCapsule(c.a, c.b, c.spec.radius);
+      obstacle_now[obstacle_k][ci] = d.distance;
       res.min_obstacle_distance_m = std::min(res.min_obstacle_distance_m, d.distance);
       PairInfo info;
       info.a = c.spec.name;
@@ -503,6 +573,7 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
                         d_s_ob});
       }
     }
+    ++obstacle_k;
   }
   res.distances_us = microsSince(t0);
 
@@ -530,12 +601,19 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
   Eigen::MatrixXd G(2 * na + nc, na);
   Eigen::VectorXd h(2 * na + nc);
   G.setZero();
+  // Every row is written over the commanded horizon H: the point q + qdot H is what is sent.
+  const double H = std::max(dt, params_.command_horizon_s);
+  const double a_dt = params_.max_joint_acceleration * dt;
   for (int j = 0; j < na; ++j) {
     const int d = active_[j];
     const double v = v_max_[d];
     double lo = -v, hi = v;
-    if (std::isfinite(q_lower_[d])) lo = std::max(-v, std::min(0.0, (q_lower_[d] - q[d]) / dt));
-    if (std::isfinite(q_upper_[d])) hi = std::min(v, std::max(0.0, (q_upper_[d] - q[d]) / dt));
+    if (std::isfinite(q_lower_[d])) lo = std::max(-v, std::min(0.0, (q_lower_[d] - q[d]) / H));
+    if (std::isfinite(q_upper_[d])) hi = std::min(v, std::max(0.0, (q_upper_[d] - q[d]) / H));
+    if (a_dt > 0) {  // speed up by at most a dt; slowing toward 0 is free (0 stays feasible)
+      lo = std::max(lo, std::min(0.0, qdot_prev_[d] - a_dt));
+      hi = std::min(hi, std::max(0.0, qdot_prev_[d] + a_dt));
+    }
     G(j, j) = 1.0;
     h[j] = hi;
     G(na + j, j) = -1.0;
@@ -560,7 +638,7 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
       for (int j = 0; j < na; ++j) g_row[j] = g_full[active_[j]];
       // Velocity damping; a pair already inside d_s (but not deeper than max_recovery_depth_m
       // into the other body) is asked to separate at most max_separation_velocity_mps.
-      double rhs = params_.epsilon * (row.distance - row.d_safety) / dt;
+      double rhs = params_.epsilon * (row.distance - row.d_safety) / H;
       const bool recoverable = row.distance >= -params_.max_recovery_depth_m;
       if (recoverable) rhs = std::max(rhs, -params_.max_separation_velocity_mps);
       if (!recoverable && deep.empty()) {
@@ -707,6 +785,30 @@ StepResult Controller::step(const Eigen::VectorXd& q, double dt) {
     }
   }
   for (int j = 0; j < na; ++j) res.qdot[active_[j]] = x[j];
+  // --- certify the commanded point q + qdot H with exact distances --------------------------
+  res.min_command_margin_m = std::numeric_limits<double>::infinity();
+  if (params_.avoidance && (!self_pairs_.empty() || !obstacles_.empty())) {
+    t0 = Clock::now();
+    double margin = commandMargin(q + res.qdot * H, self_now, obstacle_now);
+    if (margin < 0) {
+      double lo = 0.0, hi = 1.0;  // q itself passes: required <= d_now
+      for (int it = 0; it < 10; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        if (commandMargin(q + res.qdot * (mid * H), self_now, obstacle_now) >= 0) {
+          lo = mid;
+        } else {
+          hi = mid;
+        }
+      }
+      res.command_scale = lo;
+      res.qdot *= lo;
+      margin = commandMargin(q + res.qdot * H, self_now, obstacle_now);
+    }
+    res.min_command_margin_m = margin;
+    model_.update(q);  // leave the model at the measured q
+    updateCapsules();
+    res.certify_us = microsSince(t0);
+  }
   res.status = "ok";
   res.step_time_us = microsSince(t_start);
   res.step_cpu_us = threadCpuMicros() - cpu_start;

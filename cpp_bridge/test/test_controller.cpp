@@ -219,7 +219,12 @@ TEST(Controller, TracksAndFailsSafe) {
 // Obstacles arriving with the forearm already inside d_s (issue 3 follow-up): the demanded
 // separation is capped (feasible at 500 Hz), and opposite pairs are relaxed, never approached.
 TEST(Controller, PairsInsideSafetyDistance) {
-  Controller ctl(kTwoArmUrdf, tinyParams(), tinyCapsules(), {{"left_forearm", "right_forearm"}});
+  // The cap and the relaxation on their own: rows over dt, no acceleration bounds (from rest they
+  // would keep the first step from separating at the cap; tested in AccelerationBounds).
+  ControllerParams params = tinyParams();
+  params.command_horizon_s = 0.0;
+  params.max_joint_acceleration = 0.0;
+  Controller ctl(kTwoArmUrdf, params, tinyCapsules(), {{"left_forearm", "right_forearm"}});
   Eigen::VectorXd q = Eigen::VectorXd::Zero(ctl.dof());
   q[3] = 0.1;
   q[4] = 0.3;
@@ -266,6 +271,73 @@ TEST(Controller, PairsInsideSafetyDistance) {
   for (int i = 0; i < gx.size(); ++i) {
     EXPECT_LE(gx[i], std::max(qp.h[i], 0.0) + 1e-6) << "row " << i;  // hard, or no approach
   }
+}
+
+// Acceleration bounds: the speed grows by at most a dt per step; a stop is never limited.
+TEST(Controller, AccelerationBounds) {
+  ControllerParams params = tinyParams();
+  params.max_joint_acceleration = 5.0;
+  Controller ctl(kTwoArmUrdf, params, tinyCapsules(), {});
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(ctl.dof());
+  q[4] = 0.3;
+  ArmReference ref;
+  ref.T_world_ee = ctl.linkPose(q, "l_ee");
+  ref.T_world_ee.translation() += Eigen::Vector3d(0.0, 0.1, 0.05);
+  ref.engaged = true;
+  ctl.setReference("left", ref);
+  const double dt = 0.002, a_dt = 5.0 * dt;
+  Eigen::VectorXd prev = Eigen::VectorXd::Zero(ctl.dof());
+  double fastest = 0;
+  for (int k = 0; k < 200; ++k) {
+    const StepResult r = ctl.step(q, dt);
+    ASSERT_EQ(r.status, "ok") << r.message;
+    for (int j = 0; j < ctl.dof(); ++j) {
+      EXPECT_LE(std::abs(r.qdot[j]), std::abs(prev[j]) + a_dt + 1e-9) << "dof " << j;
+    }
+    fastest = std::max(fastest, r.qdot.cwiseAbs().maxCoeff());
+    prev = r.qdot;
+    q += r.qdot * dt;
+  }
+  EXPECT_GT(fastest, 10 * a_dt);  // it did speed up, over many steps
+  ArmReference release = ref;     // released while moving: it stops at once (hold)
+  release.engaged = false;
+  ctl.setReference("left", release);
+  ArmReference right;
+  right.T_world_ee = ctl.linkPose(q, "r_ee");
+  right.engaged = true;
+  ctl.setReference("right", right);
+  const StepResult r = ctl.step(q, dt);
+  ASSERT_EQ(r.status, "ok") << r.message;
+  EXPECT_LT(r.qdot.norm(), 1e-6);
+}
+
+// Hold semantics (issue 12 item 1): disengaged references never become the released arm's
+// target; the node's hold (identity pose, engaged = false) used to drive it toward the origin.
+TEST(Controller, ReleasedArmIgnoresDisengagedPoses) {
+  Controller ctl(kTwoArmUrdf, tinyParams(), tinyCapsules(), {});
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(ctl.dof());
+  q[4] = 0.3;
+  ArmReference left;
+  left.T_world_ee = ctl.linkPose(q, "l_ee");
+  left.engaged = true;
+  ArmReference right;
+  right.T_world_ee = ctl.linkPose(q, "r_ee");
+  right.engaged = true;
+  ctl.setReference("left", left);
+  ctl.setReference("right", right);
+  ASSERT_EQ(ctl.step(q, 0.002).status, "ok");
+  ArmReference garbage;  // identity, disengaged
+  ctl.setReference("left", garbage);
+  const Eigen::Vector3d released = ctl.linkPose(q, "l_ee").translation();
+  for (int k = 0; k < 500; ++k) {
+    ctl.setReference("left", garbage);
+    const StepResult r = ctl.step(q, 0.002);
+    ASSERT_EQ(r.status, "ok") << r.message;
+    q += r.qdot * 0.002;
+  }
+  EXPECT_LT((ctl.linkPose(q, "l_ee").translation() - released).norm(), 1e-3);
+  EXPECT_FALSE(ctl.armEngaged("left"));
+  EXPECT_TRUE(ctl.armEngaged("right"));
 }
 
 TEST(Controller, PairPatterns) {

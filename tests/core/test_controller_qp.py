@@ -66,15 +66,21 @@ def test_posture_does_not_change_level_one(ctl):
     TL, TR = _poses(ctl, q)
     ctl.set_reference("left", TL, np.array([0.05, 0, 0, 0, 0, 0.1]), True)
     ctl.set_reference("right", TR, np.array([0, 0.05, 0, 0, 0, 0]), True)
-    r = ctl.step(q, DT)
-    assert r.status == "ok"
+    # From rest the acceleration bounds (max_joint_acceleration * DT) are tight on most joints
+    # and leave level 2 nothing; a few steps in, they are not: check the hierarchy every step.
     mask = np.array(ctl.active_mask())
-    x1 = np.zeros(ctl.dof)
-    x1[mask] = ctl.last_qp(1)["x"]
-    assert np.linalg.norm(r.qdot - x1) > 1e-3  # level 2 did move the null space
-    for link in ("hand_left_grasping_frame", "hand_right_grasping_frame"):
-        J = ctl.link_jacobian(q, link)
-        assert np.allclose(J @ r.qdot, J @ x1, atol=1e-9)
+    level2_moved = 0
+    for _ in range(10):
+        r = ctl.step(q, DT)
+        assert r.status == "ok"
+        x1 = np.zeros(ctl.dof)
+        x1[mask] = ctl.last_qp(1)["x"]
+        level2_moved += np.linalg.norm(r.qdot - x1) > 1e-3  # level 2 did move the null space
+        for link in ("hand_left_grasping_frame", "hand_right_grasping_frame"):
+            J = ctl.link_jacobian(q, link)
+            assert np.allclose(J @ r.qdot, J @ x1, atol=1e-9)
+        q = q + r.qdot * DT
+    assert level2_moved >= 5
 
 
 def test_joint_position_and_velocity_limits_hold(ctl):
@@ -91,7 +97,9 @@ def test_joint_position_and_velocity_limits_hold(ctl):
         assert np.all(np.abs(r.qdot) <= vmax + 1e-9)
         q = q + r.qdot * DT
         assert np.all(q[3:] >= lo[3:] - 1e-9) and np.all(q[3:] <= hi[3:] + 1e-9)
-    assert np.any(np.isclose(q[3:], lo[3:], atol=1e-6) | np.isclose(q[3:], hi[3:], atol=1e-6))
+    # The limit rows are written over the commanded horizon H (command_horizon_s, 0.1 s): a
+    # joint closes its gap to the limit by at most DT / H per step, so it ends just short of it.
+    assert np.any(np.isclose(q[3:], lo[3:], atol=1e-3) | np.isclose(q[3:], hi[3:], atol=1e-3))
 
 
 def _collect_qps(ctl):

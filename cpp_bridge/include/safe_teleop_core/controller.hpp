@@ -77,6 +77,21 @@ struct ControllerParams {
   // violation_weight * s^2 / 2 (s in m/s; quadratic only: a linear term made the arm race at
   // its velocity limits for a few um/s of extra separation); every other row stays hard. (-)
   double violation_weight = 1e4;
+  // What is commanded is what was certified (docs/controller.md, "Certified command"):
+  // the node publishes q + qdot * H (H = max(dt, command_horizon_s), its trajectory lead), so
+  // the damping rows and the position-limit rows are written over H, and the point q + qdot H
+  // is checked with exact distances after the solve; if any pair there is closer than
+  // min(its d_s, its distance now) - command_check_tolerance_m, qdot is scaled down (bisection)
+  // until none is. 0 = the control period dt (s).
+  double command_horizon_s = 0.1;
+  double command_check_tolerance_m = 0.0005;  // (m)
+  // Acceleration limit of every active dof (rad/s^2, m/s^2; 0 = off): the speed may grow by at
+  // most a dt per step, |qdot| toward 0 is never limited (a stop is always allowed), i.e.
+  // qdot_j in [min(0, qdot_prev_j - a dt), max(0, qdot_prev_j + a dt)].
+  double max_joint_acceleration = 10.0;
+  // The feedforward twist of a reference is saturated to these norms (m/s, rad/s).
+  double max_feedforward_linear_mps = 0.5;
+  double max_feedforward_angular_radps = 1.5;
 
   static ControllerParams tiagoDefaults();
   // Throws std::invalid_argument naming the first bad value.
@@ -115,6 +130,15 @@ struct StepResult {
                                        // exact below d_i, a lower bound above it
   int constraint_rows = 0;
   int relaxed_rows = 0;     // damping rows made soft because the hard QP was infeasible
+  // The certified command: q_command = q + qdot * command_horizon_s (what the node publishes),
+  // checked with exact distances; command_scale in [0, 1] is the factor qdot was scaled by so
+  // that it passed (1: untouched); min_command_margin_m: the smallest distance minus required
+  // distance over the checked pairs at q_command (inf when nothing was checked).
+  Eigen::VectorXd q_command;
+  double command_horizon_s = 0;
+  double command_scale = 1.0;
+  double min_command_margin_m = 0;
+  double certify_us = 0;
   std::vector<std::string> active_pairs;  // "a|b" of the rows in the QP
   std::vector<PairInfo> pairs;            // every pair evaluated this step
 };
@@ -215,8 +239,13 @@ class Controller {
     size_t pair_index;
     double d_safety;  // m: the pair's safety distance
   };
+  StepResult stepImpl(const Eigen::VectorXd& q, double dt);
   void updateCapsules();
   void latchHeldArms();
+  // Smallest (distance - required) over the pairs at q (model updated to q): required =
+  // min(pair d_s, d_now) - command_check_tolerance_m, d_now from the step's pairs.
+  double commandMargin(const Eigen::VectorXd& q, const std::vector<double>& self_now,
+                       const std::vector<std::vector<double>>& obstacle_now);
 
   KinematicModel model_;
   ControllerParams params_;
@@ -231,6 +260,7 @@ class Controller {
   Eigen::VectorXd q_lower_, q_upper_, v_max_, q_nominal_;
   std::vector<int> active_;  // dof indices that are QP variables
   Eigen::VectorXd q_;        // last q
+  Eigen::VectorXd qdot_prev_;  // last commanded qdot (0 after a failure): acceleration limits
   DenseQpSolver solver1_, solver1r_, solver2_;
   QpProblem qp1_, qp2_;
 };

@@ -31,6 +31,11 @@ controller:
   max_separation_velocity_mps: 0.1  # a pair already inside d_s is asked to separate at most this fast (m/s)
   max_recovery_depth_m: 0.10     # only pairs at most this deep inside get the cap and the relaxation; deeper: stop (m)
   violation_weight: 10000.0      # infeasible level 1: penalty on the slack of the rows inside d_s (-, slack in m/s)
+  command_horizon_s: 0.1         # H: rows written over it, q + qdot H checked exactly (s; the node sets it to node/trajectory_lead_s)
+  command_check_tolerance_m: 0.0005  # the checked point may be this much closer than d_s (linearisation) (m)
+  max_joint_acceleration: 10.0   # speed-up bound per dof (rad/s^2, m/s^2; 0 = off); slowing down is never bound
+  max_feedforward_linear_mps: 0.5    # reference feedforward twist saturated to this (m/s)
+  max_feedforward_angular_radps: 1.5 # (rad/s)
   q_nominal:                     # postural task target (rad, torso m); missing joints: mid-range
     torso_lift_joint: 0.15
     arm_left_1_joint: 0.37
@@ -56,7 +61,7 @@ node:
   command_timeout_s: 0.25        # a reference older than this stops the arms (s)
   joint_state_timeout_s: 1.0     # no /joint_states this long before start: keep waiting (s)
   max_reference_jump_m: 0.25     # a reference this far from the previous one is dropped (m)
-  trajectory_lead_s: 0.1         # time_from_start of the single JointTrajectory point (s)
+  trajectory_lead_s: 0.1         # time_from_start of the single JointTrajectory point, = controller/command_horizon_s (s)
   world_frame: world             # frame of the references and of the obstacles (tf2)
   obstacle_d_safety_m:           # own safety distance of these CollisionObject ids (m); others: d_safety_m
     support_surface: 0.01

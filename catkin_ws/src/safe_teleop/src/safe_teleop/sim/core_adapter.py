@@ -101,6 +101,7 @@ class CoreAdapter:
         self.last_solve_us: Optional[float] = None
         self.min_obstacle_distance_m = float("inf")
         self.last_constraints: Optional[Dict[str, int]] = None
+        self.last_result: Optional[Any] = None
 
     def q(self) -> np.ndarray:
         """The controller's q from the twin's state."""
@@ -133,6 +134,7 @@ class CoreAdapter:
             self.controller.set_reference(side, T, twist, bool(ref.engaged))
         q = self.q()
         result = self.controller.step(q, dt)
+        self.last_result = result  # the StepResult (q_command: the certified published point)
         self.statuses[result.status] += 1
         self.last_solve_us = float(result.step_time_us)
         self.last_constraints = constraint_counts(result.pairs)
