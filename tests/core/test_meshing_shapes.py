@@ -25,6 +25,12 @@ def _check(cloud, result, min_containment=0.99, max_volume_ratio=3.0):
     assert len(T) <= 5000
     assert T.min() >= 0 and T.max() < len(V)
     inside = hull.contains(V, cloud.true_points_world).mean()
+    whole = hull.contains(V, cloud.whole_surface_world()).mean()
+    # issue 16: the whole object next to the visible surface (the fast path holds only the
+    # visible side; the pipeline "complete" is held to the whole object in
+    # test_meshing_completion.py)
+    print("%s: visible %.4f, whole object %.4f" % (result.stats.get("pipeline"), inside,
+                                                   whole))
     ratio = result.volume_m3 / cloud.true_hull_volume_m3
     assert inside >= min_containment, "contains %.4f of the visible surface" % inside
     assert ratio < max_volume_ratio, "volume %.2f x the true hull" % ratio

@@ -111,6 +111,8 @@ class MesherTest(unittest.TestCase):
         self.assertLessEqual(len(mesh.triangles), 5000)
         self.assertTrue(np.isfinite(mesh.vertices_world).all())
         inside = hull.contains(mesh.vertices_world, self.cloud.true_points_world).mean()
+        whole = hull.contains(mesh.vertices_world, self.cloud.whole_surface_world()).mean()
+        print("mesher_node hull: visible surface %.4f, whole object %.4f" % (inside, whole))
         self.assertGreaterEqual(inside, 0.99)
         self.assertLess(mesh.volume_m3, 3.0 * self.cloud.true_hull_volume_m3)
         markers = self._wait(self.markers, lambda m: any(k.text == "box" for k in m.markers))

@@ -11,8 +11,9 @@ single-view fast hull (``fast_best_view``, the obstacle a single-view mesher wou
 
 Clouds come from the virtual depth camera (``safe_teleop.meshing.synthetic``): one object on
 a table, single view, with sensor noise, flying pixels and a leaked band of table, at
-20k / 100k / 300k object points. For each size and pipeline: p50/p90 time (ms), containment
-(fraction of the true visible surface points inside the hull), volume ratio (hull volume /
+20k / 100k / 300k object points. For each size and pipeline (fast, complete, paper): p50/p90
+time (ms), containment (fraction of the true visible surface points inside the hull),
+whole_containment (of the object's whole true surface), volume ratio (hull volume /
 true object's convex hull volume) and the process CPU time (cpu_p50_ms: on a shared machine
 the wall time includes waiting for a core; machine.loadavg_1min says how busy it was). The
 goal of issue 4: fast p50 <= 30 ms at 100k points,
@@ -68,6 +69,8 @@ def _measure(cloud, pipeline: str, repeats: int) -> Dict[str, Any]:
     out["cpu_p50_ms"] = percentiles(cpu_ms, "ms")["p50_ms"]
     out["containment"] = float(hull.contains(result.vertices_world,
                                              cloud.true_points_world).mean())
+    out["whole_containment"] = float(hull.contains(result.vertices_world,
+                                                   cloud.whole_surface_world()).mean())
     out["volume_ratio"] = float(result.volume_m3 / cloud.true_hull_volume_m3)
     out["triangles"] = int(len(result.triangles))
     out["fallback"] = bool(result.fallback)
@@ -98,7 +101,8 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
         _measure(cloud, "fast", 1)
         row: Dict[str, Any] = {"points": int(len(cloud.points_camera)),
                                "leaked_points": cloud.n_leak, "flying_points": cloud.n_flying,
-                               "fast": _measure(cloud, "fast", args.repeats)}
+                               "fast": _measure(cloud, "fast", args.repeats),
+                               "complete": _measure(cloud, "complete", args.repeats)}
         if args.paper_repeats:
             row["paper"] = _measure(cloud, "paper", args.paper_repeats)
             row["speedup_p50"] = row["paper"]["p50_ms"] / row["fast"]["p50_ms"]
@@ -108,6 +112,9 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
         r = rows["100000"]
         goal["fast_p50_ms_at_100k"] = r["fast"]["p50_ms"]
         goal["fast_p50_le_30ms"] = r["fast"]["p50_ms"] <= 30.0
+        goal["complete_p50_ms_at_100k"] = r["complete"]["p50_ms"]
+        goal["complete_cpu_p50_ms_at_100k"] = r["complete"]["cpu_p50_ms"]
+        goal["complete_p50_le_40ms"] = r["complete"]["p50_ms"] <= 40.0
         if "paper" in r:
             goal["speedup_ge_20x"] = r["speedup_p50"] >= 20.0
             goal["containment_fast_ge_paper"] = (r["fast"]["containment"]

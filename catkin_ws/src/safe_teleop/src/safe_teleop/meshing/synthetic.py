@@ -35,6 +35,13 @@ class SyntheticCloud:
     def true_hull_volume_m3(self) -> float:
         return float(self.object_mesh_world.convex_hull.volume)
 
+    def whole_surface_world(self, n: int = 4000, seed: int = 0) -> np.ndarray:
+        """(n, 3) points sampled evenly on the object's whole true surface, seen or not
+        (world frame, m). For the concatenated L bracket, samples of one box's faces inside
+        the other are inside the object too."""
+        pts, _ = trimesh.sample.sample_surface(self.object_mesh_world, n, seed=seed)
+        return np.asarray(pts, dtype=float)
+
 
 def make_shape(kind: str) -> trimesh.Trimesh:
     """A test object resting on z = 0, centred on x = y = 0 (m).
