@@ -2,12 +2,11 @@
 else the example-robot-data wheel; package:// and file:// URIs resolved per consumer."""
 
 import os
-import socket
-import subprocess
 import time
 import xmlrpc.client
 
 import pytest
+from rosmaster_fixture import _free_port, master  # noqa: F401 - fixture
 
 from safe_teleop import robot_model
 from safe_teleop.errors import BadInput
@@ -22,41 +21,7 @@ MINI = """<robot name="mini">
 </robot>"""
 
 
-def _free_port() -> int:
-    with socket.socket() as sock:
-        sock.bind(("127.0.0.1", 0))
-        return sock.getsockname()[1]
-
-
-@pytest.fixture()
-def master(monkeypatch):
-    """A real rosmaster on a free port; yields its URI (ROS_MASTER_URI set to it)."""
-    port = _free_port()
-    proc = subprocess.Popen(["rosmaster", "--core", "-p", str(port)],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    uri = "http://127.0.0.1:%d/" % port
-    try:
-        deadline = time.monotonic() + 20
-        while True:
-            try:
-                xmlrpc.client.ServerProxy(uri).getPid("/t")
-                break
-            except OSError:
-                if time.monotonic() > deadline:
-                    raise
-                time.sleep(0.1)
-        monkeypatch.setenv("ROS_MASTER_URI", uri)
-        monkeypatch.delenv("SAFE_TELEOP_URDF", raising=False)
-        monkeypatch.delenv("SAFE_TELEOP_URDF_SOURCE", raising=False)
-        robot_model._MASTER_CACHE.clear()
-        yield uri
-    finally:
-        proc.terminate()
-        proc.wait(10)
-        robot_model._MASTER_CACHE.clear()
-
-
-def test_robot_description_on_the_master_wins(master):
+def test_robot_description_on_the_master_wins(master):  # noqa: F811
     xmlrpc.client.ServerProxy(master).setParam("/t", "/robot_description", MINI)
     where, text = robot_model.urdf_source()
     assert where == "/robot_description" and text == MINI
@@ -70,7 +35,7 @@ def test_robot_description_on_the_master_wins(master):
     assert robot_model.urdf_source(source="wheel")[0] == "example-robot-data"
 
 
-def test_unset_parameter_falls_back_to_the_wheel(master):
+def test_unset_parameter_falls_back_to_the_wheel(master):  # noqa: F811
     where, text = robot_model.urdf_source()
     assert where == "example-robot-data" and 'name="tiago_dual"' in text
     with pytest.raises(BadInput, match="robot_description is not set"):
@@ -86,7 +51,7 @@ def test_no_master_falls_back_to_the_wheel(monkeypatch):
     assert time.monotonic() - start < 2.0
 
 
-def test_env_file_wins_over_everything(master, tmp_path, monkeypatch):
+def test_env_file_wins_over_everything(master, tmp_path, monkeypatch):  # noqa: F811
     xmlrpc.client.ServerProxy(master).setParam("/t", "/robot_description", MINI)
     path = tmp_path / "lab.urdf"
     path.write_text(MINI.replace('name="mini"', 'name="lab"'))

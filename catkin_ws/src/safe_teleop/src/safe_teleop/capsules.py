@@ -242,3 +242,62 @@ def load_capsules(path: Path) -> List[Dict[str, object]]:
             raise BadInput("%s: capsule %s is not finite" % (path, cap["name"]))
         out.append(cap)
     return out
+
+
+def coverage(urdf_xml: str, caps: Sequence[Dict[str, object]], tol_m: float = 1e-6,
+             links: Optional[Sequence[str]] = None) -> Dict[str, Dict[str, object]]:
+    """How well the capsules cover each link's collision geometry (``urdf_xml`` with path URIs).
+
+    Per link with collision geometry (every one, or ``links``): ``vertices`` (collision mesh
+    vertices, link frame), ``inside`` (fraction within ``tol_m`` of one of the link's capsules,
+    0..1), ``max_outside_m`` (largest distance a vertex lies outside them, m) and ``capsules``
+    (how many capsules the link has). A link without capsules has ``inside`` 0.
+    """
+    elements = collision_elements(urdf_xml)
+    by_link = {}  # type: Dict[str, List[Dict[str, object]]]
+    for cap in caps:
+        by_link.setdefault(str(cap["link"]), []).append(cap)
+    out = {}
+    for link in sorted(elements if links is None else links):
+        if link not in elements:
+            continue
+        points = np.vstack(elements[link])
+        mine = by_link.get(link, [])
+        if mine:
+            outside = np.min(np.stack([
+                point_segment_distances(points, np.array(c["p0"], float), np.array(c["p1"], float))
+                - float(c["radius"]) for c in mine]), axis=0)
+        else:
+            outside = np.full(len(points), np.inf)
+        out[link] = {"vertices": int(len(points)),
+                     "inside": round(float(np.mean(outside <= tol_m)), 4),
+                     "max_outside_m": (round(float(max(outside.max(), 0.0)), 4)
+                                       if mine else None),
+                     "capsules": len(mine)}
+    return out
+
+
+def fit_cached(urdf_xml: str, cache_dir: Path, include: Sequence[str] = ("*",),
+               exclude: Sequence[str] = DEFAULT_EXCLUDE,
+               source: str = "") -> Tuple[Path, List[Dict[str, object]], bool]:
+    """Capsules for ``urdf_xml`` (path URIs), fitted once and cached by the URDF's hash.
+
+    The cache file is ``cache_dir/capsules-<sha256[:16] of URDF, include, exclude>.yaml``.
+    Returns (path, capsules as load_capsules gives them, True when it came from the cache).
+    """
+    import hashlib
+
+    key = hashlib.sha256("\n".join([urdf_xml, "|".join(include), "|".join(exclude)])
+                         .encode("utf-8")).hexdigest()[:16]
+    path = Path(cache_dir).expanduser() / ("capsules-%s.yaml" % key)
+    if path.is_file():
+        try:
+            return path, load_capsules(path), True
+        except BadInput:
+            pass  # a torn or foreign file: fit again
+    fits = fit_urdf(urdf_xml, include=include, exclude=exclude)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp")
+    write_capsules(fits, tmp, source=source)
+    tmp.replace(path)  # atomic: a concurrent reader sees the old file or the whole new one
+    return path, load_capsules(path), False
