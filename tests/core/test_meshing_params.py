@@ -30,7 +30,8 @@ def test_config_file_has_every_parameter_with_the_defaults():
     names = {f.name for f in dataclasses.fields(MesherParams)}
     assert set(data["mesher"]) == names
     assert load_yaml(CONFIG) == MesherParams()
-    assert data["world_frame"] == "world" and data["pipeline"] in ("fast", "paper")
+    # the world frame comes from safe_teleop.frames (~world_frame, /safe_teleop/world_frame)
+    assert "world_frame" not in data and data["pipeline"] in ("fast", "paper", "complete")
 
 
 def test_every_config_value_is_commented():

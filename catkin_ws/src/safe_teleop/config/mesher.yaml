@@ -2,7 +2,7 @@
 # Loaded into the node's private namespace (~) by launch/mesher.launch; `safe-teleop mesh
 # --params` reads the `mesher:` section. Guide: docs/meshing.md.
 
-world_frame: world          # frame of the published meshes (tf2 target frame)
+# world frame of the published meshes: ~world_frame, else /safe_teleop/world_frame, else world
 pipeline: fast              # fast | paper (see docs/meshing.md for the comparison)
 resend_period_s: 2.0        # re-publish every held obstacle this often (s); 0 = never
 tf_timeout_s: 0.5           # wait this long for the camera -> world transform (s)

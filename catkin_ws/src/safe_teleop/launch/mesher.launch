@@ -2,10 +2,12 @@
      parameters from config/mesher.yaml. See docs/meshing.md. -->
 <launch>
   <arg name="pipeline" default="fast"/>
-  <arg name="world_frame" default="world"/>
+  <!-- world_frame: empty = /safe_teleop/world_frame, else world (safe_teleop.frames) -->
+  <arg name="world_frame" default=""/>
   <node pkg="safe_teleop" type="mesher_node" name="mesher_node" output="screen">
     <rosparam command="load" file="$(find safe_teleop)/config/mesher.yaml"/>
     <param name="pipeline" value="$(arg pipeline)"/>
-    <param name="world_frame" value="$(arg world_frame)"/>
+    <param if="$(eval arg('world_frame') != '')" name="world_frame"
+           value="$(arg world_frame)"/>
   </node>
 </launch>

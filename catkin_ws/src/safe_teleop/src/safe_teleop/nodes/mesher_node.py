@@ -263,7 +263,10 @@ class MesherNode:
 
         self.rospy = rospy
         self.tf2_ros = tf2_ros
-        self.world_frame = str(rospy.get_param("~world_frame", "world"))
+        from safe_teleop.frames import world_frame
+
+        # ~world_frame, else /safe_teleop/world_frame, else world (safe_teleop.frames)
+        self.world_frame = world_frame(rospy.get_param)
         self.pipeline = str(rospy.get_param("~pipeline", "fast"))
         if self.pipeline not in PIPELINES:
             raise BadInput("~pipeline must be one of %s, got %r"
