@@ -1,8 +1,10 @@
 """Open-vocabulary grounding: phrases -> image masks -> 3-D points of the organized cloud.
 
 One interface, ``ground(rgb, cloud_camera, phrases, backend, ...) -> GroundingResult``
-(``interface.py``), two backends: ``transformers`` (Grounding DINO + SAM, real perception) and
-``oracle`` (the simulator's segmentation: named "oracle" everywhere it appears). Camera
+(``interface.py``), three backends: ``pixels`` (no learned weights: support plane, segments,
+colour / shape / place descriptions matched to the phrase; ``pixels/``), ``transformers``
+(Grounding DINO + SAM) and ``oracle`` (the simulator's segmentation, for diagnosis only: named
+"oracle" everywhere it appears). Camera
 geometry helpers (depth -> organized cloud, mask -> points, pybullet camera matrices) are in
 ``projection.py``. No module here imports rospy; torch loads only with the transformers backend.
 """

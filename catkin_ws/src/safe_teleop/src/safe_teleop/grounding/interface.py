@@ -8,11 +8,13 @@
 
 rgb: (H, W, 3) uint8. cloud_camera: (H, W, 3) float, organized and registered to the image
 (``cloud[v, u]`` is pixel (u, v)'s point, camera optical frame, m, NaN invalid). The oracle
-backend also needs ``segmentation`` (H, W) int body ids and the object table.
+backend also needs ``segmentation`` (H, W) int body ids and the object table; for the pixels
+backend ``objects`` is the known-objects table ({name, description[, shape, color]}), which
+lets a phrase name a known object.
 """
 
 import time
-from typing import Any, Iterable, Optional, Sequence, Union
+from typing import Any, Dict, Iterable, List, Optional, Sequence, Union
 
 import numpy as np
 
@@ -27,9 +29,20 @@ from safe_teleop.grounding.types import Detection, GroundingResult
 def make_backend(params: GroundingParams, objects: Optional[Iterable[Any]] = None) -> Any:
     """The backend ``params.backend`` names, loaded (and warmed up when ``params.warm_up``).
 
-    objects: the oracle's object table (``OracleObject`` or dicts {id, name, description}).
+    objects: the oracle's object table (``OracleObject`` or dicts {id, name, description});
+    for ``pixels`` the known objects ({name, description[, shape, color]}).
     Raises BadInput (``WeightsMissing`` for absent model weights, with how to get them).
     """
+    if params.backend == "pixels":
+        from safe_teleop.grounding.pixels import PixelsBackend
+        from safe_teleop.grounding.pixels.match import MatchParams
+
+        backend = PixelsBackend(match_params=MatchParams(min_score=params.pixels_min_score,
+                                                         max_ratio=params.pixels_max_ratio),
+                                known=known_objects(objects))
+        if params.warm_up:
+            backend.warm_up()
+        return backend
     if params.backend == "oracle":
         table = None
         if objects is not None:
@@ -42,6 +55,18 @@ def make_backend(params: GroundingParams, objects: Optional[Iterable[Any]] = Non
     backend = TransformersBackend(params)
     backend.load()
     return backend
+
+
+def known_objects(objects: Optional[Iterable[Any]]) -> List[Dict[str, Any]]:
+    """The known-objects table as dicts {name, description[, shape, color]} (entries without a
+    name are dropped; ``OracleObject`` entries give their name and description)."""
+    out: List[Dict[str, Any]] = []
+    for o in objects or []:
+        if isinstance(o, OracleObject):
+            out.append({"name": o.name, "description": o.description})
+        elif isinstance(o, dict) and o.get("name"):
+            out.append(dict(o))
+    return out
 
 
 def check_image(rgb: Any) -> np.ndarray:
@@ -80,8 +105,12 @@ def ground(rgb: Any, cloud_camera: Any, phrases: Sequence[str],
         if p.backend != backend:
             p = GroundingParams.from_dict(dict(p.as_dict(), backend=backend))
         backend = make_backend(p, objects)
-    kwargs = {}
-    if getattr(backend, "name", "") == "oracle":
+    kwargs = {}  # type: Dict[str, Any]
+    if getattr(backend, "name", "") == "pixels":
+        kwargs = {"cloud": cloud}
+        if objects is not None:
+            kwargs["objects"] = known_objects(objects)
+    elif getattr(backend, "name", "") == "oracle":
         kwargs = {"segmentation": segmentation}
         if objects is not None:
             kwargs["objects"] = [o if isinstance(o, OracleObject) else None for o in objects]
@@ -91,6 +120,9 @@ def ground(rgb: Any, cloud_camera: Any, phrases: Sequence[str],
     found = backend.detect(img, wanted, **kwargs)
     t2 = time.perf_counter()
     result = GroundingResult(backend=getattr(backend, "name", type(backend).__name__))
+    if isinstance(found, tuple):      # (detections, notes): the pixels backend says why
+        found, notes = found
+        result.notes.extend(notes)
     by_phrase = {d.phrase: d for d in found}
     valid = valid_mask(cloud) if found else None
     for phrase in wanted:
@@ -108,5 +140,8 @@ def ground(rgb: Any, cloud_camera: Any, phrases: Sequence[str],
                                            mask=det.mask, points=points, label=det.label))
     t3 = time.perf_counter()
     result.timings = {"setup": t1 - t0, "detect": t2 - t1, "project": t3 - t2}
+    view = getattr(backend, "last_view", None) if result.backend == "pixels" else None
+    if view is not None:
+        result.timings.update({"pixels_" + k: v for k, v in view.timings.items()})
     result.seconds = t3 - t0
     return result

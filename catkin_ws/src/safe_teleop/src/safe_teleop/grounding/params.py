@@ -11,7 +11,7 @@ from typing import Any, Dict, Mapping
 from safe_teleop.dataclass_params import check_known_keys
 from safe_teleop.errors import BadInput
 
-BACKENDS = ("oracle", "transformers")
+BACKENDS = ("oracle", "transformers", "pixels")
 MASK_BACKENDS = ("sam", "sam2", "box")
 DEVICES = ("auto", "cpu", "cuda")
 DTYPES = ("float32", "float16", "bfloat16")
@@ -21,8 +21,9 @@ DTYPES = ("float32", "float16", "bfloat16")
 class GroundingParams:
     """Everything the grounding stage can be told.
 
-    backend: "oracle" (simulation: the renderer's segmentation) or "transformers"
-        (Grounding DINO boxes + SAM masks).
+    backend: "pixels" (no weights: support plane, segments, colour/shape/place descriptions
+        matched to the phrase), "oracle" (simulation: the renderer's segmentation, diagnosis
+        only) or "transformers" (Grounding DINO boxes + SAM masks).
     detector_model: Grounding DINO hub id (looked up in the local Hugging Face cache) or a local
         directory holding config.json, the weights and the processor files.
     mask_model: SAM (``sam``) or SAM 2 (``sam2``) hub id or local directory; unused for ``box``.
@@ -36,6 +37,9 @@ class GroundingParams:
     local_files_only: never reach the network for weights (True; the hub id must be cached).
     warm_up: run one dummy inference when the models load, so the first command is not slow.
     oracle_min_pixels: the oracle ignores objects showing fewer pixels than this (count).
+    pixels_min_score: pixels: the best segment must fit the phrase at least this well, [0, 1].
+    pixels_max_ratio: pixels: ... and the second best at most this fraction of it, [0, 1]
+        (closer is a tie: not grounded).
     """
 
     backend: str = "oracle"
@@ -51,6 +55,8 @@ class GroundingParams:
     local_files_only: bool = True
     warm_up: bool = True
     oracle_min_pixels: int = 20
+    pixels_min_score: float = 0.5
+    pixels_max_ratio: float = 0.7
 
     def __post_init__(self) -> None:
         self.validate()
@@ -67,7 +73,7 @@ class GroundingParams:
             raise BadInput("device must be one of %s, got %r" % (", ".join(DEVICES), self.device))
         if self.dtype not in DTYPES:
             raise BadInput("dtype must be one of %s, got %r" % (", ".join(DTYPES), self.dtype))
-        for name in ("box_threshold", "text_threshold"):
+        for name in ("box_threshold", "text_threshold", "pixels_min_score", "pixels_max_ratio"):
             value = getattr(self, name)
             if not isinstance(value, (int, float)) or not math.isfinite(value) \
                     or not 0.0 <= value <= 1.0:

@@ -1,0 +1,226 @@
+"""What a segment looks like: colour name, size, coarse shape, place on the table.
+
+Frames: the camera optical frame for the points; the *view frame on the support plane* for
+everything said about place and size (``Plane.basis``: left = the camera's -x on the plane,
+away = its +z on the plane, up = the plane normal; origin at the camera's foot on the plane).
+For a robot head looking straight ahead, left/away are the robot's left and forward.
+
+Shape, from surface normals (central differences over ``NORMAL_STEP`` px of the organized
+cloud) and fit residuals:
+
+* sphere: many normals are tilted (neither vertical like a top nor horizontal like a side),
+  and a least-squares sphere fits the points (residual, centre about a radius above the plane);
+* box vs cylinder: the horizontal directions of the side normals. A box shows one or two faces
+  90 degrees apart, so 4 * angle is the same for all of them (the mean resultant of
+  exp(4i angle) is near 1); a cylinder's side normals sweep half a circle (resultant near 0).
+  A circle fit to the side points (residual < 3 % of a radius that the points' span allows)
+  is cylinder evidence: it turns a middling resultant to cylinder and a high one to "unsure"
+  (a thin strip of a cylinder looks like one face);
+* attributes: ``flat`` (height < 0.035 m or < 0.35 x width), ``tall`` (height > 1.8 x width).
+
+Sizes (m): height = top of the segment above the plane (robust to a hidden bottom); length /
+width = the footprint (box: the rectangle aligned with its faces; cylinder: 2 x circle radius;
+sphere: 2 x sphere radius); volume from the primitive; elongation = longest / shortest extent.
+"""
+
+import math
+from dataclasses import dataclass, field
+from typing import Dict, List, Tuple
+
+import numpy as np
+
+from safe_teleop.grounding.pixels import colors
+from safe_teleop.grounding.pixels.plane import Plane
+from safe_teleop.grounding.pixels.segments import Segment
+
+NORMAL_STEP = 2
+MAX_FIT_POINTS = 1500   # fits and normals use at most this many evenly spread pixels
+SHAPES = ("box", "cylinder", "sphere")
+
+
+@dataclass
+class Description:
+    """One segment, described (metres; place in the view frame on the plane, see module)."""
+
+    index: int
+    pixels: int
+    colour: str
+    colour_distances: Dict[str, float]
+    lab: Tuple[float, float, float]     # naming feature: (L lit, chromaticity a, b)
+    shape: str
+    shape_scores: Dict[str, float]
+    height_m: float
+    length_m: float
+    width_m: float
+    volume_m3: float
+    elongation: float
+    centre: Tuple[float, float]          # (left, away) on the plane, m
+    distance_m: float                    # horizontal distance from the camera's foot, m
+    attributes: List[str] = field(default_factory=list)   # flat, tall
+    truncated: bool = False              # cut by the image border or hidden in part by a
+                                         # nearer segment: its size is a lower bound
+    top_fraction: float = 1.0            # share of its normals facing up (a visible top)
+
+    def is_panel(self, camera_height_m: float, back_edge_m: float) -> bool:
+        """One vertical face without a top (although the camera is above it) standing at the
+        back edge of the support plane (``back_edge_m``: farthest plane point, away axis):
+        the visible strip of a wall or a shelf's back panel, not an object."""
+        return (self.top_fraction < 0.02 and self.width_m < 0.01
+                and self.height_m < camera_height_m - 0.1
+                and self.centre[1] > back_edge_m - 0.04)
+
+    def summary(self) -> str:
+        """``"red cylinder (tall), 0.20 m high, 0.31 m left / 0.55 m away"``."""
+        attrs = " (%s)" % ", ".join(self.attributes) if self.attributes else ""
+        return "%s %s%s, %.2f m high, %.2f x %.2f m, at %.2f m left / %.2f m away" % (
+            self.colour, self.shape, attrs, self.height_m, self.length_m, self.width_m,
+            self.centre[0], self.centre[1])
+
+    def as_dict(self) -> Dict[str, object]:
+        return {"index": self.index, "pixels": self.pixels, "colour": self.colour,
+                "lab": [round(float(v), 1) for v in self.lab], "shape": self.shape,
+                "shape_scores": {k: round(v, 2) for k, v in self.shape_scores.items()},
+                "height_m": round(self.height_m, 3), "length_m": round(self.length_m, 3),
+                "width_m": round(self.width_m, 3), "volume_m3": round(self.volume_m3, 6),
+                "elongation": round(self.elongation, 2),
+                "centre_left_away_m": [round(c, 3) for c in self.centre],
+                "distance_m": round(self.distance_m, 3), "attributes": list(self.attributes),
+                "truncated": self.truncated}
+
+
+def _normals(cloud: np.ndarray, seg: Segment) -> Tuple[np.ndarray, np.ndarray]:
+    """Unit normals (M, 3) at the segment's pixels whose neighbours +-NORMAL_STEP are in it too
+    (camera frame, oriented towards the camera), and the pixels' positions in ``seg``."""
+    H, W = seg.shape_hw
+    s = NORMAL_STEP
+    v, u = np.divmod(seg.pixels, W)
+    inside = (u >= s) & (u < W - s) & (v >= s) & (v < H - s)
+    mask = np.zeros(H * W, dtype=bool)
+    mask[seg.pixels] = True
+    idx = np.flatnonzero(inside)
+    if len(idx) > MAX_FIT_POINTS:
+        idx = idx[np.linspace(0, len(idx) - 1, MAX_FIT_POINTS).astype(np.int64)]
+    p = seg.pixels[idx]
+    ok = mask[p - s] & mask[p + s] & mask[p - s * W] & mask[p + s * W]
+    idx, p = idx[ok], p[ok]
+    flat = cloud.reshape(-1, 3)
+    du = flat[p + s].astype(np.float64) - flat[p - s]
+    dv = flat[p + s * W].astype(np.float64) - flat[p - s * W]
+    n = np.cross(du, dv)
+    norm = np.linalg.norm(n, axis=1)
+    good = np.isfinite(norm) & (norm > 1e-12)
+    n, idx = n[good] / norm[good, None], idx[good]
+    flip = np.einsum("ij,ij->i", n, flat[p[good]].astype(np.float64)) > 0
+    n[flip] *= -1.0
+    return n, idx
+
+
+def _fit_circle(xy: np.ndarray) -> Tuple[np.ndarray, float, float]:
+    """Least-squares circle (Kasa) of (N, 2) points: centre, radius, rms residual (m)."""
+    A = np.column_stack([2 * xy, np.ones(len(xy))])
+    b = (xy ** 2).sum(axis=1)
+    sol, *_ = np.linalg.lstsq(A, b, rcond=None)
+    c = sol[:2]
+    r = math.sqrt(max(sol[2] + float(c @ c), 1e-12))
+    res = np.linalg.norm(xy - c, axis=1) - r
+    return c, r, float(np.sqrt(np.mean(res ** 2)))
+
+
+def _fit_sphere(p: np.ndarray) -> Tuple[np.ndarray, float, float]:
+    """Least-squares sphere of (N, 3) points: centre, radius, rms residual (m)."""
+    A = np.column_stack([2 * p, np.ones(len(p))])
+    b = (p ** 2).sum(axis=1)
+    sol, *_ = np.linalg.lstsq(A, b, rcond=None)
+    c = sol[:3]
+    r = math.sqrt(max(sol[3] + float(c @ c), 1e-12))
+    res = np.linalg.norm(p - c, axis=1) - r
+    return c, r, float(np.sqrt(np.mean(res ** 2)))
+
+
+def describe(seg: Segment, cloud: np.ndarray, plane: Plane) -> Description:
+    """The description of one segment (see the module docstring)."""
+    basis = plane.basis()
+    foot = -plane.d * plane.normal
+    n_all = len(seg.pixels)
+    sel = np.linspace(0, n_all - 1, min(n_all, MAX_FIT_POINTS)).astype(np.int64)
+    pts = seg.points[sel]
+    uv_all = (seg.points - foot) @ basis[:2].T                 # (left, away), m
+    uv = uv_all[sel]
+    height = float(np.quantile(seg.heights[sel], 0.99))
+    lab = colors.segment_feature(seg.lab[sel])
+    dist = colors.name_distances(lab)
+    colour = min(dist, key=dist.get)
+
+    normals, nidx = _normals(cloud, seg)
+    up_dot = np.abs(normals @ plane.normal) if len(normals) else np.zeros(0)
+    tilted = float(np.mean((up_dot > 0.35) & (up_dot < 0.92))) if len(up_dot) else 0.0
+    side = up_dot < 0.35
+    r4 = 0.0
+    theta0 = 0.0
+    if np.count_nonzero(side) >= 10:
+        hn = normals[side] @ basis[:2].T
+        ang = np.arctan2(hn[:, 1], hn[:, 0])
+        z4 = np.exp(4j * ang).mean()
+        r4 = float(abs(z4))
+        theta0 = float(np.angle(z4)) / 4.0
+    side_pts = uv_all[nidx[side]] if np.count_nonzero(side) >= 10 else uv
+    centre_c, radius_c, rms_c = _fit_circle(side_pts) if len(side_pts) >= 5 \
+        else (uv.mean(axis=0), 0.0, 1.0)
+    centre_s, radius_s, rms_s = _fit_sphere(pts) if len(pts) >= 10 \
+        else (pts.mean(axis=0), 0.0, 1.0)
+    centre_s_h = float(plane.height(centre_s))
+
+    sphere_fit = (rms_s < max(0.0015, 0.04 * radius_s)
+                  and abs(centre_s_h - radius_s) < 0.25 * radius_s + 0.004
+                  and 0.01 < radius_s < 0.3)
+    if sphere_fit and tilted > 0.08:
+        sphere = 1.0
+    else:
+        sphere = 0.3 * float(np.clip((tilted - 0.2) / 0.3, 0.0, 1.0))
+    side_span = float(np.max(side_pts.max(axis=0) - side_pts.min(axis=0))) if len(side_pts) \
+        else 0.0
+    circle_ok = (0.01 < radius_c < 0.2 and rms_c < 0.03 * radius_c
+                 and radius_c < 0.8 * side_span + 0.005)
+    base = float(np.clip((r4 - 0.35) / 0.5, 0.0, 1.0))
+    if circle_ok:
+        boxness = min(base, 0.5) if r4 >= 0.9 else 0.3 * base
+    else:
+        boxness = max(base, 0.7) if r4 >= 0.6 else base
+    scores = {"sphere": sphere, "box": (1 - sphere) * boxness,
+              "cylinder": (1 - sphere) * (1 - boxness)}
+    shape = max(scores, key=scores.get)
+
+    if shape == "box":
+        c, s = math.cos(theta0), math.sin(theta0)
+        rot = uv_all @ np.array([[c, -s], [s, c]])
+        lo, hi = rot.min(axis=0), rot.max(axis=0)
+        ext = hi - lo
+        mid = 0.5 * (lo + hi)
+        centre = (float(mid[0] * c - mid[1] * s), float(mid[0] * s + mid[1] * c))
+        length, width = float(max(ext)), float(min(ext))
+        volume = length * width * height
+    elif shape == "cylinder":
+        span = uv_all.max(axis=0) - uv_all.min(axis=0)
+        r = radius_c if 0.0 < radius_c < 0.6 * float(max(span)) + 0.01 else 0.5 * float(max(span))
+        centre = (float(centre_c[0]), float(centre_c[1]))
+        length = width = 2 * r
+        volume = math.pi * r * r * height
+    else:
+        cs = (centre_s - foot) @ basis[:2].T
+        centre = (float(cs[0]), float(cs[1]))
+        length = width = 2 * radius_s
+        height = max(height, 2 * radius_s) if abs(height - 2 * radius_s) < radius_s else height
+        volume = 4.0 / 3.0 * math.pi * radius_s ** 3
+    extents = sorted([length, width, height])
+    attributes = []
+    if height < 0.035 or height < 0.35 * max(length, width):
+        attributes.append("flat")
+    if height > 1.8 * max(length, width):
+        attributes.append("tall")
+    return Description(index=seg.index, pixels=int(len(seg.pixels)), colour=colour,
+                       colour_distances=dist, lab=tuple(float(v) for v in lab), shape=shape,
+                       shape_scores=scores, height_m=height, length_m=length, width_m=width,
+                       volume_m3=float(volume), elongation=extents[2] / max(extents[0], 1e-3),
+                       centre=centre, distance_m=float(math.hypot(*centre)),
+                       attributes=attributes, truncated=seg.truncated,
+                       top_fraction=float(np.mean(up_dot > 0.9)) if len(up_dot) else 0.0)

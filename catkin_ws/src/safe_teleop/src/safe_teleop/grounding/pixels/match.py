@@ -1,0 +1,330 @@
+"""Phrase -> one described segment, or a reason why none.
+
+A phrase ("the red box", "the tall yellow bottle", "the can on the left", "the biggest box",
+"the ball between the mug and the crate") is read into a ``Query``: colour words (colour names
+and their synonyms), a shape from the head noun (box / cylinder / sphere: "bottle", "can" and
+"mug" are cylinders, "crate" and "block" boxes, "ball" and "apple" spheres; "one", "object",
+"thing" say nothing), and at most one relation (left, right, nearest, farthest, biggest,
+smallest, tallest, shortest, between). Other words (brands, materials: "sauce", "wooden") are
+kept as ``unseen``: pixels cannot check them. A phrase naming a known object (the objects
+table: name, description, optionally shape and colour) is read as that object's description,
+with its declared shape and colour.
+
+Each segment scores the product of a colour term (1 when the named colour is the segment's
+nearest prototype, falling off with the distance beyond it; a declared RGB colour counts as the
+name of its nearest prototype when the phrase names none) and a
+shape term (0.15 + 0.85 x the segment's shape score). Without a relation, the best segment wins
+when it scores at least ``min_score`` and the second scores at most ``max_ratio`` of it;
+otherwise the phrase is not grounded and the reason says which segments tied or how weak the
+best was. With a relation, the segments scoring ``min_group_score`` or more are the group (the
+unsure ones too), and its extreme member wins when it scores ``min_score`` itself and leads the
+next one by the relation's margin (left/right: the view frame on the table, ``describe``); a
+comparison with only one member is refused (it would rest on a segment possibly missed).
+Nothing is ever guessed: ties and weak scores are reasons.
+"""
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from safe_teleop.grounding import phrases as phrase_utils
+from safe_teleop.grounding.pixels import colors
+from safe_teleop.grounding.pixels.describe import Description
+
+SHAPE_NOUNS: Dict[str, str] = {}
+for _shape, _words in (("box", "box block cube crate carton package toolbox brick pack case "
+                               "chest parcel container bin"),
+                       ("cylinder", "cylinder can bottle mug cup thermos tin jar flask glass "
+                                    "tube canister vase soda"),
+                       ("sphere", "ball sphere orange apple globe")):
+    for _w in _words.split():
+        SHAPE_NOUNS[_w] = _shape
+GENERIC_NOUNS = frozenset("one object thing item obstacle stuff".split())
+SURFACES = frozenset("table shelf floor desk counter surface board".split())
+FILLER = frozenset("on to in at the of most side and with by near next far".split())
+RELATION_WORDS = {
+    "left": "left", "leftmost": "left", "right": "right", "rightmost": "right",
+    "nearest": "nearest", "closest": "nearest", "front": "nearest", "frontmost": "nearest",
+    "nearer": "nearest", "closer": "nearest",
+    "farthest": "farthest", "furthest": "farthest", "back": "farthest", "rear": "farthest",
+    "rearmost": "farthest", "behind": "farthest", "farther": "farthest", "further": "farthest",
+    "biggest": "biggest", "largest": "biggest", "bigger": "biggest", "larger": "biggest",
+    "big": "biggest", "large": "biggest", "huge": "biggest",
+    "smallest": "smallest", "smaller": "smallest", "small": "smallest", "little": "smallest",
+    "tiny": "smallest", "tallest": "tallest", "taller": "tallest", "tall": "tallest",
+    "high": "tallest", "highest": "tallest", "shortest": "shortest", "shorter": "shortest",
+    "short": "shortest", "low": "shortest", "lowest": "shortest", "flat": "shortest",
+}
+SIZE_RELATIONS = ("biggest", "smallest", "tallest", "shortest")
+# adjectives that describe when one segment fits, and select when several do
+SOFT_RELATIONS = frozenset("big large huge small little tiny tall high short low flat".split())
+
+
+@dataclass
+class MatchParams:
+    """Decision thresholds (scores in [0, 1]; margins in metres or ratios)."""
+
+    min_score: float = 0.5       # the best segment must score at least this
+    max_ratio: float = 0.7       # ... and the second at most this fraction of it
+    min_group_score: float = 0.3  # relations compare every segment fitting at least this well
+    colour_falloff: float = 8.0  # colour term exp(-(d - d_best) / this), chroma units
+    margin_side_m: float = 0.07      # left / right: lead over the second, m
+    margin_distance_m: float = 0.08  # nearest / farthest: lead in distance, m
+    margin_volume: float = 1.7       # biggest / smallest: volume ratio
+    margin_height_m: float = 0.05    # tallest / shortest: height lead, m
+    between_max_offset_m: float = 0.12  # "between": farthest from the line joining the two, m
+
+
+@dataclass
+class Query:
+    """What a phrase asks for (see the module docstring)."""
+
+    text: str
+    colours: List[str] = field(default_factory=list)
+    shape: str = ""
+    relation: str = ""
+    soft_relation: bool = False
+    between: Tuple[str, str] = ("", "")
+    declared_rgb: Optional[Tuple[int, int, int]] = None
+    known: str = ""                       # the known object it names, if any
+    unseen: List[str] = field(default_factory=list)
+    surface: bool = False
+
+    def observable(self) -> bool:
+        """Whether anything of it can be checked in the pixels."""
+        return bool(self.colours or self.shape or self.relation or self.declared_rgb
+                    or self.between[0])
+
+    def summary(self) -> str:
+        parts = self.colours + ([self.shape] if self.shape else [])
+        if self.relation:
+            parts.append("relation %s" % self.relation)
+        if self.known:
+            parts.append("known object %s" % self.known)
+        return ", ".join(parts) or "nothing observable"
+
+
+def parse_query(phrase: str, known: Sequence[Dict[str, Any]] = ()) -> Query:
+    """Read ``phrase`` (with the known-objects table: dicts name, description[, shape, color])."""
+    text = phrase_utils.normalize(phrase)
+    q = Query(text=text)
+    words = text.split()
+    if "between" in words:
+        k = words.index("between")
+        rest = " ".join(words[k + 1:])
+        if " and " in " %s " % rest:
+            a, b = (" %s " % rest).split(" and ", 1)
+            q.relation, q.between = "between", (a.strip(), b.strip())
+            words = words[:k]
+    name = _known_object(text if q.relation != "between" else " ".join(words), known)
+    if name is not None:
+        q.known = str(name.get("name", ""))
+        base = parse_query(str(name.get("description") or ""), ()) \
+            if name.get("description") else Query(text="")
+        q.colours, q.shape = list(base.colours), base.shape
+        if name.get("shape") in ("box", "cylinder", "sphere"):
+            q.shape = str(name["shape"])
+        if name.get("color") is not None:
+            try:
+                q.declared_rgb = colors.rgb_of_color(name["color"])
+            except (TypeError, ValueError):
+                q.declared_rgb = None
+        names = phrase_utils.content_words(q.known) | \
+            phrase_utils.content_words(str(name.get("description") or ""))
+        words = [w for w in words if phrase_utils._stem(w) not in names]
+    content = [w for w in words if w not in phrase_utils.STOP_WORDS]
+    nouns = [w for w in content if phrase_utils._stem(w) in SHAPE_NOUNS or w in SHAPE_NOUNS
+             or w in GENERIC_NOUNS]
+    head = nouns[-1] if nouns else ""
+    for w in content:
+        stem = phrase_utils._stem(w)
+        colour = colors.canonical(w)
+        if w == "orange" and w == head:
+            q.shape = q.shape or "sphere"
+            if "orange" not in q.colours:
+                q.colours.append("orange")
+        elif colour:
+            if colour not in q.colours:
+                q.colours.append(colour)
+        elif w in SHAPE_NOUNS or stem in SHAPE_NOUNS:
+            if w == head or stem == phrase_utils._stem(head):
+                q.shape = SHAPE_NOUNS.get(w, SHAPE_NOUNS.get(stem, ""))
+        elif w in GENERIC_NOUNS:
+            continue
+        elif w in RELATION_WORDS and q.relation != "between":
+            if not q.relation or (q.soft_relation and w not in SOFT_RELATIONS):
+                q.relation = RELATION_WORDS[w]
+                q.soft_relation = w in SOFT_RELATIONS
+        elif w in SURFACES or stem in SURFACES:
+            q.surface = True
+        elif w not in FILLER:
+            q.unseen.append(w)
+    return q
+
+
+def _known_object(text: str, known: Sequence[Dict[str, Any]]) -> Optional[Dict[str, Any]]:
+    """The known object the phrase names (best ``phrases.match_score`` >= 0.5, unique)."""
+    best, best_score, tie = None, 0.0, False
+    for obj in known:
+        name = str(obj.get("name") or "")
+        if not name:
+            continue
+        score = phrase_utils.match_score(text, name, str(obj.get("description") or ""))
+        if score > best_score + 1e-9:
+            best, best_score, tie = obj, score, False
+        elif score > 0 and abs(score - best_score) <= 1e-9:
+            tie = True
+    if best is None or best_score < 0.5 or tie:
+        return None
+    return best
+
+
+def colour_term(query: Query, desc: Description, params: MatchParams) -> float:
+    """How well the segment's colour fits the query's colour words / declared colour."""
+    term = 1.0
+    if query.colours:
+        d_best = min(desc.colour_distances.values())
+        term = max(math.exp(-max(0.0, desc.colour_distances[c] - d_best) / params.colour_falloff)
+                   for c in query.colours)
+    if query.declared_rgb is not None and not query.colours:
+        # a declared RGB colour counts as the name of its nearest prototype
+        d = colors.name_distances(colors.feature_of_rgb(query.declared_rgb))
+        named = min(d, key=d.get)
+        d_best = min(desc.colour_distances.values())
+        term *= math.exp(-max(0.0, desc.colour_distances[named] - d_best)
+                         / params.colour_falloff)
+    return term
+
+
+def score(query: Query, desc: Description, params: MatchParams) -> float:
+    """The segment's fit to the query's colour and shape, in [0, 1]."""
+    s = colour_term(query, desc, params)
+    if query.shape:
+        s *= 0.15 + 0.85 * desc.shape_scores.get(query.shape, 0.0)
+    return s
+
+
+def _value(desc: Description, relation: str) -> float:
+    return {"left": desc.centre[0], "right": -desc.centre[0], "nearest": -desc.distance_m,
+            "farthest": desc.distance_m, "biggest": desc.volume_m3,
+            "smallest": -desc.volume_m3, "tallest": desc.height_m,
+            "shortest": -desc.height_m}[relation]
+
+
+def _leads(first: Description, second: Description, relation: str,
+           params: MatchParams) -> Tuple[bool, str]:
+    if relation in ("biggest", "smallest"):
+        a, b = first.volume_m3, second.volume_m3
+        ratio = max(a, b) / max(min(a, b), 1e-9)
+        return ratio >= params.margin_volume, "volume ratio %.2f" % ratio
+    gap = _value(first, relation) - _value(second, relation)
+    margin = {"left": params.margin_side_m, "right": params.margin_side_m,
+              "nearest": params.margin_distance_m, "farthest": params.margin_distance_m,
+              "tallest": params.margin_height_m, "shortest": params.margin_height_m}[relation]
+    return gap >= margin, "%.3f m apart" % gap
+
+
+@dataclass
+class Decision:
+    """The answer for one phrase: the segment index (or None) and why."""
+
+    index: Optional[int]
+    score: float
+    reason: str
+
+
+def decide(phrase: str, descriptions: Sequence[Description], params: MatchParams,
+           known: Sequence[Dict[str, Any]] = (), _depth: int = 0) -> Decision:
+    """Which segment ``phrase`` means, or None with the reason (see the module docstring)."""
+    q = parse_query(phrase, known)
+    if not q.observable():
+        if q.surface:
+            return Decision(None, 0.0, "%r names the support surface, not an object on it"
+                            % phrase)
+        why = (" (words pixels cannot check: %s)" % ", ".join(q.unseen)) if q.unseen else ""
+        generic = [w for w in q.text.split() if w in GENERIC_NOUNS]
+        if generic and len(descriptions) == 1:
+            return Decision(descriptions[0].index, 0.5, "the only object in view")
+        return Decision(None, 0.0, "%r says no colour, shape or place to look for%s"
+                        % (phrase, why))
+    if not descriptions:
+        return Decision(None, 0.0, "no object on the support plane")
+    scored = sorted(((score(q, d, params), d) for d in descriptions), key=lambda t: -t[0])
+    what = q.summary()
+    if q.relation == "between" and _depth == 0:
+        return _between(phrase, q, scored, params, known)
+    if q.relation and not (q.soft_relation and
+                           sum(1 for s, _ in scored if s >= params.min_score) <= 1):
+        group = [(s, d) for s, d in scored if s >= params.min_group_score]
+        if not any(s >= params.min_score for s, _ in group):
+            return Decision(None, scored[0][0], "nothing fits %r (%s): best %s scores %.2f"
+                            % (phrase, what, scored[0][1].summary(), scored[0][0]))
+        group.sort(key=lambda t: -_value(t[1], q.relation))
+        if group[0][0] < params.min_score:
+            return Decision(None, 0.0, "%r: the %s one may not be a %s at all (%s, fit %.2f)"
+                            % (phrase, q.relation, what, group[0][1].summary(), group[0][0]))
+        ranked = [d for _, d in group]
+        if len(ranked) == 1:
+            return Decision(None, 0.0, "%r compares, but only one segment fits (%s): %s; "
+                            "say what it looks like instead" % (phrase, what,
+                                                               ranked[0].summary()))
+        if q.relation in SIZE_RELATIONS:
+            # a truncated segment is at least as big as it looks: it may not lose "biggest"
+            # or "tallest" to the winner, and may not win "smallest" / "shortest"
+            bigger_wins = q.relation in ("biggest", "tallest")
+            doubtful = [d for d in (ranked[1:] if bigger_wins else ranked[:1]) if d.truncated]
+            if doubtful:
+                return Decision(None, 0.0, "%r: cannot compare sizes, %s is cut off or hidden "
+                                "in part" % (phrase, doubtful[0].summary()))
+        ok, gap = _leads(ranked[0], ranked[1], q.relation, params)
+        if not ok:
+            return Decision(None, 0.0, "ambiguous %r: %s and %s are too close (%s)"
+                            % (phrase, ranked[0].summary(), ranked[1].summary(), gap))
+        return Decision(ranked[0].index, score(q, ranked[0], params),
+                        "%s of %d (%s)" % (q.relation, len(ranked), gap))
+    best_s, best = scored[0]
+    if best_s < params.min_score:
+        return Decision(None, best_s, "nothing fits %r (%s) well enough: best %s scores %.2f "
+                        "< %.2f" % (phrase, what, best.summary(), best_s, params.min_score))
+    if len(scored) > 1 and scored[1][0] > params.max_ratio * best_s:
+        return Decision(None, best_s, "ambiguous %r (%s): %s (%.2f) and %s (%.2f) fit alike"
+                        % (phrase, what, best.summary(), best_s, scored[1][1].summary(),
+                           scored[1][0]))
+    return Decision(best.index, best_s, "best fit (%.2f; next %.2f)"
+                    % (best_s, scored[1][0] if len(scored) > 1 else 0.0))
+
+
+def _between(phrase: str, q: Query, scored: List[Tuple[float, Description]],
+             params: MatchParams, known: Sequence[Dict[str, Any]]) -> Decision:
+    ends = []
+    for ref in q.between:
+        d = decide(ref, [s[1] for s in scored], params, known, _depth=1)
+        if d.index is None:
+            return Decision(None, 0.0, "%r: cannot tell %r (%s)" % (phrase, ref, d.reason))
+        ends.append(next(s[1] for s in scored if s[1].index == d.index))
+    a, b = np.asarray(ends[0].centre), np.asarray(ends[1].centre)
+    ab = b - a
+    length = float(np.linalg.norm(ab))
+    if ends[0].index == ends[1].index or length < 1e-3:
+        return Decision(None, 0.0, "%r: both ends are the same object" % phrase)
+    cands = []
+    for s, d in scored:
+        if d.index in (ends[0].index, ends[1].index) or s < params.min_score:
+            continue
+        t = float((np.asarray(d.centre) - a) @ ab) / (length ** 2)
+        rel = np.asarray(d.centre) - a
+        off = abs(float(ab[0] * rel[1] - ab[1] * rel[0])) / length
+        if 0.1 < t < 0.9 and off < params.between_max_offset_m:
+            cands.append((off + abs(t - 0.5) * length * 0.5, d))
+    if not cands:
+        return Decision(None, 0.0, "nothing fits %r between %s and %s"
+                        % (phrase, ends[0].summary(), ends[1].summary()))
+    cands.sort(key=lambda t: t[0])
+    if len(cands) > 1 and cands[1][0] - cands[0][0] < params.margin_side_m:
+        return Decision(None, 0.0, "ambiguous %r: %s and %s are both between"
+                        % (phrase, cands[0][1].summary(), cands[1][1].summary()))
+    d = cands[0][1]
+    return Decision(d.index, score(q, d, params), "between %s and %s"
+                    % (ends[0].summary(), ends[1].summary()))

@@ -1,0 +1,194 @@
+"""Objects on the support plane: connected components of the organized cloud above it.
+
+Camera optical frame, metres. A pixel belongs to the candidate set when its point is valid and
+more than ``min_height_m`` above the plane. Two 4-neighbours of that set are joined when their
+depths differ by less than ``depth_jump_m + depth_jump_per_m * z`` (a depth discontinuity cuts)
+and their shading-invariant chromaticities (``colors.chromaticity``) differ by less than
+``chroma_jump`` (a colour edge cuts), so touching objects split where their depth or their
+colour jumps. The components are the segments; pixels left in tiny fragments at silhouettes
+(where the depth changes fast between neighbours) are given back to the adjacent segment of
+similar depth. A segment must rest on the plane (its lowest visible point within
+``max_base_height_m``) and be object-sized (footprint at most ``max_extent_m``): that leaves
+out the robot's own arms above the table and furniture (shelf boards and panels).
+"""
+
+from dataclasses import dataclass
+from typing import List, Tuple
+
+import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+
+from safe_teleop.grounding.pixels.colors import chromaticity, rgb_to_lab_fast
+from safe_teleop.grounding.pixels.plane import Plane
+
+
+@dataclass
+class SegmentParams:
+    """Segmentation thresholds (metres, pixels, chroma units)."""
+
+    min_height_m: float = 0.008       # a point this far above the plane is not the plane
+    depth_jump_m: float = 0.008       # neighbours farther apart in depth are cut, m ...
+    depth_jump_per_m: float = 0.012   # ... plus this much per metre of depth
+    chroma_jump: float = 9.0          # neighbours whose chromaticity differs more are cut
+    min_pixels: int = 60              # smaller components are fragments, px
+    reattach_m: float = 0.04          # a fragment pixel joins a neighbour this close in depth, m
+    reattach_passes: int = 3          # px of silhouette given back
+    max_base_height_m: float = 0.16   # the lowest visible point of an object, above the plane
+    max_extent_m: float = 0.5         # an object's footprint is smaller than this, m
+    max_top_m: float = 0.8            # and its top lower than this above the plane, m
+    panel_width_m: float = 0.02       # a segment thinner than this ...
+    panel_length_m: float = 0.2       # ... and longer than this is a panel (furniture), m
+    occluder_gap_m: float = 0.02      # a neighbour this much nearer hides part of a segment, m
+
+
+@dataclass
+class Segment:
+    """One object candidate: its pixels (flat indices into the H*W image), their points (N, 3,
+    camera frame), heights above the plane (N,), and Lab colours (N, 3)."""
+
+    index: int
+    pixels: np.ndarray
+    points: np.ndarray
+    heights: np.ndarray
+    lab: np.ndarray
+    shape_hw: Tuple[int, int]
+    truncated: bool = False   # touches the image border or a nearer segment hides part of it
+
+    def mask(self) -> np.ndarray:
+        """(H, W) bool, True on the segment's pixels."""
+        m = np.zeros(self.shape_hw[0] * self.shape_hw[1], dtype=bool)
+        m[self.pixels] = True
+        return m.reshape(self.shape_hw)
+
+
+def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane: Plane,
+                    params: SegmentParams) -> Tuple[List[Segment], List[str]]:
+    """The object segments above ``plane`` and notes on what was left out."""
+    H, W = valid.shape
+    n32 = plane.normal.astype(np.float32)
+    heights = np.where(valid, cloud @ n32 + np.float32(plane.d), -np.inf).astype(np.float32)
+    above = heights > params.min_height_m
+    notes: List[str] = []
+    idx = np.flatnonzero(above.ravel())            # flat pixel index of every node
+    if not len(idx):
+        return [], ["nothing stands on the support plane"]
+    n_nodes = len(idx)
+    flat_cloud = cloud.reshape(-1, 3)
+    z = flat_cloud[idx, 2]
+    lab = rgb_to_lab_fast(rgb.reshape(-1, 3)[idx])
+    ch = chromaticity(lab)
+    node = np.full(H * W, -1, dtype=np.int64)
+    node[idx] = np.arange(n_nodes)
+    col = idx % W
+    src, dst = [], []
+    for step, ok_edge in ((1, col < W - 1), (W, idx < (H - 1) * W)):
+        cand = np.flatnonzero(ok_edge)
+        nb = node[idx[cand] + step]
+        keep = nb >= 0
+        a_, b_ = cand[keep], nb[keep]
+        tau = params.depth_jump_m + params.depth_jump_per_m * np.minimum(z[a_], z[b_])
+        dch = ch[a_] - ch[b_]
+        ok = (np.abs(z[a_] - z[b_]) < tau) & \
+            ((dch[:, 0] ** 2 + dch[:, 1] ** 2) < params.chroma_jump ** 2)
+        src.append(a_[ok])
+        dst.append(b_[ok])
+    s, d = np.concatenate(src), np.concatenate(dst)
+    graph = coo_matrix((np.ones(len(s), dtype=np.int8), (s, d)), shape=(n_nodes, n_nodes))
+    n_comp, comp = connected_components(graph, directed=False)
+    sizes = np.bincount(comp, minlength=n_comp)
+    label = np.where(sizes[comp] >= params.min_pixels, comp, -1)   # per node
+    # silhouette fragments: give pixels back to an adjacent segment of similar depth
+    for _ in range(max(0, params.reattach_passes)):
+        free = np.flatnonzero(label < 0)
+        if not len(free):
+            break
+        changed = False
+        for step in (1, -1, W, -W):
+            pix = idx[free] + step
+            inside = (pix >= 0) & (pix < H * W)
+            if step == 1:
+                inside &= (idx[free] % W) < W - 1
+            elif step == -1:
+                inside &= (idx[free] % W) > 0
+            nb = np.full(len(free), -1, dtype=np.int64)
+            nb[inside] = node[pix[inside]]
+            okn = nb >= 0
+            nl = np.full(len(free), -1, dtype=np.int64)
+            nl[okn] = label[nb[okn]]
+            take = (nl >= 0) & (label[free] < 0)
+            take[take] &= np.abs(z[nb[take]] - z[free[take]]) < params.reattach_m
+            if take.any():
+                label[free[take]] = nl[take]
+                changed = True
+        if not changed:
+            break
+    segments: List[Segment] = []
+    keep = np.flatnonzero(label >= 0)
+    order = keep[np.argsort(label[keep], kind="stable")]
+    ids, starts = np.unique(label[order], return_index=True)
+    ends = np.append(starts[1:], len(order))
+    flat_h = heights.ravel()
+    z_full = cloud[:, :, 2].ravel()
+    label_full = np.full(H * W, -1, dtype=np.int64)
+    label_full[idx] = label
+    label_of = ids
+    for k in range(len(ids)):
+        nodes = order[starts[k]:ends[k]]
+        pix = idx[nodes]
+        pts = flat_cloud[pix].astype(np.float64)
+        hts = flat_h[pix].astype(np.float64)
+        if len(pix) < params.min_pixels:
+            continue
+        if float(np.min(hts)) > params.max_base_height_m:
+            notes.append("left out a segment of %d px floating %.2f m above the plane "
+                         "(not resting on it: robot or furniture)" % (len(pix), np.min(hts)))
+            continue
+        if float(np.max(hts)) > params.max_top_m:
+            notes.append("left out a segment of %d px reaching %.2f m above the plane"
+                         % (len(pix), np.max(hts)))
+            continue
+        flat = pts - np.outer(hts, plane.normal)
+        span = flat.max(axis=0) - flat.min(axis=0)
+        if float(np.max(span)) > params.max_extent_m:
+            notes.append("left out a segment of %d px spanning %.2f m (furniture)"
+                         % (len(pix), float(np.max(span))))
+            continue
+        if _is_panel(flat, plane, params):
+            notes.append("left out a thin panel of %d px (furniture)" % len(pix))
+            continue
+        segments.append(Segment(index=len(segments), pixels=pix, points=pts, heights=hts,
+                                lab=lab[nodes], shape_hw=(H, W),
+                                truncated=_truncated(pix, z_full, label_full, int(label_of[k]),
+                                                     valid, H, W, params)))
+    return segments, notes
+
+
+def _is_panel(flat: np.ndarray, plane: Plane, params: SegmentParams) -> bool:
+    """Thin and long on the plane: a board or a panel, not an object."""
+    basis = plane.basis()
+    uv = flat @ basis[:2].T
+    uv = uv - uv.mean(axis=0)
+    if len(uv) < 3:
+        return False
+    evals, evecs = np.linalg.eigh(np.cov(uv.T))
+    proj = uv @ evecs
+    ext = proj.max(axis=0) - proj.min(axis=0)
+    return float(ext[0]) < params.panel_width_m and float(ext[1]) > params.panel_length_m
+
+
+def _truncated(pix: np.ndarray, z: np.ndarray, label_full: np.ndarray, label: int,
+               valid: np.ndarray, H: int, W: int, params: SegmentParams) -> bool:
+    """Whether the segment touches the image border, or a pixel next to it is valid and nearer
+    by ``occluder_gap_m`` (something in front hides part of it)."""
+    v, u = np.divmod(pix, W)
+    if u.min() <= 1 or v.min() <= 1 or u.max() >= W - 2 or v.max() >= H - 2:
+        return True
+    vflat = valid.ravel()
+    for step in (1, -1, W, -W):
+        nb = pix + step
+        other = label_full[nb] != label
+        near = other & vflat[nb] & (z[nb] < z[pix] - params.occluder_gap_m)
+        if np.count_nonzero(near) >= 3:
+            return True
+    return False

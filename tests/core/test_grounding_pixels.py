@@ -1,0 +1,175 @@
+"""The pixels backend (no weights): plane, segments, colour names, shapes, phrase matching."""
+
+import numpy as np
+import pytest
+
+from safe_teleop.grounding import GroundingParams, ground, make_backend
+from safe_teleop.grounding.pixels import colors
+from safe_teleop.grounding.pixels.match import MatchParams, decide, parse_query
+from safe_teleop.grounding.pixels.plane import fit_plane
+from safe_teleop.grounding.pixels.segments import SegmentParams, segment_objects
+from safe_teleop.grounding.synthetic_scene import render_scene
+
+
+@pytest.fixture(scope="module")
+def frame():
+    return render_scene()
+
+
+@pytest.fixture(scope="module")
+def backend():
+    return make_backend(GroundingParams(backend="pixels"))
+
+
+def table_cloud(h=120, w=160, f=140.0, tilt=0.8, height=0.6):
+    """An organized cloud of a camera ``height`` m above a plane, pitched down by ``tilt`` rad."""
+    v, u = np.mgrid[0:h, 0:w].astype(np.float64)
+    rays = np.stack([(u - w / 2) / f, (v - h / 2) / f, np.ones_like(u)], axis=-1)
+    # camera optical frame: plane normal towards the camera is -y rotated by the tilt
+    n = np.array([0.0, -np.cos(tilt), -np.sin(tilt)])
+    t = height / -(rays @ n)
+    cloud = rays * t[..., None]
+    cloud[t <= 0] = np.nan
+    return cloud.astype(np.float32), n
+
+
+@pytest.mark.parametrize("name,rgb", [("red", (220, 30, 30)), ("yellow", (240, 210, 20)),
+                                      ("blue", (25, 60, 215)), ("white", (240, 240, 235)),
+                                      ("orange", (245, 130, 20)), ("brown", (128, 76, 30)),
+                                      ("green", (60, 170, 50)), ("purple", (128, 40, 150))])
+def test_colour_names_and_shading(name, rgb):
+    lab = colors.rgb_to_lab(np.array([rgb], dtype=np.uint8))
+    d = colors.name_distances(colors.segment_feature(np.repeat(lab, 5, axis=0)))
+    assert min(d, key=d.get) == name
+    # a shaded face (linear RGB x 0.5) keeps its chromaticity
+    lin = (np.array(rgb) / 255.0) ** 2.2 * 0.5
+    dark = np.round(255 * lin ** (1 / 2.2)).astype(np.uint8)
+    c0 = colors.chromaticity(lab)[0]
+    c1 = colors.chromaticity(colors.rgb_to_lab(dark[None, :]))[0]
+    assert np.linalg.norm(c0 - c1) < 8.0
+    fast = colors.rgb_to_lab_fast(np.array([rgb], dtype=np.uint8))
+    assert np.abs(fast - lab).max() < 2.5
+
+
+def test_plane_on_a_tilted_table():
+    cloud, n = table_cloud()
+    valid = np.isfinite(cloud).all(axis=2)
+    plane = fit_plane(cloud, valid)
+    assert plane is not None
+    assert abs(float(plane.normal @ n)) > 0.999 and abs(plane.d - 0.6) < 0.005
+    assert plane.height(np.zeros(3)) > 0   # the camera is above it
+    assert fit_plane(np.full_like(cloud, np.nan), np.zeros(valid.shape, bool)) is None
+
+
+def _put_box(cloud, rgb, n, rows, cols, lift, colour):
+    cloud[rows, cols] = cloud[rows, cols] + lift * n
+    rgb[rows, cols] = colour
+
+
+def test_touching_boxes_split_by_colour_and_by_depth():
+    cloud, n = table_cloud()
+    rgb = np.full(cloud.shape, 140, dtype=np.uint8)
+    _put_box(cloud, rgb, n, slice(50, 70), slice(40, 60), 0.05, (220, 30, 30))
+    _put_box(cloud, rgb, n, slice(50, 70), slice(60, 80), 0.05, (30, 60, 220))   # touching
+    _put_box(cloud, rgb, n, slice(50, 70), slice(100, 110), 0.05, (30, 60, 220))
+    _put_box(cloud, rgb, n, slice(50, 70), slice(110, 120), 0.12, (30, 60, 220))  # depth step
+    valid = np.isfinite(cloud).all(axis=2)
+    plane = fit_plane(cloud, valid)
+    segs, _ = segment_objects(rgb, cloud, valid, plane, SegmentParams(min_pixels=40))
+    sizes = sorted(len(s.pixels) for s in segs)
+    assert sizes == [200, 200, 400, 400], sizes
+
+
+def test_describes_the_rendered_scene(frame, backend):
+    view = backend.view(frame.rgb, frame.cloud)
+    got = sorted((d.colour, d.shape) for d in view.descriptions)
+    assert got == [("blue", "sphere"), ("red", "cylinder"), ("yellow", "box")]
+    cyl = next(d for d in view.descriptions if d.shape == "cylinder")
+    # ketchup: radius 0.04 m, 0.2 m tall (synthetic_scene), tall attribute
+    assert abs(cyl.height_m - 0.2) < 0.015 and abs(cyl.width_m - 0.08) < 0.015
+    assert "tall" in cyl.attributes
+    ball = next(d for d in view.descriptions if d.shape == "sphere")
+    box = next(d for d in view.descriptions if d.shape == "box")
+    assert ball.centre[0] > 0.15 > -0.15 > box.centre[0]    # ball on the left, box on the right
+
+
+def test_phrases_ground_to_the_right_object(frame, backend):
+    phrases = ["the red sauce bottle", "yellow box", "the blue ball", "the tall red bottle",
+               "the object on the right", "the nearest object",
+               "the thing between the yellow box and the blue ball"]
+    result = ground(frame.rgb, frame.cloud, phrases, backend)
+    assert result.backend == "pixels"
+    labels = {d.phrase: d.label for d in result.detections}
+    assert labels["the red sauce bottle"].startswith("pixels:red cylinder")
+    assert labels["yellow box"].startswith("pixels:yellow box")
+    assert labels["the blue ball"].startswith("pixels:blue sphere")
+    assert labels["the tall red bottle"].startswith("pixels:red cylinder")
+    assert labels["the object on the right"].startswith("pixels:yellow box")
+    assert labels["the thing between the yellow box and the blue ball"].startswith(
+        "pixels:red cylinder")
+    ids = frame.segmentation
+    for det in result.detections:
+        body = np.bincount(ids[det.mask][ids[det.mask] >= 0]).argmax()
+        truth = ids == body
+        iou = (truth & det.mask).sum() / float((truth | det.mask).sum())
+        assert iou > 0.9, (det.phrase, iou)
+        assert det.points.shape[0] == np.isfinite(frame.cloud[det.mask]).all(axis=1).sum()
+
+
+def test_known_objects_help_and_unknown_words_are_not_guessed(frame, backend):
+    known = [{"name": "ketchup", "description": "red sauce bottle"},
+             {"name": "ball", "description": "ball", "shape": "sphere", "color": [0, 0, 1, 1]}]
+    result = ground(frame.rgb, frame.cloud, ["ketchup", "ball", "mustard"], backend,
+                    objects=known)
+    labels = {d.phrase: d.label for d in result.detections}
+    assert labels["ketchup"].startswith("pixels:red cylinder")
+    assert labels["ball"].startswith("pixels:blue sphere")
+    assert result.not_found == ["mustard"]
+    assert any("mustard" in n and "cannot check" in n for n in result.notes)
+
+
+def test_ties_and_weak_fits_are_reasons_not_guesses(frame, backend):
+    result = ground(frame.rgb, frame.cloud, ["the green mug", "the ball on the left",
+                                             "the wooden table", "the object"], backend)
+    assert result.detections == []
+    notes = " ".join(result.notes)
+    assert "nothing fits 'the green mug'" in notes
+    assert "only one segment fits" in notes           # a comparison needs two
+    assert "support surface" in notes
+    view = backend.view(frame.rgb, frame.cloud)
+    # two objects fit "the thing" alike: ambiguous
+    d = decide("the thing", view.descriptions, MatchParams())
+    assert d.index is None
+
+
+def test_parse_query():
+    q = parse_query("the tall yellow bottle")
+    assert q.colours == ["yellow"] and q.shape == "cylinder" and q.relation == "tallest"
+    q = parse_query("the orange")
+    assert q.colours == ["orange"] and q.shape == "sphere"
+    q = parse_query("the orange box on the left")
+    assert q.colours == ["orange"] and q.shape == "box" and q.relation == "left"
+    q = parse_query("the grey can between the mug and the crate")
+    assert q.colours == ["gray"] and q.shape == "cylinder" and q.relation == "between"
+    assert q.between == ("the mug", "the crate")
+    q = parse_query("the tea", [{"name": "tea", "description": "brown tea box"}])
+    assert q.known == "tea" and q.colours == ["brown"] and q.shape == "box"
+
+
+def test_bad_frames_are_reported(backend):
+    rgb = np.zeros((40, 50, 3), np.uint8)
+    cloud = np.full((40, 50, 3), np.nan, np.float32)
+    result = ground(rgb, cloud, ["red box"], backend)
+    assert result.not_found == ["red box"] and "no support plane" in result.notes[0]
+    with pytest.raises(Exception, match="organized cloud"):
+        backend.detect(rgb, ["red box"])
+
+
+def test_eval_set_smoke(backend):
+    """The first two scenes of the frozen evaluation set run end to end (figures: the bench)."""
+    from safe_teleop.benchmarks.ground_eval import evaluate
+
+    res = evaluate("eval", backend, scenes=2)
+    assert res["cases"] > 20 and res["all"]["error"] == 0
+    assert res["all"]["wrong_fraction"] <= 0.05
+    assert res["by_kind"]["description"]["right_fraction"] >= 0.8
