@@ -106,15 +106,40 @@ def test_pcd_round_trip_and_ascii(tmp_path):
 def test_bench_stage_ground(capsys):
     pytest.importorskip("torch")
     code, out, err = run_cli(capsys, ["bench", "pipeline", "--stage", "ground",
-                                      "--ground-repeats", "3", "--json"])
+                                      "--ground-repeats", "3", "--ground-sets", "none",
+                                      "--json"])
     assert code == 0, err
     stage = json.loads(out)["stages"]["ground"]
+    assert stage["pixels"]["backend"] == "pixels"
+    assert stage["pixels"]["found"] == ["ketchup", "yellow box", "blue ball"]
     assert stage["oracle"]["backend"] == "oracle"
     assert stage["oracle"]["found"] == ["ketchup", "yellow box", "blue ball"]
     assert stage["oracle"]["per_command"]["count"] == 3
     tiny = stage["transformers_tiny_random"]
     assert "NOT a real-model figure" in tiny["note"] and tiny["per_command"]["p50_ms"] > 0
     assert "transformers" not in stage   # no real model configured
+
+
+def test_bench_stage_ground_scores_the_sets(capsys, tmp_path):
+    """Smoke: one scene of each frozen set, both scored backends (full figures: the bench)."""
+    report = tmp_path / "cases.json"
+    code, out, err = run_cli(capsys, ["bench", "pipeline", "--stage", "ground",
+                                      "--ground-repeats", "1", "--ground-no-tiny",
+                                      "--ground-scenes", "1", "--ground-report", str(report),
+                                      "--json"])
+    assert code == 0, err
+    stage = json.loads(out)["stages"]["ground"]
+    for split in ("eval", "dev"):
+        pix = stage["set_" + split]["pixels"]
+        assert pix["backend"] == "pixels" and pix["scenes"] == 1 and pix["cases"] > 5
+        assert pix["per_command"]["count"] == pix["cases"]
+        assert set(pix["by_kind"]) >= {"description", "colour", "position"}
+        assert "not perception" in stage["set_" + split]["oracle"]["note"]
+    rows = json.loads(report.read_text())
+    assert set(rows) == {"eval/pixels", "eval/oracle", "dev/pixels", "dev/oracle"}
+    code, out, err = run_cli(capsys, ["bench", "pipeline", "--stage", "ground",
+                                      "--ground-sets", "test", "--json"])
+    assert code == 2 and "unknown set" in err
 
 
 def test_stage_module_imports_no_torch():

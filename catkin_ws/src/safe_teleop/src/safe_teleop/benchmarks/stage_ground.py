@@ -1,8 +1,17 @@
-"""``bench pipeline --stage ground``: time to ground one command (3 phrases) in one frame.
+"""``bench pipeline --stage ground``: grounding accuracy on the frozen sets, and time per command.
 
-Measured on a rendered pybullet scene (``grounding.synthetic_scene``, 320x240):
+Accuracy (``eval`` and ``dev``, reported apart; ``ground_cases`` / ``ground_eval``): every
+phrase of the frozen evaluation set and of the development set, one command each, on the twin's
+rendered head camera (640x480), for the ``pixels`` backend (no weights) and, for diagnosis, the
+``oracle`` (the renderer's segmentation: not perception). Per kind of phrase: the fraction
+grounded to the right object, grounded WRONG, not found; mask precision / recall / IoU against
+the true segmentation; time per command p50 / p99.
 
-* ``oracle``: the simulation backend, CPU (what the twin's pipeline runs);
+Time to ground one command (3 phrases) on a small rendered scene (``grounding.synthetic_scene``,
+320x240):
+
+* ``pixels``: the backend without weights, CPU;
+* ``oracle``: the simulation backend, CPU;
 * ``transformers_tiny_random``: the Grounding DINO + SAM code path on tiny *randomly
   initialised* models built from configs (no download). Plumbing overhead only: NOT a
   real-model figure, and its detections are random;
@@ -33,6 +42,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="ground: SAM for the real-model run (default facebook/sam-vit-base)")
     parser.add_argument("--ground-device", default="auto", choices=("auto", "cpu", "cuda"),
                         help="ground: device of the transformers runs (default auto)")
+    parser.add_argument("--ground-sets", default="eval,dev",
+                        help="ground: frozen sets to score, comma-separated among eval, dev, "
+                             "or none (default eval,dev)")
+    parser.add_argument("--ground-scenes", type=int, default=0,
+                        help="ground: score only the first N scenes of each set (0: all)")
+    parser.add_argument("--ground-set-backends", default="pixels,oracle",
+                        help="ground: backends scored on the sets (default pixels,oracle)")
+    parser.add_argument("--ground-report", default=None,
+                        help="ground: write every case's outcome to this JSON file")
 
 
 def _time_backend(backend: Any, frame: Any, repeats: int) -> Dict[str, Any]:
@@ -67,6 +85,10 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
         raise BadInput("--ground-repeats must be >= 1, got %d" % repeats)
     frame = render_scene()
     out: Dict[str, Any] = {"scene": "grounding.synthetic_scene (pybullet TinyRenderer)"}
+    pixels = make_backend(GroundingParams(backend="pixels"))
+    out["pixels"] = _time_backend(pixels, frame, repeats)
+    out["pixels"]["device"] = "cpu"
+    out["pixels"]["note"] = "no learned weights: support plane, segments, descriptions"
     oracle = make_backend(GroundingParams(backend="oracle"), frame.object_table())
     out["oracle"] = _time_backend(oracle, frame, repeats)
     out["oracle"]["device"] = "cpu"
@@ -103,4 +125,41 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
                    detector_model=model, mask_model=params.mask_model,
                    note="real models on a rendered (synthetic) scene")
         out["transformers"] = res
+    out.update(_score_sets(args))
+    return out
+
+
+def _score_sets(args: argparse.Namespace) -> Dict[str, Any]:
+    """Accuracy on the frozen sets (``ground_eval.evaluate``), per set and backend."""
+    import json
+
+    from safe_teleop.benchmarks.ground_eval import evaluate
+    from safe_teleop.grounding import GroundingParams, make_backend
+
+    sets = [x.strip() for x in str(getattr(args, "ground_sets", "none")).split(",")
+            if x.strip() and x.strip() != "none"]
+    backends = [x.strip() for x in str(getattr(args, "ground_set_backends",
+                                               "pixels,oracle")).split(",") if x.strip()]
+    for name in sets:
+        if name not in ("eval", "dev"):
+            raise BadInput("--ground-sets: unknown set %r (eval, dev, none)" % name)
+    for name in backends:
+        if name not in ("pixels", "oracle"):
+            raise BadInput("--ground-set-backends: %r cannot be scored (pixels, oracle)" % name)
+    scenes = int(getattr(args, "ground_scenes", 0) or 0)
+    out: Dict[str, Any] = {}
+    report: Dict[str, Any] = {}
+    for split in sets:
+        out["set_" + split] = {}
+        for name in backends:
+            res = evaluate(split, make_backend(GroundingParams(backend=name)),
+                           scenes=scenes or None)
+            report["%s/%s" % (split, name)] = res.pop("rows")
+            if name == "oracle":
+                res["note"] = "simulation oracle: the renderer's segmentation, not perception"
+            out["set_" + split][name] = res
+    path = getattr(args, "ground_report", None)
+    if path and report:
+        with open(path, "w") as handle:
+            json.dump(report, handle, indent=1)
     return out
