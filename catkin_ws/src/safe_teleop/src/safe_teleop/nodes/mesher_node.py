@@ -406,7 +406,14 @@ class MesherNode:
                 points = pointcloud2_to_xyz(obj.cloud)
                 frame = obj.cloud.header.frame_id or obj.header.frame_id or msg.header.frame_id
                 T = self._lookup(frame, obj.cloud.header.stamp)
-                result = mesh_object(points, T, self.params, pipeline=self.pipeline)
+                pipeline = self.pipeline
+                if pipeline == "complete" and frame == self.world_frame:
+                    # no camera pose: the completion cannot follow the camera rays
+                    pipeline = "fast"
+                    self.rospy.logwarn_throttle(
+                        10.0, "mesher_node: %r arrived in the world frame, camera pose "
+                        "unknown: meshed with the fast path (visible side only)" % object_id)
+                result = mesh_object(points, T, self.params, pipeline=pipeline)
                 result = self._fuse_new_view(object_id, result)
             except BadInput as exc:
                 self.rospy.logwarn("mesher_node: %r rejected, obstacle set kept: %s",
