@@ -10,4 +10,11 @@
     <param if="$(eval arg('world_frame') != '')" name="world_frame"
            value="$(arg world_frame)"/>
   </node>
+  <!-- the table plane from the head cloud as the obstacle support_surface (its own, smaller
+       safety distance in the bridge); support_surface:=false leaves it out -->
+  <arg name="support_surface" default="true"/>
+  <node if="$(arg support_surface)" pkg="safe_teleop" type="support_surface_node"
+        name="support_surface_node" output="screen">
+    <param if="$(eval arg('world_frame') != '')" name="world_frame" value="$(arg world_frame)"/>
+  </node>
 </launch>

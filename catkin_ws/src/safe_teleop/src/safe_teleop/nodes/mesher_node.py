@@ -39,6 +39,7 @@ from safe_teleop.errors import BadInput
 from safe_teleop.meshing import MesherParams, MeshResult, mesh_object
 from safe_teleop.meshing.params import PIPELINES
 from safe_teleop.meshing.registry import Entry, Registry, entries_to_plain, meshes_from_plain
+from safe_teleop.meshing.support_surface import SUPPORT_NAMES
 
 MARKER_NS = "safe_teleop_obstacles"
 BEFORE_NS = "safe_teleop_hull_before"
@@ -400,6 +401,10 @@ class MesherNode:
         for obj in msg.objects:
             object_id = obj.id or obj.phrase
             t0 = time.perf_counter()
+            if object_id in SUPPORT_NAMES:  # the table is support_surface_node's slab
+                self._status({"event": "skipped", "id": object_id,
+                              "reason": "the support surface (support_surface_node)"})
+                continue
             try:
                 if not object_id:
                     raise BadInput("segmented object has neither id nor phrase")

@@ -1,0 +1,226 @@
+"""support_surface_node: the table plane from the head cloud -> the obstacle "support_surface".
+
+Subscribes
+  /xtion/depth_registered/points  sensor_msgs/PointCloud2 (head camera; ~cloud_topic)
+  /safe_teleop/obstacle_command   safe_teleop_msgs/ObstacleCommand: a ``disable`` naming the
+                                  table ("you may touch the table", SUPPORT_NAMES) removes the
+                                  support surface, an ``enable`` naming it brings it back
+Publishes
+  /collision_object               moveit_msgs/CollisionObject ADD id ``support_surface`` (a
+                                  thin slab under the detected plane, world frame), again every
+                                  ~resend_period_s while on (a restarted bridge gets it); REMOVE
+                                  when switched off
+  /safe_teleop/markers            visualization_msgs/MarkerArray, ns ``safe_teleop_support``
+                                  (translucent grey-blue slab + label)
+  /safe_teleop/support_status     std_msgs/String JSON: detected, removed, enabled, rejected
+
+Parameters: ~enabled (default true; read again at each resend, so ``rosparam set`` switches it),
+~resend_period_s (2.0), ~redetect_period_s (0: detect once), ~cloud_topic, ~world_frame
+(default safe_teleop.frames). The bridge gives this id its own safety distance
+(``~node/obstacle_d_safety_m: {support_surface: 0.01}``). Detection: meshing/support_surface.py.
+"""
+
+import json
+import threading
+from typing import Any, List, Optional
+
+import numpy as np
+
+from safe_teleop.errors import BadInput
+from safe_teleop.meshing.support_surface import (
+    SUPPORT_ID,
+    SUPPORT_NAMES,
+    SupportParams,
+    detect_support,
+    support_mesh,
+)
+
+MARKER_NS = "safe_teleop_support"
+
+
+def support_command(enable: List[str], disable: List[str]) -> Optional[bool]:
+    """False when ``disable`` names the support surface, True when ``enable`` does, else
+    None (names compared lower-case)."""
+    if any(n.strip().lower() in SUPPORT_NAMES for n in disable):
+        return False
+    if any(n.strip().lower() in SUPPORT_NAMES for n in enable):
+        return True
+    return None
+
+
+def support_markers(vertices: np.ndarray, triangles: np.ndarray, frame_id: str,
+                    delete: bool = False) -> List[Any]:
+    """rviz markers of the support slab (TRIANGLE_LIST) and its label, or their DELETEs."""
+    from geometry_msgs.msg import Point
+    from std_msgs.msg import ColorRGBA
+    from visualization_msgs.msg import Marker
+
+    out = []
+    for k in (0, 1):
+        m = Marker()
+        m.header.frame_id = frame_id
+        m.ns, m.id = MARKER_NS, k
+        m.pose.orientation.w = 1.0
+        if delete:
+            m.action = Marker.DELETE
+            out.append(m)
+            continue
+        m.action = Marker.ADD
+        if k == 0:
+            m.type = Marker.TRIANGLE_LIST
+            m.scale.x = m.scale.y = m.scale.z = 1.0
+            m.color = ColorRGBA(r=0.45, g=0.55, b=0.75, a=0.3)
+            m.points = [Point(x=float(p[0]), y=float(p[1]), z=float(p[2]))
+                        for p in vertices[triangles.reshape(-1)]]
+        else:
+            m.type = Marker.TEXT_VIEW_FACING
+            c = vertices.mean(axis=0)
+            m.pose.position.x, m.pose.position.y = float(c[0]), float(c[1])
+            m.pose.position.z = float(vertices[:, 2].max() + 0.03)
+            m.scale.z = 0.04
+            m.color = ColorRGBA(r=0.8, g=0.85, b=1.0, a=1.0)
+            m.text = SUPPORT_ID
+        out.append(m)
+    return out
+
+
+class SupportSurfaceNode:
+    """Detects the support plane once (or every ~redetect_period_s) and keeps it published."""
+
+    def __init__(self) -> None:
+        import rospy
+        import tf2_ros
+        from moveit_msgs.msg import CollisionObject
+        from sensor_msgs.msg import PointCloud2
+        from std_msgs.msg import String
+        from visualization_msgs.msg import MarkerArray
+
+        from safe_teleop import frames
+        from safe_teleop_msgs.msg import ObstacleCommand
+
+        self.rospy = rospy
+        self.enabled_param = bool(rospy.get_param("~enabled", True))
+        self.commanded: Optional[bool] = None  # by voice; None: follow the parameter
+        self.resend_s = float(rospy.get_param("~resend_period_s", 2.0))
+        self.redetect_s = float(rospy.get_param("~redetect_period_s", 0.0))
+        self.world_frame = frames.world_frame(rospy.get_param)
+        self.params = SupportParams()
+        self.lock = threading.Lock()
+        self.mesh: Optional[Any] = None  # (vertices, triangles)
+        self.last_detect = None
+        self.published = False
+        self.tf_buffer = tf2_ros.Buffer()
+        self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.pub_objects = rospy.Publisher("/collision_object", CollisionObject, queue_size=10)
+        self.pub_markers = rospy.Publisher("/safe_teleop/markers", MarkerArray, queue_size=5)
+        self.pub_status = rospy.Publisher("/safe_teleop/support_status", String, queue_size=10)
+        self.MarkerArray, self.String = MarkerArray, String
+        rospy.Subscriber(rospy.get_param("~cloud_topic", "/xtion/depth_registered/points"),
+                         PointCloud2, self._on_cloud, queue_size=1, buff_size=2 ** 24)
+        rospy.Subscriber("/safe_teleop/obstacle_command", ObstacleCommand, self._on_command,
+                         queue_size=10)
+        rospy.Timer(rospy.Duration(self.resend_s), self._resend)
+
+    def _status(self, data: dict) -> None:
+        self.pub_status.publish(self.String(data=json.dumps(data)))
+
+    def enabled(self) -> bool:
+        if self.commanded is not None:
+            return self.commanded
+        return bool(self.rospy.get_param("~enabled", self.enabled_param))
+
+    def _on_command(self, msg: Any) -> None:
+        wanted = support_command(list(msg.enable), list(msg.disable))
+        if wanted is None:
+            return
+        with self.lock:
+            self.commanded = wanted
+        self.rospy.loginfo("support_surface_node: %s by voice (%r)",
+                           "on" if wanted else "off", msg.transcript)
+        self._status({"event": "enabled" if wanted else "removed", "by": "voice",
+                      "transcript": msg.transcript})
+        self._publish()
+
+    def _on_cloud(self, msg: Any) -> None:
+        now = self.rospy.get_time()
+        with self.lock:
+            if self.mesh is not None and (self.redetect_s <= 0 or self.last_detect is not None
+                                          and now - self.last_detect < self.redetect_s):
+                return
+        from safe_teleop.nodes.mesher_node import pointcloud2_to_xyz, transform_to_matrix
+
+        try:
+            points = pointcloud2_to_xyz(msg)
+            try:
+                t = self.tf_buffer.lookup_transform(self.world_frame, msg.header.frame_id,
+                                                    msg.header.stamp,
+                                                    self.rospy.Duration(0.5))
+            except Exception as exc:  # tf2 exceptions: unknown frame, extrapolation
+                raise BadInput("no transform %s -> %s: %s" % (msg.header.frame_id,
+                                                               self.world_frame, exc)) from None
+            T = transform_to_matrix(t.transform)
+            world = points[np.all(np.isfinite(points), axis=1)] @ T[:3, :3].T + T[:3, 3]
+            base = self._base_xy_yaw()
+            surface = detect_support(world, self.params, base)
+            if surface is None:
+                raise BadInput("no support plane in the head cloud (%d points)" % len(world))
+            mesh = support_mesh(surface, self.params)
+        except BadInput as exc:
+            self.rospy.logwarn_throttle(5.0, "support_surface_node: %s" % exc)
+            self._status({"event": "rejected", "reason": str(exc)})
+            return
+        with self.lock:
+            self.mesh = mesh
+            self.last_detect = now
+        self.rospy.loginfo("support_surface_node: support plane at %.3f m (%d points)",
+                           surface.height_m, surface.inliers)
+        self._status({"event": "detected", "height_m": round(surface.height_m, 4),
+                      "inliers": surface.inliers, "frame": self.world_frame})
+        self._publish()
+
+    def _base_xy_yaw(self) -> Any:
+        """The robot base's planar pose in the world frame (zeros when tf has none)."""
+        try:
+            t = self.tf_buffer.lookup_transform(self.world_frame, "base_footprint",
+                                                self.rospy.Time(0), self.rospy.Duration(0.2))
+        except Exception:
+            return (0.0, 0.0, 0.0)
+        q = t.transform.rotation
+        yaw = float(np.arctan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z)))
+        return (t.transform.translation.x, t.transform.translation.y, yaw)
+
+    def _publish(self) -> None:
+        from safe_teleop.meshing.result import MeshResult
+        from safe_teleop.nodes.mesher_node import (
+            mesh_to_collision_object,
+            remove_collision_object,
+        )
+
+        with self.lock:
+            mesh, on = self.mesh, self.enabled()
+        stamp = self.rospy.Time.now()
+        if on and mesh is not None:
+            V, T = mesh
+            result = MeshResult(vertices_world=V, triangles=T, stats={"source": SUPPORT_ID})
+            self.pub_objects.publish(mesh_to_collision_object(SUPPORT_ID, result,
+                                                              self.world_frame, stamp))
+            self.pub_markers.publish(self.MarkerArray(markers=support_markers(
+                V, T, self.world_frame)))
+            self.published = True
+        elif self.published or not on:
+            self.pub_objects.publish(remove_collision_object(SUPPORT_ID, self.world_frame,
+                                                             stamp))
+            self.pub_markers.publish(self.MarkerArray(markers=support_markers(
+                np.zeros((1, 3)), np.zeros((0, 3), int), self.world_frame, delete=True)))
+            self.published = False
+
+    def _resend(self, _event: Any) -> None:
+        self._publish()
+
+
+def main(argv: Optional[List[str]] = None) -> None:
+    import rospy
+
+    rospy.init_node("support_surface_node", argv=argv)
+    SupportSurfaceNode()
+    rospy.spin()
