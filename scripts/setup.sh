@@ -39,6 +39,7 @@ run() {
 DEBIAN_PACKAGES=(
   # ROS 1 from Debian (no /opt/ros there: ROS lives in /usr)
   ros-core-dev catkin python3-catkin-pkg python3-rospy python3-rostest librostest-dev
+  rosbash  # rosrun: the README's robot recipes start every node with it
   libroscpp-dev ros-message-generation ros-message-runtime python3-rosbag python3-message-filters
   python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-shape-msgs
   python3-visualization-msgs python3-trajectory-msgs
