@@ -132,3 +132,16 @@ def test_generated_compounds_with_mixed_verbs(lang):
             failures.append((text, r.enable, r.disable))
     assert count > 40
     assert not failures, "%d/%d failed, e.g. %s" % (len(failures), count, failures[:10])
+
+
+def test_misheard_verb_opening_a_clause():
+    """ASR often mishears a clause's verb ("ejita" for "evita"): an unknown word that opens a
+    clause before an article is taken as the verb it sounds like; other unknown verbs still
+    change nothing."""
+    objs = ["mustard", "ketchup", "yellow box"]
+    assert parse("ejita la mostaza", objs).enable == ["mustard"]
+    assert parse("avoid the ketchup and remuve the mustard", objs, ["mustard"]).disable == [
+        "mustard"]
+    for text in ("grab the mug", "pick up the banana", "hold the mug"):
+        r = parse(text, objs)
+        assert (r.enable, r.disable) == ([], []), text

@@ -2,12 +2,20 @@
 defaults (pocketsphinx with the objects' grammar, then the lexicon parser), in process, on
 espeak-ng utterances of about 2 s. Timed from the push-to-talk release (the whole utterance
 recorded) to the command's JSON; the ROS hop (two topics, ~1 ms on one machine) is not in it.
+
+With ``--speech-suite tests/data/speech/commands.yaml`` (the frozen spoken-command set, en/es/
+fr/it, expected commands written from intent) each command is spoken by espeak-ng in each
+language's voice and its +m3 variant at each rate, and the chosen backend
+(``--speech-backend pocketsphinx|faster_whisper``; pocketsphinx is English only) is scored per
+language: word error rate of the transcript against the text, command accuracy after the
+parser against the intended command, and release -> command latency p50/p99.
 """
 
 import argparse
 import json
+import re
 import time
-from typing import Any, Dict, List
+from typing import Any, Dict, List, Tuple
 
 from safe_teleop.benchmarks.stats import percentiles
 
@@ -28,9 +36,113 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="speech: passes over the %d utterances (default 10)" % len(COMMANDS))
     parser.add_argument("--speech-bestpath", action="store_true",
                         help="speech: pocketsphinx lattice rescoring on (slower, more exact)")
+    parser.add_argument("--speech-backend", default="pocketsphinx",
+                        help="speech: ASR backend pocketsphinx | faster_whisper")
+    parser.add_argument("--speech-suite", default=None,
+                        help="speech: spoken-command set YAML (tests/data/speech/commands.yaml)")
+    parser.add_argument("--speech-language", default="set",
+                        help="speech: set (the language is given to the ASR) | auto (detected)")
+    parser.add_argument("--speech-langs", default="en,es,fr,it",
+                        help="speech: languages of the set to run (default en,es,fr,it)")
+    parser.add_argument("--speech-settings", default="{}",
+                        help="speech: backend settings as JSON (e.g. '{\"prompt\": false}')")
+
+
+def _words(text: str) -> List[str]:
+    return re.sub(r"[^\w\s]", " ", text.lower().replace("'", " ")).split()
+
+
+def word_errors(ref: str, hyp: str) -> Tuple[int, int]:
+    """(word edits, reference words): Levenshtein distance over words, lower case, no
+    punctuation."""
+    r, h = _words(ref), _words(hyp)
+    row = list(range(len(h) + 1))
+    for i in range(1, len(r) + 1):
+        prev, row[0] = row[0], i
+        for j in range(1, len(h) + 1):
+            cur = min(row[j] + 1, row[j - 1] + 1, prev + (r[i - 1] != h[j - 1]))
+            prev, row[j] = row[j], cur
+    return row[len(h)], len(r)
+
+
+def run_suite(args: argparse.Namespace) -> Dict[str, Any]:
+    """The spoken-command set through one backend, per language (see the module doc)."""
+    import yaml
+
+    from safe_teleop.parsing import CommandParser
+    from safe_teleop.speech import espeak, make_recognizer
+
+    data = yaml.safe_load(open(str(args.speech_suite), encoding="utf-8").read())
+    backend = getattr(args, "speech_backend", "pocketsphinx")
+    settings = json.loads(getattr(args, "speech_settings", "{}") or "{}")
+    settings["objects"] = data["objects"]
+    mode = getattr(args, "speech_language", "set")
+    langs = [x for x in str(getattr(args, "speech_langs", "en,es,fr,it")).split(",") if x]
+    t0 = time.perf_counter()
+    recognizer = make_recognizer(backend, settings)
+    load_s = time.perf_counter() - t0
+    warm_s = recognizer.warm_up()
+    out: Dict[str, Any] = {"what": "release -> ObstacleCommand JSON, %s + lexicon parser "
+                                   "(resolver auto), in process, espeak-ng" % backend,
+                           "backend": backend, "settings": {k: v for k, v in settings.items()
+                                                            if k != "objects"},
+                           "language_mode": mode, "load_s": load_s, "warm_up_s": warm_s,
+                           "languages": {}, "failures": []}
+    all_lat: List[float] = []
+    tot = {"clips": 0, "right": 0, "edits": 0, "words": 0}
+    for lang in langs:
+        if backend == "pocketsphinx" and lang != "en":
+            out["languages"][lang] = {"skipped": "pocketsphinx has the en-us model only"}
+            continue
+        base = data["voices"][lang]
+        lat: List[float] = []
+        right = edits = nwords = clips = 0
+        for voice in (base, base + "+m3"):
+            for wpm in data["rates"]:
+                for cmd in data["commands"][lang]:
+                    clip = espeak.synthesize(cmd["text"], voice=voice, words_per_minute=wpm)
+                    parser = CommandParser(data["objects"])
+                    parser.state.active = list(cmd.get("active", []))
+                    t1 = time.perf_counter()
+                    heard = recognizer.transcribe(clip.samples, clip.rate_hz,
+                                                  language=lang if mode == "set" else "auto")
+                    result = parser.parse(heard.text)
+                    command = json.dumps({"transcript": heard.text, "enable": result.enable,
+                                          "disable": result.disable,
+                                          "backend": result.backend})
+                    lat.append((time.perf_counter() - t1) * 1000.0)
+                    assert command
+                    e, w = word_errors(cmd["text"], heard.text)
+                    edits += e
+                    nwords += w
+                    clips += 1
+                    good = (set(result.enable) == set(cmd["enable"])
+                            and set(result.disable) == set(cmd["disable"]))
+                    right += good
+                    if not good:
+                        out["failures"].append({"lang": lang, "voice": voice, "wpm": wpm,
+                                                "text": cmd["text"], "heard": heard.text,
+                                                "detected": heard.language,
+                                                "got": [result.enable, result.disable]})
+        out["languages"][lang] = {"clips": clips, "commands_correct": right / float(clips),
+                                  "right": right, "wer": edits / float(max(1, nwords)),
+                                  "latency": percentiles(lat, "ms")}
+        all_lat.extend(lat)
+        tot["clips"] += clips
+        tot["right"] += right
+        tot["edits"] += edits
+        tot["words"] += nwords
+    if tot["clips"]:
+        out["overall"] = {"clips": tot["clips"], "right": tot["right"],
+                          "commands_correct": tot["right"] / float(tot["clips"]),
+                          "wer": tot["edits"] / float(max(1, tot["words"])),
+                          "latency": percentiles(all_lat, "ms")}
+    return out
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
+    if getattr(args, "speech_suite", None):
+        return run_suite(args)
     from safe_teleop.parsing import CommandParser
     from safe_teleop.speech import espeak, make_recognizer
 

@@ -12,6 +12,7 @@ from typing import Any, Callable, Dict, FrozenSet, List, Optional, Sequence, Set
 
 from safe_teleop.parsing import frames as F
 from safe_teleop.parsing import lexicon_data as L
+from safe_teleop.parsing.phonetic import ratio as letter_ratio
 from safe_teleop.parsing.phonetic import similarity
 from safe_teleop.parsing.text import Token, arabic_stems, fold, is_arabic, singular, tokenize
 from safe_teleop.parsing.types import KnownObject, dedup
@@ -155,6 +156,7 @@ def lex(text: str) -> List[Item]:
             i += 1
     items = _split_verbs(items)
     items = _obstacle_verbs(items)
+    items = _misheard_verbs(items)
     # "the clear bottle": a one-word verb right after an article is an adjective.
     for k in range(1, len(items)):
         it = items[k]
@@ -177,6 +179,34 @@ def _obstacle_verbs(items: List[Item]) -> List[Item]:
             out.append(Item(kinds or {WORD: ""}, it.tokens))
         else:
             out.append(it)
+    return out
+
+
+#: One-word verbs of the table (for misheard verbs): word -> intent.
+ONE_WORD_VERBS = {p[0]: k[VERB] for p, k in TABLE.items() if len(p) == 1 and VERB in k
+                  and len(p[0]) >= 4 and not (set(k) - {VERB})}
+
+
+def _misheard_verbs(items: List[Item]) -> List[Item]:
+    """"ejita la mostaza" (ASR for "evita"): an unknown word that opens a clause (first, or
+    after a separator) and is followed by an article is taken as the one-word verb it sounds
+    most like, when their spelling similarity is at least FUZZY_MIN."""
+    out = list(items)
+    for k, it in enumerate(items):
+        if set(it.kinds) != {WORD} or len(it.tokens) != 1 or len(it.norm) < 4:
+            continue
+        if k and SEP not in items[k - 1].kinds:
+            continue
+        if k + 1 >= len(items) or items[k + 1].norm not in DETERMINERS:
+            continue
+        best, intent = 0.0, ""
+        for verb, value in ONE_WORD_VERBS.items():
+            sim = letter_ratio(it.norm, verb)   # spelling only: the sound key is too coarse
+            #                                     for short verbs ("hold" ~ "halt")
+            if sim > best:
+                best, intent = sim, value
+        if best >= FUZZY_MIN:
+            out[k] = Item({VERB: intent}, it.tokens)
     return out
 
 

@@ -83,3 +83,26 @@ def evaluate(data: Dict[str, Any], backend: str = "lexicon",
             "accuracy": (n - len(failures)) / n if n else 0.0,
             "by_tag": {t: {"correct": c, "cases": k} for t, (c, k) in sorted(by_tag.items())},
             "failures": failures, "seconds": seconds}
+
+
+#: Scene speech lines are "VERB the PHRASE" with PHRASE an object's name or description.
+SCENE_VERBS = (("avoid the ", "enable"), ("stop avoiding the ", "disable"),
+               ("remove the ", "disable"))
+
+
+def scene_intent(text: str, objects: List[Dict[str, Any]]) -> Dict[str, List[str]]:
+    """The command a scene's speech line intends, from the scene itself (never from a parser):
+    "avoid the <name or description of one scene object>" enables that object, "remove the /
+    stop avoiding the ..." disables it. BadInput when the line is not of that form (such a line
+    cannot be judged and counts as failed)."""
+    said = " ".join(text.lower().split())
+    for prefix, intent in SCENE_VERBS:
+        if said.startswith(prefix):
+            phrase = said[len(prefix):]
+            hits = [o["name"] for o in objects
+                    if phrase in (str(o["name"]).lower(),
+                                  str(o.get("description", "") or "").lower())]
+            if len(hits) == 1:
+                other = "disable" if intent == "enable" else "enable"
+                return {intent: hits, other: []}
+    raise BadInput("scene line %r does not name exactly one scene object" % text)
