@@ -1,3 +1,5 @@
+# UNTESTED: no image has been built from this file (no Docker daemon where it was written, and
+# its base image is not on a reachable registry); CI does not build it.
 # Debian 12 (bookworm): ROS 1 from Debian's own packages (ROS lives in /usr, no /opt/ros).
 #   docker build -f docker/bookworm.Dockerfile -t safe_teleop:bookworm .
 #   docker run --rm safe_teleop:bookworm bash scripts/test.sh

@@ -1,3 +1,5 @@
+# UNTESTED: no image has been built from this file (no Docker daemon where it was written, and
+# its base image is not on a reachable registry); CI does not build it.
 # ROS Noetic (Ubuntu 20.04, Python 3.8): the legacy robots' platform.
 #   docker build -f docker/noetic.Dockerfile -t safe_teleop:noetic .
 #   docker run --rm safe_teleop:noetic bash scripts/test.sh

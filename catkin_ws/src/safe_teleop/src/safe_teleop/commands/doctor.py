@@ -1,8 +1,10 @@
-"""``safe-teleop doctor``: check that this installation is whole.
+"""``safe-teleop doctor``: check that this installation is whole, or (``--live``) the robot.
 
 Loads the robot model through pinocchio, pybullet and urdfdom and checks they agree, checks
 that the messages import and that moveit_msgs/CollisionObject has the ROS Noetic md5sum.
-Exits 0 when everything is fine and 1 (with the same JSON) when something is not.
+With ``--live``: the checks of ``safe_teleop.live_check`` on the running graph (links, tf,
+controllers, capsule coverage per link). Exits 0 when everything is fine and 1 (with the same
+JSON) when something is not.
 """
 
 import argparse
@@ -23,6 +25,17 @@ NOETIC_COLLISION_OBJECT_MD5 = "dbba710596087da521c07564160dfccb"
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--robot", default="tiago_dual", help="model name (default tiago_dual)")
+    parser.add_argument("--live", action="store_true",
+                        help="check the running robot or twin (ROS_MASTER_URI): links, tf, "
+                        "controllers, capsule coverage per link")
+    parser.add_argument("--timeout", type=float, default=5.0,
+                        help="seconds to wait for tf and /joint_states with --live")
+    parser.add_argument("--min-coverage", type=float, default=1.0,
+                        help="fraction of each link's collision-mesh vertices its capsules "
+                        "must contain (--live, default 1.0)")
+    parser.add_argument("--end-effector", choices=["hey5", "pal-gripper"], default=None,
+                        help="robot profile to check against (default: /safe_teleop/robot, "
+                        "else hey5)")
 
 
 def _check_messages() -> Dict[str, Any]:
@@ -38,7 +51,7 @@ def _check_messages() -> Dict[str, Any]:
 
 
 def _check_model(robot: str) -> Dict[str, Any]:
-    text = robot_model.urdf_path(robot).read_text()
+    text = robot_model.urdf_path(robot).read_text()  # /robot_description when a master has it
     reference = {j.name: j for j in robot_model.joint_limits_from_urdf(text)}
     problems = []
     timings = {}
@@ -62,6 +75,16 @@ def _check_model(robot: str) -> Dict[str, Any]:
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
+    if args.live:
+        from safe_teleop import live_check
+
+        result = live_check.run_live(args.timeout, args.min_coverage, args.end_effector)
+        if not result["ok"]:
+            import json
+            print(json.dumps(result), file=sys.stdout if getattr(args, "json", False)
+                  else sys.stderr)
+            sys.exit(1)
+        return result
     result = {"messages": _check_messages(), "model": _check_model(args.robot)}
     result["ok"] = all(part["ok"] for part in result.values())
     if not result["ok"]:

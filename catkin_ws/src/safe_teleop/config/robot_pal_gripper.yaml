@@ -1,0 +1,28 @@
+# The robot, for every node and for `safe-teleop doctor --live`: load it first, into /safe_teleop
+#   rosparam load $(rospack find safe_teleop)/config/robot_pal_gripper.yaml /safe_teleop
+# TIAGo++ with PAL parallel grippers and a fixed base (config/robot.yaml: Hey5 hands).
+# Link names follow PAL's tiago_dual_description with end_effector:=pal-gripper (not checked
+# here against that URDF: fit capsules to it with `safe-teleop fit-capsules --from-param`).
+# Frames are tf frames of the robot's URDF; topics are the robot's ros_control controllers.
+world_frame: odom              # the shared world frame (safe_teleop.frames): the mobile base
+                               # controller publishes odom -> base_footprint; `world` is the twin's
+robot:
+  end_effector: pal-gripper
+  base_frame: base_footprint
+  ee_links:                    # frames tracking the references (= bridge.yaml left_ee_link/right_ee_link)
+    left: gripper_left_grasping_frame
+    right: gripper_right_grasping_frame
+  hand_capsules:               # capsule names of the hands in capsules.yaml / collision_pairs.yaml
+    left: gripper_left_link
+    right: gripper_right_link
+  controllers:                 # JointTrajectory controllers the bridge commands: name -> joints
+    arm_left_controller: [arm_left_1_joint, arm_left_2_joint, arm_left_3_joint, arm_left_4_joint,
+                          arm_left_5_joint, arm_left_6_joint, arm_left_7_joint]
+    arm_right_controller: [arm_right_1_joint, arm_right_2_joint, arm_right_3_joint,
+                           arm_right_4_joint, arm_right_5_joint, arm_right_6_joint,
+                           arm_right_7_joint]
+    torso_controller: [torso_lift_joint]
+  optional_controllers:        # commanded only when enabled (bridge.yaml use_head / use_base)
+    head_controller: [head_1_joint, head_2_joint]
+  command_topic: "/{controller}/command"   # trajectory_msgs/JointTrajectory topic of each
+  gripper_controllers: {left: gripper_left_controller, right: gripper_right_controller}
