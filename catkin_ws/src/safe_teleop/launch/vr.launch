@@ -11,7 +11,8 @@
   <arg name="workspace" default="$(find safe_teleop)/config/workspace_default.yaml"/>
   <arg name="mapping" default="$(find safe_teleop)/config/vr_buttons.yaml"/>
   <arg name="position_scale" default="0.7"/>
-  <arg name="world_frame" default="world"/>
+  <!-- world_frame: empty = /safe_teleop/world_frame, else world (safe_teleop.frames) -->
+  <arg name="world_frame" default=""/>
   <arg name="calibrate" default="false"/>
   <arg name="duration_s" default="30.0"/>
   <arg name="out" default="$(env HOME)/.ros/safe_teleop_workspace.yaml"/>
@@ -25,7 +26,7 @@
     <param name="workspace" value="$(arg workspace)"/>
     <param name="mapping" value="$(arg mapping)"/>
     <param name="position_scale" value="$(arg position_scale)"/>
-    <param name="world_frame" value="$(arg world_frame)"/>
+    <param if="$(eval arg('world_frame') != '')" name="world_frame" value="$(arg world_frame)"/>
   </node>
 
   <node if="$(arg calibrate)" pkg="safe_teleop" type="vr_calibrate" name="vr_calibrate"
@@ -36,7 +37,7 @@
     <param name="scripted/scenario" value="$(arg scenario)"/>
     <param name="mapping" value="$(arg mapping)"/>
     <param name="position_scale" value="$(arg position_scale)"/>
-    <param name="world_frame" value="$(arg world_frame)"/>
+    <param if="$(eval arg('world_frame') != '')" name="world_frame" value="$(arg world_frame)"/>
     <param name="duration_s" value="$(arg duration_s)"/>
     <param name="out" value="$(arg out)"/>
   </node>
