@@ -7,7 +7,9 @@ containment of the true visible surface AND of the object's whole true surface, 
 true convex hull volume, wall and CPU time (p50). Single views: ``fast``, ``paper`` and
 ``complete`` (occlusion-aware completion). Several views: ``fused`` (``mesh_views``) against
 the fast path on the merged world-frame points of all views (``fast_merged``) and the largest
-single-view fast hull (``fast_best_view``, the obstacle a single-view mesher would hold).
+single-view fast hull (``fast_best_view``, the obstacle a single-view mesher would hold);
+``fused_points_only`` measures the carving alone (the views' kept points instead of their
+fast hulls: it may be smaller than a view's fast hull, so it is not what the node holds).
 
 Clouds come from the virtual depth camera (``safe_teleop.meshing.synthetic``): one object on
 a table, single view, with sensor noise, flying pixels and a leaked band of table, at
@@ -186,7 +188,15 @@ def _multi_runners(clouds) -> Dict[str, Any]:
 
         return mesh_views([(c.points_camera, c.T_world_camera) for c in clouds])
 
-    return {"fast_merged": merged, "fast_best_view": best_view, "fused": fused}
+    def fused_points_only():  # a measurement: the carving without each view's fast hull
+        from safe_teleop.meshing.fusion import fuse
+
+        views = [mesh_object(c.points_camera, c.T_world_camera, pipeline="complete").view
+                 for c in clouds]
+        return fuse([v for v in views if v is not None], keep_fast_hulls=False)
+
+    return {"fast_merged": merged, "fast_best_view": best_view, "fused": fused,
+            "fused_points_only": fused_points_only}
 
 
 def _contains_fast(result, fast) -> bool:

@@ -36,6 +36,7 @@ class ViewHulls:
     completed: Optional[np.ndarray]
     support: Optional[Any] = None
     range_m: float = 0.0
+    points: Optional[np.ndarray] = None  # the view's kept object points (hull candidates)
 
 
 def _interior_point(eq: np.ndarray, guesses: Sequence[np.ndarray]) -> Optional[np.ndarray]:
@@ -59,24 +60,31 @@ def _interior_point(eq: np.ndarray, guesses: Sequence[np.ndarray]) -> Optional[n
     return np.asarray(res.x[:3])
 
 
-def fuse(views: List[ViewHulls], params: Optional[MesherParams] = None) -> MeshResult:
+def fuse(views: List[ViewHulls], params: Optional[MesherParams] = None,
+         keep_fast_hulls: bool = True) -> MeshResult:
     """The fused obstacle of ``views`` (see the module docstring); ``stats`` has fusion
     ("single", "intersection" or "union"), views, volume_m3, seconds and the volume of the
-    union of the views' visible hulls (visible_union_volume_m3)."""
+    union of the views' visible hulls (visible_union_volume_m3).
+
+    keep_fast_hulls=False (a measurement, not the obstacle the node holds): the carved
+    intersection joins the views' kept points instead of their fast hulls (no 1.05 scale, rim
+    margin or table extension of each view's visible part): what the carving alone gives."""
     params = params or MesherParams()
     t0 = time.perf_counter()
     if not views:
         raise ValueError("fuse: no view")
     stats: Dict[str, Any] = {"pipeline": "fused", "views": len(views), "fallback": False,
-                             "fallback_reason": ""}
-    visible = np.vstack([v.visible for v in views])
+                             "fallback_reason": "", "keep_fast_hulls": keep_fast_hulls}
+    visible_hulls = np.vstack([v.visible for v in views])
+    visible = visible_hulls if keep_fast_hulls else np.vstack(
+        [v.points if v.points is not None else v.visible for v in views])
     completions = [v.completed for v in views if v.completed is not None]
     if len(completions) <= 1:
         V, T = hull.convex_hull(np.vstack(completions + [visible]))
         stats["fusion"] = "single" if completions else "visible"
     else:
         eq = np.vstack([ConvexHull(c).equations for c in completions])
-        guesses = [visible.mean(axis=0)] + [v.visible.mean(axis=0) for v in views]
+        guesses = [visible_hulls.mean(axis=0)] + [v.visible.mean(axis=0) for v in views]
         inner = _interior_point(eq, guesses)
         pts = None
         if inner is not None:
@@ -90,7 +98,7 @@ def fuse(views: List[ViewHulls], params: Optional[MesherParams] = None) -> MeshR
             stats["fusion"] = "union"
         V, T = hull.convex_hull(np.vstack([pts, visible]))
     V, T = hull.limit_triangles(V, T, params.max_triangles)
-    Vv, Tv = hull.convex_hull(visible)
+    Vv, Tv = hull.convex_hull(visible_hulls)
     stats.update({"vertices": int(len(V)), "triangles": int(len(T)),
                   "volume_m3": mesh_volume(V, T),
                   "visible_union_volume_m3": mesh_volume(Vv, Tv),

@@ -74,5 +74,5 @@ def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any],
     info["fast_volume_m3"] = mesh_volume(V_fast, T_fast)
     stats["completion"] = info
     view = ViewHulls(camera_world=np.asarray(camera_world, float).copy(), visible=V_fast,
-                     completed=V, support=filt.support, range_m=range_m)
+                     completed=V, support=filt.support, range_m=range_m, points=cand)
     return MeshResult(vertices_world=V, triangles=T, stats=stats, view=view)
