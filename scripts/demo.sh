@@ -2,7 +2,7 @@
 # The demo: one pick-and-place scene on the pybullet twin of the TIAGo++, headless, with the full
 # ROS graph — roscore, sim_node (the twin), safe_teleop_bridge (C++ whole-body QP), speech_node
 # (the scene's commands spoken with espeak-ng and recognised offline), command_node (parser),
-# segmentation_node (oracle grounding on the twin's camera), mesher_node, and a replayed operator.
+# segmentation_node (pixels grounding on the twin's camera: no weights), mesher_node, and a replayed operator.
 # Then the same scene is replayed in lockstep with and without avoidance, with plots.
 #
 #   bash scripts/demo.sh [SCENE.yaml]

@@ -70,9 +70,24 @@ def test_ground_bad_input_exits_2(files, capsys, extra, reason):
     extra = [str(d / "seg.npy") if a == "SEG" else str(d / "objects.json") if a == "OBJ" else a
              for a in extra]
     code, out, err = run_cli(capsys, ["ground", str(d / "rgb.png"), "--cloud",
-                                      str(d / "cloud.npy"), "--phrase", "ketchup"] + extra)
+                                      str(d / "cloud.npy"), "--phrase", "ketchup",
+                                      "--backend", "oracle"] + extra)
     assert code == 2 and out == ""
     assert reason in err and err.count("\n") == 1
+
+
+def test_ground_pixels_cli(files, capsys):
+    d, _ = files
+    code, out, err = run_cli(capsys, ["ground", str(d / "rgb.png"), "--cloud",
+                                      str(d / "cloud.npy"), "--phrase", "the blue ball",
+                                      "--phrase", "ketchup", "--objects",
+                                      '[{"name": "ketchup", "description": "red sauce bottle"}]',
+                                      "--no-points", "--json"])
+    assert code == 0, err
+    result = json.loads(out)
+    assert result["backend"] == "pixels" and result["not_found"] == []
+    assert [d["label"].split(" #")[0] for d in result["detections"]] == [
+        "pixels:blue sphere", "pixels:red cylinder"]
 
 
 def test_ground_bad_files_exit_2(files, capsys, tmp_path):

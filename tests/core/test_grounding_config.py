@@ -13,7 +13,7 @@ CONFIG = Path(__file__).resolve().parents[2] / "catkin_ws/src/safe_teleop/config
 def test_yaml_parses_into_the_params():
     doc = yaml.safe_load(CONFIG.read_text())
     params = GroundingParams.from_dict(doc["grounding"])
-    assert params.backend == "oracle"            # the simulation default
+    assert params.backend == "pixels"            # the default: no weights, real pixels
     assert params.as_dict() == GroundingParams().as_dict()   # YAML == documented defaults
 
 

@@ -119,7 +119,8 @@ def test_oracle_bad_inputs(frame):
         with pytest.raises(BadInput):
             ground(frame.rgb, frame.cloud, phrases, backend, segmentation=frame.segmentation)
     with pytest.raises(BadInput, match="object table"):
-        ground(frame.rgb, frame.cloud, ["ketchup"], make_backend(GroundingParams()),
+        ground(frame.rgb, frame.cloud, ["ketchup"],
+               make_backend(GroundingParams(backend="oracle")),
                segmentation=frame.segmentation)
 
 

@@ -125,7 +125,9 @@ def test_known_objects_help_and_unknown_words_are_not_guessed(frame, backend):
     assert labels["ketchup"].startswith("pixels:red cylinder")
     assert labels["ball"].startswith("pixels:blue sphere")
     assert result.not_found == ["mustard"]
-    assert any("mustard" in n and "cannot check" in n for n in result.notes)
+    assert any("mustard" in n and "not known" in n for n in result.notes)
+    result = ground(frame.rgb, frame.cloud, ["the blue elephant"], backend)
+    assert result.not_found == ["the blue elephant"]       # not the blue ball
 
 
 def test_ties_and_weak_fits_are_reasons_not_guesses(frame, backend):

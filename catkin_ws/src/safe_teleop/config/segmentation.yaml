@@ -14,7 +14,7 @@ sync_queue: 10                 # messages per topic kept by the synchronizer (co
 max_frame_age_s: 5.0           # s, reject a command when the newest frame is older than this (0: no limit)
 
 grounding:
-  backend: oracle              # oracle (simulation: renderer segmentation, not perception) | transformers (Grounding DINO + SAM)
+  backend: pixels              # pixels (no weights: plane, segments, colour/shape/place) | oracle (simulation: renderer segmentation, diagnosis only) | transformers (Grounding DINO + SAM)
   detector_model: IDEA-Research/grounding-dino-tiny    # hub id (local HF cache only) or local directory
   mask_model: facebook/sam-vit-base                    # SAM hub id or directory (sam2: e.g. facebook/sam2.1-hiera-tiny)
   mask_backend: sam            # sam | sam2 (needs torchvision) | box (the detection box is the mask)
@@ -27,3 +27,5 @@ grounding:
   local_files_only: true       # bool, never download weights at run time
   warm_up: true                # bool, one dummy inference at start-up
   oracle_min_pixels: 20        # count, the oracle ignores objects showing fewer pixels
+  pixels_min_score: 0.5        # [0, 1], pixels: the best segment must fit the phrase this well
+  pixels_max_ratio: 0.7        # [0, 1], pixels: the second best must score at most this share of the best (else a tie: not grounded)

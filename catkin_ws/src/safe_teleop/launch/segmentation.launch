@@ -1,9 +1,10 @@
 <!-- segmentation_node: ObstacleCommand phrases -> SegmentedObjectArray (config/segmentation.yaml).
-     backend: oracle (the pybullet twin's segmentation, simulation only) or transformers
-     (Grounding DINO + SAM; weights from a local directory or the Hugging Face cache, see
-     docs/grounding.md). -->
+     backend: pixels (default: no weights, support plane + segments + colour/shape/place
+     descriptions, any registered RGB-D frame), oracle (the pybullet twin's segmentation, for
+     diagnosis only) or transformers (Grounding DINO + SAM; weights from a local directory or
+     the Hugging Face cache, see docs/grounding.md). -->
 <launch>
-  <arg name="backend" default="oracle"/>
+  <arg name="backend" default="pixels"/>
   <arg name="detector_model" default="IDEA-Research/grounding-dino-tiny"/>
   <arg name="mask_model" default="facebook/sam-vit-base"/>
   <arg name="device" default="auto"/>

@@ -14,9 +14,11 @@
   <arg name="report_dir" default=""/>
   <arg name="shutdown_when_done" default="false"/>
   <!-- graph:=true also starts the rest of the stack on the twin: voice (speech_node +
-       command_node, known objects from the scene), segmentation (oracle), mesher, bridge -->
+       command_node, known objects from the scene), segmentation (grounding:=pixels, no
+       weights; grounding:=oracle for diagnosis only), mesher, bridge -->
   <arg name="graph" default="false"/>
   <arg name="asr" default="pocketsphinx"/>
+  <arg name="grounding" default="pixels"/>
   <include file="$(find safe_teleop)/launch/description.launch"/>
   <node pkg="safe_teleop" type="sim_node" name="sim_node" output="screen" required="true">
     <param name="scene" value="$(arg scene)"/>
@@ -35,7 +37,7 @@
       <arg name="asr" value="$(arg asr)"/>
     </include>
     <include file="$(find safe_teleop)/launch/segmentation.launch">
-      <arg name="backend" value="oracle"/>
+      <arg name="backend" value="$(arg grounding)"/>
     </include>
     <include file="$(find safe_teleop)/launch/mesher.launch"/>
     <include file="$(find safe_teleop)/launch/bridge.launch"/>

@@ -24,15 +24,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="organized cloud registered to the image (H x W points, m)")
     parser.add_argument("--phrase", action="append", required=True, metavar="TEXT",
                         help="what to find; repeat for several (all in one detector call)")
-    parser.add_argument("--backend", choices=("oracle", "transformers"), default=None,
-                        help="grounding backend (default: the config's, else oracle)")
+    parser.add_argument("--backend", choices=("pixels", "oracle", "transformers"), default=None,
+                        help="grounding backend (default: the config's, else pixels)")
     parser.add_argument("--config", type=Path, metavar="YAML",
                         help="grounding parameters (the keys of config/segmentation.yaml's "
                              "grounding block)")
     parser.add_argument("--segmentation", type=Path, metavar="SEG.npy",
                         help="oracle: (H, W) int body ids of the rendered frame")
     parser.add_argument("--objects", metavar="FILE|JSON",
-                        help="oracle: object table [{id, name, description}] (file or JSON)")
+                        help="oracle: object table [{id, name, description}]; pixels: the "
+                             "known objects [{name, description}] (file or JSON)")
     parser.add_argument("--detector-model", help="Grounding DINO hub id or local directory")
     parser.add_argument("--mask-model", help="SAM hub id or local directory")
     parser.add_argument("--mask-backend", choices=("sam", "sam2", "box"))
@@ -102,6 +103,8 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
             segmentation = np.load(str(args.segmentation), allow_pickle=False)
         except (OSError, ValueError) as exc:
             raise BadInput("cannot read segmentation %s: %s" % (args.segmentation, exc)) from exc
+        objects = _load_objects(args.objects)
+    elif params.backend == "pixels" and args.objects is not None:
         objects = _load_objects(args.objects)
     backend = make_backend(params, objects)
     result = ground(rgb, cloud, args.phrase, backend, segmentation=segmentation,

@@ -42,7 +42,7 @@ class GroundingParams:
         (closer is a tie: not grounded).
     """
 
-    backend: str = "oracle"
+    backend: str = "pixels"
     detector_model: str = "IDEA-Research/grounding-dino-tiny"
     mask_model: str = "facebook/sam-vit-base"
     mask_backend: str = "sam"

@@ -7,6 +7,10 @@ Subscribes (topics are private parameters, defaults for TIAGo's xtion):
   message_filters; or, with ``~input: depth`` (or ``auto`` when no cloud arrives),
   ``~depth_topic`` /xtion/depth_registered/image_raw (32FC1 m or 16UC1 mm) +
   ``~camera_info_topic`` /xtion/depth_registered/camera_info;
+* pixels backend (the default: no weights): the known objects, so that a phrase naming one
+  ("tea", as the parser outputs it) is read as its description ("brown tea box"): ``~objects``
+  (list of {name, description[, shape, color]}) or else the global ``/safe_teleop/objects``
+  (what sim_node and command_node use), read at every command;
 * oracle backend only (the pybullet twin): ``~segmentation_topic`` /sim/segmentation
   (sensor_msgs/Image 32SC1, pybullet body id per pixel, -1 background, same stamp and size as
   the RGB image) and the object table from ``~objects`` (list of {id, name, description}) or
@@ -16,7 +20,9 @@ Subscribes (topics are private parameters, defaults for TIAGo's xtion):
 
 Publishes ``~output_topic`` /safe_teleop/segmented_objects (safe_teleop_msgs/SegmentedObjectArray:
 best detection per phrase, its points in the camera frame, ``not_found``) and ``~status``
-(std_msgs/String, one JSON object per command: backend, found, not_found, seconds, error).
+(std_msgs/String, one JSON object per command: backend, found, not_found, reasons (phrase ->
+why it was not grounded: nothing fits, two objects fit alike, ...), seconds, error). A phrase
+not grounded is also a warning on the log; it never becomes an object.
 
 Callbacks only store messages; loading the models, warming up and grounding run in one worker
 thread. Bad input (no frame yet, malformed messages, empty phrases) is logged and reported on
@@ -88,7 +94,7 @@ class SegmentationNode:
         self.lock = threading.Lock()
         self.frames: Dict[str, Optional[Dict[str, Any]]] = {"cloud": None, "depth": None}
         self.objects: Optional[List[Any]] = None
-        if cfg["objects"]:
+        if cfg["objects"] and self.oracle:
             raw = cfg["objects"]
             self.objects = objects_from_config(json.loads(raw) if isinstance(raw, str) else raw)
         self.commands: "queue.Queue[ObstacleCommand]" = queue.Queue(maxsize=20)
@@ -161,6 +167,8 @@ class SegmentationNode:
         with self.lock:
             candidates = [f for f in (self.frames["cloud"], self.frames["depth"]) if f]
             objects = self.objects
+        if self.params.backend == "pixels":
+            objects = self._known_objects()
         if not candidates:
             raise BadInput("no synchronized camera frame yet (%s + %s%s)" % (
                 self.cfg["rgb_topic"], self.cfg["cloud_topic"] if self.cfg["input"] != "depth"
@@ -174,6 +182,27 @@ class SegmentationNode:
             raise BadInput("the latest camera frame is %.1f s old (> ~max_frame_age_s %.1f s)"
                            % (age, max_age))
         return frame
+
+    def _known_objects(self) -> List[Any]:
+        """pixels: ~objects, else /safe_teleop/objects (dict entries with a name; others and
+        a bad parameter are ignored with a warning)."""
+        spec = self.cfg["objects"]
+        if isinstance(spec, str):
+            try:
+                spec = json.loads(spec)
+            except ValueError:
+                spec = None
+        if not spec:
+            try:
+                spec = rospy.get_param("/safe_teleop/objects", [])
+            except (KeyError, OSError) as exc:
+                rospy.logwarn("segmentation_node: /safe_teleop/objects unreadable: %s", exc)
+                spec = []
+        if not isinstance(spec, (list, tuple)):
+            rospy.logwarn_throttle(30.0, "segmentation_node: known objects must be a list, "
+                                   "got %s (ignored)" % type(spec).__name__)
+            return []
+        return [o for o in spec if isinstance(o, dict) and o.get("name")]
 
     def _decode(self, frame: Dict[str, Any]):
         rgb = ros_codec.image_to_rgb(frame["rgb"])
@@ -243,14 +272,19 @@ class SegmentationNode:
                 obj.cloud = ros_codec.points_to_cloud(det.points, out.header)
                 out.objects.append(obj)
             out.not_found = list(result.not_found)
+            reasons = {p: next((n for n in result.notes if n.startswith(repr(p) + ":")),
+                               "no detection above the thresholds") for p in result.not_found}
             status.update(found=[{"phrase": d.phrase, "score": d.score, "label": d.label,
                                   "points": int(d.points.shape[0])} for d in result.detections],
-                          not_found=result.not_found, notes=result.notes,
+                          not_found=result.not_found, reasons=reasons, notes=result.notes,
                           frame_id=frame_id)
             rospy.loginfo("segmentation_node [%s%s]: found %s, not found %s (%.0f ms)",
                           result.backend, ": simulation oracle, not perception" if self.oracle
                           else "", [d.phrase for d in result.detections], result.not_found,
                           result.seconds * 1e3)
+            for why in reasons.values():
+                rospy.logwarn("segmentation_node [%s]: NOT grounded, no obstacle made: %s",
+                              result.backend, why)
         status["seconds"] = time.perf_counter() - t0
         self.pub.publish(out)
         self._status(status)

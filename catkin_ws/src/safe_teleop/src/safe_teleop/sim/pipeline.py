@@ -1,4 +1,4 @@
-"""The obstacle pipeline inside a replay: speech text -> parser -> oracle grounding -> mesher.
+"""The obstacle pipeline inside a replay: speech text -> parser -> grounding -> mesher.
 
 The same stages the live graph runs (command_node, segmentation_node, mesher_node), called in
 process on the twin's head camera so that a replay stays deterministic:
@@ -6,8 +6,11 @@ process on the twin's head camera so that a replay stays deterministic:
 1. ``safe_teleop.parsing.parse`` turns the transcript into enable/disable lists of canonical
    object names (the scene's objects are the known objects: name + description);
 2. the twin renders the head camera (RGB, organized cloud, segmentation) and
-   ``safe_teleop.grounding.ground`` with the oracle backend (the simulator's segmentation)
-   picks each enabled object's points (camera frame);
+   ``safe_teleop.grounding.ground`` picks each enabled object's points (camera frame) with the
+   ``pixels`` backend (default: support plane, segments, descriptions matched to the object's
+   description from the scene, no weights), or, for diagnosis, the ``oracle`` (the simulator's
+   segmentation; every report says which one ran, ``grounding``). A name the backend cannot
+   ground is reported in ``not_found`` with the reason (``not_grounded``), never meshed;
 3. ``safe_teleop.meshing.mesh_object`` makes a conservative convex hull in the world frame,
    which goes to the controller as an obstacle (``set_obstacle``); disabled names are removed.
 
@@ -30,11 +33,16 @@ Mesh = Tuple[np.ndarray, np.ndarray]  # vertices (N x 3, m, world), triangles (M
 
 
 class ObstaclePipeline:
-    """Parser + oracle grounding + mesher on a twin; keeps the current obstacle set."""
+    """Parser + grounding + mesher on a twin; keeps the current obstacle set.
+
+    grounding: "pixels" (default) or "oracle" (diagnosis only).
+    """
 
     def __init__(self, scene: Scene, twin: Twin, camera_params: Optional[CameraParams] = None,
                  parser_backend: str = "lexicon", mesh_pipeline: str = "fast",
-                 asr_backend: str = "pocketsphinx") -> None:
+                 asr_backend: str = "pocketsphinx", grounding: str = "pixels") -> None:
+        if grounding not in ("pixels", "oracle"):
+            raise BadInput("pipeline grounding must be pixels or oracle, got %r" % (grounding,))
         self.scene = scene
         self.twin = twin
         self.camera = Camera(twin, camera_params or CameraParams())
@@ -43,6 +51,12 @@ class ObstaclePipeline:
         self.known = [{"name": o.name, "description": o.description} for o in scene.objects]
         self.oracle_objects = [{"id": body, "name": obj.name, "description": obj.description}
                                for body, obj in twin.objects.items()]
+        # the known objects the pixels backend reads a name through: description + shape
+        self.known_objects = [{"name": o.name, "description": o.description,
+                               **({"shape": o.shape} if o.shape in ("box", "cylinder", "sphere")
+                                  else {})} for o in scene.objects]
+        self.grounding = grounding
+        self.grounder: Optional[Any] = None
         self.asr_backend = asr_backend
         self.recognizer: Optional[Any] = None
         self.vocabulary = []
@@ -94,9 +108,20 @@ class ObstaclePipeline:
         wanted = [n for n in parsed.enable if n not in self.meshes]
         if wanted:
             frame = self.camera.render()
-            grounded = ground(frame.rgb, frame.cloud, wanted, backend="oracle",
-                              segmentation=frame.segmentation, objects=self.oracle_objects)
+            if self.grounding == "oracle":
+                grounded = ground(frame.rgb, frame.cloud, wanted, backend="oracle",
+                                  segmentation=frame.segmentation, objects=self.oracle_objects)
+            else:
+                if self.grounder is None:
+                    from safe_teleop.grounding import GroundingParams, make_backend
+
+                    self.grounder = make_backend(GroundingParams(backend="pixels"))
+                grounded = ground(frame.rgb, frame.cloud, wanted, self.grounder,
+                                  objects=self.known_objects)
+            report["grounding"] = grounded.backend
             report["not_found"] = list(grounded.not_found)
+            if grounded.not_found:
+                report["not_grounded"] = [n for n in grounded.notes if "not grounded" in n]
             report["meshes"] = []
             for det in grounded.detections:
                 try:

@@ -6,9 +6,10 @@ and their synonyms), a shape from the head noun (box / cylinder / sphere: "bottl
 "mug" are cylinders, "crate" and "block" boxes, "ball" and "apple" spheres; "one", "object",
 "thing" say nothing), and at most one relation (left, right, nearest, farthest, biggest,
 smallest, tallest, shortest, between). Other words (brands, materials: "sauce", "wooden") are
-kept as ``unseen``: pixels cannot check them. A phrase naming a known object (the objects
-table: name, description, optionally shape and colour) is read as that object's description,
-with its declared shape and colour.
+kept as ``unseen``: pixels cannot check them; when such a word is the head noun ("the purple
+elephant"), the phrase is not grounded at all rather than matched on its colour alone. A
+phrase naming a known object (the objects table: name, description, optionally shape and
+colour) is read as that object's description, with its declared shape and colour.
 
 Each segment scores the product of a colour term (1 when the named colour is the segment's
 nearest prototype, falling off with the distance beyond it; a declared RGB colour counts as the
@@ -91,6 +92,7 @@ class Query:
     known: str = ""                       # the known object it names, if any
     unseen: List[str] = field(default_factory=list)
     surface: bool = False
+    unknown_head: str = ""                # the head noun, when it is no shape pixels know
 
     def observable(self) -> bool:
         """Whether anything of it can be checked in the pixels."""
@@ -161,6 +163,10 @@ def parse_query(phrase: str, known: Sequence[Dict[str, Any]] = ()) -> Query:
             q.surface = True
         elif w not in FILLER:
             q.unseen.append(w)
+    tail = [w for w in content if w not in FILLER and w not in RELATION_WORDS
+            and not colors.canonical(w)]
+    if tail and tail[-1] in q.unseen and not q.known:
+        q.unknown_head = tail[-1]
     return q
 
 
@@ -239,6 +245,9 @@ def decide(phrase: str, descriptions: Sequence[Description], params: MatchParams
            known: Sequence[Dict[str, Any]] = (), _depth: int = 0) -> Decision:
     """Which segment ``phrase`` means, or None with the reason (see the module docstring)."""
     q = parse_query(phrase, known)
+    if q.unknown_head:
+        return Decision(None, 0.0, "%r: what a %r looks like is not known (no shape word, no "
+                        "known object): not guessed" % (phrase, q.unknown_head))
     if not q.observable():
         if q.surface:
             return Decision(None, 0.0, "%r names the support surface, not an object on it"
@@ -247,6 +256,9 @@ def decide(phrase: str, descriptions: Sequence[Description], params: MatchParams
         generic = [w for w in q.text.split() if w in GENERIC_NOUNS]
         if generic and len(descriptions) == 1:
             return Decision(descriptions[0].index, 0.5, "the only object in view")
+        if generic and descriptions:
+            return Decision(None, 0.0, "ambiguous %r: %d objects in view and nothing in the "
+                            "phrase tells them apart" % (phrase, len(descriptions)))
         return Decision(None, 0.0, "%r says no colour, shape or place to look for%s"
                         % (phrase, why))
     if not descriptions:
