@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test suite of safe_teleop and exits non-zero when anything fails:
 #   vermin (Python 3.8 syntax), ruff (lint), pip dry run (requirements-noetic.txt for 3.8),
-#   pytest (core, no roscore), ctest (C++ core), legacy C++ (FCL 0.6.1, Eigen 3.3.9),
+#   pytest (core, no roscore), ctest (C++ core), legacy C++ (GCC 10, FCL 0.6.1, Eigen 3.3.9),
 #   rostest (nodes against a real roscore).
 # Runs scripts/setup.sh first (quick when nothing changed). Options:
 #   --slow      also run the tests marked slow (SAFE_TELEOP_SLOW=1 does the same)
@@ -84,8 +84,8 @@ total=$(echo "$line" | grep -oE 'out of [0-9]+' | grep -oE '[0-9]+' || echo 0)
 f=$(echo "$line" | grep -oE '[0-9]+ tests failed' | grep -oE '[0-9]+' || echo 0)
 record ctest $rc $(( ${total:-0} - ${f:-0} )) "${f:-0}" "${line:-no summary}"
 
-echo "== legacy C++ (core + gtests against Debian bullseye's FCL 0.6.1 and Eigen 3.3.9, private prefix)"
-# ~2 min cold (apt download of 7 .debs, ~5 MB, from deb.debian.org), seconds when warm.
+echo "== legacy C++ (core + gtests with Debian bullseye's GCC 10, FCL 0.6.1 and Eigen 3.3.9, private prefix)"
+# ~2 min cold (apt download of 13 .debs, ~45 MB, from deb.debian.org), ~15 s when warm.
 timeout 600 bash scripts/legacy_build.sh >"$OUT/legacy-build.log" 2>&1
 rc=$?
 line=$(grep -E '^legacy: (done|FAILED)|unreachable' "$OUT/legacy-build.log" | tail -1)
