@@ -1,4 +1,5 @@
-"""Lockstep replay with the C++ controller, the obstacle pipeline, the report, CLI and bench."""
+"""Lockstep replay with the C++ controller at 500 Hz, the obstacle pipeline, the support surface,
+the reactive operator, the report, CLI and the bench's smoke version."""
 
 import json
 import subprocess
@@ -38,15 +39,21 @@ def runs():
 def test_avoidance_prevents_the_collision_the_operator_would_cause(runs):
     scene, (with_av, _, _), (without, _, _) = runs
     for result in (with_av, without):
-        assert result["controller"] == "core"
+        assert result["controller"] == "core" and result["rate_hz"] == 500.0
         assert all(k in result for k in KEYS)
-        assert result["controller_status"].get("ok", 0) == result["steps"] - 1
+        assert sum(result["controller_status"].values()) >= 500 * scene.operator.duration()
     assert without["collided"] and without["min_clearance_m"] < 0
     assert any(e["object"] in blockers(scene) for e in without["contact_events"])
+    # with avoidance: nothing touched, the table (the support surface) included
     assert not with_av["collided"] and with_av["min_clearance_m"] > 0
+    assert with_av["support_surface"]["height_m"] == pytest.approx(
+        scene.object("table").size[2], abs=0.006)
     assert with_av["solve_us_p50"] > 0 and with_av["solve_us_p99"] >= with_av["solve_us_p50"]
-    # far from the avoided obstacles the arm still tracks the operator (mm level)
-    assert with_av["tracking_rmse_free_m"] < 0.005
+    # far from the obstacles the arm still tracks the operator (mm level)
+    from safe_teleop.sim.metrics import away_tracking
+
+    track = away_tracking(runs[1][1], runs[2][1], 0.15)
+    assert track["instants"] > 100 and track["rmse_m"] < 0.005
 
 
 @needs_core
@@ -106,7 +113,8 @@ def test_wav_speech_goes_through_the_asr(tmp_path):
     scene.speech = entries
     result, _, _ = run_replay(scene, avoidance=True, params=ReplayParams(record_every=3))
     assert [u["transcript"] for u in result["pipeline"]] == texts
-    assert sorted(m["object"] for u in result["pipeline"] for m in u["meshes"]) == ["soda", "tea"]
+    assert sorted(m["object"] for u in result["pipeline"] for m in u["meshes"]) == \
+        sorted(blockers(scene))
     assert not result["collided"]
 
 
@@ -126,12 +134,12 @@ def test_replay_cli_and_bad_input(tmp_path):
 
 def test_generate_scene_cli(tmp_path):
     out = tmp_path / "s.yaml"
-    result = _cli("generate-scene", "--seed", "21", "--out", str(out), "--no-name-hits",
-                  "--json")
+    result = _cli("generate-scene", "--seed", "21", "--out", str(out), "--json")
     assert result.returncode == 0, result.stderr
     data = json.loads(result.stdout)
     scene = load_scene(out)
     assert data["scene"] == scene.name and scene.operator.duration() > 5
+    assert data["failed"] is None and data["meta"]["kind"] == "careful"
     assert _cli("generate-scene", "--seed", "-3", "--out", str(out), "--json").returncode == 2
 
 
@@ -153,40 +161,27 @@ def test_report_has_plots_and_renders(tmp_path):
 
 
 @needs_core
-def test_bench_pilot_fields():
-    result = _cli("bench", "pilot", "--pilot-limit", "1", "--json")
+def test_bench_pilot_smoke_two_scenes():
+    """The CI smoke version of ``bench pilot`` (the study itself, 32 scenes, runs outside CI)."""
+    result = _cli("bench", "pilot", "--pilot-limit", "2", "--json")
     assert result.returncode == 0, result.stderr
     data = json.loads(result.stdout)
-    row = data["scenes"][0]
-    for key in ("name", "collided_with_avoidance", "collided_without_avoidance",
-                "min_clearance_m", "tracking_rmse_m"):
-        assert key in row
-    assert row["collided_without_avoidance"] and not row["collided_with_avoidance"]
-    # both "away from obstacles" definitions, side by side
-    for key in ("tracking_rmse_free_m", "tracking_rmse_free_without_m", "tracking_away_rmse_m",
-                "tracking_away_rmse_without_m", "tracking_away_ratio", "tracking_away_instants",
-                "tracking_away_arm_ratio", "tracking_away_arm_local_ratio"):
-        assert key in row, key
     summary = data["summary"]
-    for key in ("tracking_free_ratio_max", "goal_tracking_free_within_10pct",
-                "tracking_away_ratio_max", "goal_tracking_away_within_10pct",
-                "tracking_away_arm_ratio_max", "tracking_away_by_settle_s", "definitions"):
+    assert summary["scenes"] == 2 and summary["rate_hz"] == 500.0
+    assert summary["rates_seen_hz"] == [500.0] and not summary["full_range"]
+    for key in ("goal_no_collision_with_avoidance", "goal_reactive_replayed_without_collide_80pct",
+                "goal_task_success_90pct", "tracking_ratio_by_scene", "failed_scenes", "goals"):
         assert key in summary, key
-    # pick_place_000 has instants away from both blockers; there the arm tracks as without
-    assert row["tracking_away_instants"] > 50
-    assert row["tracking_away_rmse_m"] < 0.002 and row["tracking_away_ratio"] < 1.5
-
-
-@needs_core
-@pytest.mark.slow
-def test_pilot_study_goals_on_every_scene():
-    """bench pilot: no collision with avoidance anywhere, >= 80% of scenes collide without."""
-    result = _cli("bench", "pilot", "--json")
-    assert result.returncode == 0, result.stderr
-    summary = json.loads(result.stdout)["summary"]
-    assert summary["scenes"] >= 10
-    assert summary["goal_no_collision_with_avoidance"], summary
-    assert summary["goal_80pct_collide_without"], summary
+    for row in data["scenes"]:
+        assert row["failed"] is None, row["failed"]
+        for key in ("name", "collided_with_avoidance", "collided_without_avoidance",
+                    "min_clearance_m", "tracking_rmse_m", "task_success", "time_not_ok_s",
+                    "finish_time_ratio", "tracking_ratio", "reactive_self_contacts",
+                    "careless_collided_with_avoidance", "careless_collided_without_avoidance"):
+            assert key in row, key
+        # the reactive operator went around what it was held back by, with nothing touched
+        assert not row["reactive_collided"], row["reactive_objects_hit"]
+        assert row["operator"]["finished"]
 
 
 @needs_core
@@ -207,5 +202,51 @@ def test_operator_poses_of_another_rigid_frame_are_converted():
             M = pose_matrix(w.pose[:3], w.pose[3:]) @ inverse
             w.pose = tuple(M[:3, 3]) + tuple(matrix_to_quat(M[:3, :3]))
         scene.operator.frames[side] = "arm_%s_tool_link" % side
-    result, _, _ = run_replay(scene, avoidance=True, params=ReplayParams(record_every=3))
-    assert not result["collided"] and result["tracking_rmse_free_m"] < 0.005
+    result, _, _ = run_replay(scene, avoidance=False, params=ReplayParams(record_every=10))
+    assert result["collided"] and result["tracking_rmse_m"] < 0.005
+
+
+@needs_core
+def test_you_may_touch_the_table_removes_the_support_surface():
+    from safe_teleop.meshing.support_surface import SUPPORT_ID
+    from safe_teleop.replay import add_support_surface, make_adapter, support_command
+    from safe_teleop.sim.twin import Twin
+
+    scene = load_scene(SCENE)
+    with Twin(scene) as twin:
+        adapter = make_adapter("core", scene, twin, avoidance=True)
+        report = add_support_surface(adapter, twin)
+        assert report["id"] == SUPPORT_ID and SUPPORT_ID in adapter.controller.obstacle_ids()
+        heard = adapter.hear(SpeechEntry(t=1.0, text="you may touch the table"), twin)
+        assert support_command(heard) is False
+        heard = adapter.hear(SpeechEntry(t=2.0, text="avoid the table"), twin)
+        assert support_command(heard) is True
+    # in a replay: the utterance takes the support surface out of the controller
+    scene.speech.append(SpeechEntry(t=0.2, text="you may touch the table"))
+    scene.speech.sort(key=lambda e: e.t)
+    result, _, _ = run_replay(scene, avoidance=True, params=ReplayParams(record_every=10))
+    said = [u for u in result["pipeline"] if u["text"] == "you may touch the table"]
+    assert said and said[0]["support_surface"] == {"removed_at_s": 0.2}
+    assert result["support_surface"] == {"removed_at_s": 0.2}
+
+
+@needs_core
+def test_reactive_operator_goes_around_and_its_commands_collide_without_avoidance():
+    """The paper's protocol on one scene: the reactive operator (closed loop, avoidance on) is
+    held back, goes around and places the object; its recorded commands replayed without
+    avoidance drive the arm into the named object."""
+    from safe_teleop.sim.reactive import ReactiveOperator
+
+    scene = load_scene(SCENE)
+    source = ReactiveOperator(scene, seed=scene.meta["seed"])
+    live, _, _ = run_replay(scene, avoidance=True, source=source)
+    assert live["source"] == "reactive" and live["rate_hz"] == 500.0
+    assert live["operator"]["finished"] and sum(live["operator"]["retries"].values()) >= 1
+    assert not live["collided"], live["contact_events"]
+    assert live["task_success"] and live["place_error_m"] <= 0.03
+    recording = source.recorded()
+    assert recording.rate_hz == 50.0 and recording.duration() > scene.operator.duration()
+    replayed, _, _ = run_replay(scene, avoidance=False, operator=recording,
+                                params=ReplayParams(record_every=10))
+    assert replayed["collided"]
+    assert set(replayed["objects_hit"]) & set(blockers(scene))

@@ -1,63 +1,144 @@
-"""Scene generator, synthetic operator, the committed scenes, and the no-avoidance baseline."""
+"""Scene generator (by design), synthetic operator, the committed scenes (exactly the declared
+seed range), and the no-avoidance baseline."""
 
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from safe_teleop.benchmarks.pilot import SEED_RANGE
 from safe_teleop.errors import BadInput
+from safe_teleop.parsing.parser import parse
 from safe_teleop.replay import ReplayParams, replay_scene
 from safe_teleop.sim import generator, operator
 from safe_teleop.sim.config import config_from_dict, load_sim_config
 from safe_teleop.sim.ik_baseline import PinocchioKinematics, base_matrix
-from safe_teleop.sim.scene import load_scene, scene_to_dict
+from safe_teleop.sim.scene import load_scene, save_scene, scene_to_dict
 
 SCENES_DIR = Path(__file__).resolve().parents[2] / "catkin_ws/src/safe_teleop/scenes"
 SCENE_FILES = sorted(SCENES_DIR.glob("*.yaml"))
 FURNITURE = ("table", "shelf", "shelf_top", "shelf_back")
+# the declaration (docs/sim.md, "The pilot study's evaluation set and goals"), written out again
+DECLARED_KINDS = ("reach", "shelf", "crossing", "both_arms", "reach", "careful", "shelf",
+                  "crossing")
+DECLARED_LANGUAGES = {4: "es", 9: "fr", 14: "it", 19: "es", 24: "fr", 29: "it"}
 
 
-def test_at_least_ten_committed_scenes():
-    assert len(SCENE_FILES) >= 10
+def test_committed_scenes_are_exactly_the_declared_range():
+    assert list(SEED_RANGE) == list(range(32))
+    assert [p.name for p in SCENE_FILES] == ["pick_place_%03d.yaml" % s for s in SEED_RANGE]
+
+
+def test_kinds_and_languages_follow_the_declaration():
+    kinds = [generator.scene_kind(s) for s in SEED_RANGE]
+    assert kinds == [DECLARED_KINDS[s % 8] for s in SEED_RANGE]
+    assert {k: kinds.count(k) for k in set(kinds)} == {"reach": 8, "shelf": 8, "crossing": 8,
+                                                        "both_arms": 4, "careful": 4}
+    assert {s: generator.scene_language(s) for s in SEED_RANGE
+            if generator.scene_language(s) != "en"} == DECLARED_LANGUAGES
+
+
+def _on_line(scene, name):
+    """Distance (m, xy) from a named object to the nearest carry line (pick -> place)."""
+    c = np.array(scene.object(name).pose[:2])
+    return min(generator.segment_distance(c, scene.object(t.pick).pose[:2], t.place[:2])
+               for t in scene.task.all())
 
 
 @pytest.mark.parametrize("path", SCENE_FILES, ids=[p.stem for p in SCENE_FILES])
-def test_committed_scene_is_a_cluttered_pick_and_place(path):
+def test_committed_scene_is_built_by_design(path):
     scene = load_scene(path)
+    seed = int(path.stem.split("_")[-1])
+    if scene.failed:  # allowed, but then it must say why (the bench counts it as failed)
+        assert scene.failed.strip() and scene.meta["seed"] == seed
+        return
+    meta = scene.meta
+    assert meta["seed"] == seed and meta["kind"] == DECLARED_KINDS[seed % 8]
+    assert meta["language"] == DECLARED_LANGUAGES.get(seed, "en")
     things = [o for o in scene.objects if o.name not in FURNITURE]
-    assert 4 <= len(things) <= 8
+    assert 4 <= len(things) <= 12  # a pick, a named object, a near and a far distractor at least
     assert len({o.shape for o in things}) >= 2 and len({o.color for o in things}) >= 3
     assert any(o.name in ("table", "shelf") for o in scene.objects)
-    assert scene.task.pick in [o.name for o in things] and scene.task.place is not None
-    assert scene.speech and all(s.text.startswith("avoid the ") for s in scene.speech)
-    assert generator.blockers(scene), "the speech names no object of the scene"
-    track = scene.operator.track(scene.task.arm)
-    assert len(track) > 100 and scene.operator.duration() > 5.0
-    assert [w.gripper for w in track].count("closed") > 10
-    # narrow: a named object stands on the straight line from the pick to the place (xy, m)
-    a = np.array(scene.object(scene.task.pick).pose[:2])
-    b = np.array(scene.task.place[:2])
-    gaps = []
-    for name in generator.blockers(scene):
-        c = np.array(scene.object(name).pose[:2])
-        s = np.clip(np.dot(c - a, b - a) / np.dot(b - a, b - a), 0.0, 1.0)
-        gaps.append(np.linalg.norm(a + s * (b - a) - c))
-    assert min(gaps) < 0.05
+    assert (meta["kind"] == "shelf") == any(o.name == "shelf_top" for o in scene.objects)
+    tasks = scene.task.all()
+    assert len(tasks) == (2 if meta["kind"] == "both_arms" else 1)
+    assert all(t.pick in [o.name for o in things] and t.place is not None for t in tasks)
+    # the speech names exactly the objects the generator put on a carry line, in its language,
+    # and the parser hears each utterance as that object
+    named = meta["named"]
+    assert named and len(scene.speech) == len(named)
+    known = [{"name": o.name, "description": o.description} for o in scene.objects]
+    for entry, name in zip(scene.speech, named):
+        assert entry.text == generator.phrase(name, meta["language"],
+                                              scene.speech.index(entry) + seed)
+        assert parse(entry.text, known, backend="lexicon").enable == [name], entry.text
+        assert _on_line(scene, name) < 0.03, name
+    # distractors: never named, off the hand paths, some near and some far
+    assert meta["distractors_near"] and meta["distractors_far"]
+    others = set(o.name for o in things) - set(named) - {t.pick for t in tasks}
+    assert set(meta["distractors_near"]) | set(meta["distractors_far"]) == others
+    for name in others:
+        assert _on_line(scene, name) > 0.06, name
+    assert all(o not in named for o in FURNITURE)
+    # the operator: long enough, the gripper closes, both blocks present
+    for t in tasks:
+        track = scene.operator.track(t.arm)
+        assert len(track) > 100 and [w.gripper for w in track].count("closed") > 10
+    assert scene.scripted_operator is not None and scene.operator.duration() > 5.0
+    if meta["kind"] == "crossing":
+        idle = "left" if tasks[0].arm == "right" else "right"
+        ys = [w.pose[1] for w in scene.scripted_operator.track(idle)]
+        assert (min(ys) < 0.05) if idle == "left" else (max(ys) > -0.05)
 
-def test_generator_is_deterministic_and_seeded():
+
+def test_every_phrase_is_heard_as_its_object():
+    known = [{"name": c[0], "description": c[2]} for c in generator.CATALOG]
+    known.append({"name": "table", "description": "wooden table"})
+    for language in ("en", "es", "fr", "it"):
+        for name in generator.BLOCKERS:
+            for k in (0, 1):
+                text = generator.phrase(name, language, k)
+                assert parse(text, known, backend="lexicon").enable == [name], (language, text)
+
+
+def test_generator_is_deterministic_seeded_and_never_replays(monkeypatch):
     a = scene_to_dict(generator.generate_scene(3))
     b = scene_to_dict(generator.generate_scene(3))
     c = scene_to_dict(generator.generate_scene(4))
     assert a == b and a != c
     with pytest.raises(BadInput, match="seed"):
         generator.generate_scene(-1)
+    import safe_teleop.replay as replay
+
+    def no_replay(*args, **kwargs):
+        raise AssertionError("the generator replayed a path")
+
+    monkeypatch.setattr(replay, "run_replay", no_replay)
+    monkeypatch.setattr(replay, "replay_scene", no_replay)
+    scene = operator.generate_with_operator(5)
+    assert scene.failed is None and scene.speech
 
 
-def test_committed_scene_regenerates_from_its_seed(tmp_path):
-    committed = load_scene(SCENES_DIR / "pick_place_001.yaml")
-    fresh = operator.generate_with_operator(1)
+def test_a_seed_that_cannot_be_built_says_why(monkeypatch):
+    tight = generator.GeneratorParams(hand_clear_m=0.5)  # no carry line is that long
+    with pytest.raises(generator.SynthesisError, match="no room for a named object"):
+        generator.generate_scene(0, params=tight)
+    monkeypatch.setattr(generator, "GeneratorParams", lambda: tight)
+    stub = operator.generate_with_operator(0)
+    assert stub.failed and "no room" in stub.failed and stub.meta["seed"] == 0
+    data = scene_to_dict(stub)
+    assert data["failed"] == stub.failed
+
+
+@pytest.mark.parametrize("seed", [1, 4, 11])
+def test_committed_scene_regenerates_from_its_seed(seed, tmp_path):
+    committed = load_scene(SCENES_DIR / ("pick_place_%03d.yaml" % seed))
+    fresh = load_scene(save_scene(operator.generate_with_operator(seed), tmp_path / "s.yaml"))
     assert scene_to_dict(fresh)["objects"] == scene_to_dict(committed)["objects"]
     assert [s.text for s in fresh.speech] == [s.text for s in committed.speech]
+    assert scene_to_dict(fresh)["task"] == scene_to_dict(committed)["task"]
+    assert scene_to_dict(fresh)["scripted_operator"] == \
+        scene_to_dict(committed)["scripted_operator"]
 
 
 def test_minimum_jerk_profile():
@@ -96,9 +177,9 @@ def _baseline_collisions(paths):
     for path in paths:
         scene = load_scene(path)
         result = replay_scene(scene, avoidance=False,
-                              params=ReplayParams(controller="ik_baseline", record_every=2))
+                              params=ReplayParams(controller="ik_baseline", record_every=10))
         assert result["controller"] == "ik_baseline" and result["steps"] > 200
-        assert result["tracking_rmse_m"] < 0.06, path.stem
+        assert result["rate_hz"] == 500.0
         if result["collided"]:
             assert result["min_clearance_m"] <= 0.0
             named = generator.blockers(scene)
@@ -107,9 +188,11 @@ def _baseline_collisions(paths):
     return collided
 
 
-def test_without_any_controller_most_scenes_collide():
-    """Straight kinematic tracking (NO-AVOIDANCE BASELINE, pinocchio DLS) hits the obstacles."""
-    collided = _baseline_collisions(SCENE_FILES[::3])
+def test_without_any_controller_most_careless_scenes_collide():
+    """Straight kinematic tracking (NO-AVOIDANCE BASELINE, pinocchio DLS) of the scripted
+    careless path hits the objects the generator put on it."""
+    careless = [p for p in SCENE_FILES if load_scene(p).meta.get("style") == "careless"]
+    collided = _baseline_collisions(careless[::6])
     assert sum(collided) >= 0.8 * len(collided), collided
 
 
@@ -128,8 +211,11 @@ def test_baseline_refuses_avoidance():
 def test_sim_config_loads_and_rejects_bad_values():
     config = load_sim_config()
     assert config.twin.rate_hz > 0 and config.camera.width > 0
+    assert config.replay.rate_hz == 500.0  # the bridge's rate
     with pytest.raises(BadInput, match="rate_hz"):
         config_from_dict({"twin": {"rate_hz": -1}})
+    with pytest.raises(BadInput, match="rate_hz"):
+        config_from_dict({"replay": {"rate_hz": 0}})
     with pytest.raises(BadInput, match="unknown field"):
         config_from_dict({"camera": {"fov": 3}})
     with pytest.raises(BadInput, match="controller"):

@@ -309,3 +309,89 @@ def test_closing_hand_carries_the_object_and_opening_releases_it():
             tw.step()
         assert np.linalg.norm(tw.object_pose("ball")[0] - moved) < 1e-9  # stays where released
         assert np.linalg.norm(tw.object_pose("far")[0] - np.array(far["pose"][:3])) < 1e-9
+
+
+def test_hands_driven_together_report_a_self_contact():
+    """Self-contacts: two non-adjacent links (here the two hands) penetrating; none at start,
+    none between a hand's own fingers and palm (one rigid unit) or parent and child."""
+    from pathlib import Path
+
+    start = load_scene(Path(__file__).resolve().parents[2]
+                       / "catkin_ws/src/safe_teleop/scenes/pick_place_000.yaml").robot.joints
+    with Twin(parse_scene({"robot": {"joints": start}})) as tw:
+        assert tw.self_contacts() == []
+        assert all(a == "base_footprint" for a, _ in tw.self_contact_excluded)
+        kin = PinocchioKinematics()
+        limits = {n: (j.lower, j.upper, j.velocity) for n, j in tw.joints.items()}
+        frames = {"left": "hand_left_grasping_frame", "right": "hand_right_grasping_frame"}
+        ik = DLSBaseline(kin, (0.0, 0.0, 0.0), frames, limits)
+        targets = {side: Reference(np.array([0.6, 0.0, 1.0]), np.array(tw.link_pose(
+            frames[side])[1]), True, "open", np.zeros(3)) for side in frames}
+        between = []
+        for _ in range(300):
+            tw.command_joints(ik.step(dict(tw.positions), targets, tw.dt))
+            tw.step()
+            between = [c for c in tw.self_contacts()
+                       if {"left" in c.object, "left" in c.link} == {True, False}
+                       and {"right" in c.object, "right" in c.link} == {True, False}]
+            if between:
+                break
+        assert between, "the hands met without a self-contact"
+        c = between[0]
+        assert c.distance_m < 0.0 and not tw.adjacent(tw.link_index[c.object],
+                                                      tw.link_index[c.link])
+        tw.set_gripper("right", 1.0)  # closing fingers touch their own palm: not counted
+        assert all("hand_right" not in x.object or "hand_right" not in x.link
+                   for x in tw.self_contacts())
+
+
+def test_support_surface_from_the_head_cloud(scene, twin):
+    from safe_teleop.meshing.support_surface import detect_support, support_mesh
+
+    frame = Camera(twin).render()
+    cloud = frame.cloud.reshape(-1, 3).astype(float)
+    world = cloud @ frame.T_world_camera[:3, :3].T + frame.T_world_camera[:3, 3]
+    surface = detect_support(world, base_xy_yaw=twin.base)
+    assert surface is not None and surface.normal[2] > 0.99
+    assert surface.height_m == pytest.approx(0.74, abs=0.006)  # the table top (scene: 0.74 m)
+    vertices, triangles = support_mesh(surface)
+    top = vertices[: len(vertices) // 2]
+    assert np.all(np.abs(top[:, 2] - 0.74) < 0.006) and triangles.shape[1] == 3
+    # the footprint stays on the table (x 0.65..1.25, y -0.4..0.6), roughly covering what is seen
+    assert top[:, 0].min() > 0.6 and top[:, 0].max() < 1.3 and top[:, 1].max() < 0.65
+    # closed and outward: the signed volume of the slab is its area times its thickness
+    v = vertices[triangles]
+    volume = np.einsum("ij,ij->i", v[:, 0], np.cross(v[:, 1], v[:, 2])).sum() / 6.0
+    assert volume > 0.0
+    # the ball standing on the table is above the slab (a grasp of it is not blocked)
+    ball = scene.object("ball")
+    assert ball.pose[2] - ball.size[0] >= top[:, 2].max() - 0.006
+    # bad input: nothing to find, NaN, wrong shape
+    assert detect_support(np.zeros((0, 3))) is None
+    assert detect_support(np.full((1000, 3), np.nan)) is None
+    with pytest.raises(BadInput, match="N x 3"):
+        detect_support(np.zeros((10, 2)))
+
+
+def test_scene_fields_of_the_generator_round_trip(scene, tmp_path):
+    import copy
+
+    from safe_teleop.sim.scene import TaskSpec, scene_to_dict
+
+    s = copy.deepcopy(scene)
+    s.meta = {"seed": 3, "kind": "both_arms", "named": ["ketchup"]}
+    s.task = TaskSpec(arm="right", pick="ball", place=(0.8, 0.1, 0.8),
+                      also=[TaskSpec(arm="left", pick="crate", place=(0.9, -0.1, 0.8))])
+    s.scripted_operator = copy.deepcopy(s.operator)
+    back = load_scene(save_scene(s, tmp_path / "s.yaml"))
+    assert back.meta == s.meta and back.picked() == ["ball", "crate"]
+    assert [t.arm for t in back.task.all()] == ["right", "left"]
+    assert scene_to_dict(back)["scripted_operator"] == scene_to_dict(s)["scripted_operator"]
+    data = scene_to_dict(s)
+    data["task"]["also"][0]["arm"] = "right"
+    with pytest.raises(BadInput, match="task.also: each task needs its own arm"):
+        parse_scene(data, source="test.yaml")
+    data = scene_to_dict(s)
+    data["failed"] = ""
+    with pytest.raises(BadInput, match="failed"):
+        parse_scene(data, source="test.yaml")

@@ -1,15 +1,18 @@
 #!/usr/bin/env python3
 """rostest (e2e.test): voice -> parser -> oracle grounding -> mesher -> bridge -> twin.
 
-Spoken commands are espeak-ng wavs made here, streamed as push-to-talk audio
+The test says exactly what the scene's speech says (scene pick_place_000: its ``speech``
+entries, which name the objects the generator placed on the operator's path, ``meta.named``),
+nothing more. Spoken commands are espeak-ng wavs made here, streamed as push-to-talk audio
 (std_msgs/Int16MultiArray, 16 kHz mono) to speech_node. Asserted:
-  * the named objects reach the bridge (ControllerStatus.obstacle_count, the bridge's
-    ``bridge_obstacles`` markers) before the replayed operator starts moving;
-  * the robot never touches them while the operator drives its careless path through them
-    (/sim/contacts; contacts with objects nobody named, e.g. the table, are logged only: they
-    are not obstacles);
+  * the named objects and the support surface (the table plane, support_surface_node) reach
+    the bridge (ControllerStatus.obstacle_count, the bridge's ``bridge_obstacles`` markers)
+    before the replayed operator starts moving;
+  * the robot never touches the named objects nor the table while the operator drives its
+    path through them (/sim/contacts; contacts with the unnamed distractors are logged and
+    reported, not asserted: nobody asked to avoid them);
   * the status topic reports them (obstacle_count, a finite min_obstacle_distance_m);
-  * "stop avoiding the tea" (by voice) removes the tea: CollisionObject REMOVE id "tea", the
+  * "stop avoiding the <first named object>" (by voice) removes it: CollisionObject REMOVE, the
     bridge's obstacle_count and markers drop by one.
 """
 
@@ -32,12 +35,27 @@ from visualization_msgs.msg import MarkerArray
 from safe_teleop.speech import audio as audio_utils
 from safe_teleop_msgs.msg import ControllerStatus, ObstacleCommand
 
-# what the test asks to avoid (scene pick_place_000): the two blockers on the operator's careless
-# path, and the mustard next to them, into which the held-back hand can be deflected
-SAY = (("avoid the tea", "tea"), ("avoid the blue soda can", "soda"),
-       ("avoid the mustard", "mustard"))
-NAMED = tuple(name for _, name in SAY)
+SCENE_FILE = "pick_place_000.yaml"
+SUPPORT_ID = "support_surface"
+TABLE = ("table", "shelf", "shelf_top", "shelf_back")
 CHUNK = 1600                  # audio samples per message (0.1 s at 16 kHz)
+
+
+def scene_speech() -> List[Any]:
+    """(utterance, object) for each speech entry of the scene: what it says, what it names."""
+    import rospkg
+    import yaml
+
+    path = os.path.join(rospkg.RosPack().get_path("safe_teleop"), "scenes", SCENE_FILE)
+    scene = yaml.safe_load(open(path))
+    texts = [e["text"] for e in scene["speech"]]
+    named = scene["meta"]["named"]
+    assert len(texts) == len(named), (texts, named)
+    return list(zip(texts, named))
+
+
+SAY = tuple(scene_speech())
+NAMED = tuple(name for _, name in SAY)
 
 
 def espeak_pcm16(text: str) -> List[int]:
@@ -61,7 +79,7 @@ def hull_containment(co: Any, name: str) -> Any:
     if co is None or not co.meshes:
         return None
     scene = yaml.safe_load(open(os.path.join(rospkg.RosPack().get_path("safe_teleop"),
-                                             "scenes", "pick_place_000.yaml")))
+                                             "scenes", SCENE_FILE)))
     obj = [o for o in scene["objects"] if o["name"] == name][0]
     V = np.array([[p.x, p.y, p.z] for p in co.meshes[0].vertices])
     T = np.array([t.vertex_indices for t in co.meshes[0].triangles])
@@ -139,7 +157,7 @@ class Recorder:
         with self.lock:
             self.contact_msgs += 1
             for c in data["contacts"]:
-                (self.contacts if c["object"] in NAMED else self.other_contacts).append(
+                (self.contacts if c["object"] in NAMED + TABLE else self.other_contacts).append(
                     (time.monotonic(), c))
 
     def _on_transcript(self, msg: String) -> None:
@@ -214,8 +232,9 @@ class E2ETest(unittest.TestCase):
         rospy.sleep(1.0)  # subscriber connections settle
         rospy.loginfo("e2e: graph up after %.1f s", time.monotonic() - t0)
 
-        # 1. voice commands -> obstacles in the bridge, before the operator moves
-        n = len(NAMED)
+        # 1. voice commands -> obstacles in the bridge, before the operator moves; the support
+        # surface is there without being named
+        n = len(NAMED) + 1
         for text, name in SAY:
             self.say_until_command(text, lambda e, d, name=name: name in e)
         held = rec.wait(lambda: rec.count() >= n, 20.0)
@@ -228,7 +247,7 @@ class E2ETest(unittest.TestCase):
                             "the operator started moving before the obstacles were held "
                             "(machine too loaded for replay_delay_s?)")
             adds = {i for _, op, i in rec.objects if op == CollisionObject.ADD}
-            self.assertTrue(set(NAMED) <= adds, adds)
+            self.assertTrue(set(NAMED) | {SUPPORT_ID} <= adds, adds)
         self.assertTrue(rec.wait(lambda: rec.bridge_obstacles and
                                  rec.bridge_obstacles[-1][1] >= n, 5.0),
                         "the bridge's markers never showed %d obstacle hulls" % n)
@@ -248,7 +267,8 @@ class E2ETest(unittest.TestCase):
                 near = [(round(t - t_c, 2), round(st.min_obstacle_distance_m, 4),
                          [p for p in st.active_pairs if "obstacle" in p][:3])
                         for t, st in rec.status if abs(t - t_c) < 0.3][::5]
-                self.fail("the robot touched a named obstacle: %s; the bridge's status around "
+                self.fail("the robot touched a named obstacle or the table: %s; the bridge's "
+                          "status around "
                           "it (dt, min obstacle distance, obstacle pairs): %s; hull containment "
                           "of the true objects: %s" % (rec.contacts[:3], near, contained))
             others = sorted({c["object"] for _, c in rec.other_contacts})
@@ -262,20 +282,21 @@ class E2ETest(unittest.TestCase):
                             "min_obstacle_distance_m not reported")
             self.assertGreater(min(dists), 0.0, "a link reached an obstacle (bridge's view)")
             self.assertTrue(any(s.state == ControllerStatus.RUNNING for s in during))
-        rospy.loginfo("e2e: careless path done, no contact with %s; bridge min obstacle "
-                      "distance %.3f m; sim_node summary %s; contacts with objects not "
-                      "named (the picked one, the table: not obstacles, not asserted): %s",
-                      NAMED, min(dists), summary, others or "none")
+        rospy.loginfo("e2e: operator done, no contact with %s nor the table; bridge min "
+                      "obstacle distance %.3f m; sim_node summary %s; contacts with objects "
+                      "nobody named (the picked one, distractors: not obstacles, not "
+                      "asserted): %s", NAMED, min(dists), summary, others or "none")
 
-        # 3. "stop avoiding the tea" removes it everywhere
+        # 3. "stop avoiding the <first named>" removes it everywhere
+        first = NAMED[0]
         with rec.lock:
             n_objects = len(rec.objects)
-        self.say_until_command("stop avoiding the tea", lambda e, d: "tea" in d)
+        self.say_until_command("stop avoiding the %s" % first, lambda e, d: first in d)
         removed = rec.wait(lambda: rec.count() == n - 1, 15.0)
         with rec.lock:
             self.assertTrue(removed, "obstacle_count did not drop to %d (now %d)"
                             % (n - 1, rec.count()))
-            self.assertIn((CollisionObject.REMOVE, "tea"),
+            self.assertIn((CollisionObject.REMOVE, first),
                           [(op, i) for _, op, i in rec.objects[n_objects:]])
         self.assertTrue(rec.wait(lambda: rec.bridge_obstacles[-1][1] == n - 1, 5.0),
                         "the bridge's markers still show the removed hull")

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""rostest: the full graph on the twin avoids the objects the replayed operator names."""
+"""rostest: the full graph on the twin avoids the objects the replayed operator names (and the
+table, the support surface nobody names)."""
 
 import json
+import os
 import sys
 import threading
 import time
@@ -11,7 +13,11 @@ import rospy
 import rostest
 from std_msgs.msg import String
 
+from safe_teleop.sim.scene import load_scene
 from safe_teleop_msgs.msg import ControllerStatus
+
+SCENE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "catkin_ws", "src",
+                     "safe_teleop", "scenes", "pick_place_000.yaml")
 
 
 class SimGraphTest(unittest.TestCase):
@@ -44,7 +50,11 @@ class SimGraphTest(unittest.TestCase):
             time.sleep(0.2)
         with lock:
             self.assertTrue(done, "the replayed operator never finished")
-            self.assertGreaterEqual(max(counts or [0]), 2, "the bridge never held 2 obstacles")
+            # what the scene names, plus the support surface (support_surface_node)
+            scene = load_scene(rospy.get_param("~scene", SCENE))
+            n = len(scene.meta["named"]) + 1
+            self.assertGreaterEqual(max(counts or [0]), n, "the bridge never held %d obstacles "
+                                    "(the named ones and the support surface)" % n)
             self.assertFalse(done[0]["collided"], done[0])
             self.assertGreater(done[0]["min_clearance_m"], 0.0)
             self.assertEqual(max(contacts or [1]), 0)

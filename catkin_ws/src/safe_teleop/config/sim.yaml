@@ -16,7 +16,9 @@ camera:                          # the head xtion (TIAGo: 640 x 480, ~58 deg hor
 replay:
   settle_s: 0.5                  # time simulated after the operator's last waypoint, s
   controller: auto               # auto (core when built) | core | ik_baseline
-  record_every: 1                # measure clearance/contacts every n-th step (-)
+  rate_hz: 500.0                 # control rate of replays and the bench: the bridge's, Hz
+  record_every: 5                # measure clearance/contacts every n-th control step (-): 100 Hz
+  support_surface: true          # with avoidance, the table plane from the head cloud is an obstacle (bool)
   away_settle_s: 1.0             # bench pilot "away from obstacles": time since the last tight
                                  # velocity-damping constraint, s (5 / K_C, K_C = 5 1/s)
 node:

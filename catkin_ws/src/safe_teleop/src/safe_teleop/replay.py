@@ -1,9 +1,14 @@
 """Lockstep replay of a scene: operator references -> controller -> twin, measured.
 
-``replay_scene(scene, avoidance=...)`` builds the twin, feeds the operator's references
-(interpolated at ``operator.rate_hz``) to a controller step by step, applies the commanded joint
-positions to the twin and records clearance, contacts and tracking error (sim/metrics.py).
-Everything runs in one process, in lockstep, so a replay is deterministic.
+``replay_scene(scene, avoidance=...)`` builds the twin, feeds the operator's references to a
+controller step by step at the bridge's rate (``ReplayParams.rate_hz``, 500 Hz; the operator's
+waypoints, recorded at ``operator.rate_hz``, are interpolated), applies the commanded joint
+positions to the twin and records clearance, contacts, self-contacts, the controller status,
+the task's outcome and tracking error (sim/metrics.py) every ``record_every`` steps. Everything
+runs in one process, in lockstep, so a replay is deterministic.
+
+The references come from a *source*: ``TrackSource`` (a scene's recorded or scripted operator
+block, open loop) or the reactive operator (``sim/reactive.py``, closed loop on the twin).
 
 Controllers:
 
@@ -15,6 +20,7 @@ Controllers:
   used when the C++ module is not built, and by the tests.
 """
 
+import math
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -25,11 +31,12 @@ import numpy as np
 from safe_teleop.errors import BadInput
 from safe_teleop.sim.ik_baseline import DLSBaseline, PinocchioKinematics
 from safe_teleop.sim.metrics import RunMetrics, note_constraints
-from safe_teleop.sim.scene import Reference, Scene, reference_at
+from safe_teleop.sim.scene import OperatorSpec, Reference, Scene, reference_at
 from safe_teleop.sim.twin import Twin, TwinParams
 
 CONTROLLERS = ("auto", "core", "ik_baseline")
 SIDES = ("left", "right")
+TASK_SUCCESS_M = 0.03  # a picked object this close to its place (and released) is placed, m
 
 
 @dataclass
@@ -38,7 +45,11 @@ class ReplayParams:
 
     settle_s: float = 0.5  # extra time after the operator's last waypoint, s
     controller: str = "auto"  # auto | core | ik_baseline
-    record_every: int = 1  # measure every n-th step (1 = every step)
+    record_every: int = 5  # measure every n-th control step (5 at 500 Hz: 100 Hz)
+    rate_hz: float = 500.0  # control rate: the controller steps at the bridge's rate, Hz
+    # with avoidance: the support plane from the head cloud becomes the obstacle
+    # "support_surface" (meshing/support_surface.py); "you may touch the table" removes it
+    support_surface: bool = True
     # "away from obstacles" (bench pilot): time after the last tight velocity-damping
     # constraint before an instant counts, s
     away_settle_s: float = 1.0
@@ -53,7 +64,33 @@ class ReplayParams:
             raise BadInput("replay away_settle_s must be >= 0, got %r" % (self.away_settle_s,))
         if int(self.record_every) < 1:
             raise BadInput("replay record_every must be >= 1, got %r" % self.record_every)
+        if not (isinstance(self.rate_hz, (int, float)) and math.isfinite(self.rate_hz)
+                and self.rate_hz > 0):
+            raise BadInput("replay rate_hz must be a positive number, got %r" % (self.rate_hz,))
         return self
+
+
+class TrackSource:
+    """An operator block replayed open loop: both arms' waypoints, interpolated (linear
+    position, slerped orientation, finite-difference feedforward)."""
+
+    name = "recorded"
+
+    def __init__(self, operator: OperatorSpec, settle_s: float = 0.0) -> None:
+        self.operator = operator
+        self.frames = dict(operator.frames)
+        self.times = {side: np.array([w.t for w in operator.track(side)]) for side in SIDES}
+        self.end_s = operator.duration() + settle_s
+
+    def observe(self, t: float, twin: Twin, adapter: Any) -> None:
+        """An open-loop source does not look."""
+
+    def references(self, t: float) -> Dict[str, Optional[Reference]]:
+        return {side: reference_at(self.operator.track(side), t, self.times[side])
+                for side in SIDES}
+
+    def finished(self, t: float) -> bool:
+        return t >= self.end_s - 1e-9
 
 
 def core_available() -> bool:
@@ -108,19 +145,78 @@ def references_at(scene: Scene, t: float) -> Dict[str, Optional[Reference]]:
 
 
 def obstacle_names(scene: Scene) -> List[str]:
-    """The objects a collision is counted against: all but the one the task picks."""
-    return [o.name for o in scene.objects if o.name != scene.task.pick]
+    """The objects a collision is counted against: all but the ones the task picks."""
+    picked = scene.picked()
+    return [o.name for o in scene.objects if o.name not in picked]
+
+
+def add_support_surface(adapter: Any, twin: Twin) -> Dict[str, Any]:
+    """Detect the support plane in the twin's head cloud and give it to the controller as the
+    obstacle ``support_surface``; returns a report (height, inliers, or why not)."""
+    from safe_teleop.meshing.support_surface import SUPPORT_ID, detect_support, support_mesh
+    from safe_teleop.sim.camera import Camera
+
+    controller = getattr(adapter, "controller", None)
+    if controller is None:
+        return {"skipped": "controller has no obstacles"}
+    frame = Camera(twin).render()
+    cloud = frame.cloud.reshape(-1, 3).astype(float)
+    cloud = cloud[np.all(np.isfinite(cloud), axis=1)]
+    world = cloud @ frame.T_world_camera[:3, :3].T + frame.T_world_camera[:3, 3]
+    surface = detect_support(world, base_xy_yaw=twin.base)
+    if surface is None:
+        return {"skipped": "no support plane in the head cloud"}
+    vertices, triangles = support_mesh(surface)
+    # its own, smaller safety distance (bridge.yaml node.obstacle_d_safety_m, as the bridge)
+    d_safety = getattr(adapter, "obstacle_d_safety", {}).get(SUPPORT_ID)
+    controller.set_obstacle(SUPPORT_ID, vertices, triangles, d_safety)
+    return {"id": SUPPORT_ID, "height_m": round(surface.height_m, 4),
+            "inliers": surface.inliers, "vertices": int(len(vertices)), "d_safety_m": d_safety}
+
+
+def support_command(report: Dict[str, Any]) -> Optional[bool]:
+    """What an utterance's parse says about the support surface: False ("you may touch the
+    table": a table/shelf name disabled), True (enabled), None (not mentioned)."""
+    from safe_teleop.meshing.support_surface import SUPPORT_NAMES
+
+    if any(n in SUPPORT_NAMES for n in report.get("disable", [])):
+        return False
+    if any(n in SUPPORT_NAMES for n in report.get("enable", [])):
+        return True
+    return None
+
+
+def task_outcome(scene: Scene, twin: Twin) -> Dict[str, Any]:
+    """Where each picked object is vs its place (m), and whether a hand still holds it."""
+    held = {name for name, _ in twin.held.values()}
+    out = {}
+    for task in scene.task.all():
+        if task.pick is None or task.place is None:
+            continue
+        final, _ = twin.object_pose(task.pick)
+        out[task.pick] = {"error_m": float(np.linalg.norm(final - np.array(task.place))),
+                          "held": task.pick in held}
+    return out
 
 
 def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayParams] = None,
                twin_params: Optional[TwinParams] = None,
-               capture_images: bool = False) -> Tuple[Dict[str, Any], RunMetrics,
-                                                       Dict[str, np.ndarray]]:
-    """One lockstep replay: (result JSON, the per-step metrics, start images if asked)."""
+               capture_images: bool = False, source: Optional[Any] = None,
+               operator: Optional[OperatorSpec] = None) -> Tuple[Dict[str, Any], RunMetrics,
+                                                                Dict[str, np.ndarray]]:
+    """One lockstep run: (result JSON, the per-step metrics, start images if asked).
+
+    The references come from ``source`` (e.g. a reactive operator), else from ``operator`` (an
+    operator block, default the scene's) replayed open loop."""
     prm = (params or ReplayParams()).validate()
-    if not (scene.operator.left or scene.operator.right):
-        raise BadInput("scene %s has no operator block to replay" % scene.name)
-    tw_params = twin_params or TwinParams(rate_hz=scene.operator.rate_hz)
+    if scene.failed:
+        raise BadInput("scene %s could not be synthesized: %s" % (scene.name, scene.failed))
+    if source is None:
+        op = operator if operator is not None else scene.operator
+        if not (op.left or op.right):
+            raise BadInput("scene %s has no operator block to replay" % scene.name)
+        source = TrackSource(op, prm.settle_s)
+    tw_params = twin_params or TwinParams(rate_hz=prm.rate_hz)
     started = time.perf_counter()
     images: Dict[str, np.ndarray] = {}
     from safe_teleop.sim.report import overview_image
@@ -136,30 +232,59 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
         speech = list(scene.speech)
         from safe_teleop.sim.generator import blockers
 
-        metrics = RunMetrics(obstacles=obstacle_names(scene), named=blockers(scene))
-        duration = scene.operator.duration() + prm.settle_s
-        steps = int(round(duration * tw_params.rate_hz))
+        support: Optional[Dict[str, Any]] = None
+        if avoidance and prm.support_surface and hasattr(adapter, "controller"):
+            support = add_support_surface(adapter, twin)
+
+        d_i = adapter.d_influence_m() if hasattr(adapter, "d_influence_m") else None
+        metrics = RunMetrics(obstacles=obstacle_names(scene), named=blockers(scene),
+                             reference_query_m=d_i if d_i else 0.15)
         dt = 1.0 / tw_params.rate_hz
+        max_duration = getattr(source, "max_duration_s", None) or source.end_s
+        max_steps = int(round(max_duration * tw_params.rate_hz)) + 1
         gripper_state: Dict[str, Optional[str]] = {side: None for side in SIDES}
         closest_state: Tuple[float, Optional[Dict[str, float]]] = (float("inf"), None)
-        for k in range(steps + 1):
+        done_t: Optional[float] = None
+        k = 0
+        for k in range(max_steps + 1):
             t = k * dt
-            while avoidance and speech and speech[0].t <= t:
+            while avoidance and speech and speech[0].t <= t + 1e-9:
                 entry = speech.pop(0)
                 if hasattr(adapter, "hear"):
-                    pipeline_info.append(adapter.hear(entry, twin))
-            refs = references_at(scene, t)
+                    report = adapter.hear(entry, twin)
+                    wanted = support_command(report)
+                    if wanted is not None and prm.support_surface:
+                        from safe_teleop.meshing.support_surface import SUPPORT_ID, SUPPORT_NAMES
+
+                        for name in SUPPORT_NAMES:  # the table is the support surface, not a hull
+                            if name in adapter.controller.obstacle_ids():
+                                adapter.controller.remove_obstacle(name)
+                        if wanted:
+                            support = add_support_surface(adapter, twin)
+                        else:
+                            adapter.controller.remove_obstacle(SUPPORT_ID)
+                            support = {"removed_at_s": round(t, 3)}
+                        report["support_surface"] = support
+                    pipeline_info.append(report)
+            source.observe(t, twin, adapter)
+            refs = source.references(t)
             for side, ref in refs.items():
                 if ref is not None and ref.gripper != gripper_state[side]:
                     twin.set_gripper(side, 1.0 if ref.gripper == "closed" else 0.0)
                     gripper_state[side] = ref.gripper
-            if k % prm.record_every == 0 or k == steps:
-                sample = metrics.record(twin, t, scene.operator.frames,
+            last = source.finished(t) or k == max_steps
+            if k % prm.record_every == 0 or last:
+                sample = metrics.record(twin, t, source.frames,
                                         {s: (r.position if r is not None and r.engaged else None)
                                          for s, r in refs.items()})
                 if capture_images and sample.clearance_m < closest_state[0]:
                     closest_state = (sample.clearance_m, dict(twin.positions))
-            if k == steps:
+                outcome = task_outcome(scene, twin)
+                if done_t is None and outcome and all(
+                        o["error_m"] <= TASK_SUCCESS_M and not o["held"]
+                        for o in outcome.values()):
+                    done_t = t
+            if last:
                 break
             command = adapter.step(refs, dt)
             solve = adapter.solve_us()
@@ -169,29 +294,45 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
                 note_constraints(metrics, adapter.constraints())
             twin.command_joints(command)
             twin.step(dt)
-        place_error = None
-        if scene.task.pick is not None and scene.task.place is not None:
-            final, _ = twin.object_pose(scene.task.pick)
-            place_error = float(np.linalg.norm(final - np.array(scene.task.place)))
+        outcome = task_outcome(scene, twin)
         if capture_images and closest_state[1] is not None:
             # the robot at its closest approach to an obstacle (a collision when < 0)
             twin.set_joint_positions(closest_state[1])
             images["closest_approach"] = overview_image(twin)
+        excluded = list(twin.self_contact_excluded)
     result: Dict[str, Any] = {"scene": scene.name, "avoidance": bool(avoidance),
-                              "controller": adapter.name}
+                              "controller": adapter.name, "source": source.name,
+                              "rate_hz": tw_params.rate_hz,
+                              "record_hz": round(tw_params.rate_hz / prm.record_every, 3)}
     result.update(metrics.summary())
+    result["self_contact_excluded"] = [list(p) for p in excluded]
     if metrics.solve_us:
         result["solve_us_p50"] = round(float(np.percentile(metrics.solve_us, 50)), 1)
         result["solve_us_p99"] = round(float(np.percentile(metrics.solve_us, 99)), 1)
     else:
         result["solve_us_p50"] = None
         result["solve_us_p99"] = None
-    # task outcome: where the picked object ended (kinematic grasp, twin.attach_grasped)
-    result["place_error_m"] = round(place_error, 4) if place_error is not None else None
+    # task outcome: where the picked objects ended (kinematic grasp, twin.attach_grasped)
+    errors = [o["error_m"] for o in outcome.values()]
+    result["place_error_m"] = round(max(errors), 4) if errors else None
+    result["place_errors_m"] = {n: round(o["error_m"], 4) for n, o in outcome.items()}
+    result["task_success"] = bool(outcome) and all(
+        o["error_m"] <= TASK_SUCCESS_M and not o["held"] for o in outcome.values())
+    result["time_to_finish_s"] = round(done_t, 3) if done_t is not None else None
+    result["duration_s"] = round(k * dt, 3)
     if hasattr(adapter, "status_counts"):
-        result["controller_status"] = adapter.status_counts()
+        counts = adapter.status_counts()
+        result["controller_status"] = counts
+        result["time_not_ok_s"] = round(sum(v for s_, v in counts.items()
+                                            if s_ not in ("ok", "idle")) * dt, 3)
+    else:
+        result["controller_status"] = None
+        result["time_not_ok_s"] = None
+    if hasattr(source, "report"):
+        result["operator"] = source.report()
     if avoidance:
         result["pipeline"] = pipeline_info
+        result["support_surface"] = support
     result["wall_s"] = round(time.perf_counter() - started, 2)
     return result, metrics, images
 

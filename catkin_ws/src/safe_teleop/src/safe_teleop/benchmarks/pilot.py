@@ -1,38 +1,36 @@
-"""``safe-teleop bench pilot``: the pilot-study replay on every committed scene, both ways.
+"""``safe-teleop bench pilot``: the pilot study on every seed of the declared range, the paper's
+protocol.
 
-For each scene in ``catkin_ws/src/safe_teleop/scenes`` (or ``--scenes``): replay with avoidance
-(the C++ controller + speech -> parser -> oracle grounding -> mesher) and without (the same
-controller with avoidance off; the pinocchio DLS baseline when the C++ module is not built,
-in which case the avoidance column is null). Prints per scene: collided with/without, min
-clearance (m) and tracking RMSE (m) of each run, and the summary against the goals: no collision
-with avoidance, >= 80% of scenes colliding without, tracking error away from obstacles within 10%
-of the run without avoidance.
+For each scene of ``SEED_RANGE`` (the committed ``scenes/pick_place_<seed>.yaml``; a missing
+file or one the generator marked ``failed`` counts as a failed scene on every goal):
 
-"Away from obstacles", two definitions side by side (docs/sim.md):
+1. **reactive, with avoidance**: the reactive operator (sim/reactive.py) drives the twin in
+   closed loop with the C++ controller at 500 Hz, the speech through the real pipeline and the
+   support surface as an obstacle; its commands are recorded;
+2. **reactive recording, without avoidance**: those commands replayed open loop, the
+   controller's avoidance off (the paper's replay);
+3. **careless (scripted) path with / without avoidance**: the generator's fixed path replayed
+   both ways (second table).
 
-* ``tracking_away_*`` (the goal's meaning, ``sim.metrics.away_mask``): the instants at which the
-  run WITH avoidance is itself away: its links and the reference pose (the run without
-  avoidance) are >= d_i (the controller's influence distance) from every named obstacle, no
-  obstacle pair is in the controller's QP, and no velocity-damping constraint (self or obstacle)
-  has been tight for ``away_settle_s`` (sim.yaml); also swept over ``AWAY_SETTLE_SWEEP_S``.
-* ``tracking_rmse_free_*`` (older, kept for comparison): the instants at which the run without
-  avoidance keeps every named obstacle >= 0.10 m away, whatever the run with avoidance does
-  there (its hand may still be held behind a blocker).
-
-Both runs' tracking errors are compared at the same instants.
+Per scene: collisions (robot vs every object but the picked ones, the table included) and
+self-contacts (non-adjacent links, pybullet), min clearance, task success (every picked object
+within 3 cm of its place), time halted or infeasible (controller status), time to finish vs the
+careless path without avoidance, and THE tracking metric (sim/metrics.py ``away_tracking``):
+per arm RMSE over the instants where no obstacle is within d_i of that arm's reference
+position, with avoidance / without. Summary: the declared goals (``GOALS``), met or not.
 """
 
 import argparse
-import math
+import time
 from pathlib import Path
-from typing import Any, Dict, List, Optional
+from typing import Any, Dict, List, Optional, Tuple
 
 from safe_teleop.errors import BadInput
 
 NAME = "pilot"
-HELP = "replay every repo scene with and without avoidance; collisions, clearance, tracking"
+HELP = ("the pilot study: reactive operator with avoidance, its commands replayed without, the "
+        "careless path both ways, on every seed of the declared range")
 SCENES_DIR = Path(__file__).resolve().parents[3] / "scenes"
-AWAY_SETTLE_SWEEP_S = (0.0, 0.5, 1.0, 2.0)  # settling windows reported besides the configured one
 
 # The evaluation set and goals, declared before the code that measures them (docs/sim.md, "The
 # pilot study's evaluation set and goals"): every seed of this range, none dropped; a seed the
@@ -57,198 +55,230 @@ TASK_SUCCESS_M = 0.03  # a picked object within this of its place (m)
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--scenes", type=Path, default=SCENES_DIR,
-                        help="folder of scene YAML files (default: the repo's scenes)")
+                        help="folder of the scene files pick_place_<seed>.yaml (default: the "
+                        "repo's)")
+    parser.add_argument("--pilot-seeds", default=None,
+                        help="comma-separated seeds or a range A-B (default: the declared "
+                        "range %d-%d)" % (SEED_RANGE[0], SEED_RANGE[-1]))
     parser.add_argument("--pilot-limit", type=int, default=0,
-                        help="only the first N scenes (0: all)")
-    parser.add_argument("--pilot-settle-s", type=float, default=None,
-                        help="away-from-obstacles settling window after the last tight "
-                        "constraint, s (default: sim.yaml replay.away_settle_s)")
-    parser.add_argument("--pilot-controller", choices=("auto", "core", "ik_baseline"),
-                        default="auto", help="controller of the runs (default: core when built)")
+                        help="only the first N seeds (0: all; a smoke test, not the study)")
+    parser.add_argument("--pilot-controller", choices=("auto", "core"), default="auto",
+                        help="controller of the runs (the C++ core; auto: core when built)")
+    parser.add_argument("--pilot-jobs", type=int, default=1,
+                        help="scenes run in this many processes at once")
+    parser.add_argument("--pilot-write-scenes", type=Path, default=None,
+                        help="also write each scene with the reactive operator's recorded "
+                        "commands as its operator block into this folder")
 
 
-def _ratio(a: Optional[float], b: Optional[float]) -> Optional[float]:
-    if a is None or b is None or b <= 0:
-        return None
-    return round(a / b, 3)
+def parse_seeds(text: Optional[str]) -> List[int]:
+    """"3", "0,4,7" or "0-31" -> seeds (BadInput for anything else)."""
+    if text is None:
+        return list(SEED_RANGE)
+    seeds: List[int] = []
+    try:
+        for part in text.split(","):
+            if "-" in part.strip()[1:]:
+                a, b = part.split("-", 1)
+                seeds += list(range(int(a), int(b) + 1))
+            else:
+                seeds.append(int(part))
+    except ValueError as exc:
+        raise BadInput("--pilot-seeds: expected seeds like 0,4,7 or 0-31, got %r" % text) \
+            from exc
+    if not seeds or min(seeds) < 0:
+        raise BadInput("--pilot-seeds: expected non-negative seeds, got %r" % text)
+    return seeds
+
+
+def _collided(result: Dict[str, Any]) -> bool:
+    """A collision as the goals count it: an object (the table included) or a self-contact."""
+    return bool(result["collided"] or result["self_collided"])
+
+
+def _run_keys(result: Dict[str, Any], prefix: str) -> Dict[str, Any]:
+    keys = ("collided", "objects_hit", "self_collided", "self_contacts",
+            "self_contact_depth_max_m", "min_clearance_m", "min_clearance_object",
+            "tracking_rmse_m", "task_success", "place_error_m", "time_to_finish_s",
+            "duration_s", "time_not_ok_s", "controller_status", "payload_collided", "wall_s")
+    return {prefix + k: result.get(k) for k in keys}
+
+
+def run_scene(path: Path, seed: int, controller: str,
+              write_dir: Optional[Path] = None) -> Dict[str, Any]:
+    """The four runs of one scene and its row (a failed row when the scene cannot run)."""
+    from safe_teleop import controller as ctl
+    from safe_teleop.replay import run_replay
+    from safe_teleop.sim.config import load_sim_config
+    from safe_teleop.sim.metrics import away_tracking
+    from safe_teleop.sim.reactive import ReactiveOperator
+    from safe_teleop.sim.scene import load_scene, save_scene
+
+    name = "pick_place_%03d" % seed
+    row: Dict[str, Any] = {"name": name, "seed": seed, "failed": None}
+    try:
+        scene = load_scene(path)
+        row.update({"kind": scene.meta.get("kind"), "language": scene.meta.get("language"),
+                    "named": scene.meta.get("named")})
+        if scene.failed:
+            raise BadInput("the generator could not synthesize it: %s" % scene.failed)
+        params = load_sim_config().replay
+        params.controller = controller
+        params.rate_hz = CONTROL_RATE_HZ
+        source = ReactiveOperator(scene, seed=seed)
+        reactive, m_reactive, _ = run_replay(scene, avoidance=True, params=params,
+                                             source=source)
+        recording = source.recorded()
+        replayed, m_replayed, _ = run_replay(scene, avoidance=False, params=params,
+                                             operator=recording)
+        scripted = scene.scripted_operator or scene.operator
+        careless, m_careless, _ = run_replay(scene, avoidance=True, params=params,
+                                             operator=scripted)
+        careless_wo, m_careless_wo, _ = run_replay(scene, avoidance=False, params=params,
+                                                   operator=scripted)
+    except BadInput as exc:
+        row["failed"] = str(exc)
+        return row
+    d_i = float(ctl.load_params().d_influence_m)
+    track = away_tracking(m_reactive, m_replayed, d_i)
+    track_careless = away_tracking(m_careless, m_careless_wo, d_i)
+    t_ref = careless_wo.get("time_to_finish_s")
+    t_done = reactive.get("time_to_finish_s")
+    row.update({
+        "rate_hz": reactive["rate_hz"],
+        # the goals' columns (names kept): the reactive run and its recording replayed
+        "collided_with_avoidance": _collided(reactive),
+        "collided_without_avoidance": _collided(replayed),
+        "min_clearance_m": reactive["min_clearance_m"],
+        "tracking_rmse_m": reactive["tracking_rmse_m"],
+        "task_success": bool(reactive["task_success"]),
+        "time_not_ok_s": reactive["time_not_ok_s"],
+        "time_to_finish_s": t_done,
+        "time_to_finish_careless_without_s": t_ref,
+        "finish_time_ratio": (round(t_done / t_ref, 3) if t_done is not None and t_ref
+                              else None),
+        "tracking_ratio": track["ratio"],
+        "tracking_away": {k: v for k, v in track.items()},
+        "operator": reactive.get("operator"),
+        "obstacles": [m["object"] for u in reactive.get("pipeline", [])
+                      for m in u.get("meshes", [])],
+        "not_found": [x for u in reactive.get("pipeline", []) for x in u.get("not_found", [])],
+        "support_surface": reactive.get("support_surface"),
+        "solve_us_p50": reactive["solve_us_p50"], "solve_us_p99": reactive["solve_us_p99"],
+        # the careless (scripted) path, both ways: the second table
+        "careless_collided_with_avoidance": _collided(careless),
+        "careless_collided_without_avoidance": _collided(careless_wo),
+        "careless_task_success_with_avoidance": bool(careless["task_success"]),
+        "careless_tracking_ratio": track_careless["ratio"],
+        "careless_tracking_away": track_careless,
+    })
+    row.update(_run_keys(reactive, "reactive_"))
+    row.update(_run_keys(replayed, "reactive_replayed_without_"))
+    row.update(_run_keys(careless, "careless_with_"))
+    row.update(_run_keys(careless_wo, "careless_without_"))
+    committed = scene.operator
+    diffs = []
+    for side in ("left", "right"):
+        a, b = recording.track(side), committed.track(side)
+        if len(a) == len(b):
+            diffs += [max(abs(x - y) for x, y in zip(wa.pose[:3], wb.pose[:3]))
+                      for wa, wb in zip(a, b)]
+        else:
+            diffs.append(float("inf"))
+    row["recording_vs_committed_max_m"] = (round(max(diffs), 5) if diffs and
+                                           max(diffs) < float("inf") else None)
+    if write_dir is not None:
+        scene.operator = recording
+        scene.meta["reactive"] = {k: v for k, v in (reactive.get("operator") or {}).items()
+                                  if k != "reactions"}
+        save_scene(scene, Path(write_dir) / path.name)
+    return row
+
+
+def _scene_job(job: Tuple[str, int, str, Optional[str]]) -> Dict[str, Any]:
+    path, seed, controller, write_dir = job
+    return run_scene(Path(path), seed, controller, Path(write_dir) if write_dir else None)
+
+
+def _frac(n: int, d: int) -> Optional[float]:
+    return round(n / d, 3) if d else None
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
-    from safe_teleop.replay import ReplayParams, core_available, run_replay
-    from safe_teleop.sim.config import load_sim_config
-    from safe_teleop.sim.metrics import (
-        paired_away_tracking,
-        paired_away_tracking_per_arm,
-        paired_free_tracking,
-    )
-    from safe_teleop.sim.scene import load_scene
+    from safe_teleop.replay import core_available
 
-    folder = Path(args.scenes)
-    files = sorted(folder.glob("*.yaml")) if folder.is_dir() else []
-    if not files:
-        raise BadInput("no scene files (*.yaml) in %s" % folder)
+    seeds = parse_seeds(getattr(args, "pilot_seeds", None))
     if args.pilot_limit and args.pilot_limit > 0:
-        files = files[:args.pilot_limit]
+        seeds = seeds[:args.pilot_limit]
     controller = args.pilot_controller
     if controller == "auto":
-        controller = "core" if core_available() else "ik_baseline"
-    params = load_sim_config().replay
-    params.controller = controller
-    if args.pilot_settle_s is not None:
-        params.away_settle_s = float(args.pilot_settle_s)
-    params = ReplayParams(**vars(params)).validate()
-    settle = params.away_settle_s
-    sweep = sorted(set(AWAY_SETTLE_SWEEP_S) | {settle})
-    pooled: Dict[float, Dict[str, List[float]]] = {s: {"with": [], "without": []} for s in sweep}
-    pooled_arm: Dict[str, Dict[str, List[float]]] = {
-        v: {"with": [], "without": []} for v in ("arm", "arm_local")}
-    d_i: Optional[float] = None
-    rows: List[Dict[str, Any]] = []
-    for path in files:
-        scene = load_scene(path)
-        without, without_metrics, _ = run_replay(scene, avoidance=False, params=params)
-        row: Dict[str, Any] = {"name": scene.name, "collided_without_avoidance":
-                               without["collided"],
-                               "min_clearance_without_m": without["min_clearance_m"],
-                               "tracking_rmse_without_m": without["tracking_rmse_m"],
-                               "place_error_without_m": without["place_error_m"],
-                               "tracking_rmse_free_without_m": without["tracking_rmse_free_m"]}
-        if controller == "core":
-            row["tracking_rmse_free_without_m"] = None
-        if controller == "core":
-            with_av, with_metrics, _ = run_replay(scene, avoidance=True, params=params)
-            paired = paired_free_tracking(without_metrics, with_metrics)
-            row["tracking_rmse_free_without_m"] = paired["without_m"]
-            if d_i is None:
-                from safe_teleop import controller as ctl
+        controller = "core" if core_available() else None
+    if controller is None:
+        raise BadInput("bench pilot needs the C++ controller (safe_teleop_core): run "
+                       "scripts/setup.sh")
+    folder = Path(args.scenes)
+    write_dir = getattr(args, "pilot_write_scenes", None)
+    jobs = [(str(folder / ("pick_place_%03d.yaml" % s)), s, controller,
+             str(write_dir) if write_dir else None) for s in seeds]
+    started = time.perf_counter()
+    n_jobs = max(1, int(getattr(args, "pilot_jobs", 1) or 1))
+    if n_jobs > 1:
+        import multiprocessing
 
-                d_i = float(ctl.load_params().d_influence_m)
-            away = {}
-            for s in sweep:
-                away[s] = paired_away_tracking(without_metrics, with_metrics, d_i, s)
-                pooled[s]["with"].extend(away[s]["errors_with"])
-                pooled[s]["without"].extend(away[s]["errors_without"])
-            main = away[settle]
-            for variant in ("arm", "arm_local"):
-                arm = paired_away_tracking_per_arm(without_metrics, with_metrics, d_i, settle,
-                                                   local=variant == "arm_local")
-                pooled_arm[variant]["with"].extend(arm["errors_with"])
-                pooled_arm[variant]["without"].extend(arm["errors_without"])
-                row.update({"tracking_away_%s_rmse_m" % variant: arm["with_m"],
-                            "tracking_away_%s_rmse_without_m" % variant: arm["without_m"],
-                            "tracking_away_%s_ratio" % variant: arm["ratio"],
-                            "tracking_away_%s_samples" % variant: arm["samples"]})
-            row.update({"tracking_away_rmse_m": main["with_m"],
-                        "tracking_away_rmse_without_m": main["without_m"],
-                        "tracking_away_ratio": main["ratio"],
-                        "tracking_away_diff_m": main["diff_m"],
-                        "tracking_away_max_m": main["with_max_m"],
-                        "tracking_away_instants": main["instants"],
-                        "tracking_away_fraction": round(main["instants"]
-                                                        / max(1, main["instants_total"]), 3),
-                        "tracking_away_ratio_by_settle_s": {
-                            "%.1f" % s: away[s]["ratio"] for s in sweep},
-                        "tracking_away_instants_by_settle_s": {
-                            "%.1f" % s: away[s]["instants"] for s in sweep}})
-            row.update({"collided_with_avoidance": with_av["collided"],
-                        "min_clearance_m": with_av["min_clearance_m"],
-                        "tracking_rmse_m": with_av["tracking_rmse_m"],
-                        "tracking_rmse_free_m": paired["with_m"],
-                        "tracking_free_samples": paired["samples"],
-                        "obstacles": [m["object"] for u in with_av.get("pipeline", [])
-                                      for m in u.get("meshes", [])],
-                        "not_found": [p for u in with_av.get("pipeline", [])
-                                      for p in u.get("not_found", [])],
-                        "place_error_m": with_av["place_error_m"],
-                        "payload_collided_with_avoidance": with_av["payload_collided"],
-                        "solve_us_p50": with_av["solve_us_p50"],
-                        "solve_us_p99": with_av["solve_us_p99"]})
-        else:
-            row.update({"collided_with_avoidance": None,
-                        "min_clearance_m": without["min_clearance_m"],
-                        "tracking_rmse_m": without["tracking_rmse_m"]})
-        rows.append(row)
-    n = len(rows)
-    collided_without = sum(1 for r in rows if r["collided_without_avoidance"])
-    summary: Dict[str, Any] = {"scenes": n, "controller": controller,
-                               "collided_without_avoidance": collided_without,
-                               "collided_without_fraction": round(collided_without / n, 3)}
-    if controller == "core":
-        collided_with = sum(1 for r in rows if r["collided_with_avoidance"])
-        ratios = [_ratio(r.get("tracking_rmse_free_m"), r.get("tracking_rmse_free_without_m"))
-                  for r in rows]
-        ratios = [x for x in ratios if x is not None]
-        diffs = [r["tracking_rmse_free_m"] - r["tracking_rmse_free_without_m"] for r in rows
-                 if r.get("tracking_rmse_free_m") is not None
-                 and r.get("tracking_rmse_free_without_m") is not None]
-        away_ratios = [r["tracking_away_ratio"] for r in rows
-                       if r.get("tracking_away_ratio") is not None]
-        by_settle = {}
-        for s in sweep:
-            ratios_s = [r["tracking_away_ratio_by_settle_s"]["%.1f" % s] for r in rows]
-            ratios_s = [x for x in ratios_s if x is not None]
-            w, wo = _rms_list(pooled[s]["with"]), _rms_list(pooled[s]["without"])
-            by_settle["%.1f" % s] = {
-                "ratio_max": max(ratios_s) if ratios_s else None,
-                "scenes_within_10pct": sum(1 for x in ratios_s if x <= 1.10),
-                "scenes_with_instants": len(ratios_s),
-                "pooled_rmse_m": w, "pooled_rmse_without_m": wo,
-                "pooled_ratio": round(w / wo, 3) if w is not None and wo else None}
-        for variant in ("arm", "arm_local"):
-            key = "tracking_away_%s_ratio" % variant
-            arm_ratios = [r[key] for r in rows if r.get(key) is not None]
-            w = _rms_list(pooled_arm[variant]["with"])
-            wo = _rms_list(pooled_arm[variant]["without"])
-            summary.update({
-                "tracking_away_%s_ratio_max" % variant: max(arm_ratios) if arm_ratios else None,
-                "tracking_away_%s_scenes_within_10pct" % variant:
-                    sum(1 for x in arm_ratios if x <= 1.10),
-                "tracking_away_%s_scenes_with_samples" % variant: len(arm_ratios),
-                "tracking_away_%s_pooled_ratio" % variant:
-                    round(w / wo, 3) if w is not None and wo else None,
-                "goal_tracking_away_%s_within_10pct" % variant:
-                    bool(arm_ratios) and max(arm_ratios) <= 1.10,
-            })
-        summary.update({
-            "definitions": {
-                "tracking_away": "instants where the run WITH avoidance and the reference pose "
-                                 "(run without) keep every link >= d_i = %.3f m from every "
-                                 "named obstacle, no obstacle pair in the QP, and no velocity-"
-                                 "damping constraint tight for the last %.2f s" % (d_i or 0.0,
-                                                                                   settle),
-                "tracking_away_arm": "per arm: that arm's error at the instants where its own "
-                                     "links (both runs) are >= d_i from every named obstacle, "
-                                     "no obstacle pair of its or the body's capsules is in the "
-                                     "QP and no velocity-damping pair anywhere was tight for "
-                                     "the last %.2f s (the other arm may be near an obstacle, "
-                                     "its constraints not binding)" % settle,
-                "tracking_away_arm_local": "as tracking_away_arm, but only pairs touching that "
-                                           "arm's or the body's capsules count as tight (the "
-                                           "other arm may be held by a tight constraint: "
-                                           "shows the coupling through the torso)",
-                "tracking_free (old)": "instants where the run WITHOUT avoidance keeps every "
-                                       "named obstacle >= 0.10 m from the robot"},
-            "away_settle_s": settle,
-            "tracking_away_ratio_max": max(away_ratios) if away_ratios else None,
-            "tracking_away_scenes_within_10pct": sum(1 for x in away_ratios if x <= 1.10),
-            "tracking_away_scenes_with_instants": len(away_ratios),
-            "tracking_away_pooled_ratio": by_settle["%.1f" % settle]["pooled_ratio"],
-            "tracking_away_by_settle_s": by_settle,
-            "goal_tracking_away_within_10pct": bool(away_ratios) and max(away_ratios) <= 1.10,
-            "collided_with_avoidance": collided_with,
-            "tracking_free_ratio_max": max(ratios) if ratios else None,
-            "tracking_free_diff_max_m": round(max(diffs), 5) if diffs else None,
-            "goal_no_collision_with_avoidance": collided_with == 0,
-            "goal_80pct_collide_without": collided_without >= 0.8 * n,
-            "goal_tracking_free_within_10pct": bool(ratios) and max(ratios) <= 1.10,
-        })
+        with multiprocessing.get_context("spawn").Pool(n_jobs) as pool:
+            rows = pool.map(_scene_job, jobs, chunksize=1)
     else:
-        summary["note"] = ("safe_teleop_core is not built: only the no-avoidance pinocchio DLS "
-                           "baseline ran; collided_with_avoidance is null")
+        rows = [_scene_job(j) for j in jobs]
+    extra = sorted(p.name for p in folder.glob("*.yaml")
+                   if p.name not in {Path(j[0]).name for j in jobs}) if folder.is_dir() else []
+    n = len(rows)
+    ok = [r for r in rows if not r["failed"]]
+    coll_with = sum(1 for r in ok if r["collided_with_avoidance"]
+                    or r["careless_collided_with_avoidance"])
+    replay_collide = sum(1 for r in ok if r["collided_without_avoidance"])
+    success = sum(1 for r in ok if r["task_success"])
+    summary: Dict[str, Any] = {
+        "scenes": n, "seeds": [seeds[0], seeds[-1]] if seeds else None,
+        "declared_range": [SEED_RANGE[0], SEED_RANGE[-1]],
+        "full_range": seeds == list(SEED_RANGE),
+        "failed_scenes": [{"name": r["name"], "reason": r["failed"]} for r in rows
+                          if r["failed"]],
+        "other_files_in_folder": extra,
+        "controller": controller, "rate_hz": CONTROL_RATE_HZ,
+        "rates_seen_hz": sorted({r["rate_hz"] for r in ok}),
+        "goals": GOALS,
+        # goal 1: every scene, reactive runs and careless replays alike (a failed scene fails)
+        "collided_with_avoidance_scenes": coll_with,
+        "reactive_collided_with_avoidance": sum(1 for r in ok if r["collided_with_avoidance"]),
+        "careless_collided_with_avoidance": sum(1 for r in ok
+                                                if r["careless_collided_with_avoidance"]),
+        "self_collided_with_avoidance": sum(1 for r in ok if r["reactive_self_collided"]
+                                            or r["careless_with_self_collided"]),
+        "table_hit_with_avoidance": sum(1 for r in ok if any(
+            o in ("table", "shelf", "shelf_top", "shelf_back")
+            for o in (r["reactive_objects_hit"] or []) + (r["careless_with_objects_hit"] or []))),
+        "goal_no_collision_with_avoidance": coll_with == 0 and len(ok) == n,
+        # goal 2
+        "reactive_replayed_without_collided": replay_collide,
+        "reactive_replayed_without_collided_fraction": _frac(replay_collide, n),
+        "goal_reactive_replayed_without_collide_80pct": replay_collide >= 0.8 * n,
+        # goal 3
+        "task_success": success, "task_success_fraction": _frac(success, n),
+        "goal_task_success_90pct": success >= 0.9 * n,
+        # goal 4 (reported, no threshold)
+        "tracking_ratio_by_scene": {r["name"]: r.get("tracking_ratio") for r in rows},
+        "careless_tracking_ratio_by_scene": {r["name"]: r.get("careless_tracking_ratio")
+                                             for r in rows},
+        # the careless table
+        "careless_collided_without_avoidance": sum(1 for r in ok
+                                                   if r["careless_collided_without_avoidance"]),
+        "careless_task_success_with_avoidance": sum(
+            1 for r in ok if r["careless_task_success_with_avoidance"]),
+        "time_not_ok_s_total": round(sum(r["time_not_ok_s"] or 0.0 for r in ok), 3),
+        "finish_time_ratio_by_scene": {r["name"]: r.get("finish_time_ratio") for r in rows},
+        "wall_s": round(time.perf_counter() - started, 1),
+    }
+    if not summary["full_range"]:
+        summary["note"] = ("a subset of the declared range (smoke test): the goals are those of "
+                           "this subset, not the study's")
     return {"summary": summary, "scenes": rows}
-
-
-def _rms_list(values: List[float]) -> Optional[float]:
-    if not values:
-        return None
-    return round(math.sqrt(sum(v * v for v in values) / len(values)), 6)

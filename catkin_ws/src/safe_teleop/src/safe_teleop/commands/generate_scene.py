@@ -7,7 +7,8 @@ from typing import Any, Dict
 from safe_teleop.errors import BadInput
 
 NAME = "generate-scene"
-HELP = "generate a seeded pick-and-place scene (table or shelf, 4-8 objects, synthetic operator)"
+HELP = ("generate the seeded pick-and-place scene of a seed (kind and language fixed by the seed, "
+        "named objects placed on the careless path, scripted or reactive operator)")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -15,9 +16,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, required=True, help="scene YAML file to write")
     parser.add_argument("--name", help="scene name (default pick_place_<seed>)")
     parser.add_argument("--no-operator", action="store_true",
-                        help="objects and task only, no synthetic operator block")
-    parser.add_argument("--no-name-hits", action="store_true",
-                        help="do not add speech for other objects the careless path would hit")
+                        help="objects and task only, no operator block")
+    parser.add_argument("--reactive", action="store_true",
+                        help="run the reactive operator on the twin with avoidance (needs the C++ "
+                        "core) and write its recorded commands as the operator block")
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
@@ -26,16 +28,22 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
 
     if args.seed < 0:
         raise BadInput("--seed must be >= 0, got %d" % args.seed)
-    scene = generator.generate_scene(args.seed, name=args.name)
-    style = None
-    if not args.no_operator:
-        style = operator.operator_style(scene, args.seed)
-        scene = operator.synthesize_operator(scene, seed=args.seed)
-        if not args.no_name_hits:
-            scene = operator.name_obstacles_on_path(scene)
+    if args.no_operator:
+        try:
+            scene = generator.generate_scene(args.seed, name=args.name)
+        except generator.SynthesisError as exc:
+            scene = operator.failed_scene(args.seed, str(exc))
+    else:
+        scene = operator.generate_with_operator(args.seed, reactive=args.reactive)
+        if args.name:
+            scene.name = args.name
     path = save_scene(scene, args.out)
-    return {"scene": scene.name, "path": str(path), "seed": args.seed,
-            "objects": [o.name for o in scene.objects], "task": {
-                "arm": scene.task.arm, "pick": scene.task.pick, "place": scene.task.place},
-            "speech": [s.text for s in scene.speech], "operator_style": style,
-            "duration_s": scene.operator.duration()}
+    out: Dict[str, Any] = {"scene": scene.name, "path": str(path), "seed": args.seed,
+                           "failed": scene.failed, "meta": scene.meta,
+                           "objects": [o.name for o in scene.objects],
+                           "speech": [s.text for s in scene.speech],
+                           "duration_s": scene.operator.duration()}
+    if scene.failed is None:
+        out["task"] = [{"arm": t.arm, "pick": t.pick, "place": t.place}
+                       for t in scene.task.all()]
+    return out

@@ -1,9 +1,23 @@
-"""Seeded generator of cluttered, narrow pick-and-place scenes.
+"""Seeded generator of cluttered, narrow pick-and-place scenes, built by design.
 
 A scene is a table or a shelf (a cabinet with a top board and a back panel) in front of the
-robot, 4-8 objects of varied shapes and colours on it, one object to pick and a place to put it
-on the other side of the working arm, with one or two "blockers" standing on the straight line
-between them: the objects the operator will name ("avoid the red sauce bottle").
+robot, one or two pick-and-place tasks, the objects the operator's careless path goes through
+(placed there on purpose, and named in the speech because they were placed there), and
+distractors that nobody names, some near the path and some far from it. Nothing here replays a
+path: what is named follows from where the generator put it.
+
+The seed fixes the kind (``KIND_CYCLE[seed % 8]``) and the language of the speech (seeds with
+``seed % 5 == 4``: Spanish, French, Italian in turn), as declared in docs/sim.md ("The pilot
+study's evaluation set and goals"):
+
+* ``reach``: table, one arm, pick on its side, place just across the body's midline, 1-2 named
+  objects standing on the carry line;
+* ``shelf``: the same under a shelf's top board (the free height above the hands is small);
+* ``crossing``: the working arm places beyond the other hand's side, across the body, in front
+  of and under the other hand, which holds;
+* ``both_arms``: each arm picks on its own side and places near the middle at the same time,
+  each with a named object on its carry line;
+* ``careful``: as reach, but the scripted operator lifts over the named objects.
 
 World frame: x forward from the robot, y to its left, z up; the robot's base_footprint is at the
 origin. Metres, radians. The same seed always gives the same scene (numpy default_rng).
@@ -11,7 +25,7 @@ origin. Metres, radians. The same seed always gives the same scene (numpy defaul
 
 import math
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -48,18 +62,66 @@ PICKABLE = ("soda", "mug", "brick", "ball", "orange", "apple", "tea", "sugar")
 BLOCKERS = ("ketchup", "mustard", "thermos", "cereal", "toolbox", "sugar", "tea", "crate")
 
 TABLE_FRONT_X_M = 0.42  # distance from the robot's base origin to the table's front edge, m
+KIND_CYCLE = ("reach", "shelf", "crossing", "both_arms", "reach", "careful", "shelf", "crossing")
+LANGUAGE_CYCLE = ("es", "fr", "it")
+# what an operator says to have a blocker avoided, per language (English: description or name,
+# alternating). Every phrase resolves to its object with the lexicon parser (tested).
+PHRASES: Dict[str, Dict[str, str]] = {
+    "es": {"ketchup": "evita el kétchup", "mustard": "evita la mostaza",
+           "thermos": "evita el termo gris", "cereal": "evita la caja de cereales naranja",
+           "toolbox": "evita el toolbox amarillo", "sugar": "evita la caja de azúcar blanca",
+           "tea": "evita la caja marrón", "crate": "evita la caja verde"},
+    "fr": {"ketchup": "évite le ketchup", "mustard": "évite la moutarde",
+           "thermos": "évite le thermos gris", "cereal": "évite la boîte de céréales orange",
+           "toolbox": "évite le toolbox jaune", "sugar": "évite la boîte de sucre blanche",
+           "tea": "évite la boîte de thé marron", "crate": "évite la boîte verte"},
+    "it": {"ketchup": "evita il ketchup", "mustard": "evita la senape",
+           "thermos": "evita il thermos grigio", "cereal": "evita la scatola di cereali arancione",
+           "toolbox": "evita il toolbox giallo", "sugar": "evita la scatola di zucchero bianca",
+           "tea": "evita la scatola marrone", "crate": "evita la scatola verde"},
+}
+CATALOG_BY_NAME = {c[0]: c for c in CATALOG}
+
+
+class SynthesisError(BadInput):
+    """The generator cannot build a scene for this seed (the message says why)."""
 
 
 @dataclass
 class GeneratorParams:
     """Ranges of the generated scenes (metres)."""
 
-    n_objects_min: int = 4
+    n_objects_min: int = 5
     n_objects_max: int = 8
-    shelf_probability: float = 0.3
     table_height_m: Tuple[float, float] = (0.70, 0.76)
     footprint_gap_m: float = 0.02  # minimum gap between object footprints, m
-    pick_clearance_m: float = 0.07  # free radius around the picked object, m
+    pick_clearance_m: float = 0.05  # free radius around the picked object, m
+    hand_half_width_m: float = 0.06  # half width of the hand (with its payload) along a path, m
+    on_path_m: float = 0.02  # a named object's centre is at most this far off its carry line, m
+    near_band_m: Tuple[float, float] = (0.05, 0.10)  # a near distractor's gap to a path, m
+    keep_out_margin_m: float = 0.05  # minimum gap of every distractor to every hand path, m
+    # a named object stands at least this plus its footprint radius from the pick and the place
+    # (xy, m): room for the hand there with avoidance on (the controller's hand capsule radius
+    # 0.112 m + d_s 0.03 m); closer, the task is impossible by design
+    hand_clear_m: float = 0.14
+
+
+def scene_kind(seed: int) -> str:
+    """The kind of scene of ``seed`` (docs/sim.md: fixed by the seed)."""
+    return KIND_CYCLE[seed % len(KIND_CYCLE)]
+
+
+def scene_language(seed: int) -> str:
+    """The language of the speech of ``seed``: en, or es/fr/it for seeds with seed % 5 == 4."""
+    return LANGUAGE_CYCLE[(seed // 5) % len(LANGUAGE_CYCLE)] if seed % 5 == 4 else "en"
+
+
+def phrase(name: str, language: str, k: int) -> str:
+    """The utterance naming catalog object ``name`` (k-th utterance of the scene)."""
+    if language != "en":
+        return PHRASES[language][name]
+    entry = CATALOG_BY_NAME[name]
+    return "avoid the %s" % (entry[2] if k % 2 == 0 else name)
 
 
 def _size(rng: np.random.Generator, ranges: List[Tuple[float, float]]) -> Tuple[float, ...]:
@@ -81,6 +143,14 @@ def _quat_yaw(yaw: float) -> Tuple[float, float, float, float]:
     return (0.0, 0.0, round(math.sin(yaw / 2), 5), round(math.cos(yaw / 2), 5))
 
 
+def segment_distance(p: Sequence[float], a: Sequence[float], b: Sequence[float]) -> float:
+    """Distance (m) in the plane from point ``p`` to the segment ``a``-``b``."""
+    p, a, b = (np.asarray(v, float)[:2] for v in (p, a, b))
+    ab = b - a
+    s = 0.0 if float(ab @ ab) < 1e-12 else float(np.clip((p - a) @ ab / (ab @ ab), 0.0, 1.0))
+    return float(np.linalg.norm(a + s * ab - p))
+
+
 def _furniture(rng: np.random.Generator, shelf: bool, top_z: float) -> Tuple[List[ObjectSpec],
                                                                              float, float]:
     """The table (or shelf) boxes; returns them, the depth (x) and width (y) of the top, m."""
@@ -91,7 +161,7 @@ def _furniture(rng: np.random.Generator, shelf: bool, top_z: float) -> Tuple[Lis
     if not shelf:
         return [ObjectSpec("table", "box", (cx, 0.0, top_z / 2, 0, 0, 0, 1), (depth, width, top_z),
                            wood, "wooden table")], depth, width
-    gap = round(float(rng.uniform(0.38, 0.45)), 3)  # free height under the top board, m
+    gap = round(float(rng.uniform(0.40, 0.46)), 3)  # free height under the top board, m
     board = 0.03
     white = (0.85, 0.85, 0.82, 1.0)
     parts = [
@@ -105,24 +175,32 @@ def _furniture(rng: np.random.Generator, shelf: bool, top_z: float) -> Tuple[Lis
     return parts, depth, width
 
 
+# home grasp-frame positions of the hands, relative to the robot and the top (operator.py)
+HOME_X_M, HOME_Y_M, HOME_DZ_M = 0.50, 0.30, 0.26
+
+
 def generate_scene(seed: int, params: Optional[GeneratorParams] = None,
                    name: Optional[str] = None) -> Scene:
-    """A cluttered pick-and-place scene for ``seed`` (no operator yet: see operator.py)."""
+    """The scene of ``seed`` (no operator yet: see operator.py).
+
+    Raises SynthesisError (a BadInput) naming the reason when the seed cannot be built.
+    """
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise BadInput("seed must be a non-negative integer, got %r" % (seed,))
     prm = params or GeneratorParams()
     rng = np.random.default_rng(seed)
-    shelf = bool(rng.uniform() < prm.shelf_probability)
+    kind, language = scene_kind(seed), scene_language(seed)
     top_z = round(float(rng.uniform(*prm.table_height_m)), 3)
-    furniture, depth, width = _furniture(rng, shelf, top_z)
-    arm = "right" if rng.uniform() < 0.6 else "left"
-    sign = -1.0 if arm == "right" else 1.0  # the arm's side of the robot (y)
-    x_lo, x_hi = TABLE_FRONT_X_M + 0.08, TABLE_FRONT_X_M + min(depth - 0.08, 0.30)
+    furniture, depth, width = _furniture(rng, kind == "shelf", top_z)
+    first = "right" if rng.uniform() < 0.6 else "left"
+    arms = [first, "left" if first == "right" else "right"] if kind == "both_arms" else [first]
+    x_lo, x_hi = TABLE_FRONT_X_M + 0.16, TABLE_FRONT_X_M + min(depth - 0.10, 0.32)
+    y_max = width / 2 - 0.08
 
     placed: List[Tuple[float, float, float]] = []  # x, y, footprint radius
 
-    def free(x: float, y: float, r: float, extra: float = 0.0) -> bool:
-        return all(math.hypot(x - px, y - py) > r + pr + prm.footprint_gap_m + extra
+    def free(x: float, y: float, r: float) -> bool:
+        return all(math.hypot(x - px, y - py) > r + pr + prm.footprint_gap_m
                    for px, py, pr in placed)
 
     def make(entry, x: float, y: float) -> ObjectSpec:
@@ -133,75 +211,141 @@ def generate_scene(seed: int, params: Optional[GeneratorParams] = None,
         return ObjectSpec(cname, shape, (round(x, 4), round(y, 4), round(z, 4)) + _quat_yaw(yaw),
                           size, rgba, desc)
 
-    catalog = {c[0]: c for c in CATALOG}
-    pick_name = str(rng.choice(PICKABLE))
-    blocker_pool = [b for b in BLOCKERS if b != pick_name]
-    n_blockers = 1 if rng.uniform() < 0.5 else 2
-    blocker_names = [str(b) for b in rng.choice(blocker_pool, size=n_blockers, replace=False)]
-
-    # pick on the arm's side, place across the body, blockers on the line between
-    x_line = round(float(rng.uniform(x_lo, x_hi)), 3)
-    y_pick = sign * float(rng.uniform(0.26, 0.34))
-    y_place = -sign * float(rng.uniform(0.04, 0.12))
     objects: List[ObjectSpec] = []
-    pick = make(catalog[pick_name], x_line, y_pick)
-    objects.append(pick)
-    pick_r = _footprint_radius(pick.shape, pick.size)
-    placed.append((pick.pose[0], pick.pose[1], pick_r + prm.pick_clearance_m))
-    place_r = pick_r + 0.04
-    on_line: List[str] = []
-    for bname in blocker_names:
-        for _ in range(80):
-            y = float(rng.uniform(min(y_pick, y_place), max(y_pick, y_place)))
-            x = x_line + float(rng.uniform(-0.02, 0.02))
-            obj = make(catalog[bname], x, y)
-            r = _footprint_radius(obj.shape, obj.size)
-            if free(x, y, r) and abs(y - y_place) > r + place_r:
-                objects.append(obj)
-                placed.append((x, y, r))
-                on_line.append(bname)
+    tasks: List[TaskSpec] = []
+    named: List[str] = []
+    # the hand paths (xy segments) every distractor keeps clear of
+    paths: List[Tuple[np.ndarray, np.ndarray]] = []
+    lines = sorted(rng.uniform(x_lo, x_hi, size=len(arms)))
+    for i, arm in enumerate(arms):
+        sign = -1.0 if arm == "right" else 1.0  # the arm's side of the robot (y)
+        taken = [o.name for o in objects]
+        pick_name = str(rng.choice([p for p in PICKABLE if p not in taken]))
+        # both arms: one carries along the near line, the other along the far one, each from
+        # its own side to near the middle; otherwise from the arm's side to just across the
+        # middle (the fingers-forward hand reaches ~0.05 m across, docs/sim.md)
+        x_line = round(float(lines[i] if kind != "both_arms" else (x_lo, x_hi)[i]), 3)
+        if kind == "both_arms":
+            y_pick, y_place = sign * float(rng.uniform(0.36, 0.44)), sign * float(
+                rng.uniform(0.0, 0.04))
+        else:
+            y_pick, y_place = sign * float(rng.uniform(0.36, 0.44)), -sign * float(
+                rng.uniform(-0.02, 0.04))
+        pick = make(CATALOG_BY_NAME[pick_name], x_line, y_pick)
+        pick_r = _footprint_radius(pick.shape, pick.size)
+        if not free(pick.pose[0], pick.pose[1], pick_r + prm.pick_clearance_m):
+            raise SynthesisError("seed %d: no room for the %s arm's pick (%s)" % (seed, arm,
+                                                                                   pick_name))
+        objects.append(pick)
+        placed.append((pick.pose[0], pick.pose[1], pick_r + prm.pick_clearance_m))
+        place_r = pick_r + 0.02
+        n_named_before = len(named)
+        n_blockers = 1 if kind == "both_arms" or rng.uniform() < 0.5 else 2
+        pool = [b for b in BLOCKERS if b not in [o.name for o in objects]]
+        # blockers in a seeded order; one that does not fit on this line makes way for the next
+        for bname in [str(b) for b in rng.permutation(pool)]:
+            if len(named) - n_named_before >= n_blockers:
                 break
-    place_xyz = (x_line, round(y_place, 4), round(top_z + _height(pick.shape, pick.size) / 2
-                                                   + 0.01, 4))
-    placed.append((x_line, y_place, place_r))
-    # clutter: the rest, anywhere on the top that is free, not on the pick-place line
+            for _ in range(120):
+                y = float(rng.uniform(min(y_pick, y_place), max(y_pick, y_place)))
+                x = x_line + float(rng.uniform(-prm.on_path_m, prm.on_path_m))
+                obj = make(CATALOG_BY_NAME[bname], x, y)
+                r = _footprint_radius(obj.shape, obj.size)
+                if (free(x, y, r) and abs(y - y_place) > max(r + place_r, r + prm.hand_clear_m)
+                        and abs(y - y_pick) > r + prm.hand_clear_m):
+                    objects.append(obj)
+                    placed.append((x, y, r))
+                    named.append(bname)
+                    break
+        if len(named) == n_named_before and (kind != "both_arms" or i == len(arms) - 1
+                                             and not named):
+            raise SynthesisError("seed %d: no room for a named object on the %s arm's carry "
+                                 "line (%.2f m long)" % (seed, arm, abs(y_pick - y_place)))
+        place_xyz = (x_line, round(y_place, 4),
+                     round(top_z + _height(pick.shape, pick.size) / 2 + 0.01, 4))
+        placed.append((x_line, y_place, place_r))
+        tasks.append(TaskSpec(arm=arm, pick=pick.name, place=place_xyz))
+        home = np.array([HOME_X_M, sign * HOME_Y_M])
+        pre = np.array([x_line - 0.12, y_pick])
+        paths += [(np.array([x_line, y_pick]), np.array([x_line, y_place])),  # carry
+                  (pre, np.array([x_line, y_pick])),  # approach
+                  (home, pre),  # reach
+                  (np.array([x_line - 0.12, y_place]), np.array([x_line, y_place])),  # retreat
+                  (np.array([x_line - 0.12, y_place]), home)]  # home
+    crossing_point = None
+    for other in ("left", "right"):  # the hands wait above the front edge
+        if other not in arms:
+            s = 1.0 if other == "left" else -1.0
+            home = np.array([HOME_X_M, s * HOME_Y_M])
+            if kind == "crossing":
+                # the idle hand reaches over the carry line to just across the middle, above
+                # where the working hand passes: the hands' paths cross
+                crossing_point = [round(float(rng.uniform(0.52, 0.58)), 3),
+                                  round(-s * float(rng.uniform(0.0, 0.04)), 3),
+                                  round(top_z + float(rng.uniform(0.28, 0.32)), 3)]
+                paths.append((home, np.array(crossing_point[:2])))
+            else:
+                paths.append((home, home))
+
+    def gap_to_paths(x: float, y: float, r: float) -> float:
+        return min(segment_distance((x, y), a, b) for a, b in paths) - r - prm.hand_half_width_m
+
+    # distractors: never named, never on a hand path; at least one near a path, one far
     n_total = int(rng.integers(prm.n_objects_min, prm.n_objects_max + 1))
     others = [c for c in CATALOG if c[0] not in [o.name for o in objects]]
     rng.shuffle(others)
-    y_max = width / 2 - 0.08
-    # keep the clutter away from where the hands wait (home, above the front edge)
-    for sgn in (-1.0, 1.0):
-        placed.append((TABLE_FRONT_X_M + 0.08, sgn * 0.30, 0.10))
+    near: List[str] = []
+    far: List[str] = []
     for entry in others:
-        if len(objects) >= n_total:
+        if len(objects) - len(named) - len(arms) >= n_total - 3 and near and far:
             break
-        for _ in range(60):
-            x = float(rng.uniform(x_lo, TABLE_FRONT_X_M + depth - 0.08))
+        want_near = (not near) or (bool(far) and rng.uniform() < 0.5)
+        for _ in range(200):
+            x = float(rng.uniform(TABLE_FRONT_X_M + 0.06, TABLE_FRONT_X_M + depth - 0.06))
             y = float(rng.uniform(-y_max, y_max))
             obj = make(entry, x, y)
             r = _footprint_radius(obj.shape, obj.size)
-            if free(x, y, r):
-                objects.append(obj)
-                placed.append((x, y, r))
-                break
-    speech = [SpeechEntry(t=round(0.5 + 0.6 * k, 2), text="avoid the %s" % (
-        catalog[b].__getitem__(2) if (seed + k) % 3 else b))
-        for k, b in enumerate(on_line)]
+            gap = gap_to_paths(x, y, r)
+            if gap < prm.keep_out_margin_m or not free(x, y, r):
+                continue
+            is_near = prm.near_band_m[0] <= gap <= prm.near_band_m[1]
+            if want_near != is_near:
+                continue
+            objects.append(obj)
+            placed.append((x, y, r))
+            (near if is_near else far).append(obj.name)
+            break
+    if not near or not far:
+        raise SynthesisError("seed %d: no room for a near and a far distractor (near %s, far %s)"
+                             % (seed, near, far))
+    speech = [SpeechEntry(t=round(0.5 + 0.6 * k, 2), text=phrase(b, language, k + seed))
+              for k, b in enumerate(named)]
     robot = RobotSpec("tiago_dual", (0.0, 0.0, 0.0),
                       {"torso_lift_joint": 0.30, "head_1_joint": 0.0, "head_2_joint": -0.75})
+    task = tasks[0]
+    task.also = tasks[1:]
+    meta = {"seed": seed, "kind": kind, "language": language,
+            "style": "careful" if kind == "careful" else "careless", "named": list(named),
+            "distractors_near": near, "distractors_far": far}
+    if crossing_point is not None:
+        meta["crossing_point"] = crossing_point
     return Scene(robot=robot, objects=furniture + objects, speech=speech,
-                 operator=OperatorSpec(), task=TaskSpec(arm=arm, pick=pick.name,
-                                                        place=place_xyz),
-                 name=name or "pick_place_%03d" % seed)
+                 operator=OperatorSpec(), task=task, name=name or "pick_place_%03d" % seed,
+                 meta=meta)
 
 
 def blockers(scene: Scene) -> List[str]:
-    """The objects the scene's speech names (canonical names), in speech order."""
+    """The objects the scene's speech names (canonical names, speech order).
+
+    The generator's own record (``meta.named``) when there is one, else the objects whose
+    description or name follows "avoid the" in an English utterance."""
+    if scene.meta.get("named") is not None:
+        return [str(n) for n in scene.meta["named"]]
     by_desc: Dict[str, str] = {o.description: o.name for o in scene.objects}
     names = []
     for entry in scene.speech:
-        phrase = (entry.text or "").replace("avoid the ", "").strip()
-        name = by_desc.get(phrase, phrase)
+        said = (entry.text or "").replace("avoid the ", "").strip()
+        name = by_desc.get(said, said)
         if name in [o.name for o in scene.objects]:
             names.append(name)
     return names

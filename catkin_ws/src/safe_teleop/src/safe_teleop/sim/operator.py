@@ -14,6 +14,7 @@ posture (``robot.joints``) is solved with pinocchio so that the first reference 
 hands already are.
 """
 
+import copy
 import math
 from dataclasses import dataclass
 from typing import Dict, List, Optional, Sequence, Tuple
@@ -23,7 +24,14 @@ import numpy as np
 from safe_teleop.errors import BadInput
 from safe_teleop.sim import generator
 from safe_teleop.sim.ik_baseline import PinocchioKinematics, base_matrix, solve_ik
-from safe_teleop.sim.scene import OperatorSpec, Reference, Scene, SpeechEntry, Waypoint, copy_scene
+from safe_teleop.sim.scene import (
+    OperatorSpec,
+    Reference,
+    Scene,
+    TaskSpec,
+    Waypoint,
+    copy_scene,
+)
 from safe_teleop.sim.transforms import matrix_to_quat, quat_to_matrix
 
 GRASP_FRAMES = {"left": "hand_left_grasping_frame", "right": "hand_right_grasping_frame"}
@@ -102,10 +110,19 @@ def start_posture(scene: Scene, kin: PinocchioKinematics,
     return {k: round(float(v), 5) for k, v in q.items()}
 
 
+def task_style(scene: Scene, rng: np.random.Generator, prm: OperatorParams) -> bool:
+    """True for a careless operator: the generator's ``meta.style`` when it says, else drawn."""
+    style = scene.meta.get("style")
+    if style in ("careless", "careful"):
+        return style == "careless"
+    return bool(rng.uniform() < prm.careless_probability)
+
+
 def _keyframes(scene: Scene, prm: OperatorParams, rng: np.random.Generator,
-               home: np.ndarray) -> Tuple[List[np.ndarray], List[str], bool]:
+               home: np.ndarray, task: Optional[TaskSpec] = None,
+               careless: Optional[bool] = None) -> Tuple[List[np.ndarray], List[str], bool]:
     """Grasp-frame keyframe positions, the gripper state after each, and carelessness."""
-    task = scene.task
+    task = task or scene.task
     if task.pick is None or task.place is None:
         raise BadInput("scene %s: the task needs pick and place to synthesize an operator"
                        % scene.name)
@@ -115,7 +132,8 @@ def _keyframes(scene: Scene, prm: OperatorParams, rng: np.random.Generator,
     grasp = np.array([pick.pose[0], pick.pose[1], z_grasp])
     place_z = task.place[2] + (z_grasp - pick.pose[2])
     place = np.array([task.place[0], task.place[1], place_z])
-    careless = bool(rng.uniform() < prm.careless_probability)
+    if careless is None:
+        careless = task_style(scene, rng, prm)
     names = generator.blockers(scene)
     tallest = max([top + _height(scene.object(n)) for n in names] or [top])
     if careless:
@@ -154,8 +172,63 @@ def synthesize_operator(scene: Scene, seed: int = 0,
     kin = PinocchioKinematics(scene.robot.model)
     homes = home_positions(scene)
     out.robot.joints = start_posture(scene, kin, homes)
-    active = scene.task.arm
-    frames, grippers, careless = _keyframes(scene, prm, rng, homes[active])
+    careless = task_style(scene, rng, prm)
+    tracks: Dict[str, List[Waypoint]] = {}
+    for task in scene.task.all():
+        tracks[task.arm] = _scripted_track(scene, prm, rng, homes[task.arm], task, careless)
+    end = max(w[-1].t for w in tracks.values())
+    for side in ("left", "right"):
+        if side in tracks:
+            last = tracks[side][-1]
+            if last.t < end:  # hold the last pose until the other arm is done
+                tracks[side].append(Waypoint(t=round(end, 3), pose=last.pose, engaged=True,
+                                             gripper=last.gripper))
+            continue
+        quat_home = tuple(float(v) for v in matrix_to_quat(HAND_ORIENTATION[side]))
+        pose = tuple(float(v) for v in homes[side]) + quat_home
+        tracks[side] = [Waypoint(t=0.0, pose=pose), Waypoint(t=round(end, 3), pose=pose)]
+        if scene.meta.get("crossing_point") is not None:
+            tracks[side] = _crossing_track(homes[side], np.array(scene.meta["crossing_point"]),
+                                           quat_home, tracks, end, prm)
+    out.operator = OperatorSpec(rate_hz=50.0, frames=dict(GRASP_FRAMES), left=tracks["left"],
+                                right=tracks["right"])
+    out.scripted_operator = copy.deepcopy(out.operator)
+    out.name = scene.name
+    return out
+
+
+def release_time(track: List[Waypoint]) -> Optional[float]:
+    """When a track's gripper opens after having closed (s), or None."""
+    closed = False
+    for w in track:
+        if w.gripper == "closed":
+            closed = True
+        elif closed:
+            return w.t
+    return None
+
+
+def _crossing_track(home: np.ndarray, point: np.ndarray, quat: Tuple[float, ...],
+                    tracks: Dict[str, List[Waypoint]], end: float,
+                    prm: OperatorParams) -> List[Waypoint]:
+    """The idle hand of a crossing scene: home -> over the carry line (from 1 s, 2.5 s long),
+    held there until the working hand has released its object, then home (2.5 s)."""
+    release = min([r for r in (release_time(t) for t in tracks.values()) if r is not None]
+                  or [end - 3.0])
+    dt = 1.0 / prm.sample_hz
+    t = np.arange(0.0, max(end, release + 3.6) + 1e-9, dt)
+    go = minimum_jerk((t - 1.0) / 2.5)[:, None]
+    back = minimum_jerk((t - release - 0.2) / 2.5)[:, None]
+    pos = home + go * (point - home) + back * (home - point)
+    return [Waypoint(t=round(float(ti), 3), pose=tuple(float(v) for v in pos[i]) + tuple(quat))
+            for i, ti in enumerate(t)]
+
+
+def _scripted_track(scene: Scene, prm: OperatorParams, rng: np.random.Generator,
+                    home: np.ndarray, task: TaskSpec, careless: bool) -> List[Waypoint]:
+    """One arm's scripted pick-and-place: minimum-jerk segments with drift and tremor."""
+    active = task.arm
+    frames, grippers, _ = _keyframes(scene, prm, rng, home, task, careless)
     # segment durations: distance / speed, with pauses where the gripper acts
     times = [0.0]
     for a, b in zip(frames[:-1], frames[1:]):
@@ -184,17 +257,7 @@ def synthesize_operator(scene: Scene, seed: int = 0,
         track.append(Waypoint(t=round(float(ti), 3),
                               pose=tuple(float(v) for v in pos[i]) + tuple(matrix_to_quat(R)),
                               engaged=True, gripper=gripper))
-    idle_side = "left" if active == "right" else "right"
-    quat_home = tuple(float(v) for v in matrix_to_quat(HAND_ORIENTATION[idle_side]))
-    idle = [Waypoint(t=0.0, pose=tuple(float(v) for v in homes[idle_side]) + quat_home),
-            Waypoint(t=round(float(t[-1]), 3),
-                     pose=tuple(float(v) for v in homes[idle_side]) + quat_home)]
-    out.operator = OperatorSpec(rate_hz=50.0, frames=dict(GRASP_FRAMES),
-                                left=track if active == "left" else idle,
-                                right=track if active == "right" else idle)
-    out.name = scene.name
-    _ = careless  # recorded by callers through operator_style()
-    return out
+    return track
 
 
 def _rotvec_matrix(v: Sequence[float]) -> np.ndarray:
@@ -207,44 +270,38 @@ def _rotvec_matrix(v: Sequence[float]) -> np.ndarray:
 
 
 def operator_style(scene: Scene, seed: int, params: Optional[OperatorParams] = None) -> str:
-    """"careless" (cuts through the blockers) or "careful" for this scene and seed."""
+    """"careless" (cuts through the named objects) or "careful" for this scene and seed."""
     prm = params or OperatorParams()
     rng = np.random.default_rng(seed + 7919)
-    return "careless" if rng.uniform() < prm.careless_probability else "careful"
+    return "careless" if task_style(scene, rng, prm) else "careful"
 
 
-def name_obstacles_on_path(scene: Scene, first_t: float = 0.5,
-                           spacing_s: float = 0.4) -> Scene:
-    """Add speech naming every object the operator's path would hit.
+def failed_scene(seed: int, reason: str) -> Scene:
+    """A stub scene that records why ``seed`` could not be synthesized (counted as failed)."""
+    from safe_teleop.sim.scene import ObjectSpec, RobotSpec
 
-    The path is replayed with the NO-AVOIDANCE BASELINE (pinocchio DLS tracking); every object
-    it touches except the one being picked gets an "avoid the ..." utterance (its description,
-    or its name), as an operator would name what is in the way. Returns a copy.
-    """
-    from safe_teleop.replay import ReplayParams, replay_scene
-
-    out = copy_scene(scene)
-    result = replay_scene(out, avoidance=False, params=ReplayParams(controller="ik_baseline"))
-    named = generator.blockers(out)
-    hit = []
-    for event in result["contact_events"]:
-        if event["object"] not in named and event["object"] not in hit:
-            hit.append(str(event["object"]))
-    t = max([s.t for s in out.speech] + [first_t - spacing_s]) + spacing_s
-    for k, name in enumerate(hit):
-        obj = out.object(name)
-        phrase = obj.description if (obj.description and k % 2 == 0) else name
-        out.speech.append(SpeechEntry(t=round(t + k * spacing_s, 2), text="avoid the " + phrase))
-    return out
+    return Scene(robot=RobotSpec(), objects=[ObjectSpec("table", "box",
+                                                        (0.65, 0.0, 0.36, 0, 0, 0, 1),
+                                                        (0.5, 1.0, 0.72))],
+                 name="pick_place_%03d" % seed, failed=reason,
+                 meta={"seed": seed, "kind": generator.scene_kind(seed),
+                       "language": generator.scene_language(seed)})
 
 
-def generate_with_operator(seed: int, name_hits: bool = True) -> Scene:
-    """Generator + synthetic operator for ``seed`` (the ``generate-scene`` command).
+def generate_with_operator(seed: int, reactive: bool = False) -> Scene:
+    """Generator + scripted operator for ``seed`` (the ``generate-scene`` command); with
+    ``reactive`` the reactive operator's recorded commands become the operator block.
 
-    With ``name_hits`` the speech also names whatever else the careless path would hit.
-    """
-    scene = synthesize_operator(generator.generate_scene(seed), seed=seed)
-    return name_obstacles_on_path(scene) if name_hits else scene
+    A seed that cannot be synthesized gives a stub scene with ``failed`` set (the reason)."""
+    try:
+        scene = synthesize_operator(generator.generate_scene(seed), seed=seed)
+        if reactive:
+            from safe_teleop.sim.reactive import record_reactive
+
+            scene = record_reactive(scene, seed=seed)
+    except BadInput as exc:
+        return failed_scene(seed, str(exc))
+    return scene
 
 
 __all__ = ["OperatorParams", "synthesize_operator", "generate_with_operator", "minimum_jerk",

@@ -106,6 +106,12 @@ class TaskSpec:
     arm: str = "right"
     pick: Optional[str] = None
     place: Optional[Tuple[float, float, float]] = None
+    # more pick-and-places done at the same time by the other arm (both-arm scenes)
+    also: List["TaskSpec"] = field(default_factory=list)
+
+    def all(self) -> List["TaskSpec"]:
+        """This task and the ones in ``also`` (each with its own arm)."""
+        return [self] + list(self.also)
 
 
 @dataclass
@@ -119,6 +125,16 @@ class Scene:
     task: TaskSpec = field(default_factory=TaskSpec)
     name: str = "scene"
     source: Optional[str] = None
+    # the generator's description of the scene (seed, kind, language, style, named, distractors)
+    meta: Dict[str, Any] = field(default_factory=dict)
+    # why the generator could not synthesize this seed (a stub scene: counted as failed)
+    failed: Optional[str] = None
+    # the generator's fixed (scripted) operator path, kept beside the recorded ``operator``
+    scripted_operator: Optional[OperatorSpec] = None
+
+    def picked(self) -> List[str]:
+        """The objects the task picks (contacts with them are not collisions)."""
+        return [t.pick for t in self.task.all() if t.pick is not None]
 
     def object(self, name: str) -> ObjectSpec:
         """The object called ``name`` (BadInput if there is none)."""
@@ -282,36 +298,42 @@ def _waypoints(ctx: _Ctx, raw: Any, path: str) -> List[Waypoint]:
     return out
 
 
-def _operator(ctx: _Ctx, raw: Any) -> OperatorSpec:
+def _operator(ctx: _Ctx, raw: Any, key: str = "operator") -> OperatorSpec:
     if raw is None:
         return OperatorSpec()
-    raw = ctx.mapping(raw, "operator", ("rate_hz", "frame", "left", "right"))
-    rate = ctx.number(raw.get("rate_hz", 50.0), "operator.rate_hz", positive=True)
+    raw = ctx.mapping(raw, key, ("rate_hz", "frame", "left", "right"))
+    rate = ctx.number(raw.get("rate_hz", 50.0), key + ".rate_hz", positive=True)
     frames = dict(DEFAULT_FRAMES)
     if raw.get("frame") is not None:
-        frame_raw = ctx.mapping(raw["frame"], "operator.frame", SIDES)
+        frame_raw = ctx.mapping(raw["frame"], key + ".frame", SIDES)
         for side, link in frame_raw.items():
-            frames[side] = ctx.string(link, "operator.frame.%s" % side)
+            frames[side] = ctx.string(link, "%s.frame.%s" % (key, side))
     return OperatorSpec(rate_hz=rate, frames=frames,
-                        left=_waypoints(ctx, raw.get("left"), "operator.left"),
-                        right=_waypoints(ctx, raw.get("right"), "operator.right"))
+                        left=_waypoints(ctx, raw.get("left"), key + ".left"),
+                        right=_waypoints(ctx, raw.get("right"), key + ".right"))
 
 
-def _task(ctx: _Ctx, raw: Any, objects: List[ObjectSpec]) -> TaskSpec:
+def _task(ctx: _Ctx, raw: Any, objects: List[ObjectSpec], path: str = "task") -> TaskSpec:
     if raw is None:
         return TaskSpec()
-    raw = ctx.mapping(raw, "task", ("arm", "pick", "place"))
+    raw = ctx.mapping(raw, path, ("arm", "pick", "place") + (("also",) if path == "task"
+                                                             else ()))
     arm = raw.get("arm", "right")
     if arm not in SIDES:
-        raise ctx.fail("task.arm", "must be left or right, got %r" % (arm,))
+        raise ctx.fail(path + ".arm", "must be left or right, got %r" % (arm,))
     pick = raw.get("pick")
     if pick is not None and pick not in [o.name for o in objects]:
-        raise ctx.fail("task.pick", "no object named %r" % (pick,))
+        raise ctx.fail(path + ".pick", "no object named %r" % (pick,))
     place = raw.get("place")
     if place is not None:
-        p = ctx.numbers(place, "task.place", 3)
+        p = ctx.numbers(place, path + ".place", 3)
         place = (p[0], p[1], p[2])
-    return TaskSpec(arm=arm, pick=pick, place=place)
+    also = [_task(ctx, t, objects, "%s.also[%d]" % (path, i))
+            for i, t in enumerate(ctx.listing(raw.get("also"), path + ".also"))]
+    arms = [arm] + [t.arm for t in also]
+    if len(set(arms)) != len(arms):
+        raise ctx.fail(path + ".also", "each task needs its own arm, got %s" % arms)
+    return TaskSpec(arm=arm, pick=pick, place=place, also=also)
 
 
 def parse_scene(data: Any, source: str = "scene", base_dir: Optional[Path] = None) -> Scene:
@@ -321,7 +343,14 @@ def parse_scene(data: Any, source: str = "scene", base_dir: Optional[Path] = Non
     if not isinstance(data, dict):
         raise BadInput("%s: the scene must be a YAML mapping, got %s"
                        % (source, type(data).__name__))
-    ctx.mapping(data, "scene", ("name", "robot", "objects", "speech", "operator", "task"))
+    ctx.mapping(data, "scene", ("name", "robot", "objects", "speech", "operator", "task",
+                                "meta", "failed", "scripted_operator"))
+    meta = data.get("meta") or {}
+    if not isinstance(meta, dict):
+        raise ctx.fail("meta", "expected a mapping, got %s" % type(meta).__name__)
+    failed = data.get("failed")
+    if failed is not None:
+        failed = ctx.string(failed, "failed")
     if "robot" not in data:
         raise ctx.fail("robot", "missing")
     robot = _robot(ctx, data["robot"])
@@ -332,9 +361,13 @@ def parse_scene(data: Any, source: str = "scene", base_dir: Optional[Path] = Non
         if names.index(n) != i:
             raise ctx.fail("objects[%d].name" % i, "duplicate object name %r" % n)
     name = data.get("name") or Path(source).stem
+    scripted = data.get("scripted_operator")
     return Scene(robot=robot, objects=objects, speech=_speech(ctx, data.get("speech"), base_dir),
                  operator=_operator(ctx, data.get("operator")),
-                 task=_task(ctx, data.get("task"), objects), name=str(name), source=source)
+                 task=_task(ctx, data.get("task"), objects), name=str(name), source=source,
+                 meta=dict(meta), failed=failed,
+                 scripted_operator=(_operator(ctx, scripted, "scripted_operator")
+                                    if scripted is not None else None))
 
 
 def load_scene(path: Any) -> Scene:
@@ -379,28 +412,40 @@ def scene_to_dict(scene: Scene) -> Dict[str, Any]:
         else:
             entry["wav"] = s.wav
         speech.append(entry)
-    op = scene.operator
-
     def track(ws: List[Waypoint]) -> List[Dict[str, Any]]:
         return [{"t": round(w.t, 3), "pose": _r(w.pose, 5), "engaged": w.engaged,
                  "gripper": w.gripper} for w in ws]
 
-    out: Dict[str, Any] = {
-        "name": scene.name,
+    def operator_dict(op: OperatorSpec) -> Dict[str, Any]:
+        return {"rate_hz": op.rate_hz, "frame": dict(op.frames), "left": track(op.left),
+                "right": track(op.right)}
+
+    def task_dict(t: TaskSpec) -> Dict[str, Any]:
+        task: Dict[str, Any] = {"arm": t.arm}
+        if t.pick is not None:
+            task["pick"] = t.pick
+        if t.place is not None:
+            task["place"] = _r(t.place)
+        if t.also:
+            task["also"] = [task_dict(a) for a in t.also]
+        return task
+
+    out: Dict[str, Any] = {"name": scene.name}
+    if scene.meta:
+        out["meta"] = dict(scene.meta)
+    if scene.failed is not None:
+        out["failed"] = scene.failed
+    out.update({
         "robot": {"model": scene.robot.model, "base": _r(scene.robot.base),
                   "joints": {k: round(float(v), 4) for k, v in scene.robot.joints.items()}},
         "objects": objects,
         "speech": speech,
-        "operator": {"rate_hz": op.rate_hz, "frame": dict(op.frames),
-                     "left": track(op.left), "right": track(op.right)},
-    }
+        "operator": operator_dict(scene.operator),
+    })
+    if scene.scripted_operator is not None:
+        out["scripted_operator"] = operator_dict(scene.scripted_operator)
     if scene.task.pick is not None or scene.task.place is not None:
-        task: Dict[str, Any] = {"arm": scene.task.arm}
-        if scene.task.pick is not None:
-            task["pick"] = scene.task.pick
-        if scene.task.place is not None:
-            task["place"] = _r(scene.task.place)
-        out["task"] = task
+        out["task"] = task_dict(scene.task)
     return out
 
 
@@ -455,7 +500,8 @@ class Reference:
     linear_velocity: np.ndarray  # m/s, world frame (finite difference of the track)
 
 
-def reference_at(track: List[Waypoint], t: float) -> Optional[Reference]:
+def reference_at(track: List[Waypoint], t: float,
+                 times: Optional[np.ndarray] = None) -> Optional[Reference]:
     """The interpolated reference at time ``t`` (s); None for an empty track.
 
     Position is linear and orientation slerped between the surrounding waypoints; before the
@@ -472,7 +518,8 @@ def reference_at(track: List[Waypoint], t: float) -> Optional[Reference]:
         w = track[-1]
         return Reference(np.array(w.pose[:3]), np.array(w.pose[3:]), w.engaged, w.gripper,
                          np.zeros(3))
-    times = [w.t for w in track]
+    if times is None or len(times) != len(track):  # ``times``: the waypoints' t, precomputed
+        times = np.array([w.t for w in track])
     k = int(np.searchsorted(times, t, side="right")) - 1
     a, b = track[k], track[k + 1]
     s = (t - a.t) / (b.t - a.t)

@@ -148,8 +148,12 @@ class Twin:
         p, c = self.p, self.client
         urdf_file = _urdf_file(scene.robot.model)
         with stdout_silenced():
+            # self-collision on (parents excluded) so that performCollisionDetection reports
+            # link-link contacts for self_contacts(); contacts with objects are unaffected
             self.robot = p.loadURDF(urdf_file, useFixedBase=True,
-                                    flags=p.URDF_MERGE_FIXED_LINKS, physicsClientId=c)
+                                    flags=(p.URDF_MERGE_FIXED_LINKS | p.URDF_USE_SELF_COLLISION
+                                           | p.URDF_USE_SELF_COLLISION_EXCLUDE_PARENT),
+                                    physicsClientId=c)
         if self.robot < 0:
             raise BadInput("pybullet could not load %s" % urdf_file)
         with open(urdf_file) as handle:
@@ -167,17 +171,22 @@ class Twin:
                 self.joints[info[1].decode()] = JointInfo(j, info[1].decode(), lower, upper,
                                                           float(info[11]))
         self.link_name = {v: k for k, v in self.link_index.items()}
+        self.link_parent = {j: p.getJointInfo(self.robot, j, physicsClientId=c)[16]
+                            for j in range(p.getNumJoints(self.robot, physicsClientId=c))}
         unknown = sorted(set(scene.robot.joints) - set(self.joints))
         if unknown:
             raise BadInput("scene %s: robot.joints: unknown joint(s) %s" % (scene.name,
                                                                              ", ".join(unknown)))
         self.positions: Dict[str, float] = {n: 0.0 for n in self.joints}
+        self._synced = False  # pybullet's joints equal self.positions (after the first set)
         self.command: Dict[str, float] = {}
         self.base = np.array(scene.robot.base, dtype=float)  # x (m), y (m), yaw (rad)
         self.base_twist = np.zeros(3)  # vx, vy (m/s, base frame), wz (rad/s)
         self.time_s = 0.0
         self.set_base(self.base)
-        self.set_joint_positions(scene.robot.joints, limit_velocity=False)
+        self.set_joint_positions({n: scene.robot.joints.get(n, 0.0) for n in self.joints},
+                                 limit_velocity=False)
+        self._synced = True
         self.command = dict(self.positions)
         self.held: Dict[str, Tuple[str, np.ndarray]] = {}  # side -> (object, T_grasp_object)
         self.objects: Dict[int, ObjectSpec] = {}
@@ -186,6 +195,23 @@ class Twin:
             body = self._add_object(obj)
             self.objects[body] = obj
             self.object_ids[obj.name] = body
+        # link pairs already in contact in the start posture: how the meshes are built, not a
+        # contact the motion made (reported as self_contact_excluded)
+        self.self_contact_excluded: List[Tuple[str, str]] = []
+        self._units = {j: self._unit_of(j) for j in list(self.link_name)}
+        # no narrow phase for adjacent pairs (a hand's 25 links among themselves, parent and
+        # child): they are never counted, and skipping them makes the check 3x cheaper
+        links = sorted(self.link_name)
+        for i, a in enumerate(links):
+            for b in links[i + 1:]:
+                if self.adjacent(a, b):
+                    p.setCollisionFilterPair(self.robot, self.robot, a, b, 0, physicsClientId=c)
+        self.self_contact_excluded = sorted({(c.object, c.link) for c in self.self_contacts()})
+        # an invisible probe sphere for point-to-object distances (reference positions)
+        probe_shape = p.createCollisionShape(p.GEOM_SPHERE, radius=1e-4, physicsClientId=c)
+        self.probe = p.createMultiBody(baseMass=0.0, baseCollisionShapeIndex=probe_shape,
+                                       baseVisualShapeIndex=-1, basePosition=[0, 0, -10],
+                                       physicsClientId=c)
 
     # ----------------------------------------------------------------------------- building
     def _add_object(self, obj: ObjectSpec) -> int:
@@ -250,6 +276,7 @@ class Twin:
         """
         ignored = []
         step = self.dt if dt is None else dt
+        new: Dict[str, float] = {}
         for name, value in positions.items():
             info = self.joints.get(name)
             if info is None:
@@ -263,8 +290,15 @@ class Twin:
                 current = self.positions[name]
                 reach = info.velocity * step
                 value = min(max(value, current - reach), current + reach)
-            self.positions[name] = value
-            self.p.resetJointState(self.robot, info.index, value, physicsClientId=self.client)
+            new[name] = value
+        # one batched reset of the joints that moved (at 500 Hz most of the 101 joints, the
+        # fingers, do not; a per-joint resetJointState costs ~30 us each)
+        changed = [n for n, v in new.items() if v != self.positions[n] or not self._synced]
+        self.positions.update(new)
+        if changed:
+            self.p.resetJointStatesMultiDof(self.robot, [self.joints[n].index for n in changed],
+                                            [[new[n]] for n in changed],
+                                            physicsClientId=self.client)
         return ignored
 
     def set_gripper(self, side: str, closed: float) -> None:
@@ -411,6 +445,64 @@ class Twin:
                                        distance_m=float(pt[8]), position_on_robot=tuple(pt[5]),
                                        position_on_object=tuple(pt[6])))
         return sorted(out, key=lambda c: c.distance_m)
+
+    def link_unit(self, index: int) -> str:
+        """The rigid unit of a pybullet link: a hand (its fingers, palm and wrist link
+        arm_<side>_7_link, which touch by construction) or the link itself."""
+        unit = self._units.get(index)
+        return unit if unit is not None else self._unit_of(index)
+
+    def _unit_of(self, index: int) -> str:
+        name = self.link_name.get(index, str(index))
+        for side in ("left", "right"):
+            if name.startswith("hand_%s_" % side) or name == "arm_%s_7_link" % side:
+                return "hand_" + side
+        return name
+
+    def adjacent(self, a: int, b: int) -> bool:
+        """True when links ``a`` and ``b`` are the same rigid unit or parent and child."""
+        ua, ub = self.link_unit(a), self.link_unit(b)
+        if ua == ub:
+            return True
+        pa, pb = self.link_parent.get(a, -2), self.link_parent.get(b, -2)
+        return (pa >= -1 and self.link_unit(pa) == ub) or (pb >= -1 and self.link_unit(pb) == ua)
+
+    def self_contacts(self) -> List[Contact]:
+        """Contacts (distance < 0) between non-adjacent robot links (pybullet on the URDF
+        collision meshes, convex hulls), excluding the pairs already touching at the start
+        posture; ``object`` and ``link`` are the two link names, deepest first."""
+        p, c = self.p, self.client
+        p.performCollisionDetection(physicsClientId=c)
+        out = []
+        seen = set()
+        for pt in p.getContactPoints(self.robot, self.robot, physicsClientId=c):
+            if pt[8] >= 0.0 or self.adjacent(pt[3], pt[4]):
+                continue
+            a, b = sorted((self.link_name.get(pt[3], str(pt[3])),
+                           self.link_name.get(pt[4], str(pt[4]))))
+            if (a, b) in self.self_contact_excluded:
+                continue
+            key = (a, b, round(float(pt[8]), 5))
+            if key in seen:
+                continue
+            seen.add(key)
+            out.append(Contact(object=a, link=b, distance_m=float(pt[8]),
+                               position_on_robot=tuple(pt[5]), position_on_object=tuple(pt[6])))
+        return sorted(out, key=lambda x: x.distance_m)
+
+    def point_clearance(self, point: Sequence[float], names: Sequence[str],
+                        query_m: float) -> float:
+        """Smallest distance (m) from a world point to the objects ``names`` (capped at
+        ``query_m``)."""
+        p, c = self.p, self.client
+        p.resetBasePositionAndOrientation(self.probe, [float(v) for v in point], [0, 0, 0, 1],
+                                          physicsClientId=c)
+        best = float(query_m)
+        for name in names:
+            for pt in p.getClosestPoints(self.probe, self.object_ids[name], distance=query_m,
+                                         physicsClientId=c):
+                best = min(best, float(pt[8]))
+        return best
 
     def joint_state(self) -> Tuple[List[str], List[float]]:
         """Names and positions (rad or m) of every movable joint, in URDF order."""
