@@ -10,7 +10,8 @@ in the true segmentation (``mixed`` when no object holds half of them). A case i
 
 Mask precision / recall / IoU are measured against the expected object's true mask for every
 case grounded to it. Time per command is the wall time of ``grounding.ground`` (segmenting
-the frame, describing, matching, mask -> points).
+the frame, describing, matching, mask -> points); ``cpu_per_command`` is the process CPU time
+of the same calls (less sensitive to other processes on a shared machine).
 """
 
 import time
@@ -43,6 +44,7 @@ def evaluate(split: str, backend: Any, scenes: Optional[int] = None) -> Dict[str
         by_scene.setdefault(case["scene"], []).append(case)
     rows: List[Dict[str, Any]] = []
     times: List[float] = []
+    cpu: List[float] = []
     name = getattr(backend, "name", "?")
     for entry in entries:
         frame = ground_cases.render_entry(entry)
@@ -57,7 +59,7 @@ def evaluate(split: str, backend: Any, scenes: Optional[int] = None) -> Dict[str
                 kwargs = {"segmentation": seg, "objects": table}
             elif case["kind"] == "name":
                 kwargs = {"objects": _known(entry)}
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             try:
                 result = ground(frame["rgb"], frame["cloud"], [case["phrase"]], backend,
                                 min_points=10, **kwargs)
@@ -65,6 +67,7 @@ def evaluate(split: str, backend: Any, scenes: Optional[int] = None) -> Dict[str
             except Exception as exc:  # a case that cannot run counts as failed
                 result, error = None, "%s: %s" % (type(exc).__name__, exc)
             times.append((time.perf_counter() - t0) * 1e3)
+            cpu.append((time.process_time() - c0) * 1e3)
             row = {"scene": entry["name"], "kind": case["kind"], "phrase": case["phrase"],
                    "expected": case["expected"], "got": None, "outcome": "not_found"}
             if error:
@@ -88,7 +91,9 @@ def evaluate(split: str, backend: Any, scenes: Optional[int] = None) -> Dict[str
             if result is not None and result.notes:
                 row["note"] = result.notes[0]
             rows.append(row)
-    return summarize(rows, times, split, name)
+    out = summarize(rows, times, split, name)
+    out["cpu_per_command"] = percentiles(cpu, "ms")
+    return out
 
 
 def _fractions(rows: List[Dict[str, Any]]) -> Dict[str, Any]:

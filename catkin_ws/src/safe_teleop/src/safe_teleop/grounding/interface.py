@@ -124,7 +124,10 @@ def ground(rgb: Any, cloud_camera: Any, phrases: Sequence[str],
         found, notes = found
         result.notes.extend(notes)
     by_phrase = {d.phrase: d for d in found}
-    valid = valid_mask(cloud) if found else None
+    view = getattr(backend, "last_view", None) if result.backend == "pixels" else None
+    valid = getattr(view, "valid", None)
+    if found and (valid is None or valid.shape != cloud.shape[:2]):
+        valid = valid_mask(cloud)
     for phrase in wanted:
         det = by_phrase.get(phrase)
         if det is None:
@@ -140,7 +143,6 @@ def ground(rgb: Any, cloud_camera: Any, phrases: Sequence[str],
                                            mask=det.mask, points=points, label=det.label))
     t3 = time.perf_counter()
     result.timings = {"setup": t1 - t0, "detect": t2 - t1, "project": t3 - t2}
-    view = getattr(backend, "last_view", None) if result.backend == "pixels" else None
     if view is not None:
         result.timings.update({"pixels_" + k: v for k, v in view.timings.items()})
     result.seconds = t3 - t0

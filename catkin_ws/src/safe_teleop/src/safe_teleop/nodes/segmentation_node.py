@@ -99,6 +99,7 @@ class SegmentationNode:
             self.objects = objects_from_config(json.loads(raw) if isinstance(raw, str) else raw)
         self.commands: "queue.Queue[ObstacleCommand]" = queue.Queue(maxsize=20)
         self.backend: Any = None
+        self.failed = False     # the backend could not load: the process exits non-zero
 
         self.pub = rospy.Publisher(cfg["output_topic"], SegmentedObjectArray, queue_size=5)
         self.status_pub = rospy.Publisher("~status", String, queue_size=10, latch=True)
@@ -232,6 +233,7 @@ class SegmentationNode:
             rospy.logfatal("segmentation_node: cannot load the %s backend: %s",
                            self.params.backend, exc)
             self._status({"backend": self.params.backend, "error": str(exc)})
+            self.failed = True
             rospy.signal_shutdown("grounding backend unavailable")
             return
         while not rospy.is_shutdown():
@@ -296,11 +298,13 @@ class SegmentationNode:
 def main() -> None:
     rospy.init_node("segmentation_node")
     try:
-        SegmentationNode()
+        node = SegmentationNode()
     except BadInput as exc:
         rospy.logfatal("segmentation_node: %s", exc)
         raise SystemExit(2) from exc
     rospy.spin()
+    if node.failed:
+        raise SystemExit(2)
 
 
 if __name__ == "__main__":

@@ -19,6 +19,7 @@ from safe_teleop.grounding.pixels.describe import Description, describe
 from safe_teleop.grounding.pixels.match import MatchParams, decide
 from safe_teleop.grounding.pixels.plane import Plane, fit_plane
 from safe_teleop.grounding.pixels.segments import Segment, SegmentParams, segment_objects
+from safe_teleop.grounding.projection import valid_mask
 from safe_teleop.grounding.types import Detection2D
 
 NAME = "pixels"
@@ -29,6 +30,7 @@ class SceneView:
     """What the backend saw in one frame (camera frame; see ``describe`` for the view frame)."""
 
     plane: Optional[Plane]
+    valid: Optional[np.ndarray] = None   # (H, W) bool: finite points in front of the camera
     segments: List[Segment] = field(default_factory=list)
     descriptions: List[Description] = field(default_factory=list)
     notes: List[str] = field(default_factory=list)
@@ -84,10 +86,10 @@ class PixelsBackend:
     def view(self, rgb: np.ndarray, cloud: np.ndarray) -> SceneView:
         """Plane, segments and descriptions of one frame."""
         t0 = time.perf_counter()
-        valid = np.isfinite(cloud).all(axis=2)
+        valid = valid_mask(cloud)
         plane = fit_plane(cloud, valid)
         t1 = time.perf_counter()
-        out = SceneView(plane=plane)
+        out = SceneView(plane=plane, valid=valid)
         if plane is None:
             out.notes.append("no support plane (table top) found in the cloud")
             return out

@@ -34,7 +34,7 @@ from safe_teleop.grounding.pixels.plane import Plane
 from safe_teleop.grounding.pixels.segments import Segment
 
 NORMAL_STEP = 2
-MAX_FIT_POINTS = 1500   # fits and normals use at most this many evenly spread pixels
+MAX_FIT_POINTS = 800   # fits and normals use at most this many evenly spread pixels
 SHAPES = ("box", "cylinder", "sphere")
 
 

@@ -72,7 +72,7 @@ def _ransac(sub: np.ndarray, rng: np.random.Generator, inlier_m: float,
 
 
 def fit_plane(cloud: np.ndarray, valid: np.ndarray, inlier_m: float = 0.01,
-              iterations: int = 80, stride: int = 4, seed: int = 0,
+              iterations: int = 60, stride: int = 6, seed: int = 0,
               min_inliers: int = 200, candidates: int = 3,
               stuff_range_m: Tuple[float, float] = (0.015, 0.35)) -> Optional[Plane]:
     """The support plane of an organized cloud (H, W, 3), or None when there is none.

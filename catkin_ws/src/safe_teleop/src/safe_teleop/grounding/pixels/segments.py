@@ -37,6 +37,8 @@ class SegmentParams:
     max_base_height_m: float = 0.16   # the lowest visible point of an object, above the plane
     max_extent_m: float = 0.5         # an object's footprint is smaller than this, m
     max_top_m: float = 0.8            # and its top lower than this above the plane, m
+    graph_stride: int = 2             # frames over full_graph_max_pixels: components on every
+    full_graph_max_pixels: int = 100000   # 2nd pixel (px), then the full-resolution mask
     panel_width_m: float = 0.02       # a segment thinner than this ...
     panel_length_m: float = 0.2       # ... and longer than this is a panel (furniture), m
     occluder_gap_m: float = 0.02      # a neighbour this much nearer hides part of a segment, m
@@ -80,24 +82,28 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
     ch = chromaticity(lab)
     node = np.full(H * W, -1, dtype=np.int64)
     node[idx] = np.arange(n_nodes)
-    col = idx % W
-    src, dst = [], []
-    for step, ok_edge in ((1, col < W - 1), (W, idx < (H - 1) * W)):
-        cand = np.flatnonzero(ok_edge)
-        nb = node[idx[cand] + step]
-        keep = nb >= 0
-        a_, b_ = cand[keep], nb[keep]
-        tau = params.depth_jump_m + params.depth_jump_per_m * np.minimum(z[a_], z[b_])
-        dch = ch[a_] - ch[b_]
-        ok = (np.abs(z[a_] - z[b_]) < tau) & \
-            ((dch[:, 0] ** 2 + dch[:, 1] ** 2) < params.chroma_jump ** 2)
-        src.append(a_[ok])
-        dst.append(b_[ok])
-    s, d = np.concatenate(src), np.concatenate(dst)
-    graph = coo_matrix((np.ones(len(s), dtype=np.int8), (s, d)), shape=(n_nodes, n_nodes))
-    n_comp, comp = connected_components(graph, directed=False)
-    sizes = np.bincount(comp, minlength=n_comp)
-    label = np.where(sizes[comp] >= params.min_pixels, comp, -1)   # per node
+    s = max(1, int(params.graph_stride)) if H * W > params.full_graph_max_pixels else 1
+    if s == 1:
+        label = _components(idx, z, ch, node, H, W, params, params.min_pixels)
+    else:
+        # components on every s-th pixel, then each pixel takes its grid parent's label when
+        # their depths agree (the rest is given back by the silhouette passes below)
+        Hs, Ws = (H + s - 1) // s, (W + s - 1) // s
+        v, u = np.divmod(idx, W)
+        on_grid = (v % s == 0) & (u % s == 0)
+        g_nodes = np.flatnonzero(on_grid)
+        g_idx = (v[g_nodes] // s) * Ws + u[g_nodes] // s
+        g_node = np.full(Hs * Ws, -1, dtype=np.int64)
+        g_node[g_idx] = np.arange(len(g_nodes))
+        g_label = _components(g_idx, z[g_nodes], ch[g_nodes], g_node, Hs, Ws, params,
+                              max(1, params.min_pixels // (s * s)))
+        parent = g_node[(v // s) * Ws + u // s]
+        label = np.full(n_nodes, -1, dtype=np.int64)
+        has = parent >= 0
+        label[has] = g_label[parent[has]]
+        far = has & (np.abs(z - np.where(has, z[g_nodes][np.maximum(parent, 0)], 0.0))
+                     >= params.reattach_m)
+        label[far] = -1
     # silhouette fragments: give pixels back to an adjacent segment of similar depth
     for _ in range(max(0, params.reattach_passes)):
         free = np.flatnonzero(label < 0)
@@ -167,6 +173,8 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
 def _is_panel(flat: np.ndarray, plane: Plane, params: SegmentParams) -> bool:
     """Thin and long on the plane: a board or a panel, not an object."""
     basis = plane.basis()
+    if len(flat) > 2000:
+        flat = flat[np.linspace(0, len(flat) - 1, 2000).astype(np.int64)]
     uv = flat @ basis[:2].T
     uv = uv - uv.mean(axis=0)
     if len(uv) < 3:
@@ -192,3 +200,29 @@ def _truncated(pix: np.ndarray, z: np.ndarray, label_full: np.ndarray, label: in
         if np.count_nonzero(near) >= 3:
             return True
     return False
+
+
+def _components(idx: np.ndarray, z: np.ndarray, ch: np.ndarray, node: np.ndarray, H: int, W: int,
+                params: SegmentParams, min_pixels: int) -> np.ndarray:
+    """Component label of every node (-1: in a component smaller than ``min_pixels``) of the
+    grid graph whose 4-neighbour edges join nodes with no depth or colour jump. idx: flat pixel
+    index of each node in an H x W grid; node: node of every pixel (-1: none)."""
+    n_nodes = len(idx)
+    col = idx % W
+    src, dst = [], []
+    for step, ok_edge in ((1, col < W - 1), (W, idx < (H - 1) * W)):
+        cand = np.flatnonzero(ok_edge)
+        nb = node[idx[cand] + step]
+        keep = nb >= 0
+        a_, b_ = cand[keep], nb[keep]
+        tau = params.depth_jump_m + params.depth_jump_per_m * np.minimum(z[a_], z[b_])
+        dch = ch[a_] - ch[b_]
+        ok = (np.abs(z[a_] - z[b_]) < tau) & \
+            ((dch[:, 0] ** 2 + dch[:, 1] ** 2) < params.chroma_jump ** 2)
+        src.append(a_[ok])
+        dst.append(b_[ok])
+    s, d = np.concatenate(src), np.concatenate(dst)
+    graph = coo_matrix((np.ones(len(s), dtype=np.int8), (s, d)), shape=(n_nodes, n_nodes))
+    n_comp, comp = connected_components(graph, directed=False)
+    sizes = np.bincount(comp, minlength=n_comp)
+    return np.where(sizes[comp] >= min_pixels, comp, -1)
