@@ -395,3 +395,21 @@ def test_scene_fields_of_the_generator_round_trip(scene, tmp_path):
     data["failed"] = ""
     with pytest.raises(BadInput, match="failed"):
         parse_scene(data, source="test.yaml")
+
+
+def test_support_surface_node_switches_by_voice_and_draws_a_slab():
+    from safe_teleop.meshing.support_surface import SupportSurface, support_mesh
+    from safe_teleop.nodes.support_surface_node import MARKER_NS, support_command, support_markers
+
+    assert support_command([], ["table"]) is False          # "you may touch the table"
+    assert support_command(["Shelf "], []) is True           # "avoid the shelf"
+    assert support_command(["ketchup"], ["mug"]) is None     # not about the support surface
+    square = np.array([[0.5, -0.5], [1.0, -0.5], [1.0, 0.5], [0.5, 0.5]])
+    surface = SupportSurface(normal=np.array([0.0, 0.0, 1.0]), offset=-0.74, height_m=0.74,
+                             footprint=square, inliers=1000)
+    V, T = support_mesh(surface)
+    assert len(V) == 8 and len(T) == 12
+    hull, label = support_markers(V, T, "world")
+    assert hull.ns == MARKER_NS and len(hull.points) == 3 * len(T) and hull.color.a < 1.0
+    assert label.text == "support_surface" and label.header.frame_id == "world"
+    assert all(m.action == m.DELETE for m in support_markers(V, T, "world", delete=True))
