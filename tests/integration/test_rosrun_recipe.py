@@ -14,7 +14,8 @@ What is checked (expected values from the recipe's intent, not from the code's o
   * ``safe-teleop doctor --live --json``: every link the bridge needs is in the URDF, tf
     odom -> base_footprint and -> both hands resolve, every controller topic has a subscriber,
     and the capsules the bridge loaded (fitted by the recipe to /robot_description) contain
-    100 % of each link's collision-mesh vertices;
+    100 % of each link's collision-mesh vertices; every collision-pair pattern the bridge
+    loaded matches a capsule;
   * the bridge leaves WAITING_FOR_STATE (it started on the twin's joint states) and, with the
     scripted operator engaged, reaches RUNNING;
   * each first-run command runs; the continuous ones (``rostopic hz``) are stopped after a few
@@ -190,6 +191,8 @@ def test_doctor_live_on_the_twin(graph):
     per_link = result["coverage"]["per_link"]
     assert len(per_link) >= 20 and all(v["inside"] == 1.0 for v in per_link.values())
     assert result["bridge"]["running"] is True
+    assert result["pairs"]["ok"] and result["pairs"]["patterns_matching_nothing"] == []
+    assert result["pairs"]["source"] == "/safe_teleop_bridge/collision_pairs"
 
 
 def test_bridge_runs_on_the_twin(graph):

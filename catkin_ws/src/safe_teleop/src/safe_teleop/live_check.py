@@ -13,6 +13,10 @@ Checks, on the ROS master at ROS_MASTER_URI:
 * ``coverage``: per link, the fraction of its collision-mesh vertices inside its capsules
   (the capsules the bridge loaded, ``/safe_teleop_bridge/capsules``, else config/capsules.yaml)
   and how far the worst vertex lies outside (m);
+* ``pairs``: every self-collision pair pattern (the bridge's ``collision_pairs``, else
+  config/collision_pairs.yaml) matches at least one capsule on each side (a pattern that
+  matches nothing, e.g. ``hand_*_safety_box`` on a PAL-gripper URDF, is protection missing);
+  capsules in no pair are listed;
 * ``bridge`` (information): the latest /safe_teleop/controller_status, state by name.
 
 The robot profile (end-effector links, controllers and their joints) is ``/safe_teleop/robot``
@@ -67,6 +71,35 @@ def check_names(needed: List[str], present: List[str]) -> Dict[str, Any]:
     """ok when every needed name is present; the missing ones listed."""
     missing = sorted(set(needed) - set(present))
     return {"ok": not missing, "needed": len(needed), "missing": missing}
+
+
+def check_pairs(caps: List[Dict[str, Any]], pairs: List[List[str]],
+                exclude: List[List[str]]) -> Dict[str, Any]:
+    """Pattern pairs against capsule names: empty patterns (fail) and unpaired capsules (info).
+
+    Semantics of collision_pairs.yaml: every capsule matching A is paired with every capsule
+    matching B, never two capsules of one link; ``exclude`` removes pairs (either order).
+    """
+    import fnmatch
+
+    names = {str(c["name"]): str(c["link"]) for c in caps}
+    empty = sorted({pat for pair in pairs for pat in pair[:2]
+                    if not fnmatch.filter(list(names), pat)})
+    expanded = set()
+    for a_pat, b_pat in (tuple(pr[:2]) for pr in pairs):
+        for a in fnmatch.filter(list(names), a_pat):
+            for b in fnmatch.filter(list(names), b_pat):
+                if a == b or names[a] == names[b]:
+                    continue
+                if any((fnmatch.fnmatch(a, x) and fnmatch.fnmatch(b, y))
+                       or (fnmatch.fnmatch(b, x) and fnmatch.fnmatch(a, y))
+                       for x, y in (tuple(e[:2]) for e in exclude)):
+                    continue
+                expanded.add(tuple(sorted((a, b))))
+    paired = {n for pr in expanded for n in pr}
+    return {"ok": not empty and bool(expanded), "pairs": len(expanded),
+            "patterns_matching_nothing": empty,
+            "capsules_in_no_pair": sorted(set(names) - paired)}
 
 
 def run_live(timeout_s: float = 5.0, min_coverage: float = 1.0,
@@ -162,10 +195,20 @@ def run_live(timeout_s: float = 5.0, min_coverage: float = 1.0,
                               "required": min_coverage, "per_link": cover}
     except BadInput as exc:
         result["coverage"] = {"ok": False, "error": str(exc)}
+    # -- self-collision pairs
+    pairs_param = rospy.get_param("/safe_teleop_bridge/collision_pairs", None)
+    if isinstance(pairs_param, dict) and pairs_param.get("pairs"):
+        pairs_data, pairs_source = pairs_param, "/safe_teleop_bridge/collision_pairs"
+    else:
+        pairs_data = yaml.safe_load((CONFIG / "collision_pairs.yaml").read_text()) or {}
+        pairs_source = "config/collision_pairs.yaml"
+    result["pairs"] = dict(check_pairs(caps, list(pairs_data.get("pairs") or []),
+                                       list(pairs_data.get("exclude") or [])),
+                           source=pairs_source)
     # -- bridge status (information)
     result["bridge"] = _bridge_status(rospy, min(timeout_s, 2.0))
     result["ok"] = all(result[k]["ok"] for k in ("description", "links", "joints", "tf",
-                                                 "controllers", "coverage"))
+                                                 "controllers", "coverage", "pairs"))
     return result
 
 
