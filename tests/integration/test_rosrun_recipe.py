@@ -16,8 +16,8 @@ What is checked (expected values from the recipe's intent, not from the code's o
     and the capsules the bridge loaded (fitted by the recipe to /robot_description) contain
     100 % of each link's collision-mesh vertices; every collision-pair pattern the bridge
     loaded matches a capsule;
-  * the bridge leaves WAITING_FOR_STATE (it started on the twin's joint states) and, with the
-    scripted operator engaged, reaches RUNNING;
+  * the bridge leaves WAITING_FOR_STATE (it started on the twin's joint states), publishes
+    joint commands, and, with the scripted operator engaged, is RUNNING part of the time;
   * each first-run command runs; the continuous ones (``rostopic hz``) are stopped after a few
     seconds and must have printed a rate; ``rosnode kill`` stops the bridge;
   * the troubleshooting cases: vr_node with ``_backend:=openvr`` and no runtime exits non-zero
@@ -197,15 +197,16 @@ def test_doctor_live_on_the_twin(graph):
 
 def test_bridge_runs_on_the_twin(graph):
     # Every status message for 20 s (50 Hz): the bridge started on the twin's joint states
-    # (never WAITING_FOR_STATE) and its loop runs (statuses at rate, joint commands to the twin).
-    # The share of RUNNING is printed, not asserted: with the controller part's tracking check
-    # (HALT_TRACKING_DIVERGED) it depends on how far the loaded twin lags (see the issue note).
+    # (never WAITING_FOR_STATE), its loop runs (statuses at rate, joint commands to the twin)
+    # and, with the scripted operator engaged, it commands (RUNNING) at least part of the time.
+    # The share of each state is printed (a loaded twin lags: HALT_TRACKING_DIVERGED episodes).
     out = graph.sh("timeout 20 rostopic echo /safe_teleop/controller_status/state", timeout=60)
     states = [int(v) for v in re.findall(r"^(\d+)$", out.stdout, re.M)]
     counts = {s: states.count(s) for s in sorted(set(states))}
     print("bridge states over 20 s (state: messages):", counts)
     assert len(states) > 100, out.stdout[-2000:]
     assert 2 not in states and 4 not in states, counts
+    assert counts.get(0, 0) > 0, "never RUNNING: %s" % counts
     cmd = graph.sh("timeout 10 rostopic hz -w 50 /safe_teleop/joint_command", timeout=30)
     rates = [float(v) for v in re.findall(r"average rate: ([0-9.]+)", cmd.stdout)]
     assert rates and rates[-1] > 20.0, cmd.stdout[-1500:]
