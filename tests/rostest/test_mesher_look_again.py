@@ -176,6 +176,9 @@ class LookAgainTest(unittest.TestCase):
         self.assertAlmostEqual(res.volume_after_m3, after.volume_m3, places=7)
         self.assertGreaterEqual(inside_after, 0.99)
         self.assertGreaterEqual(inside_after, inside_before - 1e-3)
+        # refined: the new views' free space carves what the first view left unknown (their
+        # own visible hulls join, so a few per cent either way is no failure)
+        self.assertLessEqual(res.volume_after_m3, 1.05 * res.volume_before_m3)
         # the head panned 0.3 rad to each side of the object and came back
         with self.lock:
             seen = list(self.head)
