@@ -34,7 +34,8 @@ from safe_teleop.errors import BadInput
 
 CONFIG = Path(__file__).resolve().parents[2] / "config"
 STATE_NAMES = {0: "RUNNING", 1: "IDLE", 2: "WAITING_FOR_STATE", 3: "HALT_STALE_REFERENCE",
-               4: "HALT_STALE_JOINT_STATE", 5: "HALT_QP_FAILURE", 6: "HALT_BAD_INPUT"}
+               4: "HALT_STALE_JOINT_STATE", 5: "HALT_QP_FAILURE", 6: "HALT_BAD_INPUT",
+               7: "HALT_TRACKING_DIVERGED"}  # 7: the controller part's closed-loop check
 
 
 def default_profile(end_effector: str = "hey5") -> Dict[str, Any]:
