@@ -489,7 +489,15 @@ class MesherNode:
             self.views[object_id] = views
         if len(views) == 1:
             return result
-        fused = fuse(views, self.params)
+        try:
+            fused = fuse(views, self.params)
+        except Exception as exc:  # a failed fusion must not cost the new view
+            self.rospy.logwarn("mesher_node: %r: fusing %d views failed (%s: %s); the new "
+                               "view alone is held", object_id, len(views),
+                               type(exc).__name__, exc)
+            with self.views_lock:
+                self.views[object_id] = [result.view]
+            return result
         fused.stats["counts"] = result.stats.get("counts", {})
         return fused
 
