@@ -212,6 +212,7 @@ def build_tiny_gguf(path):
 
 
 def test_llama_cpp_backend_end_to_end_on_a_tiny_model(tmp_path):
+    """PLUMBING, not quality: a 1-layer GGUF whose output is fixed by construction."""
     pytest.importorskip(
         "llama_cpp", reason="llama-cpp-python is not installed (optional; builds from source)")
     gguf_path = build_tiny_gguf(tmp_path / "tiny.gguf")

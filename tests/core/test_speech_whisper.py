@@ -1,8 +1,10 @@
-"""The Whisper backend end to end on a tiny randomly initialised model built here from a
+"""PLUMBING, not quality: the transformers Whisper backend end to end on a tiny randomly
+initialised model built here from a
 config (no download): byte-level BPE tokenizer files, processor, model and generation config
 written to a directory, then loaded by path as a user's model would be. The decoder is set to
 emit " avoid" at every step, so the decoding and detokenisation are checked exactly; quality is
-not the point."""
+not the point. Real-model figures: test_speech_faster_whisper.py and `bench pipeline --stage
+speech --speech-suite tests/data/speech/commands.yaml --speech-backend faster_whisper`."""
 
 import json
 
