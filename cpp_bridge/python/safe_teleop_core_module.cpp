@@ -161,6 +161,7 @@ PYBIND11_MODULE(safe_teleop_core, m) {
       .def_readonly("min_obstacle_distance_m", &StepResult::min_obstacle_distance_m)
       .def_readonly("constraint_rows", &StepResult::constraint_rows)
       .def_readonly("relaxed_rows", &StepResult::relaxed_rows)
+      .def_readonly("dropped_pairs", &StepResult::dropped_pairs)
       .def_readonly("q_command", &StepResult::q_command)
       .def_readonly("command_horizon_s", &StepResult::command_horizon_s)
       .def_readonly("command_scale", &StepResult::command_scale)
@@ -215,6 +216,8 @@ PYBIND11_MODULE(safe_teleop_core, m) {
            },
            py::arg("arm"), "The arm's current target T_world_ee (4x4): its hold when disengaged.")
       .def("clear_references", &Controller::clearReferences)
+      .def("reset_motion", &Controller::resetMotion,
+           "Forget the last commanded velocity: the acceleration bounds start from rest.")
       .def("set_obstacle",
            [](Controller& c, const std::string& id, const RowMatrixXd& V, const RowMatrixXi& F,
               py::object d_safety_m) {

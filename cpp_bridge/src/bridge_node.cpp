@@ -1,6 +1,6 @@
 // safe_teleop_bridge: the roscpp shell around the whole-body controller core.
 //
-// Subscribes  /joint_states (sensor_msgs/JointState: the start configuration, read once),
+// Subscribes  /joint_states (sensor_msgs/JointState: the measured state, every message),
 //             /safe_teleop/{left,right}/reference (safe_teleop_msgs/CartesianReference),
 //             /collision_object (moveit_msgs/CollisionObject: ADD, REMOVE, APPEND, MOVE; meshes
 //             and box/sphere/cylinder/cone primitives; any frame, transformed with tf2).
@@ -16,8 +16,9 @@
 //             ~collision_pairs/{pairs,exclude} (config/collision_pairs.yaml), URDF from
 //             ~robot_description_param (default /robot_description). bridge.launch loads them all.
 //
-// After the first complete /joint_states the node integrates open loop q <- q + qdot dt at
-// ~node/rate_hz. Stale references, a released clutch, NaN or absurd jumps hold the arm (zero
+// After the first complete /joint_states the node runs closed loop at ~node/rate_hz: each cycle
+// it starts from its integration point or the measured state (closedLoop(): watchdog,
+// divergence halt). Stale references, a released clutch, NaN or absurd jumps hold the arm (zero
 // task velocity); a QP failure commands zero velocity. Bad input is logged and dropped; the
 // obstacle set is kept.
 #include <ros/ros.h>
@@ -38,6 +39,7 @@
 #include <xmlrpcpp/XmlRpcException.h>
 
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <map>
 #include <memory>
@@ -344,7 +346,25 @@ class BridgeNode {
     n.param("joint_state_timeout_s", joint_state_timeout_s_, 1.0);
     n.param("max_reference_jump_m", max_reference_jump_m_, 0.25);
     n.param("trajectory_lead_s", trajectory_lead_s_, 0.1);
-    n.param<std::string>("world_frame", world_frame_, "world");
+    n.param("joint_state_stale_s", joint_state_stale_s_, 0.5);
+    n.param("integration_tolerance", integration_tolerance_, 0.2);
+    n.param("max_tracking_error", max_tracking_error_, 0.5);
+    n.param("divergence_resume_s", divergence_resume_s_, 0.25);
+    n.param("tracking_latency_s", tracking_latency_s_, 0.2);
+    n.param("divergence_window_s", divergence_window_s_, 2.0);
+    if (!(divergence_window_s_ > 0)) {
+      ROS_FATAL("safe_teleop_bridge: ~node/divergence_window_s must be > 0");
+      return false;
+    }
+    if (!(joint_state_stale_s_ > 0 && integration_tolerance_ > 0 &&
+          max_tracking_error_ > integration_tolerance_ && divergence_resume_s_ >= 0)) {
+      ROS_FATAL("safe_teleop_bridge: need joint_state_stale_s > 0, integration_tolerance > 0, "
+                "max_tracking_error > integration_tolerance, divergence_resume_s >= 0");
+      return false;
+    }
+    std::string global_world;
+    nh_.param<std::string>("/safe_teleop/world_frame", global_world, "world");
+    n.param<std::string>("world_frame", world_frame_, global_world);
     // Per-object safety distances (object id -> m); every other object: controller/d_safety_m.
     obstacle_d_safety_ = {{"support_surface", 0.01}};
     if (n.hasParam("obstacle_d_safety_m")) {
@@ -370,6 +390,9 @@ class BridgeNode {
     q_ = Eigen::VectorXd::Zero(controller_->dof());
     qdot_ = Eigen::VectorXd::Zero(controller_->dof());
     q_cmd_ = q_;
+    q_meas_ = q_;
+    q_hold_ = q_;
+    q_open_ = q_;
     const auto names = controller_->jointNames();
     for (int i = 0; i < static_cast<int>(names.size()); ++i) dof_index_[names[i]] = i;
     groups_ = {{"arm_left_controller", {}}, {"arm_right_controller", {}},
@@ -416,39 +439,51 @@ class BridgeNode {
 
  private:
   // --- inputs ----------------------------------------------------------------------------
+  // Every /joint_states message updates the measured state q_meas_ (closed loop). The node
+  // starts once every controlled joint has been seen (and, for the base, tf world ->
+  // base_footprint: every cycle with use_base, once at the start with a fixed base).
   void onJointState(const sensor_msgs::JointState::ConstPtr& msg) {
-    if (started_) return;  // open loop after the start
     if (msg->name.size() != msg->position.size()) {
       badInput("joint_states: name and position sizes differ");
       return;
     }
     for (size_t i = 0; i < msg->name.size(); ++i) {
-      auto it = dof_index_.find(msg->name[i]);
-      if (it == dof_index_.end()) continue;
-      if (!std::isfinite(msg->position[i])) {
+      if (dof_index_.count(msg->name[i]) && !std::isfinite(msg->position[i])) {
         badInput("joint_states: " + msg->name[i] + " is not finite");
         return;
       }
-      q_[it->second] = msg->position[i];
+    }
+    for (size_t i = 0; i < msg->name.size(); ++i) {
+      auto it = dof_index_.find(msg->name[i]);
+      if (it == dof_index_.end()) continue;
+      q_meas_[it->second] = msg->position[i];
       seen_.insert(it->first);
     }
     if (seen_.size() + 3 < dof_index_.size()) return;  // wait for every controlled joint
-    if (params_.use_base) {
+    if (params_.use_base || !started_) {
       try {
         const auto tf = tf_buffer_.lookupTransform(world_frame_, "base_footprint", ros::Time(0),
-                                                   ros::Duration(0.05));
+                                                   ros::Duration(started_ ? 0.0 : 0.05));
         const Eigen::Isometry3d T = toIsometry(tf.transform);
-        q_[0] = T.translation().x();
-        q_[1] = T.translation().y();
-        q_[2] = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
+        q_meas_[0] = T.translation().x();
+        q_meas_[1] = T.translation().y();
+        q_meas_[2] = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
       } catch (const tf2::TransformException& ex) {
-        ROS_WARN_THROTTLE(2.0, "safe_teleop_bridge: waiting for %s -> base_footprint: %s",
-                          world_frame_.c_str(), ex.what());
-        return;
+        if (!started_) {
+          waiting_message_ = "no tf " + world_frame_ + " -> base_footprint: " + ex.what();
+          ROS_WARN_THROTTLE(2.0, "safe_teleop_bridge: %s", waiting_message_.c_str());
+          return;
+        }
+        // use_base: keep the last base pose; the joint_state age still counts the arms.
       }
     }
-    started_ = true;
-    ROS_INFO("safe_teleop_bridge: started from /joint_states");
+    q_meas_time_ = ros::Time::now();
+    q_meas_stamp_ = msg->header.stamp.isZero() ? q_meas_time_ : msg->header.stamp;
+    if (!started_) {
+      q_ = q_open_ = q_meas_;
+      started_ = true;
+      ROS_INFO("safe_teleop_bridge: started from /joint_states (closed loop)");
+    }
   }
 
   void onReference(const safe_teleop_msgs::CartesianReference::ConstPtr& msg, int arm) {
@@ -526,9 +561,18 @@ class BridgeNode {
   void onCollisionObject(const moveit_msgs::CollisionObject::ConstPtr& msg) {
     try {
       applyCollisionObject(*msg);
+      rejected_.erase(msg->id);
     } catch (const std::exception& ex) {
-      badInput("collision object '" + msg->id + "' dropped: " + ex.what());
+      rejectObstacle(msg->id, ex.what());
     }
+  }
+
+  // A dropped collision object: logged (warning), reported in ControllerStatus.message and
+  // rejected_obstacles for 10 s; the rest of the set is kept.
+  void rejectObstacle(const std::string& id, const std::string& why) {
+    ROS_WARN("safe_teleop_bridge: collision object '%s' rejected: %s", id.c_str(), why.c_str());
+    rejected_[id.empty() ? "<no id>" : id] = std::make_pair(ros::Time::now(), why);
+    badInput("collision object '" + id + "' dropped: " + why);
   }
 
   Eigen::Isometry3d worldFrom(const std::string& frame) {
@@ -667,7 +711,7 @@ class BridgeNode {
         add.operation = moveit_msgs::CollisionObject::ADD;
         applyCollisionObject(add);
       } catch (const std::exception& ex) {
-        badInput("recovered object '" + co.id + "' dropped: " + ex.what());
+        rejectObstacle(co.id, std::string("recovered from the mesher, dropped: ") + ex.what());
       }
     }
     ROS_INFO("safe_teleop_bridge: recovered %zu obstacles from the mesher", srv.response.objects.size());
@@ -696,6 +740,118 @@ class BridgeNode {
     last_bad_input_time_ = ros::Time::now();
   }
 
+  // --- closed loop -----------------------------------------------------------------------
+  // Integration-point policy (docs/controller.md, "Closed loop"). Two integrals of the
+  // commanded qdot: q_ (the QP's integration point) and q_open_ (never reset while running:
+  // where the commands say the robot should be). Each cycle, over the active dofs:
+  //  * |q_ - q_meas_| <= ~node/integration_tolerance: the step starts from q_ (the measurement
+  //    lags the command by the controllers' latency); beyond: it starts from q_meas_;
+  //  * |q_open_ - q_meas_| > ~node/max_tracking_error (an arm blocked, pushed, e-stopped, a
+  //    robot that does not follow): HALT_TRACKING_DIVERGED: it commands the measured pose at
+  //    the halt with zero velocity, and resumes (from the measured state) only once the robot
+  //    has been within integration_tolerance of that hold point for ~node/divergence_resume_s;
+  //  * no /joint_states for ~node/joint_state_stale_s: HALT_STALE_JOINT_STATE (holds the last
+  //    commanded point), resumes from the measured state when they come back.
+  // Returns true when the controller may step from q_.
+  bool closedLoop(const ros::Time& now) {
+    const double age = (now - q_meas_time_).toSec();
+    tracking_error_ = 0.0;
+    double start_error = 0.0;
+    const std::vector<bool> active = controller_->activeMask();
+    for (int i = 0; i < static_cast<int>(active.size()); ++i) {
+      if (active[i]) start_error = std::max(start_error, std::abs(q_[i] - q_meas_[i]));
+    }
+    // Tracking error: the measurement against where the commands put the robot at the
+    // measurement's stamp, allowing ~node/tracking_latency_s before it (transport, the
+    // controllers): the smallest error over that window of q_open_'s history.
+    tracking_error_ = std::numeric_limits<double>::infinity();
+    for (const auto& h : open_history_) {
+      if (h.first < q_meas_stamp_ - ros::Duration(tracking_latency_s_)) continue;
+      if (h.first > q_meas_stamp_ && tracking_error_ < std::numeric_limits<double>::infinity()) {
+        break;
+      }
+      double e = 0.0;
+      for (int i = 0; i < static_cast<int>(active.size()); ++i) {
+        if (active[i]) e = std::max(e, std::abs(h.second[i] - q_meas_[i]));
+      }
+      tracking_error_ = std::min(tracking_error_, e);
+    }
+    if (!std::isfinite(tracking_error_)) {  // no history yet (just started or resumed)
+      tracking_error_ = 0.0;
+      for (int i = 0; i < static_cast<int>(active.size()); ++i) {
+        if (active[i]) tracking_error_ = std::max(tracking_error_, std::abs(q_open_[i] - q_meas_[i]));
+      }
+    }
+    auto halt = [&](uint8_t state, const std::string& why) {
+      if (state_ != state) ROS_ERROR("safe_teleop_bridge: %s", why.c_str());
+      state_ = state;
+      state_message_ = why;
+      qdot_.setZero();
+      q_ = q_open_ = q_cmd_ = q_hold_;  // joint_command and the trajectories carry the hold point
+      open_history_.clear();
+      controller_->resetMotion();
+      return false;
+    };
+    if (age > joint_state_stale_s_) {
+      if (!joint_state_stale_) q_hold_ = q_;  // hold the last commanded point
+      joint_state_stale_ = true;
+      return halt(ControllerStatus::HALT_STALE_JOINT_STATE,
+                  "no /joint_states for " + std::to_string(age) + " s: holding");
+    }
+    if (joint_state_stale_) {
+      joint_state_stale_ = false;
+      q_ = q_open_ = q_meas_;
+      ROS_WARN("safe_teleop_bridge: /joint_states back: resuming from the measured state");
+    }
+    if (diverged_) {
+      double off = 0.0;
+      for (int i = 0; i < static_cast<int>(active.size()); ++i) {
+        if (active[i]) off = std::max(off, std::abs(q_hold_[i] - q_meas_[i]));
+      }
+      if (off > integration_tolerance_) {
+        in_tolerance_since_ = ros::Time();
+      } else if (in_tolerance_since_.isZero()) {
+        in_tolerance_since_ = now;
+      }
+      if (in_tolerance_since_.isZero() ||
+          (now - in_tolerance_since_).toSec() < divergence_resume_s_) {
+        return halt(ControllerStatus::HALT_TRACKING_DIVERGED,
+                    "tracking diverged (" + std::to_string(off) +
+                        " from the hold point): holding until back in tolerance");
+      }
+      diverged_ = false;
+      q_ = q_open_ = q_meas_;
+      ROS_WARN("safe_teleop_bridge: back in tolerance: resuming from the measured state");
+      return true;
+    }
+    if (tracking_error_ > max_tracking_error_) {
+      diverged_ = true;
+      in_tolerance_since_ = ros::Time();
+      q_hold_ = q_meas_;
+      int worst = 0;
+      for (int i = 0; i < static_cast<int>(active.size()); ++i) {
+        if (active[i] && std::abs(q_open_[i] - q_meas_[i]) > std::abs(q_open_[worst] - q_meas_[worst])) {
+          worst = i;
+        }
+      }
+      return halt(ControllerStatus::HALT_TRACKING_DIVERGED,
+                  "tracking diverged: |q_command - q_measured| = " +
+                      std::to_string(tracking_error_) + " > max_tracking_error " +
+                      std::to_string(max_tracking_error_) + " (worst: " +
+                      controller_->jointNames()[worst] + ", commanded " +
+                      std::to_string(q_open_[worst]) + ", measured " +
+                      std::to_string(q_meas_[worst]) + ")");
+    }
+    // Restart from a measurement once per new measurement (joint states come slower than the
+    // loop: snapping to the same old one every cycle would stall the command).
+    if (start_error > integration_tolerance_ && q_meas_time_ != resync_meas_time_) {
+      q_ = q_meas_;  // this step starts from the measurement
+      resync_meas_time_ = q_meas_time_;
+      ++resyncs_;
+    }
+    return true;
+  }
+
   // --- control loop ----------------------------------------------------------------------
   void onControl(const ros::TimerEvent&) {
     const ros::Time now = ros::Time::now();
@@ -703,7 +859,11 @@ class BridgeNode {
       state_ = (now - start_time_).toSec() > joint_state_timeout_s_
                    ? ControllerStatus::HALT_STALE_JOINT_STATE
                    : ControllerStatus::WAITING_FOR_STATE;
-      state_message_ = "waiting for /joint_states with every controlled joint";
+      state_message_ = waiting_message_;
+      return;
+    }
+    if (!closedLoop(now)) {
+      publishCommands(now);  // the hold point, zero velocity
       return;
     }
     bool stale_any = false;
@@ -721,10 +881,16 @@ class BridgeNode {
       qdot_ = last_.qdot;
       q_cmd_ = last_.q_command;  // q + qdot * lead: the point the controller certified
       q_ += qdot_ * dt;
+      q_open_ += qdot_ * dt;
       state_ = ControllerStatus::RUNNING;
       state_message_ = last_.message;  // empty, or which violated rows were relaxed
       if (last_.relaxed_rows > 0) {
         ROS_WARN_THROTTLE(1.0, "safe_teleop_bridge: %s", last_.message.c_str());
+      }
+      if (last_.dropped_pairs > 0) {
+        ROS_WARN_THROTTLE(5.0, "safe_teleop_bridge: %d pairs closer than d_i left out of the QP "
+                          "(max_pairs = %d keeps the closest)", last_.dropped_pairs,
+                          params_.max_pairs);
       }
     } else {
       qdot_.setZero();
@@ -745,6 +911,14 @@ class BridgeNode {
         state_ != ControllerStatus::HALT_QP_FAILURE) {
       if (state_ != ControllerStatus::RUNNING) state_ = ControllerStatus::HALT_BAD_INPUT;
       state_message_ = "dropped: " + last_bad_input_;
+    }
+    // q_open_ forgets a mismatch over ~node/divergence_window_s (a leak toward the measurement):
+    // a robot that follows late or slowly stays below max_tracking_error, one that does not
+    // follow at all (blocked, pushed, stopped) reaches it.
+    q_open_ += (q_meas_ - q_open_) * std::min(1.0, (1.0 / rate_hz_) / divergence_window_s_);
+    open_history_.emplace_back(now, q_open_);
+    while (!open_history_.empty() && (now - open_history_.front().first).toSec() > 1.0) {
+      open_history_.pop_front();
     }
     publishCommands(now);
   }
@@ -794,6 +968,20 @@ class BridgeNode {
     if (!started_) s.min_obstacle_distance_m = std::numeric_limits<double>::infinity();
     s.active_constraint_count = static_cast<uint32_t>(last_.active_pairs.size());
     s.active_pairs = last_.active_pairs;
+    s.tracking_error = tracking_error_;
+    s.joint_state_age_s = started_ ? (s.header.stamp - q_meas_time_).toSec()
+                                   : std::numeric_limits<double>::infinity();
+    s.command_scale = last_.command_scale;
+    s.min_command_margin_m = last_.min_command_margin_m;
+    s.dropped_pairs = static_cast<uint32_t>(std::max(0, last_.dropped_pairs));
+    for (auto it = rejected_.begin(); it != rejected_.end();) {
+      if ((s.header.stamp - it->second.first).toSec() > 10.0) {
+        it = rejected_.erase(it);
+      } else {
+        s.rejected_obstacles.push_back(it->first + ": " + it->second.second);
+        ++it;
+      }
+    }
     status_pub_.publish(s);
   }
 
@@ -916,6 +1104,19 @@ class BridgeNode {
   std::map<std::string, double> obstacle_d_safety_;  // object id -> own d_s (m)
   Eigen::VectorXd q_, qdot_;
   Eigen::VectorXd q_cmd_;  // the published trajectory point (certified), size dof
+  Eigen::VectorXd q_meas_;  // measured state (/joint_states, base from tf), size dof
+  Eigen::VectorXd q_hold_;  // the point held while halted (divergence, stale joint states)
+  Eigen::VectorXd q_open_;  // the commands integrated without resets (divergence check)
+  ros::Time q_meas_time_, resync_meas_time_;
+  ros::Time q_meas_stamp_;  // header stamp of the last measurement (receipt time when 0)
+  std::deque<std::pair<ros::Time, Eigen::VectorXd>> open_history_;  // (time, q_open_), 1 s
+  double tracking_latency_s_ = 0.05, divergence_window_s_ = 1.0;
+  double joint_state_stale_s_ = 0.2, integration_tolerance_ = 0.02, max_tracking_error_ = 0.15;
+  double divergence_resume_s_ = 0.25, tracking_error_ = 0.0;
+  bool diverged_ = false, joint_state_stale_ = false;
+  ros::Time in_tolerance_since_;
+  uint64_t resyncs_ = 0;
+  std::string waiting_message_ = "waiting for /joint_states with every controlled joint";
   std::set<std::string> seen_;
   bool started_ = false;
   ros::Time start_time_;
@@ -924,6 +1125,7 @@ class BridgeNode {
   bool stale_[2] = {false, false};
   ros::Time last_ref_time_[2];
   std::map<std::string, HeldObject> objects_;
+  std::map<std::string, std::pair<ros::Time, std::string>> rejected_;  // id -> (when, why)
   st::StepResult last_;
   uint8_t state_ = ControllerStatus::WAITING_FOR_STATE;
   std::string state_message_ = "waiting for /joint_states";

@@ -596,6 +596,7 @@ StepResult Controller::stepImpl(const Eigen::VectorXd& q, double dt) {
       if (static_cast<int>(kept.size()) >= params_.max_pairs) break;
       kept.push_back(r);
     }
+    res.dropped_pairs = static_cast<int>(rows.size() - kept.size());  // the farthest ones
   }
   const int nc = static_cast<int>(kept.size());
   Eigen::MatrixXd G(2 * na + nc, na);

@@ -2,6 +2,7 @@
 """rostest: the C++ bridge node takes obstacles and references, commands, and stops safely."""
 
 import math
+import os
 import sys
 import time
 import unittest
@@ -19,6 +20,9 @@ from visualization_msgs.msg import MarkerArray
 
 from safe_teleop import controller as C
 from safe_teleop_msgs.msg import CartesianReference, ControllerStatus
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+from bridge_robot import EchoRobot  # noqa: E402
 
 
 def _pose(T):
@@ -58,14 +62,13 @@ class BridgeTest(unittest.TestCase):
         for group in ("arm_left_controller", "arm_right_controller", "torso_controller"):
             rospy.Subscriber("/%s/command" % group, JointTrajectory, cls._on_command,
                              callback_args=group)
-        cls.js_pub = rospy.Publisher("/joint_states", JointState, queue_size=1, latch=True)
         cls.obj_pub = rospy.Publisher("/collision_object", CollisionObject, queue_size=10)
         cls.ref_pub = {arm: rospy.Publisher("/safe_teleop/%s/reference" % arm,
                                             CartesianReference, queue_size=10)
                        for arm in ("left", "right")}
-        js = JointState(name=cls.names[3:], position=list(cls.q[3:]))
-        js.header.stamp = rospy.Time.now()
-        cls.js_pub.publish(js)
+        # The robot: /joint_states at 100 Hz follow /safe_teleop/joint_command (the bridge is
+        # closed loop on them), starting at q.
+        cls.echo = EchoRobot(cls.names, cls.q)
 
     @classmethod
     def _on_status(cls, msg):

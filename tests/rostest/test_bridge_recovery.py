@@ -17,7 +17,6 @@ import rospy
 import rostest
 from geometry_msgs.msg import Point, Pose, TransformStamped
 from moveit_msgs.msg import CollisionObject
-from sensor_msgs.msg import JointState
 from shape_msgs.msg import Mesh, MeshTriangle
 
 from safe_teleop import controller as C
@@ -25,6 +24,9 @@ from safe_teleop_msgs.msg import CartesianReference, ControllerStatus
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "core"))
 from test_controller_infeasible import Q_LIVE_FAIL, TABLE_HI, TABLE_LO, box_mesh  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+from bridge_robot import EchoRobot  # noqa: E402
 
 
 def _pose(T):
@@ -54,15 +56,13 @@ class BridgeRecoveryTest(unittest.TestCase):
         self.statuses = []
         rospy.Subscriber("/safe_teleop/controller_status", ControllerStatus,
                          lambda m: self.statuses.append(m))
-        self.js_pub = rospy.Publisher("/joint_states", JointState, queue_size=1, latch=True)
         self.obj_pub = rospy.Publisher("/collision_object", CollisionObject, queue_size=10,
                                        latch=True)
         self.ref_pub = {arm: rospy.Publisher("/safe_teleop/%s/reference" % arm,
                                              CartesianReference, queue_size=10)
                         for arm in ("left", "right")}
-        js = JointState(name=self.names[3:], position=list(self.q[3:]))
-        js.header.stamp = rospy.Time.now()
-        self.js_pub.publish(js)
+        # The robot: /joint_states at 100 Hz follow /safe_teleop/joint_command (closed loop).
+        self.echo = EchoRobot(self.names, self.q)
 
     def _wait(self, predicate, timeout, what):
         deadline = time.time() + timeout

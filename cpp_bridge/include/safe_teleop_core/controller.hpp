@@ -130,6 +130,7 @@ struct StepResult {
                                        // exact below d_i, a lower bound above it
   int constraint_rows = 0;
   int relaxed_rows = 0;     // damping rows made soft because the hard QP was infeasible
+  int dropped_pairs = 0;    // pairs closer than d_i left out beyond max_pairs (the farthest ones)
   // The certified command: q_command = q + qdot * command_horizon_s (what the node publishes),
   // checked with exact distances; command_scale in [0, 1] is the factor qdot was scaled by so
   // that it passed (1: untouched); min_command_margin_m: the smallest distance minus required
@@ -194,6 +195,8 @@ class Controller {
   // The held target (world) of a disengaged arm once latched; the target of an engaged arm.
   Eigen::Isometry3d heldPose(const std::string& arm) const;
   void clearReferences();
+  // Forget the last commanded velocity (the acceleration bounds start from rest): after a halt.
+  void resetMotion() { qdot_prev_.setZero(); }
   // d_safety_m: this obstacle's own safety distance (m, in [0, d_influence_m)); NaN (the
   // default) means the global params().d_safety_m. Throws std::invalid_argument otherwise.
   void setObstacle(const std::string& id, const std::vector<Eigen::Vector3d>& vertices_world,

@@ -55,13 +55,20 @@ controller:
     head_1_joint: 0.0
     head_2_joint: 0.0
 node:
-  rate_hz: 500.0                 # control rate; q <- q + qdot / rate_hz open loop (Hz)
+  rate_hz: 500.0                 # control rate, closed loop on /joint_states (Hz)
   status_rate_hz: 50.0           # ControllerStatus rate (Hz)
   marker_rate_hz: 10.0           # MarkerArray rate (Hz)
   command_timeout_s: 0.25        # a reference older than this stops the arms (s)
-  joint_state_timeout_s: 1.0     # no /joint_states this long before start: keep waiting (s)
+  joint_state_timeout_s: 1.0     # no /joint_states this long before start: HALT_STALE_JOINT_STATE, keep waiting (s)
+  joint_state_stale_s: 0.5       # after start: no /joint_states this long -> hold (HALT_STALE_JOINT_STATE) (s)
+  integration_tolerance: 0.2     # |q_integration - q_measured| within this: continue from the command, else from the measurement (rad or m)
+  max_tracking_error: 0.5        # beyond this: HALT_TRACKING_DIVERGED, hold the measured pose (rad or m)
+  divergence_resume_s: 0.25      # resume after this long back within integration_tolerance of the hold point (s)
+  tracking_latency_s: 0.2        # a measurement is compared with the commands of this window before its stamp (s)
+  divergence_window_s: 2.0       # the commanded-vs-measured mismatch is forgotten over this time (leak) (s)
   max_reference_jump_m: 0.25     # a reference this far from the previous one is dropped (m)
   trajectory_lead_s: 0.1         # time_from_start of the single JointTrajectory point, = controller/command_horizon_s (s)
-  world_frame: world             # frame of the references and of the obstacles (tf2)
+  # world_frame (frame of the references and obstacles, tf2): not set here, so the node uses the
+  # global /safe_teleop/world_frame (config/robot.yaml: odom), else "world"; ~node/world_frame wins.
   obstacle_d_safety_m:           # own safety distance of these CollisionObject ids (m); others: d_safety_m
     support_surface: 0.01

@@ -9,6 +9,7 @@ uint8 HALT_STALE_REFERENCE=3
 uint8 HALT_STALE_JOINT_STATE=4
 uint8 HALT_QP_FAILURE=5
 uint8 HALT_BAD_INPUT=6    # NaN or out-of-range input
+uint8 HALT_TRACKING_DIVERGED=7  # |q_command - q_measured| > ~node/max_tracking_error: holding
 uint8 state
 string message
 
@@ -23,3 +24,15 @@ float64 min_self_distance_m      # smallest capsule-capsule distance (m)
 float64 min_obstacle_distance_m  # smallest link-obstacle distance (m); inf when no obstacle
 uint32 active_constraint_count
 string[] active_pairs            # "link_a|link_b" or "link|obstacle_id" of constraints in the QP
+
+# Closed loop on /joint_states (docs/controller.md, "Closed loop").
+float64 tracking_error           # max |q_integration - q_measured| over the active dofs (rad or m)
+float64 joint_state_age_s        # age of the last complete /joint_states (s)
+
+# Certified command (docs/controller.md, "Certified command").
+float64 command_scale            # qdot was scaled by this so that q + qdot*lead passed the check (1: not)
+float64 min_command_margin_m     # smallest distance minus required distance at the published point (m)
+
+# Coverage and degraded states.
+uint32 dropped_pairs             # pairs closer than d_i left out of the QP (beyond max_pairs, the farthest)
+string[] rejected_obstacles      # "<id>: why" of the collision objects dropped in the last 10 s
