@@ -1,5 +1,5 @@
 # speech_node (private ~ parameters). Push-to-talk speech to text.
-backend: pocketsphinx      # ASR backend: pocketsphinx (embedded, offline, English) | whisper
+backend: pocketsphinx      # ASR backend: pocketsphinx (embedded, offline, English) | faster_whisper (optional, multilingual) | whisper
 source: topic              # audio from: topic (/safe_teleop/audio, std_msgs/Int16MultiArray) | microphone
 audio_rate_hz: 16000       # sample rate of the audio topic / microphone (Hz)
 trigger: ptt               # ptt: record while /safe_teleop/ptt is true | vad: speech starts/ends it
@@ -14,6 +14,10 @@ settings:                  # backend settings (see docs/voice.md)
   pad_s: 0.3               # pocketsphinx: dithered silence added each side (s)
   bestpath: false          # pocketsphinx: lattice rescoring (up to ~0.4 s more latency)
   wip: 0.02                # pocketsphinx: word insertion penalty (probability, (0, 1]; lower = fewer extra words)
+# faster_whisper example (bash scripts/setup.sh --whisper; docs/voice.md):
+# backend: faster_whisper
+# language: es             # or auto (detected)
+# settings: {prompt: true, beam_size: 1, compute_type: int8, cpu_threads: 2}
 # whisper example:
 # backend: whisper
 # settings: {model: /models/whisper-small, language: auto, max_new_tokens: 64, num_threads: 4}
