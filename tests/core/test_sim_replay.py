@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from safe_teleop.replay import ReplayParams, core_available, replay_scene, run_replay
 from safe_teleop.sim.generator import blockers
@@ -149,13 +150,21 @@ def test_report_has_plots_and_renders(tmp_path):
     result = replay_scene(scene, avoidance=True, report_dir=tmp_path / "report",
                           params=ReplayParams(record_every=2))
     folder = Path(result["report"]).parent
-    for name in ("index.html", "clearance.svg", "paths.svg", "scene.png", "head_camera.png",
-                 "results.json", "closest_approach_with_avoidance.png",
-                 "closest_approach_without_avoidance.png"):
+    plots = ("clearance", "paths", "tracking", "status")
+    for name in ("index.html", "scene.png", "head_camera.png", "results.json",
+                 "closest_approach_with_avoidance.png", "closest_approach_without_avoidance.png",
+                 *("%s.%s" % (p, ext) for p in plots for ext in ("png", "svg"))):
         assert (folder / name).is_file() and (folder / name).stat().st_size > 200, name
-    assert (folder / "scene.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    svg = (folder / "clearance.svg").read_text()
-    assert "with avoidance" in svg and "without avoidance" in svg and "<polyline" in svg
+    for name in ("scene.png", *("%s.png" % p for p in plots)):
+        assert (folder / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", name
+    svg = (folder / "clearance.svg").read_text()  # matplotlib, text kept as text
+    assert "with avoidance" in svg and "without avoidance" in svg and "contact (0 m)" in svg
+    bridge = yaml.safe_load((SCENES_DIR.parent / "config" / "bridge.yaml").read_text())
+    assert "d_s = %.3g m" % bridge["controller"]["d_safety_m"] in svg and "<path" in svg
+    status_svg = (folder / "status.svg").read_text()
+    assert ">ok<" in status_svg and "no controller status" not in status_svg
+    page = (folder / "index.html").read_text()  # opens by itself: the PNGs are embedded
+    assert page.startswith("<!DOCTYPE html>") and page.count("data:image/png;base64,") >= 8
     both = json.loads((folder / "results.json").read_text())
     assert both["without avoidance"]["collided"] and not both["with avoidance"]["collided"]
 
@@ -250,3 +259,25 @@ def test_reactive_operator_goes_around_and_its_commands_collide_without_avoidanc
                                 params=ReplayParams(record_every=10))
     assert replayed["collided"]
     assert set(replayed["objects_hit"]) & set(blockers(scene))
+
+
+@needs_core
+def test_bench_pilot_counts_a_seed_without_a_row_as_failed(tmp_path):
+    rows = tmp_path / "rows.jsonl"
+    row = {"name": "pick_place_000", "seed": 0, "failed": None, "rate_hz": 500.0,
+           "collided_with_avoidance": False, "careless_collided_with_avoidance": False,
+           "collided_without_avoidance": True, "task_success": True, "time_not_ok_s": 0.0,
+           "reactive_self_collided": False, "careless_with_self_collided": False,
+           "reactive_objects_hit": [], "careless_with_objects_hit": [],
+           "careless_collided_without_avoidance": True,
+           "careless_task_success_with_avoidance": False}
+    rows.write_text(json.dumps(row) + "\n")
+    result = _cli("bench", "pilot", "--pilot-seeds", "0,1", "--pilot-from-rows", str(rows),
+                  "--json")
+    assert result.returncode == 0, result.stderr
+    summary = json.loads(result.stdout)["summary"]
+    assert summary["scenes"] == 2 and summary["task_success"] == 1
+    assert summary["failed_scenes"][0]["name"] == "pick_place_001"
+    assert "not run" in summary["failed_scenes"][0]["reason"]
+    assert not summary["goal_no_collision_with_avoidance"]  # a failed scene fails goal 1 too
+    assert not summary["goal_task_success_90pct"]

@@ -66,6 +66,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="controller of the runs (the C++ core; auto: core when built)")
     parser.add_argument("--pilot-jobs", type=int, default=1,
                         help="scenes run in this many processes at once")
+    parser.add_argument("--pilot-rows", type=Path, default=None,
+                        help="append each scene's row to this JSON-lines file as it finishes")
+    parser.add_argument("--pilot-from-rows", type=Path, default=None,
+                        help="no runs: the summary of the rows in this JSON-lines file; a seed "
+                        "of the range without a row counts as failed ('not run')")
+    parser.add_argument("--pilot-record-every", type=int, default=None,
+                        help="measure every n-th 500 Hz step (default: sim.yaml "
+                        "replay.record_every)")
     parser.add_argument("--pilot-write-scenes", type=Path, default=None,
                         help="also write each scene with the reactive operator's recorded "
                         "commands as its operator block into this folder")
@@ -105,7 +113,8 @@ def _run_keys(result: Dict[str, Any], prefix: str) -> Dict[str, Any]:
 
 
 def run_scene(path: Path, seed: int, controller: str,
-              write_dir: Optional[Path] = None) -> Dict[str, Any]:
+              write_dir: Optional[Path] = None,
+              record_every: Optional[int] = None) -> Dict[str, Any]:
     """The four runs of one scene and its row (a failed row when the scene cannot run)."""
     from safe_teleop import controller as ctl
     from safe_teleop.replay import run_replay
@@ -125,6 +134,8 @@ def run_scene(path: Path, seed: int, controller: str,
         params = load_sim_config().replay
         params.controller = controller
         params.rate_hz = CONTROL_RATE_HZ
+        if record_every:
+            params.record_every = int(record_every)
         source = ReactiveOperator(scene, seed=seed)
         reactive, m_reactive, _ = run_replay(scene, avoidance=True, params=params,
                                              source=source)
@@ -195,9 +206,17 @@ def run_scene(path: Path, seed: int, controller: str,
     return row
 
 
-def _scene_job(job: Tuple[str, int, str, Optional[str]]) -> Dict[str, Any]:
-    path, seed, controller, write_dir = job
-    return run_scene(Path(path), seed, controller, Path(write_dir) if write_dir else None)
+def _scene_job(job: Tuple[str, int, str, Optional[str], Optional[int]]) -> Dict[str, Any]:
+    path, seed, controller, write_dir, record_every = job
+    started = time.perf_counter()
+    try:
+        row = run_scene(Path(path), seed, controller, Path(write_dir) if write_dir else None,
+                        record_every)
+    except Exception as exc:  # a crash of one scene is that scene's failure, not the bench's
+        row = {"name": "pick_place_%03d" % seed, "seed": seed,
+               "failed": "crashed: %s: %s" % (type(exc).__name__, exc)}
+    row["scene_wall_s"] = round(time.perf_counter() - started, 1)
+    return row
 
 
 def _frac(n: int, d: int) -> Optional[float]:
@@ -218,17 +237,44 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
                        "scripts/setup.sh")
     folder = Path(args.scenes)
     write_dir = getattr(args, "pilot_write_scenes", None)
+    record_every = getattr(args, "pilot_record_every", None)
     jobs = [(str(folder / ("pick_place_%03d.yaml" % s)), s, controller,
-             str(write_dir) if write_dir else None) for s in seeds]
+             str(write_dir) if write_dir else None, record_every) for s in seeds]
     started = time.perf_counter()
-    n_jobs = max(1, int(getattr(args, "pilot_jobs", 1) or 1))
-    if n_jobs > 1:
-        import multiprocessing
+    from_rows = getattr(args, "pilot_from_rows", None)
+    rows_file = getattr(args, "pilot_rows", None)
+    if from_rows is not None:
+        import json
 
-        with multiprocessing.get_context("spawn").Pool(n_jobs) as pool:
-            rows = pool.map(_scene_job, jobs, chunksize=1)
+        done = {}
+        for line in Path(from_rows).read_text().splitlines():
+            if line.strip():
+                row = json.loads(line)
+                done[row["seed"]] = row
+        rows = [done.get(s, {"name": "pick_place_%03d" % s, "seed": s,
+                             "failed": "not run (no row in %s)" % from_rows}) for s in seeds]
     else:
-        rows = [_scene_job(j) for j in jobs]
+        rows = []
+        n_jobs = max(1, int(getattr(args, "pilot_jobs", 1) or 1))
+
+        def keep(row: Dict[str, Any]) -> None:
+            rows.append(row)
+            if rows_file is not None:
+                import json
+
+                with open(rows_file, "a") as out:
+                    out.write(json.dumps(row) + "\n")
+
+        if n_jobs > 1:
+            import multiprocessing
+
+            with multiprocessing.get_context("spawn").Pool(n_jobs) as pool:
+                for row in pool.imap(_scene_job, jobs, chunksize=1):  # seed order
+                    keep(row)
+        else:
+            for job in jobs:
+                keep(_scene_job(job))
+        rows.sort(key=lambda r: seeds.index(r["seed"]))
     extra = sorted(p.name for p in folder.glob("*.yaml")
                    if p.name not in {Path(j[0]).name for j in jobs}) if folder.is_dir() else []
     n = len(rows)
@@ -246,6 +292,7 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
         "other_files_in_folder": extra,
         "controller": controller, "rate_hz": CONTROL_RATE_HZ,
         "rates_seen_hz": sorted({r["rate_hz"] for r in ok}),
+        "record_every": record_every,
         "goals": GOALS,
         # goal 1: every scene, reactive runs and careless replays alike (a failed scene fails)
         "collided_with_avoidance_scenes": coll_with,
