@@ -16,14 +16,9 @@ from safe_teleop.parsing.lexicon import FUZZY_MIN, profile
 from safe_teleop.parsing.phonetic import similarity
 from safe_teleop.parsing.types import KnownObject, known_objects
 
-ENABLE_VERBS = ["avoid", "add", "watch out for", "be careful with", "keep away from", "mind",
-                # the frames of parsing/frames.py, in English
-                "add collision for", "enable collision avoidance for", "don't hit",
-                "don't touch", "stay away from"]
+ENABLE_VERBS = ["avoid", "add", "watch out for", "be careful with", "keep away from", "mind"]
 DISABLE_VERBS = ["remove", "forget", "ignore", "delete", "stop avoiding", "no longer avoid",
-                 "don't avoid", "do not avoid", "drop",
-                 "disable collision for", "no more collision for", "you can touch",
-                 "you may touch"]
+                 "don't avoid", "do not avoid", "drop"]
 TARGET_WORDS = ["all", "everything", "all objects", "it", "them", "both"]
 DETERMINERS = ["the", "both", "both the", "all the", "all", "the two"]
 #: Kinds whose plural is worth recognising ("the sauces", "both boxes").
@@ -121,7 +116,7 @@ def build_jsgf(objects: Iterable[object], extra: Sequence[Any] = (),
         "#JSGF V1.0;",
         "grammar safe_teleop;",
         "public <command> = <clause> [ [and] [then] <clause> ];",
-        "<clause> = <verb> <targets> [now] | add <targets> as an obstacle | stop;",
+        "<clause> = <verb> <targets> | stop;",
         "<verb> = %s;" % alt(enable + disable),
         "<targets> = <target> [ and <target> [ and <target> ] ];",
         "<target> = [%s] <object> | %s;" % (alt(determiners), alt(targets)),
