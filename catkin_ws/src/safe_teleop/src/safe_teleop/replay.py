@@ -292,6 +292,9 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
                 metrics.solve_us.append(solve)
             if hasattr(adapter, "constraints") and (k % prm.record_every == 0):
                 note_constraints(metrics, adapter.constraints())
+            last_result = getattr(adapter, "last_result", None)
+            if last_result is not None and metrics.samples and k % prm.record_every == 0:
+                metrics.samples[-1].status = str(last_result.status)  # for the report's plot
             twin.command_joints(command)
             twin.step(dt)
         outcome = task_outcome(scene, twin)

@@ -46,6 +46,8 @@ class Sample:
     # (capped at RunMetrics.reference_query_m)
     reference_clearance_m: Dict[str, float] = field(default_factory=dict)
     self_contact: bool = False  # two non-adjacent robot links penetrate
+    # the controller's status of the step solved after this sample (None: no controller report)
+    status: Optional[str] = None
 
 
 @dataclass
