@@ -285,6 +285,11 @@ def roslaunch(*args: str) -> List[str]:
     return ["roslaunch", "--wait", "safe_teleop"] + list(args)
 
 
+# The mesher's held set is what these tests count: the support-surface node that mesher.launch
+# also starts adds its own obstacle every 2 s, so it is left out here (it has its own tests).
+MESHER_LAUNCH = ("mesher.launch", "support_surface:=false")
+
+
 @pytest.fixture(scope="module")
 def graph(tmp_path_factory):
     g = LocalGraph(tmp_path_factory.mktemp("restart"))
@@ -293,7 +298,7 @@ def graph(tmp_path_factory):
         g.start("sim", roslaunch("sim.launch", "scene:=%s" % SCENE, "camera_rate_hz:=2.0"))
         g.wait_param("/robot_description", 60.0)  # the bridge needs it at start
         g.start("bridge", roslaunch("bridge.launch"))
-        g.start("mesher", roslaunch("mesher.launch"))
+        g.start("mesher", roslaunch(*MESHER_LAUNCH))
         g.start("probe", [sys.executable, str(g.scripts["probe"]), str(g.events.path)])
         up = g.events.wait(lambda: bridge_running(g.events), 90.0)
         assert up, "the bridge did not come up:\n%s" % g.log("bridge")[-3000:]
@@ -315,7 +320,7 @@ def restart(g: LocalGraph, name: str, launch: str) -> float:
     g.kill(name, NODES[name])
     time.sleep(1.0)
     t = time.time()
-    g.start(name, roslaunch(launch))
+    g.start(name, roslaunch(*((launch,) if launch != "mesher.launch" else MESHER_LAUNCH)))
     return t
 
 
