@@ -12,10 +12,10 @@ import numpy as np
 import yaml
 
 from safe_teleop import capsules as capsule_fit
-from safe_teleop import robot_model
+from safe_teleop import resources, robot_model
 from safe_teleop.errors import BadInput
 
-CONFIG_DIR = Path(__file__).resolve().parents[2] / "config"
+CONFIG_DIR = resources.config_dir()  # source tree or install space
 BRIDGE_YAML = CONFIG_DIR / "bridge.yaml"
 CAPSULES_YAML = CONFIG_DIR / "capsules.yaml"
 PAIRS_YAML = CONFIG_DIR / "collision_pairs.yaml"

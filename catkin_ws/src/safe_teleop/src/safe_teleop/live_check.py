@@ -24,15 +24,14 @@ The robot profile (end-effector links, controllers and their joints) is ``/safe_
 """
 
 import xml.etree.ElementTree as ET
-from pathlib import Path
 from typing import Any, Dict, List, Optional
 
 import yaml
 
-from safe_teleop import capsules, frames, robot_model
+from safe_teleop import capsules, frames, resources, robot_model
 from safe_teleop.errors import BadInput
 
-CONFIG = Path(__file__).resolve().parents[2] / "config"
+CONFIG = resources.config_dir()  # source tree or install space
 STATE_NAMES = {0: "RUNNING", 1: "IDLE", 2: "WAITING_FOR_STATE", 3: "HALT_STALE_REFERENCE",
                4: "HALT_STALE_JOINT_STATE", 5: "HALT_QP_FAILURE", 6: "HALT_BAD_INPUT",
                7: "HALT_TRACKING_DIVERGED"}  # 7: the controller part's closed-loop check

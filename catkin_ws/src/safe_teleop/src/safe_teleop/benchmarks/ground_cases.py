@@ -40,10 +40,11 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
+from safe_teleop import resources
 from safe_teleop.errors import BadInput
 
 DATA_DIR = Path(__file__).resolve().parent / "data"
-SCENES_DIR = Path(__file__).resolve().parents[3] / "scenes"
+SCENES_DIR = resources.scenes_dir()  # source tree or install space
 FORMAT = 1
 WIDTH, HEIGHT = 640, 480          # the xtion's resolution, px
 PRESENT_PX = 100                  # an object showing this many pixels is seen by a person

@@ -25,12 +25,13 @@ import time
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Tuple
 
+from safe_teleop import resources
 from safe_teleop.errors import BadInput
 
 NAME = "pilot"
 HELP = ("the pilot study: reactive operator with avoidance, its commands replayed without, the "
         "careless path both ways, on every seed of the declared range")
-SCENES_DIR = Path(__file__).resolve().parents[3] / "scenes"
+SCENES_DIR = resources.scenes_dir()  # source tree or install space
 
 # The evaluation set and goals, declared before the code that measures them (docs/sim.md, "The
 # pilot study's evaluation set and goals"): every seed of this range, none dropped; a seed the

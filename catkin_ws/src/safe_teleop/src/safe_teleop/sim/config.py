@@ -4,12 +4,13 @@ from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any, Dict, Optional
 
+from safe_teleop import resources
 from safe_teleop.errors import BadInput
 from safe_teleop.replay import ReplayParams
 from safe_teleop.sim.camera import CameraParams
 from safe_teleop.sim.twin import TwinParams
 
-DEFAULT_PATH = Path(__file__).resolve().parents[3] / "config" / "sim.yaml"
+DEFAULT_PATH = resources.config_dir() / "sim.yaml"  # source tree or install space
 
 
 @dataclass

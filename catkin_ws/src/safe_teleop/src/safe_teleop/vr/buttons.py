@@ -130,12 +130,12 @@ def mapping_from_dict(data: Dict) -> ButtonMapping:
 
 def default_mapping_path() -> Path:
     """config/vr_buttons.yaml of the safe_teleop package (source tree or installed share)."""
-    here = Path(__file__).resolve()
-    for parent in here.parents:
-        candidate = parent / "config" / "vr_buttons.yaml"
-        if candidate.is_file():
-            return candidate
-    raise BadInput("config/vr_buttons.yaml not found above %s; pass a mapping file" % here)
+    from safe_teleop import resources
+
+    candidate = resources.config_dir() / "vr_buttons.yaml"
+    if candidate.is_file():
+        return candidate
+    raise BadInput("%s not found; pass a mapping file" % candidate)
 
 
 def load_mapping(path: Optional[str] = None) -> ButtonMapping:
