@@ -175,3 +175,13 @@ def test_eval_set_smoke(backend):
     assert res["cases"] > 20 and res["all"]["error"] == 0
     assert res["all"]["wrong_fraction"] <= 0.05
     assert res["by_kind"]["description"]["right_fraction"] >= 0.8
+
+
+def test_large_frame_with_only_off_grid_pixels_above_the_plane(backend):
+    """Frames over 100k px build the graph on every 2nd pixel; a few pixels above the plane on
+    odd rows only (a sliver at the border, as in one evaluation scene) must not crash."""
+    cloud, n = table_cloud(h=400, w=320, f=300.0)
+    rgb = np.full(cloud.shape, 140, dtype=np.uint8)
+    _put_box(cloud, rgb, n, slice(201, 202), slice(100, 140), 0.05, (220, 30, 30))
+    result = ground(rgb, cloud, ["the red box"], backend)
+    assert result.not_found == ["the red box"]

@@ -83,6 +83,8 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
     node = np.full(H * W, -1, dtype=np.int64)
     node[idx] = np.arange(n_nodes)
     s = max(1, int(params.graph_stride)) if H * W > params.full_graph_max_pixels else 1
+    if s > 1 and not np.any((idx // W) % s == 0):
+        s = 1     # nothing on the coarse grid (a few thin rows): the full graph is small anyway
     if s == 1:
         label = _components(idx, z, ch, node, H, W, params, params.min_pixels)
     else:
@@ -92,6 +94,8 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
         v, u = np.divmod(idx, W)
         on_grid = (v % s == 0) & (u % s == 0)
         g_nodes = np.flatnonzero(on_grid)
+        if not len(g_nodes):
+            g_nodes = np.zeros(0, dtype=np.int64)
         g_idx = (v[g_nodes] // s) * Ws + u[g_nodes] // s
         g_node = np.full(Hs * Ws, -1, dtype=np.int64)
         g_node[g_idx] = np.arange(len(g_nodes))
@@ -100,9 +104,11 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
         parent = g_node[(v // s) * Ws + u // s]
         label = np.full(n_nodes, -1, dtype=np.int64)
         has = parent >= 0
+        if not len(g_nodes):
+            has[:] = False
         label[has] = g_label[parent[has]]
-        far = has & (np.abs(z - np.where(has, z[g_nodes][np.maximum(parent, 0)], 0.0))
-                     >= params.reattach_m)
+        z_parent = z[g_nodes][np.maximum(parent, 0)] if len(g_nodes) else np.zeros_like(z)
+        far = has & (np.abs(z - np.where(has, z_parent, 0.0)) >= params.reattach_m)
         label[far] = -1
     # silhouette fragments: give pixels back to an adjacent segment of similar depth
     for _ in range(max(0, params.reattach_passes)):
@@ -208,6 +214,8 @@ def _components(idx: np.ndarray, z: np.ndarray, ch: np.ndarray, node: np.ndarray
     grid graph whose 4-neighbour edges join nodes with no depth or colour jump. idx: flat pixel
     index of each node in an H x W grid; node: node of every pixel (-1: none)."""
     n_nodes = len(idx)
+    if n_nodes == 0:
+        return np.zeros(0, dtype=np.int64)
     col = idx % W
     src, dst = [], []
     for step, ok_edge in ((1, col < W - 1), (W, idx < (H - 1) * W)):
