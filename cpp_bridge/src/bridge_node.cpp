@@ -300,6 +300,7 @@ LocalShape meshShape(const shape_msgs::Mesh& mesh) {
 // An obstacle object: its shapes in the object frame, their poses, and where it is.
 struct HeldObject {
   std::string frame_id;
+  ros::Time stamp;           // the message's stamp: tf is looked up there (latest as fallback)
   geometry_msgs::Pose pose;  // object pose in frame_id (identity when the message gave none)
   std::vector<LocalShape> shapes;
   std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> shape_poses;
@@ -507,13 +508,11 @@ class BridgeNode {
     twist << ff[0], ff[1], ff[2], ff[3], ff[4], ff[5];
     if (!msg->header.frame_id.empty() && msg->header.frame_id != world_frame_) {
       try {
-        const auto tf = tf_buffer_.lookupTransform(world_frame_, msg->header.frame_id,
-                                                   ros::Time(0));
-        const Eigen::Isometry3d Tw = toIsometry(tf.transform);
+        const Eigen::Isometry3d Tw = worldFrom(msg->header.frame_id, msg->header.stamp);
         T = Tw * T;
         twist.head<3>() = Tw.linear() * twist.head<3>();
         twist.tail<3>() = Tw.linear() * twist.tail<3>();
-      } catch (const tf2::TransformException& ex) {
+      } catch (const std::exception& ex) {
         holdArm(arm);
         badInput(std::string(name) + " reference frame: " + ex.what());
         return;
@@ -575,8 +574,21 @@ class BridgeNode {
     badInput("collision object '" + id + "' dropped: " + why);
   }
 
-  Eigen::Isometry3d worldFrom(const std::string& frame) {
+  // T_world_frame at the message's stamp; when tf has no transform at that stamp (too old, in
+  // the future, a zero stamp), the latest one, with a (throttled) warning. Throws when there is
+  // none at all.
+  Eigen::Isometry3d worldFrom(const std::string& frame, const ros::Time& stamp = ros::Time()) {
     if (frame.empty() || frame == world_frame_) return Eigen::Isometry3d::Identity();
+    if (!stamp.isZero()) {
+      try {
+        return toIsometry(tf_buffer_.lookupTransform(world_frame_, frame, stamp).transform);
+      } catch (const tf2::TransformException& ex) {
+        ROS_WARN_THROTTLE(2.0, "safe_teleop_bridge: tf %s <- %s at the stamp %.3f: %s; using "
+                          "the latest transform", world_frame_.c_str(), frame.c_str(),
+                          stamp.toSec(), ex.what());
+        ++tf_fallbacks_;
+      }
+    }
     try {
       return toIsometry(tf_buffer_.lookupTransform(world_frame_, frame, ros::Time(0)).transform);
     } catch (const tf2::TransformException& ex) {
@@ -608,7 +620,7 @@ class BridgeNode {
   // Puts the object's shapes into the controller (all or nothing).
   void placeObject(const std::string& id, const HeldObject& obj) {
     if (!poseValid(obj.pose, true)) throw std::invalid_argument("object pose is not finite");
-    const Eigen::Isometry3d T = worldFrom(obj.frame_id) * toIsometry(obj.pose);
+    const Eigen::Isometry3d T = worldFrom(obj.frame_id, obj.stamp) * toIsometry(obj.pose);
     std::vector<std::vector<Eigen::Vector3d>> world(obj.shapes.size());
     for (size_t k = 0; k < obj.shapes.size(); ++k) {
       for (const auto& v : obj.shapes[k].vertices) world[k].push_back(T * obj.shape_poses[k] * v);
@@ -650,6 +662,7 @@ class BridgeNode {
       if (append) obj = objects_[msg.id];
       if (!append) {
         obj.frame_id = msg.header.frame_id;
+        obj.stamp = msg.header.stamp;
         obj.pose = msg.pose;
         obj.message = msg;
       }
@@ -657,8 +670,9 @@ class BridgeNode {
       readShapes(msg, added);
       if (append && msg.header.frame_id != obj.frame_id) {
         // Shapes of an APPEND in another frame: express them in the object's frame.
-        const Eigen::Isometry3d T = (worldFrom(obj.frame_id) * toIsometry(obj.pose)).inverse() *
-                                    worldFrom(msg.header.frame_id) * toIsometry(msg.pose);
+        const Eigen::Isometry3d T =
+            (worldFrom(obj.frame_id, obj.stamp) * toIsometry(obj.pose)).inverse() *
+            worldFrom(msg.header.frame_id, msg.header.stamp) * toIsometry(msg.pose);
         for (auto& p : added.shape_poses) p = T * p;
       } else if (append) {
         const Eigen::Isometry3d T = toIsometry(obj.pose).inverse() * toIsometry(msg.pose);
@@ -682,6 +696,7 @@ class BridgeNode {
       if (it == objects_.end()) throw std::invalid_argument("MOVE of an unknown object");
       HeldObject moved = it->second;
       moved.frame_id = msg.header.frame_id.empty() ? moved.frame_id : msg.header.frame_id;
+      moved.stamp = msg.header.stamp;
       moved.pose = msg.pose;
       // Old-style MOVE: new shape poses, in the order primitives then meshes.
       std::vector<geometry_msgs::Pose> poses = msg.primitive_poses;
@@ -1116,6 +1131,7 @@ class BridgeNode {
   bool diverged_ = false, joint_state_stale_ = false;
   ros::Time in_tolerance_since_;
   uint64_t resyncs_ = 0;
+  uint64_t tf_fallbacks_ = 0;  // lookups at a message stamp that fell back to the latest tf
   std::string waiting_message_ = "waiting for /joint_states with every controlled joint";
   std::set<std::string> seen_;
   bool started_ = false;

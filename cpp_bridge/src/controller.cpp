@@ -642,10 +642,17 @@ StepResult Controller::stepImpl(const Eigen::VectorXd& q, double dt) {
       double rhs = params_.epsilon * (row.distance - row.d_safety) / H;
       const bool recoverable = row.distance >= -params_.max_recovery_depth_m;
       if (recoverable) rhs = std::max(rhs, -params_.max_separation_velocity_mps);
-      if (!recoverable && deep.empty()) {
-        deep = res.pairs[row.pair_index].a + "|" + res.pairs[row.pair_index].b + " is " +
-               std::to_string(static_cast<int>(std::round(-row.distance * 1000))) +
-               " mm inside (deeper than max_recovery_depth_m: not relaxed)";
+      if (!recoverable) {
+        // Deeper than max_recovery_depth_m (an obstacle placed on the robot, a wrong frame):
+        // no separation speed is demanded, any motion that does not approach is allowed
+        // (n^T J qdot <= 0), so the robot can be driven out instead of freezing.
+        rhs = 0.0;
+        if (deep.empty()) {
+          deep = res.pairs[row.pair_index].a + "|" + res.pairs[row.pair_index].b + " is " +
+                 std::to_string(static_cast<int>(std::round(-row.distance * 1000))) +
+                 " mm inside (deeper than max_recovery_depth_m: only motions that do not "
+                 "approach are allowed)";
+        }
       }
       if (g_row.norm() < 1e-9) {
         // The pair cannot move relative to each other with the active dofs: nothing to constrain.
@@ -786,6 +793,7 @@ StepResult Controller::stepImpl(const Eigen::VectorXd& q, double dt) {
     }
   }
   for (int j = 0; j < na; ++j) res.qdot[active_[j]] = x[j];
+  if (!deep.empty()) res.message = res.message.empty() ? deep : res.message + "; " + deep;
   // --- certify the commanded point q + qdot H with exact distances --------------------------
   res.min_command_margin_m = std::numeric_limits<double>::infinity();
   if (params_.avoidance && (!self_pairs_.empty() || !obstacles_.empty())) {

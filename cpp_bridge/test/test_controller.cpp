@@ -199,15 +199,19 @@ TEST(Controller, TracksAndFailsSafe) {
   StepResult r = ctl.step(bad, 0.01);
   EXPECT_EQ(r.status, "bad_input");
   EXPECT_EQ(r.qdot.norm(), 0.0);
-  // The left forearm deep inside a box: no velocity can satisfy the damping constraint.
+  // The left forearm deeper than max_recovery_depth_m inside a box: no separation is demanded,
+  // every motion that does not approach is allowed (it used to freeze: qp_infeasible).
   std::vector<Eigen::Vector3d> V;
   std::vector<Eigen::Vector3i> F;
   const Eigen::Isometry3d T2 = ctl.linkPose(q, "l2");
   boxMesh(T2 * Eigen::Vector3d(0.15, 0, 0), Eigen::Vector3d(0.6, 0.6, 0.6), V, F);
   ctl.setObstacle("box", V, F);
   r = ctl.step(q, 0.01);
-  EXPECT_EQ(r.status, "qp_infeasible");
-  EXPECT_EQ(r.qdot.norm(), 0.0);
+  EXPECT_EQ(r.status, "ok") << r.message;
+  EXPECT_NE(r.message.find("deeper than max_recovery_depth_m"), std::string::npos) << r.message;
+  const QpProblem& deep_qp = ctl.lastQp(1);
+  const Eigen::VectorXd gx = deep_qp.G * deep_qp.x;
+  for (int i = 0; i < gx.size(); ++i) EXPECT_LE(gx[i], deep_qp.h[i] + 1e-9);
   ctl.setAvoidance(false);
   EXPECT_EQ(ctl.step(q, 0.01).status, "ok");
   ArmReference nan_ref = ref;

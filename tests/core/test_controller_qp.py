@@ -167,16 +167,34 @@ def test_solver_agrees_with_osqp_on_nearly_active_random_qps():
     assert compared >= 190
 
 
-def test_infeasible_qp_commands_zero(ctl):
+def test_deep_penetration_allows_every_motion_that_does_not_approach(ctl):
+    """The hand 25 cm deep in a box (deeper than max_recovery_depth_m): it used to freeze
+    (qp_infeasible, zero velocity); now every motion that does not approach is allowed, and a
+    reference out of the box drives it out without any pair ever getting closer."""
     q = C.nominal_q(ctl)
     TL, TR = _poses(ctl, q)
-    V, F = C.box_mesh(TL[:3, 3], [0.5, 0.5, 0.5])  # the hand is deep inside
+    centre = TL[:3, 3] + [0.05, 0.0, 0.0]
+    V, F = C.box_mesh(centre, [0.5, 0.5, 0.5])  # the hand is deep inside
     ctl.set_obstacle("box", V, F)
-    ctl.set_reference("left", TL, np.zeros(6), True)
+    out = TL.copy()
+    out[:3, 3] += [-0.1, 0.0, 0.0]  # toward the nearest face (-x), outside the box
+    ctl.set_reference("left", out, np.zeros(6), True)
+    ctl.set_reference("right", TR, np.zeros(6), True)
     r = ctl.step(q, DT)
-    assert r.status == "qp_infeasible"
-    assert "level 1" in r.message
-    assert np.all(r.qdot == 0)
+    assert r.status == "ok", r.message
+    assert "deeper than max_recovery_depth_m" in r.message
+    d0 = r.min_obstacle_distance_m
+    assert d0 < -ctl.params.max_recovery_depth_m
+    prev = {}
+    for _ in range(300):
+        r = ctl.step(q, DT)
+        assert r.status == "ok", r.message
+        for p in r.pairs:  # no pair in the QP gets closer than it was (first order, 1e-6)
+            if p.obstacle and (p.a, p.b) in prev:
+                assert p.distance >= prev[(p.a, p.b)] - 1e-4, (p.a, p.distance)
+        prev = {(p.a, p.b): p.distance for p in r.pairs if p.obstacle}
+        q = q + r.qdot * DT
+    assert r.min_obstacle_distance_m > d0 + 0.05  # it did move out
     ctl.set_avoidance(False)
     assert ctl.step(q, DT).status == "ok"
 

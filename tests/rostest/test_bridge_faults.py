@@ -239,8 +239,8 @@ class BridgeFaultsTest(unittest.TestCase):
         self.assertEqual(s.obstacle_count, 1)
         self.assertIn(s.state, (S.RUNNING, S.HALT_BAD_INPUT))
 
-        # 8. an obstacle placed on the hand, deeper than max_recovery_depth_m: QP infeasible,
-        #    zero velocity, never a command that moves into it
+        # 8. an obstacle placed on the hand, deeper than max_recovery_depth_m: the bridge keeps
+        #    running and allows only motions that do not approach (it used to freeze)
         onhand = CollisionObject(id="on_hand", operation=CollisionObject.ADD)
         onhand.header.frame_id = "world"
         onhand.pose.orientation.w = 1.0
@@ -252,12 +252,18 @@ class BridgeFaultsTest(unittest.TestCase):
         onhand.primitive_poses = [hp]
         t = time.time()
         self.obj_pub.publish(onhand)
-        self.reactions["obstacle_on_hand_qp_failure"] = self._wait_state(
-            S.HALT_QP_FAILURE, t, 5.0, "HALT_QP_FAILURE")
-        time.sleep(0.3)
-        self.assertTrue(self._zero_velocity_since(time.time() - 0.2))
+        self.reactions["obstacle_on_hand_reported"] = self._wait_state(
+            S.RUNNING, t, 5.0, "deep obstacle reported", message="deeper than max_recovery")
+        t_deep = time.time()
+        time.sleep(1.0)
+        with self.lock:
+            d = [m.min_obstacle_distance_m for tm, m in self.statuses
+                 if tm >= t_deep and m.obstacle_count == 2]
+        self.assertGreater(len(d), 20)
+        self.assertLess(d[0], -0.1)
+        self.assertGreaterEqual(min(np.diff(d)), -2e-3, "a link approached the deep obstacle")
         self.obj_pub.publish(CollisionObject(id="on_hand", operation=CollisionObject.REMOVE))
-        self._running("resume after the obstacle was removed")
+        self._running("running after the obstacle was removed")
 
         print("REACTIONS " + json.dumps({k: round(v, 3) for k, v in self.reactions.items()}))
 
