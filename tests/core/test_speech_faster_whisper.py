@@ -65,6 +65,38 @@ def test_prompt_has_verbs_objects_and_their_foreign_words():
         objs, [], "auto")
 
 
+def test_prompt_is_in_the_speech_language_only():
+    """A Spanish clip's prompt holds Spanish words only: no English object names (except
+    loanwords such as ketchup) and no French/Italian forms (the earlier prompt mixed all four
+    languages and was over Whisper's prompt limit, so its start, the verbs, was cut)."""
+    objs = ["ketchup=red sauce bottle", "mustard=yellow sauce bottle", "yellow box", "gray box",
+            "mug=blue coffee cup"]
+    es = fwb.build_prompt(objs, [], "es")
+    assert es.startswith(fwb.PROMPT_VERBS["es"] + ":")
+    for want in ("caja amarilla", "caja gris", "mostaza", "taza", "ketchup",
+                 "botella roja de salsa", "taza azul de café"):
+        assert want in es, es
+    for foreign in ("mustard", "yellow", "box", "mug", "moutarde", "boîte", "scatola",
+                    "senape", "giallo", "jaune"):
+        assert foreign not in es.split(": ")[1].replace(",", " ").split(), (foreign, es)
+    fr = fwb.build_prompt(objs, [], "fr")
+    assert "boîte jaune" in fr and "boîte grise" in fr and "moutarde" in fr and "tasse" in fr
+    it = fwb.build_prompt(objs, [], "it")
+    assert "scatola gialla" in it and "scatola grigia" in it and "senape" in it
+    assert fwb.translate_phrase("yellow box", "it") == "scatola gialla"
+    assert fwb.translate_phrase("unknown gadget", "es") is None
+
+
+def test_prompt_stays_under_the_whisper_limit_with_the_verbs_kept():
+    many = ["thing%d=big red sauce bottle number %d" % (k, k) for k in range(60)]
+    count = (lambda t: len(t.split()) * 2)  # a strict counter: 2 tokens a word
+    for lang in ("en", "es", "fr", "it", "auto"):
+        p = fwb.build_prompt(many + ["yellow box"], [], lang, count, max_tokens=120)
+        assert count(" " + p) <= 120, (lang, p)
+        verbs = fwb.PROMPT_VERBS.get(lang) or "; ".join(fwb.PROMPT_VERBS.values())
+        assert p.startswith(verbs), p
+
+
 def test_bad_settings_are_rejected():
     for bad in ({"language": "klingon"}, {"device": "tpu"}, {"beam_size": 0},
                 {"max_new_tokens": 0}, {"beems": 2}):

@@ -9,9 +9,10 @@ checked; written to a temporary name and renamed, so an interrupted run leaves n
 half-made) and later calls reuse it. Nothing is downloaded.
 
 Decoding: CPU int8 by default; the language from the ``language`` setting (or the call), else
-Whisper's detection; biased with what the operator can mean: an initial prompt made of the
-command verbs and the known objects (names, descriptions, synonyms, and the object words'
-es/fr/it forms from the lexicon's glossary), optionally also as ``hotwords``.
+Whisper's detection; biased with what the operator can mean: an initial prompt in the speech's
+language made of its command verbs and the known objects (names, then descriptions and
+synonyms; translated into es/fr/it with the tables below), kept under Whisper's prompt limit
+(223 tokens, cut from the start, which would drop the verbs); optionally also as ``hotwords``.
 """
 
 import hashlib
@@ -21,7 +22,7 @@ import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, List, Optional, Sequence
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -117,37 +118,129 @@ def assemble_model(cache: Optional[Path] = None) -> Path:
     return directory
 
 
-def _glossary_forms(words: Sequence[str]) -> List[str]:
-    """es/fr/it forms of English object words, from the lexicon's glossary."""
-    from safe_teleop.parsing import lexicon_data as L
+#: Object nouns per language: English word -> (form, grammatical gender m|f), for the prompt.
+OBJECT_NOUNS: Dict[str, Dict[str, Tuple[str, str]]] = {
+    "es": {"box": ("caja", "f"), "bottle": ("botella", "f"), "sauce": ("salsa", "f"),
+           "ketchup": ("ketchup", "m"), "mustard": ("mostaza", "f"),
+           "mayonnaise": ("mayonesa", "f"), "mug": ("taza", "f"), "cup": ("taza", "f"),
+           "coffee": ("café", "m"), "glass": ("vaso", "m"), "can": ("lata", "f"),
+           "tool": ("herramienta", "f"), "drill": ("taladro", "m"),
+           "hammer": ("martillo", "m"), "apple": ("manzana", "f"), "banana": ("plátano", "m"),
+           "table": ("mesa", "f"), "chair": ("silla", "f"), "ball": ("pelota", "f"),
+           "book": ("libro", "m"), "plate": ("plato", "m"), "bowl": ("tazón", "m"),
+           "surface": ("superficie", "f"), "support": ("soporte", "m")},
+    "fr": {"box": ("boîte", "f"), "bottle": ("bouteille", "f"), "sauce": ("sauce", "f"),
+           "ketchup": ("ketchup", "m"), "mustard": ("moutarde", "f"),
+           "mayonnaise": ("mayonnaise", "f"), "mug": ("tasse", "f"), "cup": ("tasse", "f"),
+           "coffee": ("café", "m"), "glass": ("verre", "m"), "can": ("canette", "f"),
+           "tool": ("outil", "m"), "drill": ("perceuse", "f"), "hammer": ("marteau", "m"),
+           "apple": ("pomme", "f"), "banana": ("banane", "f"), "table": ("table", "f"),
+           "chair": ("chaise", "f"), "ball": ("balle", "f"), "book": ("livre", "m"),
+           "plate": ("assiette", "f"), "bowl": ("bol", "m"), "surface": ("surface", "f"),
+           "support": ("support", "m")},
+    "it": {"box": ("scatola", "f"), "bottle": ("bottiglia", "f"), "sauce": ("salsa", "f"),
+           "ketchup": ("ketchup", "m"), "mustard": ("senape", "f"),
+           "mayonnaise": ("maionese", "f"), "mug": ("tazza", "f"), "cup": ("tazza", "f"),
+           "coffee": ("caffè", "m"), "glass": ("bicchiere", "m"), "can": ("lattina", "f"),
+           "tool": ("attrezzo", "m"), "drill": ("trapano", "m"), "hammer": ("martello", "m"),
+           "apple": ("mela", "f"), "banana": ("banana", "f"), "table": ("tavolo", "m"),
+           "chair": ("sedia", "f"), "ball": ("palla", "f"), "book": ("libro", "m"),
+           "plate": ("piatto", "m"), "bowl": ("ciotola", "f"), "surface": ("superficie", "f"),
+           "support": ("supporto", "m")},
+}
+#: Adjectives per language: English word -> (masculine, feminine); placed after the noun.
+OBJECT_ADJECTIVES: Dict[str, Dict[str, Tuple[str, str]]] = {
+    "es": {"red": ("rojo", "roja"), "yellow": ("amarillo", "amarilla"),
+           "green": ("verde", "verde"), "blue": ("azul", "azul"), "gray": ("gris", "gris"),
+           "grey": ("gris", "gris"), "black": ("negro", "negra"),
+           "white": ("blanco", "blanca"), "orange": ("naranja", "naranja"),
+           "brown": ("marrón", "marrón"), "pink": ("rosa", "rosa"),
+           "purple": ("morado", "morada"), "big": ("grande", "grande"),
+           "small": ("pequeño", "pequeña"), "power": ("eléctrico", "eléctrica")},
+    "fr": {"red": ("rouge", "rouge"), "yellow": ("jaune", "jaune"), "green": ("vert", "verte"),
+           "blue": ("bleu", "bleue"), "gray": ("gris", "grise"), "grey": ("gris", "grise"),
+           "black": ("noir", "noire"), "white": ("blanc", "blanche"),
+           "orange": ("orange", "orange"), "brown": ("marron", "marron"),
+           "pink": ("rose", "rose"), "purple": ("violet", "violette"),
+           "big": ("grand", "grande"), "small": ("petit", "petite"),
+           "power": ("électrique", "électrique")},
+    "it": {"red": ("rosso", "rossa"), "yellow": ("giallo", "gialla"),
+           "green": ("verde", "verde"), "blue": ("blu", "blu"), "gray": ("grigio", "grigia"),
+           "grey": ("grigio", "grigia"), "black": ("nero", "nera"),
+           "white": ("bianco", "bianca"), "orange": ("arancione", "arancione"),
+           "brown": ("marrone", "marrone"), "pink": ("rosa", "rosa"),
+           "purple": ("viola", "viola"), "big": ("grande", "grande"),
+           "small": ("piccolo", "piccola"), "power": ("elettrico", "elettrica")},
+}
+#: "of" joining a compound's nouns ("sauce bottle" -> "botella de salsa").
+OF = {"es": "de", "fr": "de", "it": "di"}
+#: Whisper keeps at most this many prompt tokens (max_length // 2 - 1 = 223; the excess is cut
+#: from the START, which would drop the verbs); the prompt is built to stay under it.
+PROMPT_MAX_TOKENS = 200
 
-    wanted = set(words)
-    return [k for k, v in L.GLOSSARY.items()
-            if v in wanted and not any("\u0600" <= c <= "\u06ff" for c in k)]
+
+def translate_phrase(phrase: str, language: str) -> Optional[str]:
+    """An English object phrase in ``language`` (es/fr/it), nouns and adjectives from the
+    tables above, adjectives after the head noun and agreeing with it, a compound's other
+    nouns joined with "de"/"di"; None when a word is not in the tables (a one-word name not in
+    them is kept as it is: a loanword such as "ketchup")."""
+    words = phrase.lower().replace("_", " ").split()
+    nouns = OBJECT_NOUNS.get(language)
+    adjectives = OBJECT_ADJECTIVES.get(language)
+    if not words or nouns is None or adjectives is None:
+        return None
+    heads = [nouns[w] for w in words if w in nouns]
+    adjs = [adjectives[w] for w in words if w in adjectives]
+    if len(heads) + len(adjs) != len(words):
+        return words[0] if len(words) == 1 else None
+    if not heads:
+        return " ".join(a[0] for a in adjs)
+    head, gender = heads[-1]
+    out = [head] + [a[1] if gender == "f" else a[0] for a in adjs]
+    for noun, _ in reversed(heads[:-1]):
+        out += [OF[language], noun]
+    return " ".join(out)
 
 
-def build_prompt(objects: Sequence[Any], vocabulary: Sequence[Any], language: str) -> str:
-    """The initial prompt: the command verbs of ``language`` (all four when unknown) and the
-    known objects' names, descriptions, synonyms and their words' es/fr/it forms."""
+def _approx_tokens(text: str) -> int:
+    """A generous estimate of Whisper's token count (about 3 characters a token)."""
+    return len(text) // 3 + 1
+
+
+def build_prompt(objects: Sequence[Any], vocabulary: Sequence[Any], language: str,
+                 count_tokens: Optional[Callable[[str], int]] = None,
+                 max_tokens: int = PROMPT_MAX_TOKENS) -> str:
+    """The initial prompt, all in the speech's language: its command verbs (all four lists when
+    the language is unknown), then the known objects' names, then their descriptions and
+    synonyms — in English for en/auto, translated (``translate_phrase``) for es/fr/it, with
+    phrases that cannot be translated left out. Object phrases are dropped from the end until
+    the prompt has at most ``max_tokens`` tokens (``count_tokens``: the model's tokenizer;
+    default an estimate), so the verbs are never cut."""
     from safe_teleop.parsing.types import KnownObject
 
-    phrases: List[str] = []
-    words: List[str] = []
+    count = count_tokens or _approx_tokens
+    names: List[str] = []
+    details: List[str] = []
     for spec in list(objects) + list(vocabulary):
         try:
             obj = KnownObject.parse(spec)
         except BadInput:
             continue
-        for p in (obj.name.replace("_", " "), obj.description) + tuple(obj.synonyms):
-            if p and p not in phrases:
-                phrases.append(p)
-                words.extend(p.lower().split())
-    if language != "en":
-        for w in _glossary_forms(words):
-            if w not in phrases:
-                phrases.append(w)
+        names.append(obj.name.replace("_", " "))
+        details.extend(p for p in (obj.description,) + tuple(obj.synonyms) if p)
+    translated = language in OBJECT_NOUNS
+    phrases: List[str] = []
+    for p in names + details:
+        q = translate_phrase(p, language) if translated else p
+        if q and q not in phrases:
+            phrases.append(q)
     verbs = PROMPT_VERBS.get(language) or "; ".join(PROMPT_VERBS.values())
-    return "%s: %s." % (verbs, ", ".join(phrases)) if phrases else verbs + "."
+    while phrases:
+        prompt = "%s: %s." % (verbs, ", ".join(phrases))
+        if count(" " + prompt) <= max_tokens:
+            return prompt
+        phrases.pop()
+    return verbs + "."
 
 
 @dataclass
@@ -218,6 +311,10 @@ class FasterWhisperRecognizer(Recognizer):
         self._lock = threading.Lock()
         self.objects = object_specs(list(self.config.objects))
 
+    def count_tokens(self, text: str) -> int:
+        """Whisper tokens of ``text`` (the model's own tokenizer)."""
+        return len(self.model.hf_tokenizer.encode(text, add_special_tokens=False).ids)
+
     def transcribe(self, samples: np.ndarray, rate_hz: int,
                    vocabulary: Optional[Sequence[str]] = None,
                    language: Optional[str] = None) -> Transcript:
@@ -227,7 +324,8 @@ class FasterWhisperRecognizer(Recognizer):
         if lang not in LANGUAGES:
             raise BadInput("faster_whisper language must be one of %s, got %r"
                            % (", ".join(LANGUAGES), lang))
-        prompt = build_prompt(list(self.objects), list(vocabulary or []), lang) \
+        prompt = build_prompt(list(self.objects), list(vocabulary or []), lang,
+                              self.count_tokens) \
             if (self.config.prompt or self.config.hotwords) else None
         kwargs = {"language": None if lang == "auto" else lang, "task": "transcribe",
                   "beam_size": int(self.config.beam_size), "temperature": 0.0,
