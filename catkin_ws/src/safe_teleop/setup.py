@@ -2,4 +2,6 @@
 from catkin_pkg.python_setup import generate_distutils_setup
 from setuptools import find_packages, setup
 
-setup(**generate_distutils_setup(packages=find_packages("src"), package_dir={"": "src"}))
+# package_data: files the package reads beside its modules (found through __file__ there).
+setup(**generate_distutils_setup(packages=find_packages("src"), package_dir={"": "src"},
+                                 package_data={"safe_teleop.benchmarks": ["data/*.json"]}))
