@@ -137,3 +137,117 @@ def box_mesh(center: Any, size: Any) -> Tuple[np.ndarray, np.ndarray]:
     triangles = np.array([[0, 1, 3], [0, 3, 2], [4, 6, 7], [4, 7, 5], [0, 4, 5], [0, 5, 1],
                           [2, 3, 7], [2, 7, 6], [0, 2, 6], [0, 6, 4], [1, 5, 7], [1, 7, 3]])
     return vertices, triangles
+
+
+def _capsule_link_graph(urdf_xml: str) -> Dict[str, Tuple[str, bool]]:
+    """child link -> (parent link, joint moves) of a URDF."""
+    import xml.etree.ElementTree as ET
+
+    out = {}
+    for joint in ET.fromstring(urdf_xml).iter("joint"):
+        parent, child = joint.find("parent"), joint.find("child")
+        if parent is None or child is None:
+            continue
+        out[child.get("link")] = (parent.get("link"), joint.get("type") != "fixed")
+    return out
+
+
+def _moving_joints_between(graph: Dict[str, Tuple[str, bool]], a: str, b: str) -> int:
+    """Number of moving joints on the kinematic path between links a and b."""
+    def chain(link):
+        path = [(link, 0)]
+        moving = 0
+        while link in graph:
+            link, moves = graph[link]
+            moving += int(moves)
+            path.append((link, moving))
+        return dict(path)
+
+    ca, cb = chain(a), chain(b)
+    common = [(ca[link] + cb[link]) for link in ca if link in cb]
+    return min(common) if common else 10 ** 6
+
+
+def generate_self_pairs(samples: int = 3000, seed: int = 0, always: float = 0.95,
+                        urdf_xml: Optional[str] = None) -> Dict[str, Any]:
+    """Self-collision pairs from ``samples`` random configurations (see commands/generate_pairs).
+
+    Returns {"pairs": [(a, b), ...], "counts": {reason: n}, "min_distance": {"a|b": m}}.
+    """
+    if samples < 1 or not 0.0 < always <= 1.0:
+        raise BadInput("samples must be >= 1 and always in (0, 1]")
+    core = _core()
+    if urdf_xml is None:
+        urdf_xml = robot_model.urdf_text(uri_style="package")
+    ctl = make_controller(load_params(use_head=True), urdf_xml=urdf_xml)
+    d_i = float(ctl.params.d_influence_m)
+    graph = _capsule_link_graph(urdf_xml)
+    caps = list(ctl.capsules())
+    lo, hi = np.asarray(ctl.lower_limits()), np.asarray(ctl.upper_limits())
+    q0 = nominal_q(ctl)
+    rng = np.random.default_rng(seed)
+    counts = {"same_link": 0, "rigid": 0, "adjacent": 0, "default_within_d_s": 0,
+              "always_colliding": 0, "never_within_d_i": 0, "kept": 0}
+    d_s = float(ctl.params.d_safety_m)
+    default = ctl.capsules_at(q0)
+    candidates = []
+    for i in range(len(caps)):
+        for j in range(i + 1, len(caps)):
+            a, b = caps[i], caps[j]
+            if a.link == b.link:
+                counts["same_link"] += 1
+                continue
+            moving = _moving_joints_between(graph, a.link, b.link)
+            if moving == 0:
+                counts["rigid"] += 1
+            elif moving == 1:
+                counts["adjacent"] += 1
+            elif core.capsule_capsule_distance(default[i]["a"], default[i]["b"],
+                                               default[i]["radius"], default[j]["a"],
+                                               default[j]["b"],
+                                               default[j]["radius"])["distance"] < d_s:
+                # closer than d_s at the nominal posture (the setup assistant's "default"):
+                # the capsules are conservative there, a row would push the robot at rest
+                counts["default_within_d_s"] += 1
+            else:
+                candidates.append((i, j))
+    closest = {c: np.inf for c in candidates}
+    colliding = {c: 0 for c in candidates}
+    for _ in range(samples):
+        q = q0.copy()
+        finite = np.isfinite(lo) & np.isfinite(hi)
+        finite[:3] = False  # the base does not change self distances
+        q[finite] = rng.uniform(lo[finite], hi[finite])
+        world = ctl.capsules_at(q)
+        for (i, j) in candidates:
+            d = core.capsule_capsule_distance(world[i]["a"], world[i]["b"], world[i]["radius"],
+                                              world[j]["a"], world[j]["b"],
+                                              world[j]["radius"])["distance"]
+            closest[(i, j)] = min(closest[(i, j)], d)
+            colliding[(i, j)] += d < 0.0
+    pairs = []
+    for (i, j) in candidates:
+        if colliding[(i, j)] >= always * samples:
+            counts["always_colliding"] += 1
+        elif closest[(i, j)] > d_i:
+            counts["never_within_d_i"] += 1
+        else:
+            pairs.append((caps[i].name, caps[j].name))
+    counts["kept"] = len(pairs)
+    return {"pairs": pairs, "counts": counts,
+            "min_distance": {"%s|%s" % (caps[i].name, caps[j].name): float(closest[(i, j)])
+                             for (i, j) in candidates}}
+
+
+def write_pairs_yaml(path: Path, result: Dict[str, Any], command: str) -> None:
+    """collision_pairs.yaml with the generated pairs (explicit names) and how they were made."""
+    lines = ["# Self-collision pairs of the bridge, GENERATED (do not edit by hand):",
+             "#   " + command,
+             "# From random configurations of the torso, arms and head: dropped pairs on the same",
+             "# link, rigidly attached or adjacent links, closer than d_s at the nominal posture,",
+             "# always colliding, never closer than d_i.",
+             "# counts: " + ", ".join("%s %d" % kv for kv in result["counts"].items()),
+             "pairs:"]
+    lines += ["  - [%s, %s]" % pair for pair in result["pairs"]]
+    lines.append("exclude: []")
+    Path(path).write_text("\n".join(lines) + "\n")
