@@ -77,11 +77,13 @@ def _time_bridge(k: int, steps: int) -> Dict[str, Any]:
     rng = np.random.default_rng(k)
     placed = _add_obstacles(ctl, q, k, rng)
     T0 = [ctl.link_pose(q, link) for link in EE]
-    keys = ("step_time_us", "step_cpu_us", "kinematics_us", "distances_us", "qp1_us", "qp2_us")
+    keys = ("step_time_us", "step_cpu_us", "kinematics_us", "distances_us", "qp1_us", "qp2_us",
+            "certify_us")
     samples: Dict[str, List[float]] = {key: [] for key in keys}
     rows: List[int] = []
     queries: List[int] = []
     statuses: Dict[str, int] = {}
+    scaled = 0  # steps whose qdot the exact check of q + qdot * H scaled down
     min_obstacle = np.inf
     for i in range(steps + 50):
         t = i * DT
@@ -95,6 +97,7 @@ def _time_bridge(k: int, steps: int) -> Dict[str, Any]:
         for key in keys:
             samples[key].append(getattr(r, key))
         rows.append(r.constraint_rows)
+        scaled += r.command_scale < 1.0
         queries.append(r.distance_queries)
         statuses[r.status] = statuses.get(r.status, 0) + 1
         min_obstacle = min(min_obstacle, r.min_obstacle_distance_m)
@@ -102,7 +105,8 @@ def _time_bridge(k: int, steps: int) -> Dict[str, Any]:
            "statuses": statuses, "constraint_rows_mean": float(np.mean(rows)),
            "constraint_rows_max": int(np.max(rows)),
            "obstacle_distance_queries_mean": float(np.mean(queries)),
-           "min_obstacle_distance_m": float(min_obstacle) if np.isfinite(min_obstacle) else None}
+           "min_obstacle_distance_m": float(min_obstacle) if np.isfinite(min_obstacle) else None,
+           "command_scaled_steps": int(scaled)}
     for key in keys:
         stats = percentiles(samples[key], "us")
         name = key[:-3]
