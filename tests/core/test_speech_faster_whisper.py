@@ -99,7 +99,7 @@ def test_prompt_stays_under_the_whisper_limit_with_the_verbs_kept():
 
 def test_bad_settings_are_rejected():
     for bad in ({"language": "klingon"}, {"device": "tpu"}, {"beam_size": 0},
-                {"max_new_tokens": 0}, {"beems": 2}):
+                {"max_new_tokens": 0}, {"beems": 2}, {"pad_s": -1}, {"pad_s": 9}):
         with pytest.raises(BadInput):
             make_recognizer("faster_whisper", bad)
 

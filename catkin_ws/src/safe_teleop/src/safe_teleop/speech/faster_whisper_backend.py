@@ -251,7 +251,9 @@ class FasterWhisperConfig:
     CTranslate2 threads (0 = its default). beam_size: 1 = greedy (fastest). prompt: give the
     verbs and objects as the initial prompt. hotwords: give them as hotwords too.
     max_new_tokens: longest transcript (tokens). cache: where the model is assembled
-    ("" = $SAFE_TELEOP_CACHE or ~/.cache/safe_teleop)."""
+    ("" = $SAFE_TELEOP_CACHE or ~/.cache/safe_teleop). pad_s: silence (s) put before and
+    after the speech (0 = none, the default: on the dev speech 0.5 s gained 1 command of 24,
+    es WER better, it WER worse)."""
 
     model: str = ""
     language: str = "auto"
@@ -263,6 +265,7 @@ class FasterWhisperConfig:
     hotwords: bool = False
     max_new_tokens: int = 48
     cache: str = ""
+    pad_s: float = 0.0
     objects: Sequence[Any] = ()
 
     def __post_init__(self) -> None:
@@ -275,6 +278,8 @@ class FasterWhisperConfig:
             raise BadInput("beam_size must be in [1, 10], got %r" % self.beam_size)
         if not 1 <= int(self.max_new_tokens) <= 200:
             raise BadInput("max_new_tokens must be in [1, 200], got %r" % self.max_new_tokens)
+        if not 0.0 <= float(self.pad_s) <= 5.0:
+            raise BadInput("pad_s must be in [0, 5] s, got %r" % self.pad_s)
 
 
 def import_faster_whisper() -> Any:
@@ -320,6 +325,9 @@ class FasterWhisperRecognizer(Recognizer):
                    language: Optional[str] = None) -> Transcript:
         t0 = time.perf_counter()
         x = audio.resample(audio.check(samples, rate_hz), rate_hz).astype(np.float32)
+        if self.config.pad_s > 0:
+            pad = np.zeros(int(round(float(self.config.pad_s) * audio.ASR_RATE_HZ)), np.float32)
+            x = np.concatenate([pad, x, pad])
         lang = language or self.config.language
         if lang not in LANGUAGES:
             raise BadInput("faster_whisper language must be one of %s, got %r"
