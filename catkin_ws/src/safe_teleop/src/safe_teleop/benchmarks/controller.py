@@ -6,7 +6,8 @@ integration at dt = 2 ms. Figures are the controller's own timings (C++, per ste
 distances, level-1 and level-2 QPs, total wall clock, and the thread's CPU time, which leaves out
 preemption on a loaded machine), p50/p99 in microseconds. The same two-arm
 task (two frame tasks + posture, no collision) is timed with pink (pin-pink, Python, QP by osqp
-through qpsolvers) on the torso+arms model for comparison, when pink is installed.
+through qpsolvers, and by a dense solver, daqp or quadprog, side by side in the same run) on the
+torso+arms model for comparison, when pink is installed.
 """
 
 import argparse
@@ -115,7 +116,7 @@ def _time_bridge(k: int, steps: int) -> Dict[str, Any]:
     return out
 
 
-def _time_pink(steps: int) -> Dict[str, Any]:
+def _time_pink(steps: int, solver: str = "osqp") -> Dict[str, Any]:
     try:
         import pink
         import pinocchio as pin
@@ -151,13 +152,13 @@ def _time_pink(steps: int) -> Dict[str, Any]:
         start = time.perf_counter()
         with warnings.catch_warnings():  # qpsolvers warns about dense -> sparse each call
             warnings.simplefilter("ignore")
-            velocity = pink.solve_ik(configuration, tasks + [posture], DT, solver="osqp",
+            velocity = pink.solve_ik(configuration, tasks + [posture], DT, solver=solver,
                                      damping=1e-3)
         configuration.integrate_inplace(velocity, DT)
         if i >= 20:
             times.append((time.perf_counter() - start) * 1e6)
     stats = percentiles(times, "us")
-    return {"dofs": model.nv, "steps": steps, "solver": "osqp", "collision": False,
+    return {"dofs": model.nv, "steps": steps, "solver": solver, "collision": False,
             "step_p50_us": stats["p50_us"], "step_p99_us": stats["p99_us"]}
 
 
@@ -175,4 +176,22 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
         if "step_p50_us" in pink_result and zero:
             out["pink_over_bridge_p50_at_k0"] = (pink_result["step_p50_us"]
                                                    / zero[0]["step_time_p50_us"])
+        # the same task with a dense solver (no per-call sparse setup), side by side
+        try:
+            import qpsolvers
+
+            dense = "daqp" if "daqp" in qpsolvers.available_solvers else (
+                "quadprog" if "quadprog" in qpsolvers.available_solvers else None)
+        except ImportError:
+            dense = None
+        if dense is None:
+            out["pink_dense"] = {"skipped": "neither daqp nor quadprog is installed"}
+        else:
+            dense_result = _time_pink(args.pink_steps, dense)
+            out["pink_dense"] = dense_result
+            if "step_p50_us" in dense_result and zero:
+                out["pink_dense_over_bridge_p50_at_k0"] = (dense_result["step_p50_us"]
+                                                           / zero[0]["step_time_p50_us"])
+                out["pink_dense_over_bridge_p99_at_k0"] = (dense_result["step_p99_us"]
+                                                           / zero[0]["step_time_p99_us"])
     return out
