@@ -1,5 +1,6 @@
 // pybind11 module `safe_teleop_core`: the C++ core for simulation, replay, benchmarks and tests.
-// The same Controller as the roscpp node (DESIGN.md rule 2). Units: m, rad, s; frame: world.
+// The same Controller as the roscpp node (docs/architecture.md, rule 6).
+// Units: m, rad, s; frame: world.
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>

@@ -1,4 +1,4 @@
-"""The safe-teleop CLI: one JSON object on stdout, exit 0 / 2 as DESIGN.md says."""
+"""The safe-teleop CLI: one JSON object on stdout, exit 0 / 2 as docs/architecture.md says."""
 
 import json
 import os

@@ -1,4 +1,5 @@
-"""``safe-teleop vr-replay``: the JSON of DESIGN.md on recorded streams; exit 2 on bad input."""
+"""``safe-teleop vr-replay``: the JSON of docs/architecture.md on recorded streams; exit 2 on bad
+input."""
 
 import json
 import os

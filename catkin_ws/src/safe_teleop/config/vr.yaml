@@ -38,7 +38,7 @@ haptics:
   max_pulse_us: 3000           # us, pulse length at intensity 1 (OpenVR allows <= 3999)
   loss_vibrate_s: 0.5          # s, how long a tracking loss vibrates
 replay:                        # backend: replay
-  file: ""                     # path of a STREAM.csv (DESIGN.md columns) or a .bag
+  file: ""                     # path of a STREAM.csv (docs/architecture.md) or a .bag
   speed: 1.0                   # playback speed (1 = real time)
   loop: false                  # start again at the end (true/false)
 scripted:                      # backend: scripted (the twin's synthetic operator)

@@ -343,7 +343,7 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
 def replay_scene(scene: Scene, avoidance: bool = True, params: Optional[ReplayParams] = None,
                  twin_params: Optional[TwinParams] = None,
                  report_dir: Optional[Path] = None) -> Dict[str, Any]:
-    """Replay ``scene`` in lockstep; the DESIGN.md JSON (plus a few diagnostics).
+    """Replay ``scene`` in lockstep; the replay JSON (docs/architecture.md, plus a few diagnostics).
 
     With ``report_dir`` the scene is also replayed the other way (avoidance off when it was on,
     and on when it was off and the core is built) and a report comparing both is written.

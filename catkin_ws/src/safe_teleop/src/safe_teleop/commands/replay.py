@@ -10,7 +10,7 @@ HELP = ("replay a scene's operator through the controller and the pybullet twin 
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("scene", type=Path, help="scene YAML file (DESIGN.md format)")
+    parser.add_argument("scene", type=Path, help="scene YAML file (docs/architecture.md format)")
     parser.add_argument("--no-avoidance", action="store_true",
                         help="switch obstacle avoidance off (and skip the speech pipeline)")
     parser.add_argument("--controller", choices=("auto", "core", "ik_baseline"), default="auto",

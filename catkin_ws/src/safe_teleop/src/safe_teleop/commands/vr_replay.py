@@ -1,6 +1,6 @@
 """``safe-teleop vr-replay``: what the VR core makes of a recorded controller stream.
 
-Output (DESIGN.md): ``references: {left: [{t, pose, engaged}], right: [...]}`` (pose =
+Output (docs/architecture.md): ``references: {left: [{t, pose, engaged}], right: [...]}`` (pose =
 [x, y, z, qx, qy, qz, qw], world frame), ``gripper: [{t, arm, closed}]`` (each toggle),
 ``ptt: [{start, end}]`` (end null while still held at the end), ``haptics: [{t, arm,
 intensity}]`` (each pulse), ``events: [{t, arm, kind, message}]``. The robot is taken to follow

@@ -141,7 +141,7 @@ class ParseResult:
         return out
 
     def command_json(self) -> str:
-        """The DESIGN.md parser output, ``{"enable": [...], "disable": [...]}``."""
+        """The parser output (docs/architecture.md), ``{"enable": [...], "disable": [...]}``."""
         return json.dumps({"enable": list(self.enable), "disable": list(self.disable)})
 
 

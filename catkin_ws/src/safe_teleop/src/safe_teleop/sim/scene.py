@@ -1,4 +1,4 @@
-"""Scene files (DESIGN.md "Scene file"): load, validate, save, and interpolate the operator.
+"""Scene files (docs/architecture.md, "Scene file"): load, validate, save, interpolate the operator.
 
 A scene is a YAML mapping::
 

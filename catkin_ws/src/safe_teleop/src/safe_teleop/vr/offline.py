@@ -13,7 +13,7 @@ from safe_teleop.vr.params import ARMS
 
 def run_stream(core: VrCore, samples: List[ControllerSample],
                ee_poses: Optional[Dict[str, Pose]] = None) -> Dict[str, Any]:
-    """Feed every sample in order; the result is the ``vr-replay`` JSON (see DESIGN.md)."""
+    """Feed every sample in order; the ``vr-replay`` JSON (docs/architecture.md, "CLI")."""
     refs: Dict[str, List[Dict[str, Any]]] = {a: [] for a in ARMS}
     gripper: List[Dict[str, Any]] = []
     ptt: List[Dict[str, Any]] = []

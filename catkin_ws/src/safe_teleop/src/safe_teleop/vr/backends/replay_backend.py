@@ -1,6 +1,7 @@
 """Replay backend: a recorded controller stream (CSV, or a rosbag) played back.
 
-CSV columns (DESIGN.md "STREAM.csv"): ``t`` (s), ``device`` (left|right), ``x y z`` (m) and
+CSV columns (docs/architecture.md, "STREAM.csv"): ``t`` (s), ``device`` (left|right),
+``x y z`` (m) and
 ``qx qy qz qw`` of the controller in the VR tracking frame, ``valid`` (1/0), then one column
 per input, named as in the button mapping (``inputs``). Columns of inputs that no action uses
 may be left out (read as 0); unknown extra columns are ignored. A pose may be ``nan`` (a
