@@ -38,11 +38,18 @@
 #include <visualization_msgs/MarkerArray.h>
 #include <xmlrpcpp/XmlRpcException.h>
 
+#include <pthread.h>
+#include <time.h>
+
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <deque>
 #include <limits>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <thread>
 #include <set>
 #include <string>
 #include <vector>
@@ -312,6 +319,10 @@ struct HeldObject {
 class BridgeNode {
  public:
   BridgeNode() : pnh_("~"), tf_listener_(tf_buffer_) {}
+  ~BridgeNode() {
+    running_ = false;
+    if (control_thread_.joinable()) control_thread_.join();
+  }
 
   bool init() {
     try {
@@ -431,7 +442,9 @@ class BridgeNode {
     avoidance_srv_ = nh_.advertiseService("/safe_teleop/set_avoidance", &BridgeNode::onSetAvoidance, this);
     clear_srv_ = nh_.advertiseService("/safe_teleop/clear_obstacles", &BridgeNode::onClearObstacles, this);
     start_time_ = ros::Time::now();
-    control_timer_ = nh_.createTimer(ros::Duration(1.0 / rate_hz_), &BridgeNode::onControl, this);
+    n.param("realtime_priority", realtime_priority_, 0);
+    running_ = true;
+    control_thread_ = std::thread(&BridgeNode::controlLoop, this);
     status_timer_ = nh_.createTimer(ros::Duration(1.0 / status_rate_hz_), &BridgeNode::onStatus, this);
     marker_timer_ = nh_.createTimer(ros::Duration(1.0 / marker_rate_hz_), &BridgeNode::onMarkers, this);
     recover_timer_ = nh_.createTimer(ros::Duration(0.5), &BridgeNode::recoverObstacles, this, true);
@@ -444,6 +457,7 @@ class BridgeNode {
   // starts once every controlled joint has been seen (and, for the base, tf world ->
   // base_footprint: every cycle with use_base, once at the start with a fixed base).
   void onJointState(const sensor_msgs::JointState::ConstPtr& msg) {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     if (msg->name.size() != msg->position.size()) {
       badInput("joint_states: name and position sizes differ");
       return;
@@ -488,6 +502,7 @@ class BridgeNode {
   }
 
   void onReference(const safe_teleop_msgs::CartesianReference::ConstPtr& msg, int arm) {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     const char* name = arm == 0 ? "left" : "right";
     if (!msg->arm.empty() && msg->arm != name) {
       badInput(std::string(name) + " reference says arm '" + msg->arm + "'");
@@ -624,20 +639,24 @@ class BridgeNode {
     std::vector<std::vector<Eigen::Vector3d>> world(obj.shapes.size());
     for (size_t k = 0; k < obj.shapes.size(); ++k) {
       for (const auto& v : obj.shapes[k].vertices) world[k].push_back(T * obj.shape_poses[k] * v);
-      // Validate before touching the controller's set.
-      st::ConvexObstacle check(world[k], obj.shapes[k].triangles);
     }
-    removeFromController(id);
+    // Built (and validated) here, on the callback thread; handed over under the lock.
+    std::vector<std::unique_ptr<st::ConvexObstacle>> built;
     for (size_t k = 0; k < obj.shapes.size(); ++k) {
-      auto own = obstacle_d_safety_.find(id);
-      controller_->setObstacle(id + "#" + std::to_string(k), world[k], obj.shapes[k].triangles,
-                               own == obstacle_d_safety_.end()
-                                   ? std::numeric_limits<double>::quiet_NaN()
-                                   : own->second);
+      built.emplace_back(new st::ConvexObstacle(world[k], obj.shapes[k].triangles));
+    }
+    auto own = obstacle_d_safety_.find(id);
+    const double d_s = own == obstacle_d_safety_.end() ? std::numeric_limits<double>::quiet_NaN()
+                                                       : own->second;
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    removeFromController(id);
+    for (size_t k = 0; k < built.size(); ++k) {
+      controller_->setObstacle(id + "#" + std::to_string(k), std::move(built[k]), d_s);
     }
   }
 
   void removeFromController(const std::string& id) {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     for (const auto& oid : controller_->obstacleIds()) {
       if (oid.compare(0, id.size() + 1, id + "#") == 0) controller_->removeObstacle(oid);
     }
@@ -648,6 +667,7 @@ class BridgeNode {
     if (msg.operation == CollisionObject::REMOVE) {
       if (msg.id.empty()) {
         objects_.clear();
+        std::lock_guard<std::recursive_mutex> lock(mutex_);
         controller_->clearObstacles();
       } else {
         objects_.erase(msg.id);
@@ -733,6 +753,7 @@ class BridgeNode {
   }
 
   bool onSetAvoidance(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     controller_->setAvoidance(req.data);
     res.success = true;
     res.message = req.data ? "collision avoidance on" : "collision avoidance OFF";
@@ -743,13 +764,17 @@ class BridgeNode {
   bool onClearObstacles(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     const size_t n = objects_.size();
     objects_.clear();
-    controller_->clearObstacles();
+    {
+      std::lock_guard<std::recursive_mutex> lock(mutex_);
+      controller_->clearObstacles();
+    }
     res.success = true;
     res.message = "cleared " + std::to_string(n) + " obstacles";
     return true;
   }
 
   void badInput(const std::string& what) {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     ROS_WARN_THROTTLE(1.0, "safe_teleop_bridge: %s", what.c_str());
     last_bad_input_ = what;
     last_bad_input_time_ = ros::Time::now();
@@ -868,8 +893,43 @@ class BridgeNode {
   }
 
   // --- control loop ----------------------------------------------------------------------
-  void onControl(const ros::TimerEvent&) {
-    const ros::Time now = ros::Time::now();
+  // Its own thread at ~node/rate_hz (absolute-time sleeps on CLOCK_MONOTONIC, so the period does
+  // not drift); ROS callbacks (joint states, references, obstacles, services, status, markers)
+  // run on the spinner thread and share the node's state under mutex_ only for short
+  // sections: the expensive work (tf, shape conversion, convexity checks, FCL models) is done
+  // before taking it, an obstacle is handed over as a built ConvexObstacle.
+  void controlLoop() {
+    if (realtime_priority_ > 0) {
+      sched_param sp;
+      sp.sched_priority = realtime_priority_;
+      if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) != 0) {
+        ROS_WARN("safe_teleop_bridge: SCHED_FIFO %d not permitted: normal priority",
+                 realtime_priority_);
+      }
+    }
+    const long period_ns = static_cast<long>(std::llround(1e9 / rate_hz_));
+    timespec next;
+    clock_gettime(CLOCK_MONOTONIC, &next);
+    while (running_ && ros::ok()) {
+      next.tv_nsec += period_ns;
+      while (next.tv_nsec >= 1000000000L) {
+        next.tv_nsec -= 1000000000L;
+        ++next.tv_sec;
+      }
+      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+      timespec woke;
+      clock_gettime(CLOCK_MONOTONIC, &woke);
+      const double late_us = (woke.tv_sec - next.tv_sec) * 1e6 + (woke.tv_nsec - next.tv_nsec) * 1e-3;
+      std::lock_guard<std::recursive_mutex> lock(mutex_);
+      period_error_us_[period_error_count_++ % period_error_us_.size()] = late_us;
+      onControl(ros::Time::now());
+      if (late_us > 50 * 1e6 / rate_hz_) {  // fell far behind (suspended): do not catch up
+        clock_gettime(CLOCK_MONOTONIC, &next);
+      }
+    }
+  }
+
+  void onControl(const ros::Time& now) {
     if (!started_) {
       state_ = (now - start_time_).toSec() > joint_state_timeout_s_
                    ? ControllerStatus::HALT_STALE_JOINT_STATE
@@ -970,6 +1030,7 @@ class BridgeNode {
   }
 
   void onStatus(const ros::TimerEvent&) {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     ControllerStatus s;
     s.header.stamp = ros::Time::now();
     s.state = state_;
@@ -989,6 +1050,16 @@ class BridgeNode {
     s.command_scale = last_.command_scale;
     s.min_command_margin_m = last_.min_command_margin_m;
     s.dropped_pairs = static_cast<uint32_t>(std::max(0, last_.dropped_pairs));
+    {
+      const size_t n = std::min(period_error_count_, period_error_us_.size());
+      std::vector<double> e(period_error_us_.begin(), period_error_us_.begin() + n);
+      if (!e.empty()) {
+        std::sort(e.begin(), e.end());
+        s.loop_period_error_p50_us = e[e.size() / 2];
+        s.loop_period_error_p99_us = e[std::min(e.size() - 1, (e.size() * 99) / 100)];
+        s.loop_period_error_max_us = e.back();
+      }
+    }
     for (auto it = rejected_.begin(); it != rejected_.end();) {
       if ((s.header.stamp - it->second.first).toSec() > 10.0) {
         it = rejected_.erase(it);
@@ -1001,7 +1072,9 @@ class BridgeNode {
   }
 
   void onMarkers(const ros::TimerEvent&) {
-    if (!started_ || marker_pub_.getNumSubscribers() == 0) return;
+    if (marker_pub_.getNumSubscribers() == 0) return;
+    std::lock_guard<std::recursive_mutex> lock(mutex_);  // only while someone looks
+    if (!started_) return;
     visualization_msgs::MarkerArray arr;
     const ros::Time now = ros::Time::now();
     std::set<std::string> hot;  // capsules in an active constraint
@@ -1112,10 +1185,16 @@ class BridgeNode {
   ros::Publisher cmd_vel_pub_, joint_command_pub_, status_pub_, marker_pub_;
   ros::Subscriber joint_sub_, ref_subs_[2], object_sub_;
   ros::ServiceServer avoidance_srv_, clear_srv_;
-  ros::Timer control_timer_, status_timer_, marker_timer_, recover_timer_;
+  ros::Timer status_timer_, marker_timer_, recover_timer_;
   double rate_hz_ = 500, status_rate_hz_ = 50, marker_rate_hz_ = 10, command_timeout_s_ = 0.25;
   double joint_state_timeout_s_ = 1.0, max_reference_jump_m_ = 0.25, trajectory_lead_s_ = 0.1;
   std::string world_frame_ = "world";
+  std::recursive_mutex mutex_;  // the controller and the state the control loop shares
+  std::thread control_thread_;
+  std::atomic<bool> running_{false};
+  int realtime_priority_ = 0;
+  std::vector<double> period_error_us_ = std::vector<double>(2500, 0.0);  // last 5 s at 500 Hz
+  size_t period_error_count_ = 0;
   std::map<std::string, double> obstacle_d_safety_;  // object id -> own d_s (m)
   Eigen::VectorXd q_, qdot_;
   Eigen::VectorXd q_cmd_;  // the published trajectory point (certified), size dof

@@ -301,11 +301,18 @@ void Controller::setObstacle(const std::string& id,
                              const std::vector<Eigen::Vector3d>& vertices_world,
                              const std::vector<Eigen::Vector3i>& triangles, double d_safety_m) {
   if (id.empty()) throw std::invalid_argument("obstacle id must not be empty");
+  std::unique_ptr<ConvexObstacle> ob(new ConvexObstacle(vertices_world, triangles));
+  setObstacle(id, std::move(ob), d_safety_m);
+}
+
+void Controller::setObstacle(const std::string& id, std::unique_ptr<ConvexObstacle> ob,
+                             double d_safety_m) {
+  if (id.empty()) throw std::invalid_argument("obstacle id must not be empty");
+  if (!ob) throw std::invalid_argument("obstacle " + id + " is null");
   if (!std::isnan(d_safety_m) &&
       !(std::isfinite(d_safety_m) && d_safety_m >= 0 && d_safety_m < params_.d_influence_m)) {
     throw std::invalid_argument("obstacle " + id + ": d_safety_m must be in [0, d_influence_m)");
   }
-  std::unique_ptr<ConvexObstacle> ob(new ConvexObstacle(vertices_world, triangles));
   obstacles_[id] = std::move(ob);
   if (std::isnan(d_safety_m)) {
     obstacle_d_safety_.erase(id);

@@ -62,6 +62,7 @@ class BridgeFaultsTest(unittest.TestCase):
         cls.names = cls.ctl.joint_names()
         cls.statuses = []
         cls.commands = []
+        cls.command_count = 0
         cls.lock = threading.Lock()
         rospy.Subscriber("/safe_teleop/controller_status", ControllerStatus, cls._on_status)
         rospy.Subscriber("/safe_teleop/joint_command", JointState, cls._on_command)
@@ -88,6 +89,7 @@ class BridgeFaultsTest(unittest.TestCase):
     def _on_command(cls, msg):
         with cls.lock:
             cls.commands.append((time.time(), np.array(msg.velocity)))
+            cls.command_count += 1
             del cls.commands[:-2000]
 
     @classmethod
@@ -238,6 +240,39 @@ class BridgeFaultsTest(unittest.TestCase):
                              {r.split(":")[0] for r in s.rejected_obstacles}, s)
         self.assertEqual(s.obstacle_count, 1)
         self.assertIn(s.state, (S.RUNNING, S.HALT_BAD_INPUT))
+        time.sleep(1.1)  # past the 1 s bad-input window
+
+        # 7. a burst of 50 obstacles (away from the robot): the loop keeps running at rate
+        with self.lock:
+            n0 = self.command_count
+        t = time.time()
+        for k in range(50):
+            o = CollisionObject(id="burst_%d" % k, operation=CollisionObject.ADD)
+            o.header.frame_id = "world"
+            o.pose.orientation.w = 1.0
+            o.primitives = [SolidPrimitive(type=SolidPrimitive.SPHERE, dimensions=[0.05])]
+            op = Pose()
+            op.position.x, op.position.y, op.position.z = 3.0 + 0.2 * k, 0.0, 1.0
+            op.orientation.w = 1.0
+            o.primitive_poses = [op]
+            self.obj_pub.publish(o)
+        deadline = time.time() + 10.0
+        while time.time() < deadline and self._last().obstacle_count < 51:
+            time.sleep(0.02)
+        self.reactions["burst_50_held"] = time.time() - t
+        self.assertEqual(self._last().obstacle_count, 51)
+        time.sleep(0.5)
+        with self.lock:
+            halted = [m for tm, m in self.statuses if tm >= t and
+                      m.state == S.HALT_STALE_JOINT_STATE]
+        self.assertEqual(halted, [], "the burst starved /joint_states")
+        with self.lock:
+            rate = (self.command_count - n0) / (time.time() - t)
+        self.reactions["burst_command_rate_hz"] = rate  # as received by this (Python) test
+        s = self._last()  # the control thread's own wake-up lateness, last 5 s (the burst)
+        self.reactions["burst_loop_period_error_p99_us"] = s.loop_period_error_p99_us
+        self.reactions["burst_loop_period_error_max_us"] = s.loop_period_error_max_us
+        self.assertLess(s.loop_period_error_p99_us, 1000.0)  # half a 2 ms period
 
         # 8. an obstacle placed on the hand, deeper than max_recovery_depth_m: the bridge keeps
         #    running and allows only motions that do not approach (it used to freeze)
@@ -250,6 +285,7 @@ class BridgeFaultsTest(unittest.TestCase):
         hp.position.x, hp.position.y, hp.position.z = TL[:3, 3]
         hp.orientation.w = 1.0
         onhand.primitive_poses = [hp]
+        held_before = self._last().obstacle_count
         t = time.time()
         self.obj_pub.publish(onhand)
         self.reactions["obstacle_on_hand_reported"] = self._wait_state(
@@ -258,13 +294,16 @@ class BridgeFaultsTest(unittest.TestCase):
         time.sleep(1.0)
         with self.lock:
             d = [m.min_obstacle_distance_m for tm, m in self.statuses
-                 if tm >= t_deep and m.obstacle_count == 2]
+                 if tm >= t_deep and m.obstacle_count == held_before + 1]
         self.assertGreater(len(d), 20)
         self.assertLess(d[0], -0.1)
         self.assertGreaterEqual(min(np.diff(d)), -2e-3, "a link approached the deep obstacle")
         self.obj_pub.publish(CollisionObject(id="on_hand", operation=CollisionObject.REMOVE))
         self._running("running after the obstacle was removed")
 
+        s = self._last()
+        self.reactions["loop_period_error_p99_us"] = s.loop_period_error_p99_us
+        self.reactions["loop_period_error_max_us"] = s.loop_period_error_max_us
         print("REACTIONS " + json.dumps({k: round(v, 3) for k, v in self.reactions.items()}))
 
 

@@ -202,6 +202,10 @@ class Controller {
   void setObstacle(const std::string& id, const std::vector<Eigen::Vector3d>& vertices_world,
                    const std::vector<Eigen::Vector3i>& triangles,
                    double d_safety_m = std::numeric_limits<double>::quiet_NaN());
+  // The same with an obstacle built (and validated) by the caller, e.g. on another thread, so
+  // that handing it over is a map insertion.
+  void setObstacle(const std::string& id, std::unique_ptr<ConvexObstacle> obstacle,
+                   double d_safety_m = std::numeric_limits<double>::quiet_NaN());
   // The safety distance used for an obstacle (m): its own, or the global d_s.
   double obstacleSafetyDistance(const std::string& id) const;
   bool removeObstacle(const std::string& id);

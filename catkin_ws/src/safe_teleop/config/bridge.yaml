@@ -58,6 +58,7 @@ node:
   rate_hz: 500.0                 # control rate, closed loop on /joint_states (Hz)
   status_rate_hz: 50.0           # ControllerStatus rate (Hz)
   marker_rate_hz: 10.0           # MarkerArray rate (Hz)
+  realtime_priority: 0           # > 0: the control thread runs SCHED_FIFO at this priority (where permitted)
   command_timeout_s: 0.25        # a reference older than this stops the arms (s)
   joint_state_timeout_s: 1.0     # no /joint_states this long before start: HALT_STALE_JOINT_STATE, keep waiting (s)
   joint_state_stale_s: 0.5       # after start: no /joint_states this long -> hold (HALT_STALE_JOINT_STATE) (s)

@@ -36,3 +36,8 @@ float64 min_command_margin_m     # smallest distance minus required distance at 
 # Coverage and degraded states.
 uint32 dropped_pairs             # pairs closer than d_i left out of the QP (beyond max_pairs, the farthest)
 string[] rejected_obstacles      # "<id>: why" of the collision objects dropped in the last 10 s
+
+# Real time: wake-up lateness of the control thread over its last 2500 cycles (microseconds).
+float64 loop_period_error_p50_us
+float64 loop_period_error_p99_us
+float64 loop_period_error_max_us
