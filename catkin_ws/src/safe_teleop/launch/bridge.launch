@@ -6,6 +6,7 @@
   <arg name="use_base" default="false"/>
   <arg name="rate_hz" default="500.0"/>
   <arg name="output" default="screen"/>
+  <arg name="realtime_priority" default="0"/>
   <include if="$(arg description)" file="$(find safe_teleop)/launch/description.launch"/>
   <node pkg="safe_teleop_bridge" type="safe_teleop_bridge_node" name="safe_teleop_bridge"
         output="$(arg output)" required="false">
@@ -14,5 +15,6 @@
     <rosparam command="load" ns="collision_pairs" file="$(find safe_teleop)/config/collision_pairs.yaml"/>
     <param name="controller/use_base" value="$(arg use_base)"/>
     <param name="node/rate_hz" value="$(arg rate_hz)"/>
+    <param name="node/realtime_priority" value="$(arg realtime_priority)"/>
   </node>
 </launch>
