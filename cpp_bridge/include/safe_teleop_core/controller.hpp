@@ -7,9 +7,12 @@
 //   level 2: a postural task toward q_nominal solved in the null space of level 1
 //            (qdot = qdot_1 + N z, N an orthonormal basis of ker A_1), so it cannot change the
 //            level-1 task velocities, plus damping lambda_2.
-//   constraints on both levels: joint position limits as velocity bounds over dt, joint
-//            velocity limits, and velocity damping for self- and obstacle pairs with d < d_i:
-//            n^T (J_a - J_b) qdot <= eps (d - d_s) / dt   (J_b = 0 for obstacles).
+//   constraints on both levels: joint position limits as velocity bounds over H, joint
+//            velocity limits, acceleration bounds (a stop always allowed), and velocity damping
+//            for self- and obstacle pairs with d < d_i:
+//            n^T (J_a - J_b) qdot <= eps (d - d_s) / H   (J_b = 0 for obstacles),
+//            H = max(dt, command_horizon_s): the horizon of the commanded point q + qdot H,
+//            which is then checked with exact distances (qdot scaled down until it passes).
 // Failure (bad input, NaN, infeasible QP) => qdot = 0 and a status saying why.
 #pragma once
 
