@@ -66,25 +66,30 @@ def test_prompt_has_verbs_objects_and_their_foreign_words():
 
 
 def test_prompt_is_in_the_speech_language_only():
-    """A Spanish clip's prompt holds Spanish words only: no English object names (except
-    loanwords such as ketchup) and no French/Italian forms (the earlier prompt mixed all four
-    languages and was over Whisper's prompt limit, so its start, the verbs, was cut)."""
+    """A Spanish clip's prompt holds Spanish words only: example commands with the objects'
+    translated names (no English names except loanwords such as ketchup, no French/Italian
+    forms); the earlier prompt mixed all four languages and was over Whisper's prompt limit,
+    so its start, the verbs, was cut."""
     objs = ["ketchup=red sauce bottle", "mustard=yellow sauce bottle", "yellow box", "gray box",
             "mug=blue coffee cup"]
     es = fwb.build_prompt(objs, [], "es")
-    assert es.startswith(fwb.PROMPT_VERBS["es"] + ":")
-    for want in ("caja amarilla", "caja gris", "mostaza", "taza", "ketchup",
-                 "botella roja de salsa", "taza azul de café"):
+    assert es.startswith("Evita el ketchup. Quita la mostaza. Deja de evitar la caja amarilla.")
+    for want in ("la caja gris", "la taza", "Puedes tocar", "No choques con"):
         assert want in es, es
+    words = es.replace(".", " ").split()
     for foreign in ("mustard", "yellow", "box", "mug", "moutarde", "boîte", "scatola",
-                    "senape", "giallo", "jaune"):
-        assert foreign not in es.split(": ")[1].replace(",", " ").split(), (foreign, es)
+                    "senape", "giallo", "jaune", "sauce", "bottle"):
+        assert foreign not in words, (foreign, es)
     fr = fwb.build_prompt(objs, [], "fr")
-    assert "boîte jaune" in fr and "boîte grise" in fr and "moutarde" in fr and "tasse" in fr
-    it = fwb.build_prompt(objs, [], "it")
-    assert "scatola gialla" in it and "scatola grigia" in it and "senape" in it
+    assert "la boîte jaune" in fr and "la boîte grise" in fr and "la moutarde" in fr
+    assert "la tasse" in fr and fr.startswith("Évite le ketchup.")
+    it = fwb.build_prompt(objs + ["drill"], [], "it")
+    assert "la scatola gialla" in it and "la scatola grigia" in it and "la senape" in it
+    assert "il trapano" in it
     assert fwb.translate_phrase("yellow box", "it") == "scatola gialla"
+    assert fwb.translate_phrase("red sauce bottle", "es") == "botella roja de salsa"
     assert fwb.translate_phrase("unknown gadget", "es") is None
+    assert fwb._with_article("outil", "tool", "fr") == "l'outil"
 
 
 def test_prompt_stays_under_the_whisper_limit_with_the_verbs_kept():
@@ -93,8 +98,13 @@ def test_prompt_stays_under_the_whisper_limit_with_the_verbs_kept():
     for lang in ("en", "es", "fr", "it", "auto"):
         p = fwb.build_prompt(many + ["yellow box"], [], lang, count, max_tokens=120)
         assert count(" " + p) <= 120, (lang, p)
-        verbs = fwb.PROMPT_VERBS.get(lang) or "; ".join(fwb.PROMPT_VERBS.values())
-        assert p.startswith(verbs), p
+        if lang in fwb.OBJECT_NOUNS:  # example sentences: every verb kept, the first objects
+            for verb in fwb.PROMPT_VERBS[lang].split(", "):
+                assert verb.lower() in p.lower(), (verb, p)
+            assert "thing0" in p and p.startswith(fwb.PROMPT_VERBS[lang].split(",")[0].title())
+        else:
+            verbs = fwb.PROMPT_VERBS.get(lang) or "; ".join(fwb.PROMPT_VERBS.values())
+            assert p.startswith(verbs), p
 
 
 def test_bad_settings_are_rejected():

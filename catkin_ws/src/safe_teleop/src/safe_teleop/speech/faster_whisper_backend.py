@@ -10,9 +10,9 @@ half-made) and later calls reuse it. Nothing is downloaded.
 
 Decoding: CPU int8 by default; the language from the ``language`` setting (or the call), else
 Whisper's detection; biased with what the operator can mean: an initial prompt in the speech's
-language made of its command verbs and the known objects (names, then descriptions and
-synonyms; translated into es/fr/it with the tables below), kept under Whisper's prompt limit
-(223 tokens, cut from the start, which would drop the verbs); optionally also as ``hotwords``.
+language only (es/fr/it: example commands, each verb with a known object's translated name;
+en/auto: the verbs and the objects' names, descriptions and synonyms as a list), kept under
+Whisper's prompt limit (223 tokens, cut from the start); optionally also as ``hotwords``.
 """
 
 import hashlib
@@ -207,15 +207,33 @@ def _approx_tokens(text: str) -> int:
     return len(text) // 3 + 1
 
 
+#: Definite articles (masculine, feminine) and the elided form before a vowel.
+ARTICLES = {"es": ("el", "la", ""), "fr": ("le", "la", "l'"), "it": ("il", "la", "l'")}
+
+
+def _with_article(phrase: str, english_name: str, language: str) -> str:
+    """``phrase`` (already in ``language``) with its definite article ("la caja amarilla")."""
+    m, f, elided = ARTICLES[language]
+    head = english_name.lower().replace("_", " ").split()
+    nouns = [OBJECT_NOUNS[language][w] for w in head if w in OBJECT_NOUNS[language]]
+    gender = nouns[-1][1] if nouns else "m"
+    if elided and phrase[:1].lower() in "aeiouhàâéèêîôù":
+        return elided + phrase
+    return "%s %s" % (f if gender == "f" else m, phrase)
+
+
 def build_prompt(objects: Sequence[Any], vocabulary: Sequence[Any], language: str,
                  count_tokens: Optional[Callable[[str], int]] = None,
                  max_tokens: int = PROMPT_MAX_TOKENS) -> str:
-    """The initial prompt, all in the speech's language: its command verbs (all four lists when
-    the language is unknown), then the known objects' names, then their descriptions and
-    synonyms — in English for en/auto, translated (``translate_phrase``) for es/fr/it, with
-    phrases that cannot be translated left out. Object phrases are dropped from the end until
-    the prompt has at most ``max_tokens`` tokens (``count_tokens``: the model's tokenizer;
-    default an estimate), so the verbs are never cut."""
+    """The initial prompt, all in the speech's language.
+
+    es/fr/it: example commands, one sentence per verb and object, taking turns ("Evita el
+    ketchup. Quita la mostaza. Deja de evitar la caja amarilla. ..."), the objects' names
+    translated (``translate_phrase``) with their article; a name that cannot be translated is
+    left out. en/auto: the command verbs (all four lists when the language is unknown), then
+    the objects' names, then their descriptions and synonyms, as a list. Sentences/phrases are
+    dropped from the end until the prompt has at most ``max_tokens`` tokens (``count_tokens``:
+    the model's tokenizer; default an estimate), so the start is never cut by Whisper."""
     from safe_teleop.parsing.types import KnownObject
 
     count = count_tokens or _approx_tokens
@@ -228,19 +246,34 @@ def build_prompt(objects: Sequence[Any], vocabulary: Sequence[Any], language: st
             continue
         names.append(obj.name.replace("_", " "))
         details.extend(p for p in (obj.description,) + tuple(obj.synonyms) if p)
-    translated = language in OBJECT_NOUNS
+    if language in OBJECT_NOUNS:
+        verbs = PROMPT_VERBS[language].split(", ")
+        targets: List[str] = []
+        for n in names:
+            q = translate_phrase(n, language)
+            if q:
+                t = _with_article(q, n, language)
+                if t not in targets:
+                    targets.append(t)
+        if not targets:
+            return PROMPT_VERBS[language] + "."
+        sentences = ["%s %s." % (verbs[k % len(verbs)][:1].upper() + verbs[k % len(verbs)][1:],
+                                 targets[k % len(targets)])
+                     for k in range(max(len(verbs), len(targets)))]
+        while len(sentences) > 1 and count(" " + " ".join(sentences)) > max_tokens:
+            sentences.pop()
+        return " ".join(sentences)
     phrases: List[str] = []
     for p in names + details:
-        q = translate_phrase(p, language) if translated else p
-        if q and q not in phrases:
-            phrases.append(q)
-    verbs = PROMPT_VERBS.get(language) or "; ".join(PROMPT_VERBS.values())
+        if p and p not in phrases:
+            phrases.append(p)
+    verbs_text = PROMPT_VERBS.get(language) or "; ".join(PROMPT_VERBS.values())
     while phrases:
-        prompt = "%s: %s." % (verbs, ", ".join(phrases))
+        prompt = "%s: %s." % (verbs_text, ", ".join(phrases))
         if count(" " + prompt) <= max_tokens:
             return prompt
         phrases.pop()
-    return verbs + "."
+    return verbs_text + "."
 
 
 @dataclass
