@@ -652,13 +652,17 @@ class BridgeNode {
     removeFromController(id);
     for (size_t k = 0; k < built.size(); ++k) {
       controller_->setObstacle(id + "#" + std::to_string(k), std::move(built[k]), d_s);
+      marker_meshes_[id + "#" + std::to_string(k)] = std::make_pair(world[k], obj.shapes[k].triangles);
     }
   }
 
   void removeFromController(const std::string& id) {
     std::lock_guard<std::recursive_mutex> lock(mutex_);
     for (const auto& oid : controller_->obstacleIds()) {
-      if (oid.compare(0, id.size() + 1, id + "#") == 0) controller_->removeObstacle(oid);
+      if (oid.compare(0, id.size() + 1, id + "#") == 0) {
+        controller_->removeObstacle(oid);
+        marker_meshes_.erase(oid);
+      }
     }
   }
 
@@ -669,6 +673,7 @@ class BridgeNode {
         objects_.clear();
         std::lock_guard<std::recursive_mutex> lock(mutex_);
         controller_->clearObstacles();
+        marker_meshes_.clear();
       } else {
         objects_.erase(msg.id);
         removeFromController(msg.id);
@@ -767,6 +772,7 @@ class BridgeNode {
     {
       std::lock_guard<std::recursive_mutex> lock(mutex_);
       controller_->clearObstacles();
+      marker_meshes_.clear();
     }
     res.success = true;
     res.message = "cleared " + std::to_string(n) + " obstacles";
@@ -1071,14 +1077,23 @@ class BridgeNode {
     status_pub_.publish(s);
   }
 
+  // Markers: a snapshot of the capsules and pairs is taken under the lock (microseconds); the
+  // obstacle meshes come from the spinner thread's own copies (marker_meshes_), so building
+  // even 50 meshes of 5000 triangles never holds the control loop.
   void onMarkers(const ros::TimerEvent&) {
     if (marker_pub_.getNumSubscribers() == 0) return;
-    std::lock_guard<std::recursive_mutex> lock(mutex_);  // only while someone looks
-    if (!started_) return;
+    std::vector<st::Controller::CapsuleWorld> capsules;
+    std::vector<st::PairInfo> pairs;
+    {
+      std::lock_guard<std::recursive_mutex> lock(mutex_);
+      if (!started_) return;
+      capsules = controller_->capsulesAt(q_);
+      pairs = last_.pairs;
+    }
     visualization_msgs::MarkerArray arr;
     const ros::Time now = ros::Time::now();
     std::set<std::string> hot;  // capsules in an active constraint
-    for (const auto& p : last_.pairs) {
+    for (const auto& p : pairs) {
       if (p.active) {
         hot.insert(p.a);
         hot.insert(p.b);
@@ -1097,7 +1112,7 @@ class BridgeNode {
       return m;
     };
     int id = 0;
-    for (const auto& c : controller_->capsulesAt(q_)) {
+    for (const auto& c : capsules) {
       const bool active = hot.count(c.name) > 0;
       visualization_msgs::Marker ends = base("bridge_capsule_ends", id, visualization_msgs::Marker::SPHERE_LIST);
       visualization_msgs::Marker body = base("bridge_capsules", id, visualization_msgs::Marker::CYLINDER);
@@ -1134,19 +1149,19 @@ class BridgeNode {
       ++id;
     }
     id = 0;
-    for (const auto& oid : controller_->obstacleIds()) {
-      const st::ConvexObstacle* ob = controller_->obstacle(oid);
+    for (const auto& kv : marker_meshes_) {
+      const auto& ob = kv.second;
       visualization_msgs::Marker m = base("bridge_obstacles", id++, visualization_msgs::Marker::TRIANGLE_LIST);
       m.scale.x = m.scale.y = m.scale.z = 1.0;
       m.color.r = 1.0f;
       m.color.g = 0.6f;
       m.color.a = 0.4f;
-      for (const auto& t : ob->triangles()) {
+      for (const auto& t : ob.second) {
         for (int k = 0; k < 3; ++k) {
           geometry_msgs::Point pt;
-          pt.x = ob->vertices()[t[k]].x();
-          pt.y = ob->vertices()[t[k]].y();
-          pt.z = ob->vertices()[t[k]].z();
+          pt.x = ob.first[t[k]].x();
+          pt.y = ob.first[t[k]].y();
+          pt.z = ob.first[t[k]].z();
           m.points.push_back(pt);
         }
       }
@@ -1154,7 +1169,7 @@ class BridgeNode {
     }
     visualization_msgs::Marker lines = base("bridge_closest_points", 0, visualization_msgs::Marker::LINE_LIST);
     lines.scale.x = 0.005;
-    for (const auto& p : last_.pairs) {
+    for (const auto& p : pairs) {
       if (!p.in_qp) continue;
       std_msgs::ColorRGBA col;
       col.r = 1.0f;
@@ -1190,6 +1205,9 @@ class BridgeNode {
   double joint_state_timeout_s_ = 1.0, max_reference_jump_m_ = 0.25, trajectory_lead_s_ = 0.1;
   std::string world_frame_ = "world";
   std::recursive_mutex mutex_;  // the controller and the state the control loop shares
+  // world meshes of the controller's obstacles for the markers (spinner thread only)
+  std::map<std::string, std::pair<std::vector<Eigen::Vector3d>, std::vector<Eigen::Vector3i>>>
+      marker_meshes_;
   std::thread control_thread_;
   std::atomic<bool> running_{false};
   int realtime_priority_ = 0;
