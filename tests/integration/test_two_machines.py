@@ -77,7 +77,10 @@ def test_station_drives_robot_and_link_cut_stops_it(tmp_path):
         hosts.start("robot", roslaunch("bridge.launch"), str(tmp_path / "bridge.log"))
         hosts.start("robot", [sys.executable, str(scripts["probe"]), str(events.path)],
                     str(tmp_path / "probe.log"))
-        hosts.start("station", roslaunch("mesher.launch"), str(tmp_path / "mesher.log"))
+        # The test counts the mesher's obstacles: the support-surface node that mesher.launch also
+        # starts would add its own (it has its own tests), so it is left out here.
+        hosts.start("station", roslaunch("mesher.launch", "support_surface:=false"),
+                    str(tmp_path / "mesher.log"))
         assert events.wait(lambda: bridge_running(events), 90.0), \
             (tmp_path / "bridge.log").read_text()[-3000:]
         # the obstacle: meshed on the station, held by the bridge on the robot
