@@ -12,6 +12,7 @@ import numpy as np
 import rospy
 import rostest
 import tf2_ros
+import yaml
 from geometry_msgs.msg import Twist
 from sensor_msgs.msg import CameraInfo, Image, JointState, PointCloud2
 from std_msgs.msg import String
@@ -96,7 +97,11 @@ class SimNodeTest(unittest.TestCase):
         table = json.loads(self.objects.last.data)
         names = {e["id"]: e["name"] for e in table}
         self.assertIn("table", names.values())
-        self.assertIn("tea", names.values())
+        # Every object the scene file declares is in the twin's object table (names from the
+        # scene, not from the twin).
+        with open(rospy.get_param("~scene")) as f:
+            declared = {o["name"] for o in yaml.safe_load(f)["objects"]}
+        self.assertEqual(declared - set(names.values()), set())
         seen = {names[i] for i in np.unique(seg) if i in names}
         self.assertIn("table", seen)
         self.assertGreaterEqual(len(seen - {"table", "robot"}), 2)
