@@ -14,7 +14,6 @@ from typing import Any, Dict
 import numpy as np
 
 from safe_teleop.meshing import completion, hull
-from safe_teleop.meshing.filters import filter_leakage, require_object
 from safe_teleop.meshing.fusion import ViewHulls
 from safe_teleop.meshing.obstacle import (
     box_fallback,
@@ -23,6 +22,7 @@ from safe_teleop.meshing.obstacle import (
     median_range,
 )
 from safe_teleop.meshing.params import MesherParams
+from safe_teleop.meshing.pipeline_fast import filtered_candidates
 from safe_teleop.meshing.result import MeshResult
 
 
@@ -31,19 +31,9 @@ def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any],
     """Mesh finite world-frame (N, 3) points seen from ``camera_world`` (m, world frame).
     ``stats`` gets stages, counts, fallback and ``completion`` (the prior's figures,
     fast_volume_m3)."""
-    stages = stats.setdefault("stages", {})
-    counts = stats.setdefault("counts", {})
-    t0 = time.perf_counter()
-    filt = filter_leakage(points_world, params, camera_world)
-    counts.update(filt.counts)
-    t1 = time.perf_counter()
-    stages["filters"] = t1 - t0
-    require_object(filt, params)
-    kept = points_world[filt.keep]
-    cand = kept[hull.vertex_candidates(kept)]
-    counts["hull_candidates"] = int(len(cand))
+    filt, kept, cand = filtered_candidates(points_world, params, stats, camera_world)
+    stages, counts = stats["stages"], stats["counts"]
     t2 = time.perf_counter()
-    stages["hull_candidates"] = t2 - t1
     if len(cand) < 4:
         V, T = box_fallback(kept, params, "%d object points" % len(cand), stats)
         return MeshResult(vertices_world=V, triangles=T, stats=stats)

@@ -8,21 +8,26 @@ the hull of any reconstruction that stays inside the points' hull.
 """
 
 import time
-from typing import Any, Dict, Optional
+from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
 
 from safe_teleop.meshing import hull
-from safe_teleop.meshing.filters import filter_leakage, require_object
+from safe_teleop.meshing.filters import FilterResult, filter_leakage, require_object
 from safe_teleop.meshing.obstacle import box_fallback, conservative_hull, median_range
 from safe_teleop.meshing.params import MesherParams
 from safe_teleop.meshing.result import MeshResult
 
 
-def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any],
-        camera_world: Optional[np.ndarray] = None) -> MeshResult:
-    """Mesh finite world-frame (N, 3) points; ``stats`` gets stages, counts, fallback.
-    camera_world: the camera position in the world frame (m), for the component filter."""
+def filtered_candidates(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any],
+                        camera_world: Optional[np.ndarray]
+                        ) -> Tuple[FilterResult, np.ndarray, np.ndarray]:
+    """The leakage filters, then the hull vertex candidates of the kept points (every
+    pipeline that starts from the visible hull shares this step).
+
+    Returns (the filter result, the kept (K, 3) world points, the (C, 3) candidates, m);
+    ``stats`` gets the stages ``filters`` and ``hull_candidates`` (s) and the counts. Raises
+    BadInput (``require_object``) when too little of an object is left."""
     stages = stats.setdefault("stages", {})
     counts = stats.setdefault("counts", {})
     t0 = time.perf_counter()
@@ -32,10 +37,19 @@ def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any],
     stages["filters"] = t1 - t0
     require_object(filt, params)
     kept = points_world[filt.keep]
-    points = kept[hull.vertex_candidates(kept)]
-    counts["hull_candidates"] = int(len(points))
+    candidates = kept[hull.vertex_candidates(kept)]
+    counts["hull_candidates"] = int(len(candidates))
+    stages["hull_candidates"] = time.perf_counter() - t1
+    return filt, kept, candidates
+
+
+def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any],
+        camera_world: Optional[np.ndarray] = None) -> MeshResult:
+    """Mesh finite world-frame (N, 3) points; ``stats`` gets stages, counts, fallback.
+    camera_world: the camera position in the world frame (m), for the component filter."""
+    filt, kept, points = filtered_candidates(points_world, params, stats, camera_world)
+    stages = stats["stages"]
     t2 = time.perf_counter()
-    stages["hull_candidates"] = t2 - t1
     if len(points) < 4:
         V, T = box_fallback(kept, params, "%d object points" % len(points),
                             stats)
