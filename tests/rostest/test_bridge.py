@@ -52,7 +52,7 @@ class BridgeTest(unittest.TestCase):
         cls.q = C.nominal_q(cls.ctl)
         cls.names = cls.ctl.joint_names()
         cls.status = None
-        cls.commands = {}
+        cls.commands_raw = {}
         cls.joint_command = None
         cls.joint_command_count = 0
         rospy.Subscriber("/safe_teleop/controller_status", ControllerStatus, cls._on_status)
@@ -60,7 +60,9 @@ class BridgeTest(unittest.TestCase):
         cls.markers = None
         rospy.Subscriber("/safe_teleop/bridge_markers", MarkerArray, cls._on_markers)
         for group in ("arm_left_controller", "arm_right_controller", "torso_controller"):
-            rospy.Subscriber("/%s/command" % group, JointTrajectory, cls._on_command,
+            # Raw (rospy.AnyMsg), decoded only when checked: at 500 Hz per group, decoding every
+            # message in this process starved it (and, on 2 cores, the bridge beside it).
+            rospy.Subscriber("/%s/command" % group, rospy.AnyMsg, cls._on_command,
                              callback_args=group)
         cls.obj_pub = rospy.Publisher("/collision_object", CollisionObject, queue_size=10)
         cls.ref_pub = {arm: rospy.Publisher("/safe_teleop/%s/reference" % arm,
@@ -85,7 +87,7 @@ class BridgeTest(unittest.TestCase):
 
     @classmethod
     def _on_command(cls, msg, group):
-        cls.commands[group] = msg
+        cls.commands_raw[group] = msg
 
     def _wait(self, predicate, timeout=20.0, what="condition"):
         deadline = time.time() + timeout
@@ -141,14 +143,26 @@ class BridgeTest(unittest.TestCase):
         count0, t0 = self.joint_command_count, time.time()
         self._stream(1.5, offset=(0.03, 0.0, 0.0))
         rate_hz = (self.joint_command_count - count0) / (time.time() - t0)
-        print("joint_command rate: %.0f Hz" % rate_hz)
-        self.assertGreater(rate_hz, 200.0)  # 500 Hz nominal; a loaded CI machine drops some
+        # The bridge's own loop timing says whether it runs at rate_hz (500 Hz): each cycle
+        # starts within 2 ms of its slot. What this process receives is a weaker figure: it
+        # also decodes /safe_teleop/joint_command and publishes the references, and on 2 cores
+        # it fell behind (171-208 Hz received in 3 of 12 runs here, while the bridge's
+        # lateness stayed p99 <= 1.6 ms, max <= 9 ms): roscpp drops what a slow subscriber
+        # does not take, so only "the commands keep arriving" is asserted on it.
+        print("joint_command rate received: %.0f Hz; bridge loop lateness p50/p99/max: "
+              "%.0f/%.0f/%.0f us" % (rate_hz, self.status.loop_period_error_p50_us,
+                                     self.status.loop_period_error_p99_us,
+                                     self.status.loop_period_error_max_us))
+        self.assertLess(self.status.loop_period_error_p99_us, 2000.0)
+        self.assertGreater(rate_hz, 100.0)
         self.assertEqual(self.status.state, ControllerStatus.RUNNING, self.status.message)
+        commands = {g: JointTrajectory().deserialize(m._buff)
+                    for g, m in list(self.commands_raw.items())}
         for group in ("arm_left_controller", "arm_right_controller", "torso_controller"):
-            self.assertIn(group, self.commands)
-            point = self.commands[group].points[0]
+            self.assertIn(group, commands)
+            point = commands[group].points[0]
             self.assertTrue(all(math.isfinite(v) for v in point.positions))
-        left = self.commands["arm_left_controller"]
+        left = commands["arm_left_controller"]
         self.assertEqual(left.joint_names, ["arm_left_%d_joint" % i for i in range(1, 8)])
         q_cmd = dict(zip(self.joint_command.name, self.joint_command.position))
         moved = np.linalg.norm([q_cmd[n] - v for n, v in zip(self.names, self.q)])
