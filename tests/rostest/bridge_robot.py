@@ -6,6 +6,10 @@ follows the command with one publishing period of latency. Faults for the fault-
 tests: ``pause()`` stops the stream (stale joint states), ``block(joints)`` keeps those joints
 where they are (an arm stopped by an obstacle or the e-stop), ``push(joint, delta)`` moves a
 joint by ``delta`` (rad) at once, ``nan(joint)`` publishes NaN for it.
+
+Also the two things every bridge rostest sets up alike: ``pose_msg`` (a 4x4 world pose as a
+geometry_msgs/Pose) and ``publish_world_base`` (the identity tf world -> base_footprint that the
+bridge waits for).
 """
 
 import threading
@@ -13,9 +17,34 @@ from typing import Dict, Iterable, Optional, Sequence
 
 import numpy as np
 import rospy
+from geometry_msgs.msg import Pose, TransformStamped
 from sensor_msgs.msg import JointState
 
 BASE_DOFS = 3
+
+
+def pose_msg(T: np.ndarray) -> Pose:
+    """A 4x4 homogeneous transform (m) as a geometry_msgs/Pose."""
+    from scipy.spatial.transform import Rotation
+
+    p = Pose()
+    p.position.x, p.position.y, p.position.z = T[:3, 3]
+    x, y, z, w = Rotation.from_matrix(T[:3, :3]).as_quat()
+    p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w = x, y, z, w
+    return p
+
+
+def publish_world_base():
+    """Latch the identity transform world -> base_footprint; returns the broadcaster (keep it)."""
+    import tf2_ros
+
+    broadcaster = tf2_ros.StaticTransformBroadcaster()
+    world = TransformStamped()
+    world.header.stamp = rospy.Time.now()
+    world.header.frame_id, world.child_frame_id = "world", "base_footprint"
+    world.transform.rotation.w = 1.0
+    broadcaster.sendTransform(world)
+    return broadcaster
 
 
 class EchoRobot:

@@ -20,7 +20,7 @@ import unittest
 import numpy as np
 import rospy
 import rostest
-from geometry_msgs.msg import Point, Pose, TransformStamped
+from geometry_msgs.msg import Point, Pose
 from moveit_msgs.msg import CollisionObject
 from sensor_msgs.msg import JointState
 from shape_msgs.msg import Mesh, MeshTriangle, SolidPrimitive
@@ -29,34 +29,19 @@ from safe_teleop import controller as C
 from safe_teleop_msgs.msg import CartesianReference, ControllerStatus
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-from bridge_robot import EchoRobot  # noqa: E402
+from bridge_robot import EchoRobot, publish_world_base  # noqa: E402
+from bridge_robot import pose_msg as _pose  # noqa: E402
 
 LEFT = ["arm_left_%d_joint" % i for i in range(1, 8)]
 S = ControllerStatus
 
-
-def _pose(T):
-    from scipy.spatial.transform import Rotation
-
-    p = Pose()
-    p.position.x, p.position.y, p.position.z = T[:3, 3]
-    x, y, z, w = Rotation.from_matrix(T[:3, :3]).as_quat()
-    p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w = x, y, z, w
-    return p
 
 
 class BridgeFaultsTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_bridge_faults")
-        import tf2_ros
-
-        cls.tf_broadcaster = tf2_ros.StaticTransformBroadcaster()
-        world = TransformStamped()
-        world.header.stamp = rospy.Time.now()
-        world.header.frame_id, world.child_frame_id = "world", "base_footprint"
-        world.transform.rotation.w = 1.0
-        cls.tf_broadcaster.sendTransform(world)
+        cls.tf_broadcaster = publish_world_base()
         cls.ctl = C.make_controller()
         cls.q = C.nominal_q(cls.ctl)
         cls.names = cls.ctl.joint_names()

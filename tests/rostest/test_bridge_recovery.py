@@ -15,7 +15,7 @@ import unittest
 import numpy as np
 import rospy
 import rostest
-from geometry_msgs.msg import Point, Pose, TransformStamped
+from geometry_msgs.msg import Point
 from moveit_msgs.msg import CollisionObject
 from shape_msgs.msg import Mesh, MeshTriangle
 
@@ -26,30 +26,14 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..
 from test_controller_infeasible import Q_LIVE_FAIL, TABLE_HI, TABLE_LO, box_mesh  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-from bridge_robot import EchoRobot  # noqa: E402
-
-
-def _pose(T):
-    from scipy.spatial.transform import Rotation
-
-    p = Pose()
-    p.position.x, p.position.y, p.position.z = T[:3, 3]
-    x, y, z, w = Rotation.from_matrix(T[:3, :3]).as_quat()
-    p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w = x, y, z, w
-    return p
+from bridge_robot import EchoRobot, publish_world_base  # noqa: E402
+from bridge_robot import pose_msg as _pose  # noqa: E402
 
 
 class BridgeRecoveryTest(unittest.TestCase):
     def setUp(self):
         rospy.init_node("test_bridge_recovery")
-        import tf2_ros
-
-        self.tf_broadcaster = tf2_ros.StaticTransformBroadcaster()
-        world = TransformStamped()
-        world.header.stamp = rospy.Time.now()
-        world.header.frame_id, world.child_frame_id = "world", "base_footprint"
-        world.transform.rotation.w = 1.0
-        self.tf_broadcaster.sendTransform(world)
+        self.tf_broadcaster = publish_world_base()
         self.ctl = C.make_controller()
         self.names = self.ctl.joint_names()
         self.q = np.array(Q_LIVE_FAIL)
