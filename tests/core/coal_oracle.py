@@ -27,3 +27,15 @@ def coal_capsule(a, b, radius):
     tf.setRotation(R)
     tf.setTranslation(0.5 * (a + b))
     return coal.Capsule(radius, length), tf
+
+
+def coal_convex(vertices, triangles):
+    """A coal convex polytope from a triangle mesh (world-frame vertices in m): place it with
+    the identity transform."""
+    model = coal.BVHModelOBBRSS()
+    model.beginModel(len(triangles), len(vertices))
+    model.addVertices(np.asarray(vertices, float))
+    model.addTriangles(np.asarray(triangles))
+    model.endModel()
+    model.buildConvexRepresentation(False)
+    return model.convex

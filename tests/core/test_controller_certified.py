@@ -11,7 +11,7 @@ controller) show that the published point then lies inside d_s: the check is not
 import coal
 import numpy as np
 import pytest
-from coal_oracle import coal_capsule
+from coal_oracle import coal_capsule, coal_convex
 
 from safe_teleop import controller as C
 
@@ -142,15 +142,6 @@ def test_random_obstacles_and_targets_published_points_keep_the_safety_distance(
     assert closest >= ctl.params.d_safety_m - 1 * MM, "published point %.4f m" % closest
 
 
-def _coal_convex(vertices, triangles):
-    model = coal.BVHModelOBBRSS()
-    model.beginModel(len(triangles), len(vertices))
-    model.addVertices(np.asarray(vertices, float))
-    model.addTriangles(np.asarray(triangles))
-    model.endModel()
-    model.buildConvexRepresentation(False)
-    return model.convex
-
 
 @pytest.mark.slow
 def test_replay_published_points_keep_each_obstacles_safety_distance(monkeypatch):
@@ -180,7 +171,7 @@ def test_replay_published_points_keep_each_obstacles_safety_distance(monkeypatch
         assert np.allclose(r.q_command, self.q() + np.asarray(r.qdot) * r.command_horizon_s)
         caps = [coal_capsule(c["a"], c["b"], c["radius"]) for c in ctl.capsules_at(r.q_command)]
         for oid in ctl.obstacle_ids():
-            shape = _coal_convex(*ctl.obstacle_mesh(oid))
+            shape = coal_convex(*ctl.obstacle_mesh(oid))
             d = min(_distance(s, t, shape, coal.Transform3s()) for s, t in caps)
             seen["worst"] = min(seen["worst"], d - (ctl.obstacle_d_safety(oid) - 1 * MM))
         seen["checked"] += 1

@@ -3,20 +3,10 @@
 import coal
 import numpy as np
 import pytest
-from coal_oracle import coal_capsule
+from coal_oracle import coal_capsule, coal_convex
 from scipy.spatial import ConvexHull
 
 import safe_teleop_core
-
-
-def _coal_convex(vertices, triangles):
-    model = coal.BVHModelOBBRSS()
-    model.beginModel(len(triangles), len(vertices))
-    model.addVertices(np.asarray(vertices, float))
-    model.addTriangles(np.asarray(triangles))
-    model.endModel()
-    model.buildConvexRepresentation(False)
-    return model.convex
 
 
 def _coal_distance(s1, t1, s2, t2):
@@ -67,7 +57,7 @@ def test_capsule_convex_matches_coal():
         r = rng.uniform(0.02, 0.12)
         ours = safe_teleop_core.capsule_convex_distance(a0, a1, r, V, F)
         s1, t1 = coal_capsule(a0, a1, r)
-        d, p1, p2 = _coal_distance(s1, t1, _coal_convex(V, F), coal.Transform3s())
+        d, p1, p2 = _coal_distance(s1, t1, coal_convex(V, F), coal.Transform3s())
         if d > 0:
             counts["separated"] += 1
             worst = max(worst, abs(ours["distance"] - d))
