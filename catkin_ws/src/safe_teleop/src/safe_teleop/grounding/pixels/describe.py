@@ -115,24 +115,15 @@ def _normals(cloud: np.ndarray, seg: Segment) -> Tuple[np.ndarray, np.ndarray]:
     return n, idx
 
 
-def _fit_circle(xy: np.ndarray) -> Tuple[np.ndarray, float, float]:
-    """Least-squares circle (Kasa) of (N, 2) points: centre, radius, rms residual (m)."""
-    A = np.column_stack([2 * xy, np.ones(len(xy))])
-    b = (xy ** 2).sum(axis=1)
-    sol, *_ = np.linalg.lstsq(A, b, rcond=None)
-    c = sol[:2]
-    r = math.sqrt(max(sol[2] + float(c @ c), 1e-12))
-    res = np.linalg.norm(xy - c, axis=1) - r
-    return c, r, float(np.sqrt(np.mean(res ** 2)))
-
-
-def _fit_sphere(p: np.ndarray) -> Tuple[np.ndarray, float, float]:
-    """Least-squares sphere of (N, 3) points: centre, radius, rms residual (m)."""
+def _fit_round(p: np.ndarray) -> Tuple[np.ndarray, float, float]:
+    """Least-squares (Kasa) circle of (N, 2) or sphere of (N, 3) points: centre, radius and rms
+    residual (m). |p - c|^2 = r^2 is linear in (c, r^2 - |c|^2)."""
+    dim = p.shape[1]
     A = np.column_stack([2 * p, np.ones(len(p))])
     b = (p ** 2).sum(axis=1)
     sol, *_ = np.linalg.lstsq(A, b, rcond=None)
-    c = sol[:3]
-    r = math.sqrt(max(sol[3] + float(c @ c), 1e-12))
+    c = sol[:dim]
+    r = math.sqrt(max(sol[dim] + float(c @ c), 1e-12))
     res = np.linalg.norm(p - c, axis=1) - r
     return c, r, float(np.sqrt(np.mean(res ** 2)))
 
@@ -164,9 +155,9 @@ def describe(seg: Segment, cloud: np.ndarray, plane: Plane) -> Description:
         r4 = float(abs(z4))
         theta0 = float(np.angle(z4)) / 4.0
     side_pts = uv_all[nidx[side]] if np.count_nonzero(side) >= 10 else uv
-    centre_c, radius_c, rms_c = _fit_circle(side_pts) if len(side_pts) >= 5 \
+    centre_c, radius_c, rms_c = _fit_round(side_pts) if len(side_pts) >= 5 \
         else (uv.mean(axis=0), 0.0, 1.0)
-    centre_s, radius_s, rms_s = _fit_sphere(pts) if len(pts) >= 10 \
+    centre_s, radius_s, rms_s = _fit_round(pts) if len(pts) >= 10 \
         else (pts.mean(axis=0), 0.0, 1.0)
     centre_s_h = float(plane.height(centre_s))
 
