@@ -53,6 +53,7 @@ MARGIN_Y_M = 0.06                 # left/right: first and second must differ by 
 MARGIN_DIST_M = 0.06              # nearest/farthest: by this horizontal distance, m
 MARGIN_VOLUME = 1.5               # biggest/smallest: volume ratio at least this
 MARGIN_HEIGHT_M = 0.04            # tallest: height difference, m
+MAX_OBJECTS = 8                   # scenes with more objects are left out (the goal's range)
 FURNITURE = ("table", "shelf", "shelf_top", "shelf_back")
 
 # The colour word of each catalog object, from its description (generator.CATALOG).
@@ -69,11 +70,15 @@ SPLITS = {
     # other generator seeds (none of them committed) + clutter seeds 7000..7019
     "dev": {"scene_files": False, "generator_seeds": tuple(range(200, 212)),
             "clutter_seeds": tuple(range(7000, 7020))},
+    # a second development set (session 2: the first showed too few of the failure kinds):
+    # generator seeds 300..311 + clutter seeds 8000..8059, more clutter like the eval set's
+    "dev2": {"scene_files": False, "generator_seeds": tuple(range(300, 312)),
+             "clutter_seeds": tuple(range(8000, 8060))},
 }
 
 
 def set_path(split: str) -> Path:
-    """Where the frozen file of ``split`` ("eval" or "dev") lives."""
+    """Where the frozen file of ``split`` ("eval", "dev" or "dev2") lives."""
     if split not in SPLITS:
         raise BadInput("grounding set must be one of %s, got %r" % (", ".join(SPLITS), split))
     return DATA_DIR / ("ground_%s.json" % split)
@@ -280,10 +285,14 @@ def build_set(split: str) -> Dict[str, Any]:
         scenes.append((generate_scene(seed), "generate_scene(%d)" % seed))
     for seed in spec["clutter_seeds"]:
         scenes.append((clutter_scene(seed), "clutter_scene(%d)" % seed))
-    rng = np.random.default_rng(1 if split == "eval" else 2)
+    rng = np.random.default_rng({"eval": 1, "dev": 2}.get(split, 3))
     out = {"format": FORMAT, "split": split, "camera": {"width": WIDTH, "height": HEIGHT},
            "present_px": PRESENT_PX, "target_px": TARGET_PX, "scenes": [], "cases": []}
     for scene, origin in scenes:
+        n_objects = sum(1 for o in scene.objects if o.name not in FURNITURE)
+        if n_objects > MAX_OBJECTS:   # the goal covers scenes of up to 8 objects
+            out.setdefault("skipped", []).append("%s: %d objects" % (origin, n_objects))
+            continue
         entry = _scene_entry(scene, origin)
         rendered = render_entry(entry)
         cases, pixels = cases_for_scene(entry, rendered, rng)
