@@ -28,6 +28,7 @@ commands:
     - {text: "avoid the banana and remove the ketchup", active: [ketchup], enable: [banana], disable: [ketchup]}
     - {text: "you may touch the yellow box", active: [yellow box], enable: [], disable: [yellow box]}
     - {text: "add collision for the drill", enable: [drill], disable: []}
+    - {text: "avoid the blue bowl", enable: [blue bowl], disable: []}   # a new object: kept as spoken for grounding
   es:
     - {text: "evita el plátano", enable: [banana], disable: []}
     - {text: "quita el taladro", active: [drill], enable: [], disable: [drill]}
@@ -37,6 +38,7 @@ commands:
     - {text: "evita el plátano y quita el ketchup", active: [ketchup], enable: [banana], disable: [ketchup]}
     - {text: "puedes tocar la caja amarilla", active: [yellow box], enable: [], disable: [yellow box]}
     - {text: "añade colisión para el taladro", enable: [drill], disable: []}
+    - {text: "evita la pelota roja", enable: [pelota roja], disable: []}
   fr:
     - {text: "évite la banane", enable: [banana], disable: []}
     - {text: "enlève la perceuse", active: [drill], enable: [], disable: [drill]}
@@ -46,6 +48,7 @@ commands:
     - {text: "évite la banane et enlève le ketchup", active: [ketchup], enable: [banana], disable: [ketchup]}
     - {text: "tu peux toucher la boîte jaune", active: [yellow box], enable: [], disable: [yellow box]}
     - {text: "ajoute une collision pour la perceuse", enable: [drill], disable: []}
+    - {text: "évite le verre", enable: [verre], disable: []}
   it:
     - {text: "evita la banana", enable: [banana], disable: []}
     - {text: "togli il trapano", active: [drill], enable: [], disable: [drill]}
@@ -55,3 +58,4 @@ commands:
     - {text: "evita la banana e togli il ketchup", active: [ketchup], enable: [banana], disable: [ketchup]}
     - {text: "puoi toccare la scatola gialla", active: [yellow box], enable: [], disable: [yellow box]}
     - {text: "aggiungi la collisione per il trapano", enable: [drill], disable: []}
+    - {text: "evita il bicchiere", enable: [bicchiere], disable: []}

@@ -5,6 +5,7 @@ active: []                 # names avoided at start (dialogue state), oldest fir
 #   - {name: ketchup, description: red sauce bottle}
 objects_file: ""           # YAML file of known objects (config/objects.yaml format), used when neither is set
 resolver: auto             # object phrases the lexicon cannot resolve: auto (semantic if installed) | semantic | lexicon
+confidence: {}             # confidence gate (docs/voice.md): {enabled, refuse_ambiguous, refuse_skipped, min_fuzzy}; a refused command is not published
 semantic: {}               # semantic resolver: threshold, margin (cosine; defaults calibrated on the dev set), model (use_m3)
 openai:                    # OpenAI-compatible endpoint (Ollama / llama.cpp server / vLLM)
   base_url: http://127.0.0.1:11434/v1   # up to and including /v1

@@ -9,6 +9,7 @@ warm_up: true              # decode one second of silence at start so the first 
 device: ""                 # microphone: PortAudio device name or index ("" = default input)
 vocabulary: []             # extra phrases to recognise (besides ~objects / /safe_teleop/objects)
 objects_file: ""           # YAML file of known objects (config/objects.yaml format), used when neither ~objects nor /safe_teleop/objects is set
+confidence: {}             # confidence gate (docs/voice.md): {enabled, min_avg_logprob, max_no_speech_prob, ...}; a refused transcript is not published ("did not understand, please repeat" on ~status)
 settings:                  # backend settings (see docs/voice.md)
   search: grammar          # pocketsphinx: grammar (objects + verbs) | lm (general English)
   pad_s: 0.3               # pocketsphinx: dithered silence added each side (s)

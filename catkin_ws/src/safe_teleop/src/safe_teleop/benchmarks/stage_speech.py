@@ -46,6 +46,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="speech: languages of the set to run (default en,es,fr,it)")
     parser.add_argument("--speech-settings", default="{}",
                         help="speech: backend settings as JSON (e.g. '{\"prompt\": false}')")
+    parser.add_argument("--speech-gate", default="{}",
+                        help="speech: confidence gate settings as JSON (speech/confidence.py; "
+                             "'{\"enabled\": false}' = every parse is a command)")
+    parser.add_argument("--speech-records", default=None,
+                        help="speech: write every clip's transcript, decoder signals, parse "
+                             "and verdict to this JSON file")
 
 
 def _words(text: str) -> List[str]:
@@ -71,8 +77,12 @@ def run_suite(args: argparse.Namespace) -> Dict[str, Any]:
 
     from safe_teleop.parsing import CommandParser
     from safe_teleop.speech import espeak, make_recognizer
+    from safe_teleop.speech.confidence import GateConfig, Verdict, command_verdict, speech_verdict
 
     data = yaml.safe_load(open(str(args.speech_suite), encoding="utf-8").read())
+    gate = GateConfig.from_dict(json.loads(getattr(args, "speech_gate", "{}") or "{}"))
+    variants = [str(v) for v in data.get("variants", ["m3"])]
+    records: List[Dict[str, Any]] = []
     backend = getattr(args, "speech_backend", "pocketsphinx")
     settings = json.loads(getattr(args, "speech_settings", "{}") or "{}")
     settings["objects"] = data["objects"]
@@ -87,9 +97,11 @@ def run_suite(args: argparse.Namespace) -> Dict[str, Any]:
                            "backend": backend, "settings": {k: v for k, v in settings.items()
                                                             if k != "objects"},
                            "language_mode": mode, "load_s": load_s, "warm_up_s": warm_s,
-                           "languages": {}, "failures": []}
+                           "gate": gate.__dict__, "languages": {}, "failures": []}
     all_lat: List[float] = []
-    tot = {"clips": 0, "right": 0, "edits": 0, "words": 0}
+    keys = ("clips", "right", "edits", "words", "ungated_right", "ungated_refused",
+            "ungated_wrong", "gated_right", "gated_refused", "gated_wrong")
+    tot = {k: 0 for k in keys}
     for lang in langs:
         if backend == "pocketsphinx" and lang != "en":
             out["languages"][lang] = {"skipped": "pocketsphinx has the en-us model only"}
@@ -97,7 +109,8 @@ def run_suite(args: argparse.Namespace) -> Dict[str, Any]:
         base = data["voices"][lang]
         lat: List[float] = []
         right = edits = nwords = clips = 0
-        for voice in (base, base + "+m3"):
+        counts = {k: 0 for k in keys}
+        for voice in [base] + [base + "+" + v for v in variants]:
             for wpm in data["rates"]:
                 for cmd in data["commands"][lang]:
                     clip = espeak.synthesize(cmd["text"], voice=voice, words_per_minute=wpm)
@@ -118,26 +131,57 @@ def run_suite(args: argparse.Namespace) -> Dict[str, Any]:
                     clips += 1
                     good = (set(result.enable) == set(cmd["enable"])
                             and set(result.disable) == set(cmd["disable"]))
+                    empty = not result.enable and not result.disable
+                    # the two halves of the gate, as speech_node and command_node apply them
+                    heard_v = speech_verdict(heard.text, heard.extra, data["objects"], gate)
+                    parse_v = command_verdict(result.extra, gate)
+                    verdict = Verdict(heard_v.accepted and parse_v.accepted,
+                                      heard_v.reasons + parse_v.reasons)
+                    ungated = "right" if good else ("refused" if empty else "wrong")
+                    gated = ungated if verdict.accepted else "refused"
+                    counts["ungated_" + ungated] += 1
+                    counts["gated_" + gated] += 1
                     right += good
+                    signals = {k: v for k, v in heard.extra.items() if k != "word_probs"}
+                    rec = {"lang": lang, "voice": voice, "wpm": wpm, "text": cmd["text"],
+                           "heard": heard.text, "detected": heard.language,
+                           "got": [result.enable, result.disable], "ungated": ungated,
+                           "gated": gated, "reasons": verdict.reasons, "signals": signals,
+                           "grounding": result.extra.get("grounding", []),
+                           "skipped": result.extra.get("skipped", []),
+                           "word_probs": heard.extra.get("word_probs")}
+                    records.append(rec)
                     if not good:
-                        out["failures"].append({"lang": lang, "voice": voice, "wpm": wpm,
-                                                "text": cmd["text"], "heard": heard.text,
-                                                "detected": heard.language,
-                                                "got": [result.enable, result.disable]})
+                        out["failures"].append({k: rec[k] for k in (
+                            "lang", "voice", "wpm", "text", "heard", "detected", "got",
+                            "gated", "reasons", "signals")})
         out["languages"][lang] = {"clips": clips, "commands_correct": right / float(clips),
                                   "right": right, "wer": edits / float(max(1, nwords)),
-                                  "latency": percentiles(lat, "ms")}
+                                  "latency": percentiles(lat, "ms"),
+                                  "ungated": _outcomes(counts, "ungated"),
+                                  "gated": _outcomes(counts, "gated")}
         all_lat.extend(lat)
-        tot["clips"] += clips
-        tot["right"] += right
-        tot["edits"] += edits
-        tot["words"] += nwords
+        counts.update(clips=clips, right=right, edits=edits, words=nwords)
+        for k in keys:
+            tot[k] += counts[k]
     if tot["clips"]:
         out["overall"] = {"clips": tot["clips"], "right": tot["right"],
                           "commands_correct": tot["right"] / float(tot["clips"]),
                           "wer": tot["edits"] / float(max(1, tot["words"])),
-                          "latency": percentiles(all_lat, "ms")}
+                          "latency": percentiles(all_lat, "ms"),
+                          "ungated": _outcomes(tot, "ungated"),
+                          "gated": _outcomes(tot, "gated")}
+    path = getattr(args, "speech_records", None)
+    if path:
+        with open(str(path), "w", encoding="utf-8") as f:
+            json.dump(records, f, ensure_ascii=False, indent=1)
     return out
+
+
+def _outcomes(counts: Dict[str, int], prefix: str) -> Dict[str, int]:
+    """right / refused / wrong counts: "wrong" = a non-empty command that is not the intended
+    one (refused = no command: nothing parsed, or the confidence gate said no)."""
+    return {k: counts["%s_%s" % (prefix, k)] for k in ("right", "refused", "wrong")}
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:

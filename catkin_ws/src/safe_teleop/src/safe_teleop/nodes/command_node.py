@@ -5,8 +5,11 @@ Subscribes /safe_teleop/transcript (std_msgs/String); with the known objects (~o
 every command; else the objects of ~objects_file, a YAML file read at start) and
 its own dialogue state (what is avoided, what "it" is), publishes
 /safe_teleop/obstacle_command (safe_teleop_msgs/ObstacleCommand, raw = the parser's JSON).
-A failing or garbage LLM answer is logged and the lexicon answers instead. Status and errors as
-JSON on ~status. Parameters: config/command.yaml.
+A failing or garbage LLM answer is logged and the lexicon answers instead. A command the
+confidence gate (~confidence, speech/confidence.py) refuses — a singular phrase that fits
+several objects, a clause not understood — is not published and changes no state: ~status gets
+``not_understood`` with "did not understand, please repeat". Status and errors as JSON on
+~status. Parameters: config/command.yaml.
 """
 
 import json
@@ -19,6 +22,7 @@ from std_msgs.msg import String
 from safe_teleop.errors import BadInput
 from safe_teleop.parsing import CommandParser, ParserConfig, known_objects
 from safe_teleop.parsing.objects_file import load_objects_file
+from safe_teleop.speech.confidence import MESSAGE, GateConfig, command_verdict
 from safe_teleop_msgs.msg import ObstacleCommand
 
 
@@ -58,6 +62,10 @@ class CommandNode:
             rospy.loginfo("command_node: semantic resolver ready in %.2f s",
                           time.perf_counter() - t0)
         self.parser.state.active = list(rospy.get_param("~active", []) or [])
+        confidence = rospy.get_param("~confidence", {}) or {}
+        if not isinstance(confidence, dict):
+            raise BadInput("~confidence must be a mapping of gate settings")
+        self.gate = GateConfig.from_dict(confidence)
         self.pub = rospy.Publisher("/safe_teleop/obstacle_command", ObstacleCommand,
                                    queue_size=10)
         self.status_pub = rospy.Publisher("~status", String, queue_size=10, latch=True)
@@ -86,11 +94,21 @@ class CommandNode:
             rospy.loginfo("command_node: empty transcript ignored")
             return
         self._refresh_objects()
+        before = (list(self.parser.state.active), list(self.parser.state.last))
         try:
             result = self.parser.parse(text)
         except BadInput as exc:
             rospy.logwarn("command_node: %r dropped: %s", text[:200], exc)
             self._status("error", message=str(exc))
+            return
+        verdict = command_verdict(result.extra, self.gate)
+        if not verdict.accepted and (result.enable or result.disable):
+            self.parser.state.active, self.parser.state.last = before   # nothing happened
+            rospy.logwarn("command_node: %r refused (%s): %s", text,
+                          "; ".join(verdict.reasons), MESSAGE)
+            self._status("not_understood", transcript=text, message=MESSAGE,
+                         reasons=verdict.reasons, enable=result.enable,
+                         disable=result.disable)
             return
         if result.error:
             rospy.logwarn("command_node: %s; the lexicon answered instead", result.error)
@@ -104,6 +122,7 @@ class CommandNode:
         self.pub.publish(cmd)
         info: Dict[str, Any] = result.as_dict()
         info["active"] = list(self.parser.state.active)
+        info["grounding"] = result.extra.get("grounding", [])
         self._status("command", **info)
         rospy.loginfo("command_node: %r -> enable %s disable %s (%s, %.1f ms)", text,
                       result.enable, result.disable, result.backend, result.seconds * 1000.0)

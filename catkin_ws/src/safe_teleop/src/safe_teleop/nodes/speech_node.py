@@ -4,7 +4,9 @@ Records while /safe_teleop/ptt (std_msgs/Bool) is true, from audio on /safe_tele
 (std_msgs/Int16MultiArray: mono 16-bit PCM samples at ~audio_rate_hz) or from the microphone
 (~source: microphone, needs sounddevice + PortAudio), transcribes on release in a worker
 thread and publishes /safe_teleop/transcript (std_msgs/String). Status and errors as JSON on
-~status (std_msgs/String). Parameters: config/speech.yaml.
+~status (std_msgs/String). A transcript the confidence gate (~confidence, speech/confidence.py)
+refuses is not published: ~status gets ``not_understood`` with "did not understand, please
+repeat" and the reasons. Parameters: config/speech.yaml.
 
 The known objects (~objects, else /safe_teleop/objects, else the objects of ~objects_file, a
 YAML file read at start) are re-read for every utterance, as command_node does: sim_node or a
@@ -23,6 +25,7 @@ from std_msgs.msg import Bool, Int16MultiArray, String
 from safe_teleop.errors import BadInput
 from safe_teleop.parsing.objects_file import load_objects_file
 from safe_teleop.speech import make_recognizer, microphone
+from safe_teleop.speech.confidence import MESSAGE, speech_verdict
 from safe_teleop.speech.config import SpeechNodeConfig
 from safe_teleop.speech.session import PushToTalk, Transcriber, Utterance
 from safe_teleop.speech.types import Transcript, object_specs
@@ -125,12 +128,22 @@ class SpeechNode:
         latency = time.monotonic() - utt.released_at
         rospy.loginfo("speech_node: %r (%s, %.0f ms after release)", result.text,
                       result.language or "?", latency * 1000.0)
+        verdict = speech_verdict(result.text, result.extra, list(self.recognizer.objects),
+                                 self.config.gate)
+        if not verdict.accepted:
+            rospy.logwarn("speech_node: %r refused (%s): %s", result.text,
+                          "; ".join(verdict.reasons), MESSAGE)
+            self._status("not_understood", text=result.text, message=MESSAGE,
+                         reasons=verdict.reasons, language=result.language,
+                         backend=result.backend, signals=_signals(result),
+                         release_to_transcript_s=latency)
+            return
         if result.text:
             self.pub.publish(String(data=result.text))
         self._status("transcript" if result.text else "nothing_recognised", text=result.text,
                      language=result.language,
                      backend=result.backend, seconds=result.seconds,
-                     release_to_transcript_s=latency)
+                     release_to_transcript_s=latency, signals=_signals(result))
 
     def _on_error(self, message: str, utt: Utterance) -> None:
         rospy.logwarn("speech_node: %s", message)
@@ -141,6 +154,11 @@ class SpeechNode:
             self.stream.stop()
             self.stream.close()
         self.transcriber.close()
+
+
+def _signals(result: Transcript) -> Any:
+    """The recogniser's confidence signals of a transcript, for ~status (no word list)."""
+    return {k: v for k, v in result.extra.items() if k != "word_probs"}
 
 
 def main() -> None:

@@ -416,6 +416,22 @@ def score(words: List[str], prof: Profile, heard: Sequence[str] = ()) -> Optiona
 
 
 @dataclass
+class Grounding:
+    """How one noun phrase found its objects: ``how`` is ``exact`` (names, descriptions,
+    synonyms, categories, glossary words), ``fuzzy`` (a misheard word matched by spelling or
+    sound; ``score`` is the best word similarity in [0, 1]), ``semantic`` (the embedding
+    resolver), ``context`` ("it", "all"), or ``none`` (no known object: kept as spoken).
+    ``ambiguous``: a singular phrase that fits several objects equally well and the dialogue
+    state did not decide (all of them were taken)."""
+
+    phrase: str
+    names: List[str]
+    how: str
+    score: float = 1.0
+    ambiguous: bool = False
+
+
+@dataclass
 class Context:
     """What the resolution needs from outside: the objects and the dialogue."""
 
@@ -428,6 +444,8 @@ class Context:
     #: resolve. Its matches are logged in ``semantic_log``.
     semantic: Optional[Callable[[str, List[KnownObject]], Any]] = None
     semantic_log: List[Any] = field(default_factory=list)
+    #: How each noun phrase was grounded (see Grounding), in the order resolved.
+    grounding: List["Grounding"] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         self.profiles = [profile(o) for o in self.objects]
@@ -451,17 +469,49 @@ def resolve(np: List[Item], intent: str, ctx: Context) -> List[str]:
     """Names a noun phrase refers to (canonical, or the phrase as spoken when unknown)."""
     content, quant, pron, plural_pron = _content(np)
     if not content:
-        if quant:
-            if intent == L.ENABLE:
-                return ctx.names
-            return list(ctx.active) if ctx.active else ctx.names
-        if pron:
-            if ctx.last:
-                return list(ctx.last)
-            if plural_pron:
-                return list(ctx.active)
-            return list(ctx.active[-1:])
-        return []
+        names = _resolve_empty(intent, ctx, quant, pron, plural_pron)
+        if names:
+            ctx.grounding.append(Grounding(" ".join(i.spoken for i in np), names, "context"))
+        return names
+    names = _resolve_content(np, content, quant, intent, ctx)
+    return names
+
+
+def _resolve_empty(intent: str, ctx: Context, quant: bool, pron: bool,
+                   plural_pron: bool) -> List[str]:
+    if quant:
+        if intent == L.ENABLE:
+            return ctx.names
+        return list(ctx.active) if ctx.active else ctx.names
+    if pron:
+        if ctx.last:
+            return list(ctx.last)
+        if plural_pron:
+            return list(ctx.active)
+        return list(ctx.active[-1:])
+    return []
+
+
+def _fuzziness(words: List[str], heard: Sequence[str], name: str, ctx: Context) -> float:
+    """1.0 when every word names object ``name`` exactly, else the least similarity of a
+    word matched only by spelling/sound (0 when the object is not among the profiles)."""
+    for prof in ctx.profiles:
+        if prof.obj.name != name:
+            continue
+        least = 1.0
+        for k, w in enumerate(words):
+            said = heard[k] if k < len(heard) else w
+            _, fuzzy = _support(w, prof, said)
+            if fuzzy:
+                least = min(least, max(similarity(f, known) for f in {w, said}
+                                       for known in prof.strong | prof.medium))
+        return least
+    return 0.0
+
+
+def _resolve_content(np: List[Item], content: List[Item], quant: bool, intent: str,
+                     ctx: Context) -> List[str]:
+    spoken = " ".join(i.spoken for i in np[np.index(content[0]):np.index(content[-1]) + 1])
     words: List[str] = []
     heard: List[str] = []
     plural = quant
@@ -473,6 +523,7 @@ def resolve(np: List[Item], intent: str, ctx: Context) -> List[str]:
             words.append(s)
             heard.append(w)
     candidates = _match(words, ctx, heard)
+    how = "exact"
     # "catch up" -> "catchup" ~ ketchup: the phrase's words glued, against glued names
     glued = "".join(t.norm for i in np if not (set(i.kinds) & {QUANT, PRON}) and
                     i.norm not in DETERMINERS for t in i.tokens)
@@ -480,22 +531,36 @@ def resolve(np: List[Item], intent: str, ctx: Context) -> List[str]:
         by_glue = _match_glued(glued, ctx)
         if by_glue and (not candidates or max(by_glue)[0] > max(candidates)[0]):
             candidates = by_glue
+            how = "glued"
     if not candidates and len(words) >= 2:
         split = _split_match(words, intent, ctx)
         if split:
+            ctx.grounding.append(Grounding(spoken, split, "exact"))
             return split
         candidates = _match_with_container(words, ctx)
     if not candidates:
-        start = np.index(content[0])
-        end = np.index(content[-1])
-        phrase = " ".join(i.spoken for i in np[start:end + 1])
+        phrase = spoken
         if ctx.semantic is not None and ctx.objects:
             match = ctx.semantic(phrase, ctx.objects)
             ctx.semantic_log.append(match)
             if match.name is not None:
+                ctx.grounding.append(Grounding(phrase, [match.name], "semantic",
+                                               float(match.score)))
                 return [match.name]
+        ctx.grounding.append(Grounding(phrase, [phrase], "none", 0.0))
         return [phrase]
-    return _choose(candidates, plural, intent, ctx)
+    chosen = _choose(candidates, plural, intent, ctx)
+    if how == "glued":
+        best = max(candidates)
+        least = best[0] / (3.0 * max(1, len(ctx.profiles[best[1]].name_words)))
+        ctx.grounding.append(Grounding(spoken, chosen, "fuzzy", round(least, 3),
+                                       ambiguous=not plural and len(chosen) > 1))
+    else:
+        least = min([_fuzziness(words, heard, n, ctx) for n in chosen] or [1.0])
+        ctx.grounding.append(Grounding(spoken, chosen, "exact" if least >= 1.0 else "fuzzy",
+                                       round(least, 3),
+                                       ambiguous=not plural and len(chosen) > 1))
+    return chosen
 
 
 def _match_with_container(words: List[str], ctx: Context) -> List[Tuple[float, int]]:
@@ -592,6 +657,11 @@ class LexiconAnswer:
     disable: List[str]
     referents: List[str]
     semantic: List[Any] = field(default_factory=list)
+    #: How each noun phrase was grounded (Grounding), in order.
+    grounding: List[Grounding] = field(default_factory=list)
+    #: Clauses that were not understood: an unknown verb before an article ("grab the mug"),
+    #: or a verb with no object in a transcript of several clauses ("stop avoiding, add ...").
+    skipped: List[str] = field(default_factory=list)
 
 
 def parse_lexicon(text: str, objects: Sequence[KnownObject], active: Sequence[str],
@@ -612,9 +682,15 @@ def parse_lexicon(text: str, objects: Sequence[KnownObject], active: Sequence[st
     state: Dict[str, str] = {}  # name -> "enable" | "disable", the last word wins
     order: List[str] = []
     referents: List[str] = []
-    for seg in segment(lex(text)):
+    segments = segment(lex(text))
+    skipped: List[str] = []
+    for seg in segments:
         if seg.intent is None and seg.targets and _unknown_verb(seg.targets[0]):
+            skipped.append(" ".join(i.spoken for i in seg.targets[0]))
             continue                            # "grab the mug": not a command we know
+        if (len(segments) > 1 and seg.intent not in (None, L.STOP) and not seg.targets
+                and not seg.exclusions):
+            skipped.append("<verb without object>")
         intent = seg.intent or L.ENABLE
         if intent == L.STOP:
             intent = L.DISABLE
@@ -645,7 +721,8 @@ def parse_lexicon(text: str, objects: Sequence[KnownObject], active: Sequence[st
     order = dedup(order)
     enable = [n for n in order if state[n] == L.ENABLE]
     disable = [n for n in order if state[n] == L.DISABLE]
-    return LexiconAnswer(enable, disable, referents, list(ctx.semantic_log))
+    return LexiconAnswer(enable, disable, referents, list(ctx.semantic_log),
+                         list(ctx.grounding), skipped)
 
 
 def vocabulary_words(objects: Sequence[KnownObject]) -> FrozenSet[str]:

@@ -146,6 +146,11 @@ class CommandParser:
             result.extra["semantic"] = [
                 {"phrase": m.phrase, "name": m.name, "score": round(m.score, 3),
                  "second": round(m.second, 3)} for m in answer.semantic]
+            result.extra["grounding"] = [
+                {"phrase": g.phrase, "names": list(g.names), "how": g.how,
+                 "score": round(float(g.score), 3), "ambiguous": g.ambiguous}
+                for g in answer.grounding]
+            result.extra["skipped"] = list(answer.skipped)
         self.state.apply(result, referents)
         result.seconds = time.perf_counter() - t0
         return result

@@ -14,7 +14,8 @@ class SpeechNodeConfig:
     auto or ISO 639-1. warm_up: decode silence at start. device: microphone device ("" default).
     vocabulary: extra phrases. settings: backend settings. objects: known objects.
     objects_file: a YAML file of known objects (config/objects.yaml), used when neither
-    ~objects nor /safe_teleop/objects is set."""
+    ~objects nor /safe_teleop/objects is set. confidence: the confidence gate's settings
+    (speech/confidence.py GateConfig; a transcript it refuses is not published)."""
 
     backend: str = "pocketsphinx"
     source: str = "topic"
@@ -28,6 +29,7 @@ class SpeechNodeConfig:
     settings: Dict[str, Any] = field(default_factory=dict)
     objects: List[Any] = field(default_factory=list)
     objects_file: str = ""
+    confidence: Dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         from safe_teleop.speech import BACKENDS
@@ -53,6 +55,11 @@ class SpeechNodeConfig:
             raise BadInput("settings must be a mapping")
         if not isinstance(self.vocabulary, list):
             raise BadInput("vocabulary must be a list of phrases")
+        from safe_teleop.speech.confidence import GateConfig
+
+        if not isinstance(self.confidence, dict):
+            raise BadInput("confidence must be a mapping of gate settings")
+        self.gate = GateConfig.from_dict(self.confidence)
 
     @classmethod
     def from_dict(cls, params: Dict[str, Any]) -> "SpeechNodeConfig":

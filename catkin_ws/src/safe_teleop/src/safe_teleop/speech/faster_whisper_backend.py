@@ -286,7 +286,8 @@ class FasterWhisperConfig:
     max_new_tokens: longest transcript (tokens). cache: where the model is assembled
     ("" = $SAFE_TELEOP_CACHE or ~/.cache/safe_teleop). pad_s: silence (s) put before and
     after the speech (0 = none, the default: on the dev speech 0.5 s gained 1 command of 24,
-    es WER better, it WER worse)."""
+    es WER better, it WER worse). word_confidence: word timestamps on, so each word's
+    probability reaches the confidence gate (``min_word_prob``; one more decoder pass)."""
 
     model: str = ""
     language: str = "auto"
@@ -299,6 +300,7 @@ class FasterWhisperConfig:
     max_new_tokens: int = 48
     cache: str = ""
     pad_s: float = 0.0
+    word_confidence: bool = False
     objects: Sequence[Any] = ()
 
     def __post_init__(self) -> None:
@@ -376,9 +378,61 @@ class FasterWhisperRecognizer(Recognizer):
             kwargs["initial_prompt"] = prompt
         if prompt and self.config.hotwords:
             kwargs["hotwords"] = prompt
+        if self.config.word_confidence:
+            kwargs["word_timestamps"] = True
         with self._lock:
             segments, info = self.model.transcribe(x, **kwargs)
+            segments = list(segments)
             text = " ".join(s.text.strip() for s in segments).strip()
+        extra = {"language_probability": float(info.language_probability or 0)}
+        extra.update(decoding_signals(segments, text, prompt if self.config.prompt else "",
+                                      len(x) / float(audio.ASR_RATE_HZ)))
         return Transcript(text, str(info.language or lang), self.name,
-                          time.perf_counter() - t0,
-                          extra={"language_probability": float(info.language_probability or 0)})
+                          time.perf_counter() - t0, extra=extra)
+
+
+def _sentences(text: str) -> List[str]:
+    """Sentences of a transcript or prompt, folded (lower case, no punctuation)."""
+    import re
+
+    out = []
+    for part in re.split(r"[.!?;]+", text):
+        words = re.sub(r"[^\w\s']", " ", part.lower()).split()
+        if words:
+            out.append(" ".join(words))
+    return out
+
+
+def prompt_echo(text: str, prompt: str) -> int:
+    """How many of the transcript's sentences repeat a sentence of the initial prompt verbatim,
+    when the transcript has more than one sentence (the model continuing its prompt, "Évite le
+    ketchup. Enlève la moutarde. Arrête d'éviter la boîte grise."; one sentence that equals a
+    prompt sentence is an ordinary command and counts 0)."""
+    said = _sentences(text)
+    if len(said) < 2 or not prompt:
+        return 0
+    known = set(_sentences(prompt))
+    return sum(1 for s in said if s in known)
+
+
+def decoding_signals(segments: Sequence[Any], text: str, prompt: str,
+                     audio_s: float) -> Dict[str, Any]:
+    """What the decoder says about its own transcript, for the confidence gate
+    (speech/confidence.py): the lowest segment ``avg_logprob`` (mean log-probability of the
+    tokens, nats), the highest ``no_speech_prob`` and ``compression_ratio`` (gzip ratio of the
+    text: repetition loops are high), ``words_per_s`` (transcript words per second of audio),
+    ``prompt_echo`` (see prompt_echo), and with word timestamps on ``min_word_prob`` (the least
+    probable word) and ``word_probs``."""
+    out: Dict[str, Any] = {"segments": len(segments)}
+    if segments:
+        out["avg_logprob"] = round(min(float(s.avg_logprob) for s in segments), 4)
+        out["no_speech_prob"] = round(max(float(s.no_speech_prob) for s in segments), 4)
+        out["compression_ratio"] = round(max(float(s.compression_ratio) for s in segments), 4)
+        words = [w for s in segments for w in (s.words or [])]
+        if words:
+            out["word_probs"] = [[w.word.strip(), round(float(w.probability), 3)]
+                                 for w in words]
+            out["min_word_prob"] = round(min(float(w.probability) for w in words), 4)
+    out["words_per_s"] = round(len(text.split()) / max(audio_s, 1e-3), 3)
+    out["prompt_echo"] = prompt_echo(text, prompt)
+    return out

@@ -1,0 +1,191 @@
+"""The confidence gate: a spoken command the system is not sure of is refused ("did not
+understand, please repeat") instead of becoming an ObstacleCommand. A wrong obstacle set is
+worse than no command: the operator can repeat, but a wrongly removed obstacle is hit.
+
+Two kinds of evidence, both checked by ``judge``:
+
+* the recogniser's own (``Transcript.extra``; faster_whisper, see
+  ``faster_whisper_backend.decoding_signals``): the segment mean token log-probability
+  ``avg_logprob`` (nats), ``no_speech_prob``, ``compression_ratio`` (repetition loops),
+  ``words_per_s`` (more words than the audio can hold), ``prompt_echo`` (the model continuing
+  its initial prompt) and, with word timestamps, ``min_word_prob``; a backend that gives none
+  of these (pocketsphinx: a grammar search) is judged on the parse alone;
+* the parser's (``ParseResult.extra``: ``grounding`` per noun phrase, ``skipped`` clauses): a
+  singular phrase that fits several objects equally ("la caja" with two boxes), a clause that
+  was not understood ("grab the mug", a verb with no object among other clauses), an object
+  name matched only by spelling/sound with a low similarity, and a phrase that names no known
+  object (kept as spoken for grounding) heard with less than ``min_avg_logprob_unknown``.
+
+The thresholds' defaults were set on the development spoken set only
+(tests/data/speech/dev.yaml; docs/voice.md has the figures); the frozen evaluation set was run
+once with them.
+"""
+
+from dataclasses import dataclass, fields
+from typing import Any, Dict, List, Mapping, Optional, Sequence
+
+from safe_teleop.errors import BadInput
+
+#: What the operator is told when a command is refused.
+MESSAGE = "did not understand, please repeat"
+
+
+@dataclass
+class GateConfig:
+    """enabled: refuse uncertain commands (False: every parse becomes a command, as before).
+    min_avg_logprob: least segment mean token log-probability (nats, <= 0).
+    max_no_speech_prob: most probability of "no speech" (0..1).
+    max_compression_ratio: most gzip compression ratio of the transcript (loops are > 2.4).
+    max_words_per_s: most transcript words per second of audio.
+    max_prompt_echo: most sentences repeated verbatim from the initial prompt (when the
+    transcript has several).
+    min_word_prob: least word probability (0..1; only with word timestamps on).
+    min_fuzzy: least spelling/sound similarity of a misheard object word (0..1).
+    refuse_ambiguous: refuse a singular phrase that fits several objects equally.
+    refuse_skipped: refuse when a clause was not understood.
+    min_avg_logprob_unknown: least avg_logprob for a phrase that names no known object (it goes
+    to grounding as free text); typed text (no ASR evidence) always passes this check."""
+
+    enabled: bool = True
+    min_avg_logprob: float = -0.8
+    max_no_speech_prob: float = 0.6
+    max_compression_ratio: float = 2.4
+    max_words_per_s: float = 6.0
+    max_prompt_echo: int = 0
+    min_word_prob: float = 0.0
+    min_fuzzy: float = 0.0
+    refuse_ambiguous: bool = True
+    refuse_skipped: bool = True
+    min_avg_logprob_unknown: float = -0.3
+
+    @classmethod
+    def from_dict(cls, values: Optional[Mapping[str, Any]]) -> "GateConfig":
+        """From a parameter mapping; unknown keys or values of the wrong type are BadInput."""
+        values = dict(values or {})
+        known = {f.name: f for f in fields(cls)}
+        unknown = sorted(set(values) - set(known))
+        if unknown:
+            raise BadInput("unknown confidence settings: %s (known: %s)"
+                           % (", ".join(unknown), ", ".join(sorted(known))))
+        out = cls()
+        for key, value in values.items():
+            default = getattr(out, key)
+            try:
+                if isinstance(default, bool):
+                    if not isinstance(value, bool):
+                        raise ValueError
+                    setattr(out, key, value)
+                elif isinstance(default, int):
+                    setattr(out, key, int(value))
+                else:
+                    v = float(value)
+                    if v != v:
+                        raise ValueError
+                    setattr(out, key, v)
+            except (TypeError, ValueError):
+                raise BadInput("confidence setting %s must be a %s, got %r"
+                               % (key, type(default).__name__, value)) from None
+        return out
+
+
+@dataclass
+class Verdict:
+    """accepted: the command may be published. reasons: why not (empty when accepted)."""
+
+    accepted: bool
+    reasons: List[str]
+
+    def as_dict(self) -> Dict[str, Any]:
+        out = {"accepted": self.accepted, "reasons": list(self.reasons)}  # type: Dict[str, Any]
+        if not self.accepted:
+            out["message"] = MESSAGE
+        return out
+
+
+def asr_reasons(signals: Mapping[str, Any], cfg: GateConfig) -> List[str]:
+    """Reasons to distrust a transcript from the recogniser's own signals (missing signals
+    are not reasons)."""
+    out: List[str] = []
+    lp = signals.get("avg_logprob")
+    if lp is not None and float(lp) < cfg.min_avg_logprob:
+        out.append("avg_logprob %.2f < %.2f" % (float(lp), cfg.min_avg_logprob))
+    ns = signals.get("no_speech_prob")
+    if ns is not None and float(ns) > cfg.max_no_speech_prob:
+        out.append("no_speech_prob %.2f > %.2f" % (float(ns), cfg.max_no_speech_prob))
+    cr = signals.get("compression_ratio")
+    if cr is not None and float(cr) > cfg.max_compression_ratio:
+        out.append("compression_ratio %.2f > %.2f" % (float(cr), cfg.max_compression_ratio))
+    wps = signals.get("words_per_s")
+    if wps is not None and float(wps) > cfg.max_words_per_s:
+        out.append("%.1f words/s > %.1f" % (float(wps), cfg.max_words_per_s))
+    echo = signals.get("prompt_echo")
+    if echo is not None and int(echo) > cfg.max_prompt_echo:
+        out.append("%d sentences repeated from the prompt" % int(echo))
+    wp = signals.get("min_word_prob")
+    if wp is not None and float(wp) < cfg.min_word_prob:
+        out.append("a word heard with probability %.2f < %.2f" % (float(wp), cfg.min_word_prob))
+    return out
+
+
+def parse_reasons(parse_extra: Mapping[str, Any], cfg: GateConfig,
+                  signals: Optional[Mapping[str, Any]] = None) -> List[str]:
+    """Reasons to distrust a parse (``ParseResult.extra``: ``grounding``, ``skipped``);
+    ``signals``: the recogniser's, when the text was heard (None for typed text)."""
+    out: List[str] = []
+    for g in parse_extra.get("grounding", []) or []:
+        how = g.get("how")
+        if cfg.refuse_ambiguous and g.get("ambiguous"):
+            out.append("%r fits %s equally" % (g.get("phrase"), " and ".join(g.get("names", []))))
+        if how == "fuzzy" and float(g.get("score", 1.0)) < cfg.min_fuzzy:
+            out.append("%r is only like %s (%.2f)" % (g.get("phrase"), g.get("names"),
+                                                     float(g.get("score", 0.0))))
+        if how == "none" and signals is not None:
+            lp = signals.get("avg_logprob")
+            if lp is not None and float(lp) < cfg.min_avg_logprob_unknown:
+                out.append("%r names no known object and was heard with avg_logprob %.2f < %.2f"
+                           % (g.get("phrase"), float(lp), cfg.min_avg_logprob_unknown))
+    if cfg.refuse_skipped:
+        for s in parse_extra.get("skipped", []) or []:
+            out.append("not understood: %r" % s)
+    return out
+
+
+def judge(signals: Optional[Mapping[str, Any]], parse_extra: Mapping[str, Any],
+          cfg: GateConfig) -> Verdict:
+    """Accept or refuse one command: the recogniser's ``signals`` (None for typed text) and
+    the parse's ``extra``."""
+    if not cfg.enabled:
+        return Verdict(True, [])
+    reasons = asr_reasons(signals or {}, cfg) + parse_reasons(parse_extra, cfg, signals)
+    return Verdict(not reasons, reasons)
+
+
+def speech_verdict(text: str, signals: Mapping[str, Any], objects: Sequence[Any],
+                   cfg: GateConfig) -> Verdict:
+    """speech_node's half of the gate, before a transcript is published: the recogniser's
+    signals, and phrases of ``text`` that name none of ``objects`` (the embedded lexicon's
+    grounding, no dialogue state, no semantic resolver) heard with a low avg_logprob."""
+    if not cfg.enabled or not text.strip():
+        return Verdict(True, [])
+    from safe_teleop.parsing.lexicon import parse_lexicon
+    from safe_teleop.parsing.types import known_objects
+
+    reasons = asr_reasons(signals, cfg)
+    answer = parse_lexicon(text, known_objects(objects), [], [])
+    lp = signals.get("avg_logprob")
+    if lp is not None and float(lp) < cfg.min_avg_logprob_unknown:
+        for g in answer.grounding:
+            if g.how == "none":
+                reasons.append("%r names no known object and was heard with avg_logprob "
+                               "%.2f < %.2f" % (g.phrase, float(lp),
+                                                cfg.min_avg_logprob_unknown))
+    return Verdict(not reasons, reasons)
+
+
+def command_verdict(parse_extra: Mapping[str, Any], cfg: GateConfig) -> Verdict:
+    """command_node's half, after the parse (with the dialogue state): ambiguous phrases,
+    clauses not understood, weak misheard-name matches."""
+    if not cfg.enabled:
+        return Verdict(True, [])
+    reasons = parse_reasons(parse_extra, cfg, None)
+    return Verdict(not reasons, reasons)
