@@ -36,6 +36,8 @@ from safe_teleop.grounding.pixels.segments import Segment
 NORMAL_STEP = 2
 MAX_FIT_POINTS = 800   # fits and normals use at most this many evenly spread pixels
 SHAPES = ("box", "cylinder", "sphere")
+TILTED_SPHERE = 0.35     # this share of tilted normals: a sphere (boxes, cylinders show < 0.25)
+NARROW_SPAN_M = 0.03     # a cut-off segment whose sides span less than this: shape not known
 
 
 @dataclass
@@ -60,6 +62,8 @@ class Description:
     truncated: bool = False              # cut by the image border or hidden in part by a
                                          # nearer segment: its size is a lower bound
     top_fraction: float = 1.0            # share of its normals facing up (a visible top)
+    shape_sure: bool = True              # False: the pixels do not show which shape it is
+    evidence: Dict[str, float] = field(default_factory=dict)   # the shape cues (diagnosis)
 
     def is_panel(self, camera_height_m: float, back_edge_m: float) -> bool:
         """One vertical face without a top (although the camera is above it) standing at the
@@ -85,7 +89,7 @@ class Description:
                 "elongation": round(self.elongation, 2),
                 "centre_left_away_m": [round(c, 3) for c in self.centre],
                 "distance_m": round(self.distance_m, 3), "attributes": list(self.attributes),
-                "truncated": self.truncated}
+                "truncated": self.truncated, "shape_sure": self.shape_sure}
 
 
 def _normals(cloud: np.ndarray, seg: Segment) -> Tuple[np.ndarray, np.ndarray]:
@@ -128,6 +132,18 @@ def _fit_round(p: np.ndarray) -> Tuple[np.ndarray, float, float]:
     return c, r, float(np.sqrt(np.mean(res ** 2)))
 
 
+def _fit_round_trimmed(p: np.ndarray) -> Tuple[np.ndarray, float, float]:
+    """``_fit_round``, then once more without the points farther than 2.5 rms (at least 2 mm)
+    from the first fit (a neighbour's silhouette pixels, a hidden part's edge): centre, radius,
+    rms of the kept points (m)."""
+    c, r, rms = _fit_round(p)
+    res = np.abs(np.linalg.norm(p - c, axis=1) - r)
+    keep = res < max(2.5 * rms, 0.002)
+    if np.count_nonzero(keep) >= max(10, int(0.7 * len(p))) and not keep.all():
+        return _fit_round(p[keep])
+    return c, r, rms
+
+
 def describe(seg: Segment, cloud: np.ndarray, plane: Plane) -> Description:
     """The description of one segment (see the module docstring)."""
     basis = plane.basis()
@@ -157,7 +173,7 @@ def describe(seg: Segment, cloud: np.ndarray, plane: Plane) -> Description:
     side_pts = uv_all[nidx[side]] if np.count_nonzero(side) >= 10 else uv
     centre_c, radius_c, rms_c = _fit_round(side_pts) if len(side_pts) >= 5 \
         else (uv.mean(axis=0), 0.0, 1.0)
-    centre_s, radius_s, rms_s = _fit_round(pts) if len(pts) >= 10 \
+    centre_s, radius_s, rms_s = _fit_round_trimmed(pts) if len(pts) >= 10 \
         else (pts.mean(axis=0), 0.0, 1.0)
     centre_s_h = float(plane.height(centre_s))
 
@@ -166,6 +182,10 @@ def describe(seg: Segment, cloud: np.ndarray, plane: Plane) -> Description:
                   and 0.01 < radius_s < 0.3)
     if sphere_fit and tilted > 0.08:
         sphere = 1.0
+    elif tilted >= TILTED_SPHERE:
+        # boxes and cylinders show tops and sides, hardly any tilted normals: a sphere whose
+        # points do not fit one (a part hidden, silhouette pixels of a neighbour)
+        sphere = 0.8
     else:
         sphere = 0.3 * float(np.clip((tilted - 0.2) / 0.3, 0.0, 1.0))
     side_span = float(np.max(side_pts.max(axis=0) - side_pts.min(axis=0))) if len(side_pts) \
@@ -180,6 +200,14 @@ def describe(seg: Segment, cloud: np.ndarray, plane: Plane) -> Description:
     scores = {"sphere": sphere, "box": (1 - sphere) * boxness,
               "cylinder": (1 - sphere) * (1 - boxness)}
     shape = max(scores, key=scores.get)
+    n_sides = int(np.count_nonzero(side))
+    # when the pixels do not show the shape, its scores are no evidence (``shape_sure``):
+    # no side normals and no tilted ones; or a part cut off / hidden that leaves sides too
+    # narrow to tell a face from a curved side (or a sphere fit without tilted normals)
+    narrow = side_span < NARROW_SPAN_M
+    shape_sure = not ((n_sides < 10 and tilted < TILTED_SPHERE)
+                      or (seg.truncated and sphere < 1.0 and narrow)
+                      or (seg.truncated and sphere_fit and tilted <= 0.08))
 
     if shape == "box":
         c, s = math.cos(theta0), math.sin(theta0)
@@ -213,5 +241,10 @@ def describe(seg: Segment, cloud: np.ndarray, plane: Plane) -> Description:
                        shape_scores=scores, height_m=height, length_m=length, width_m=width,
                        volume_m3=float(volume), elongation=extents[2] / max(extents[0], 1e-3),
                        centre=centre, distance_m=float(math.hypot(*centre)),
-                       attributes=attributes, truncated=seg.truncated,
-                       top_fraction=float(np.mean(up_dot > 0.9)) if len(up_dot) else 0.0)
+                       attributes=attributes, truncated=seg.truncated, shape_sure=shape_sure,
+                       top_fraction=float(np.mean(up_dot > 0.9)) if len(up_dot) else 0.0,
+                       evidence={"r4": r4, "tilted": tilted, "sphere_rms_m": rms_s,
+                                 "sphere_r_m": radius_s, "sphere_centre_h_m": centre_s_h,
+                                 "circle_rms_m": rms_c, "circle_r_m": radius_c,
+                                 "side_span_m": side_span, "sides": float(n_sides),
+                                 "normals": float(len(up_dot))})

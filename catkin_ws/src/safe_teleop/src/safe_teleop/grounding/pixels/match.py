@@ -76,6 +76,8 @@ class MatchParams:
     margin_volume: float = 1.7       # biggest / smallest: volume ratio
     margin_height_m: float = 0.05    # tallest / shortest: height lead, m
     between_max_offset_m: float = 0.12  # "between": farthest from the line joining the two, m
+    unsure_shape_cap: float = 0.5    # a segment whose shape is not seen fits a shape word at most
+                                     # this much for sure (0.15 + 0.85 x 0.5 of its colour term)
 
 
 @dataclass
@@ -204,12 +206,28 @@ def colour_term(query: Query, desc: Description, params: MatchParams) -> float:
     return term
 
 
-def score(query: Query, desc: Description, params: MatchParams) -> float:
-    """The segment's fit to the query's colour and shape, in [0, 1]."""
-    s = colour_term(query, desc, params)
-    if query.shape:
-        s *= 0.15 + 0.85 * desc.shape_scores.get(query.shape, 0.0)
-    return s
+def score(query: Query, desc: Description, params: MatchParams, strict: bool = False) -> float:
+    """The segment's fit to the query's colour and shape, in [0, 1] (the lower bound of
+    ``score_bounds``)."""
+    return score_bounds(query, desc, params, strict)[0]
+
+
+def score_bounds(query: Query, desc: Description, params: MatchParams,
+                 strict: bool = False) -> Tuple[float, float]:
+    """The least and the most the segment may fit the query: colour term x shape term
+    (0.15 + 0.85 x the shape score). They differ when the query names a shape and the pixels
+    do not show the segment's shape (``Description.shape_sure`` False): then the least counts
+    its shape score up to ``unsure_shape_cap`` only (none when ``strict``: a relation's group
+    is defined by its shape), and the most counts it as that shape."""
+    c = colour_term(query, desc, params)
+    if not query.shape:
+        return c, c
+    fit = desc.shape_scores.get(query.shape, 0.0)
+    if desc.shape_sure:
+        s = c * (0.15 + 0.85 * fit)
+        return s, s
+    cap = 0.0 if strict else params.unsure_shape_cap
+    return c * (0.15 + 0.85 * min(fit, cap)), c
 
 
 def _value(desc: Description, relation: str) -> float:
@@ -263,20 +281,26 @@ def decide(phrase: str, descriptions: Sequence[Description], params: MatchParams
                         % (phrase, why))
     if not descriptions:
         return Decision(None, 0.0, "no object on the support plane")
-    scored = sorted(((score(q, d, params), d) for d in descriptions), key=lambda t: -t[0])
     what = q.summary()
+    relation = bool(q.relation) and q.relation != "between" and not (
+        q.soft_relation and sum(1 for d in descriptions if score_bounds(q, d, params)[1]
+                                >= params.min_score) <= 1)
+    bounds = {d.index: score_bounds(q, d, params, strict=relation) for d in descriptions}
+    scored = sorted(((bounds[d.index][0], d) for d in descriptions), key=lambda t: -t[0])
     if q.relation == "between" and _depth == 0:
         return _between(phrase, q, scored, params, known)
-    if q.relation and not (q.soft_relation and
-                           sum(1 for s, _ in scored if s >= params.min_score) <= 1):
-        group = [(s, d) for s, d in scored if s >= params.min_group_score]
+    if relation:
+        # the group: every segment that may fit (its shape unknown counts as fitting); the
+        # answer must fit for sure
+        group = [(s, d) for s, d in scored if bounds[d.index][1] >= params.min_group_score]
         if not any(s >= params.min_score for s, _ in group):
             return Decision(None, scored[0][0], "nothing fits %r (%s): best %s scores %.2f"
                             % (phrase, what, scored[0][1].summary(), scored[0][0]))
         group.sort(key=lambda t: -_value(t[1], q.relation))
         if group[0][0] < params.min_score:
-            return Decision(None, 0.0, "%r: the %s one may not be a %s at all (%s, fit %.2f)"
-                            % (phrase, q.relation, what, group[0][1].summary(), group[0][0]))
+            return Decision(None, 0.0, "%r: the %s one may not be a %s at all (%s, fit %.2f%s)"
+                            % (phrase, q.relation, what, group[0][1].summary(), group[0][0],
+                               "" if group[0][1].shape_sure else "; its shape is not seen"))
         ranked = [d for _, d in group]
         if len(ranked) == 1:
             return Decision(None, 0.0, "%r compares, but only one segment fits (%s): %s; "
@@ -300,12 +324,14 @@ def decide(phrase: str, descriptions: Sequence[Description], params: MatchParams
     if best_s < params.min_score:
         return Decision(None, best_s, "nothing fits %r (%s) well enough: best %s scores %.2f "
                         "< %.2f" % (phrase, what, best.summary(), best_s, params.min_score))
-    if len(scored) > 1 and scored[1][0] > params.max_ratio * best_s:
-        return Decision(None, best_s, "ambiguous %r (%s): %s (%.2f) and %s (%.2f) fit alike"
-                        % (phrase, what, best.summary(), best_s, scored[1][1].summary(),
-                           scored[1][0]))
+    rivals = sorted(((bounds[d.index][1], d) for _, d in scored[1:]), key=lambda t: -t[0])
+    if rivals and rivals[0][0] > params.max_ratio * best_s:
+        unsure = "" if rivals[0][1].shape_sure else ", its shape not seen"
+        return Decision(None, best_s, "ambiguous %r (%s): %s (%.2f) and %s (%.2f%s) fit alike"
+                        % (phrase, what, best.summary(), best_s, rivals[0][1].summary(),
+                           rivals[0][0], unsure))
     return Decision(best.index, best_s, "best fit (%.2f; next %.2f)"
-                    % (best_s, scored[1][0] if len(scored) > 1 else 0.0))
+                    % (best_s, rivals[0][0] if rivals else 0.0))
 
 
 def _between(phrase: str, q: Query, scored: List[Tuple[float, Description]],
