@@ -42,6 +42,9 @@ class SegmentParams:
     panel_width_m: float = 0.02       # a segment thinner than this ...
     panel_length_m: float = 0.2       # ... and longer than this is a panel (furniture), m
     occluder_gap_m: float = 0.02      # a neighbour this much nearer hides part of a segment, m
+    sliver_px: float = 6.0            # a component this thin on average (px) joins a neighbour
+    concave_deg: float = 35.0         # neighbours whose normals fold inwards by more are cut, deg
+    normal_step_px: int = 2           # central differences over this many px for the normals
 
 
 @dataclass
@@ -82,11 +85,13 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
     ch = chromaticity(lab)
     node = np.full(H * W, -1, dtype=np.int64)
     node[idx] = np.arange(n_nodes)
+    nrm = _node_normals(flat_cloud, idx, above.ravel(), H, W, params)
+    pts = flat_cloud[idx]
     s = max(1, int(params.graph_stride)) if H * W > params.full_graph_max_pixels else 1
     if s > 1 and not np.any((idx // W) % s == 0):
         s = 1     # nothing on the coarse grid (a few thin rows): the full graph is small anyway
     if s == 1:
-        label = _components(idx, z, ch, node, H, W, params, params.min_pixels)
+        label = _components(idx, z, ch, nrm, pts, node, H, W, params, params.min_pixels)
     else:
         # components on every s-th pixel, then each pixel takes its grid parent's label when
         # their depths agree (the rest is given back by the silhouette passes below)
@@ -99,7 +104,8 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
         g_idx = (v[g_nodes] // s) * Ws + u[g_nodes] // s
         g_node = np.full(Hs * Ws, -1, dtype=np.int64)
         g_node[g_idx] = np.arange(len(g_nodes))
-        g_label = _components(g_idx, z[g_nodes], ch[g_nodes], g_node, Hs, Ws, params,
+        g_label = _components(g_idx, z[g_nodes], ch[g_nodes], nrm[g_nodes], pts[g_nodes],
+                              g_node, Hs, Ws, params,
                               max(1, params.min_pixels // (s * s)))
         parent = g_node[(v // s) * Ws + u // s]
         label = np.full(n_nodes, -1, dtype=np.int64)
@@ -135,6 +141,7 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
                 changed = True
         if not changed:
             break
+    label = _merge_slivers(label, idx, z, ch, node, H, W, params)
     segments: List[Segment] = []
     keep = np.flatnonzero(label >= 0)
     order = keep[np.argsort(label[keep], kind="stable")]
@@ -176,6 +183,61 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
     return segments, notes
 
 
+def _merge_slivers(label: np.ndarray, idx: np.ndarray, z: np.ndarray, ch: np.ndarray,
+                   node: np.ndarray, H: int, W: int, params: SegmentParams) -> np.ndarray:
+    """Join each sliver (a component at most ``sliver_px`` wide or high on average, e.g. a box
+    face seen at a grazing angle, whose depth jumps from pixel to pixel across it) to the
+    neighbouring component it touches most along pixels of similar depth (``reattach_m``) and
+    similar mean chromaticity (``chroma_jump``). Labels per node; returns the new labels."""
+    ok = label >= 0
+    if not ok.any():
+        return label
+    n_lab = int(label.max()) + 1
+    v, u = np.divmod(idx, W)
+    count = np.bincount(label[ok], minlength=n_lab).astype(np.float64)
+    rows = np.zeros(n_lab)
+    cols = np.zeros(n_lab)
+    for key, out in ((v, rows), (u, cols)):
+        pairs = np.unique(label[ok] * (max(H, W) + 1) + key[ok])
+        out += np.bincount(pairs // (max(H, W) + 1), minlength=n_lab)
+    thin = (count / np.maximum(rows, 1) <= params.sliver_px) | \
+        (count / np.maximum(cols, 1) <= params.sliver_px)
+    thin &= count > 0
+    if not thin.any():
+        return label
+    mean_ch = np.stack([np.bincount(label[ok], weights=ch[ok, j], minlength=n_lab)
+                        for j in range(2)], axis=1) / np.maximum(count, 1)[:, None]
+    # contacts between a thin component and any other, over 4-neighbours (up to 2 px away)
+    src, dst = [], []
+    for step, valid_step in ((1, u < W - 1), (-1, u > 0), (W, v < H - 1), (-W, v > 0),
+                             (2, u < W - 2), (-2, u > 1), (2 * W, v < H - 2), (-2 * W, v > 1)):
+        a = np.flatnonzero(ok & valid_step & thin[np.maximum(label, 0)])
+        nb = node[idx[a] + step]
+        has = nb >= 0
+        a, nb = a[has], nb[has]
+        other = (label[nb] >= 0) & (label[nb] != label[a]) & \
+            (np.abs(z[nb] - z[a]) < params.reattach_m)
+        src.append(label[a[other]])
+        dst.append(label[nb[other]])
+    s_, d_ = np.concatenate(src), np.concatenate(dst)
+    if not len(s_):
+        return label
+    dch = mean_ch[s_] - mean_ch[d_]
+    similar = (dch ** 2).sum(axis=1) < params.chroma_jump ** 2
+    s_, d_ = s_[similar], d_[similar]
+    target = np.arange(n_lab)
+    for lab in np.unique(s_):
+        partners, hits = np.unique(d_[s_ == lab], return_counts=True)
+        # join the partner touched most; prefer one that is no sliver itself
+        order = np.lexsort((-hits, thin[partners]))
+        target[lab] = partners[order[0]]
+    for _ in range(4):           # follow chains (a sliver joined to a sliver)
+        target = target[target]
+    out = label.copy()
+    out[ok] = target[label[ok]]
+    return out
+
+
 def _is_panel(flat: np.ndarray, plane: Plane, params: SegmentParams) -> bool:
     """Thin and long on the plane: a board or a panel, not an object."""
     basis = plane.basis()
@@ -208,11 +270,43 @@ def _truncated(pix: np.ndarray, z: np.ndarray, label_full: np.ndarray, label: in
     return False
 
 
-def _components(idx: np.ndarray, z: np.ndarray, ch: np.ndarray, node: np.ndarray, H: int, W: int,
+def _node_normals(flat_cloud: np.ndarray, idx: np.ndarray, above: np.ndarray, H: int, W: int,
+                  params: SegmentParams) -> np.ndarray:
+    """Unit surface normal (camera frame, towards the camera) at each node's pixel from central
+    differences over ``normal_step_px``; NaN where a neighbour is not above the plane or is
+    farther than ``reattach_m`` in depth (a silhouette)."""
+    s = int(params.normal_step_px)
+    out = np.full((len(idx), 3), np.nan, dtype=np.float32)
+    v, u = np.divmod(idx, W)
+    inside = (u >= s) & (u < W - s) & (v >= s) & (v < H - s)
+    k = np.flatnonzero(inside)
+    p = idx[k]
+    ok = above[p - s] & above[p + s] & above[p - s * W] & above[p + s * W]
+    k, p = k[ok], p[ok]
+    du = flat_cloud[p + s] - flat_cloud[p - s]
+    dv = flat_cloud[p + s * W] - flat_cloud[p - s * W]
+    near = (np.abs(du[:, 2]) < params.reattach_m) & (np.abs(dv[:, 2]) < params.reattach_m)
+    k, p, du, dv = k[near], p[near], du[near], dv[near]
+    n = np.cross(du, dv)
+    norm = np.linalg.norm(n, axis=1)
+    good = norm > 1e-12
+    n = n[good] / norm[good, None]
+    flip = np.einsum("ij,ij->i", n, flat_cloud[p[good]]) > 0
+    n[flip] *= -1.0
+    out[k[good]] = n
+    return out
+
+
+def _components(idx: np.ndarray, z: np.ndarray, ch: np.ndarray, nrm: np.ndarray,
+                pts: np.ndarray, node: np.ndarray, H: int, W: int,
                 params: SegmentParams, min_pixels: int) -> np.ndarray:
     """Component label of every node (-1: in a component smaller than ``min_pixels``) of the
-    grid graph whose 4-neighbour edges join nodes with no depth or colour jump. idx: flat pixel
-    index of each node in an H x W grid; node: node of every pixel (-1: none)."""
+    grid graph whose 4-neighbour edges join nodes with no depth or colour jump and no concave
+    crease (normals ``nrm`` turning away from each other by more than ``concave_deg`` where the
+    surface folds inwards, as where two touching objects meet; a box's convex edges stay
+    joined). idx: flat pixel index of each node in an H x W grid; pts: its point (m, camera
+    frame); node: node of every pixel (-1: none)."""
+    cos_crease = float(np.cos(np.radians(params.concave_deg)))
     n_nodes = len(idx)
     if n_nodes == 0:
         return np.zeros(0, dtype=np.int64)
@@ -227,6 +321,11 @@ def _components(idx: np.ndarray, z: np.ndarray, ch: np.ndarray, node: np.ndarray
         dch = ch[a_] - ch[b_]
         ok = (np.abs(z[a_] - z[b_]) < tau) & \
             ((dch[:, 0] ** 2 + dch[:, 1] ** 2) < params.chroma_jump ** 2)
+        if params.concave_deg < 180:
+            na, nb_ = nrm[a_], nrm[b_]
+            turn = np.einsum("ij,ij->i", nb_ - na, pts[b_] - pts[a_])
+            crease = (np.einsum("ij,ij->i", na, nb_) < cos_crease) & (turn < 0)
+            ok &= ~crease            # NaN normals compare False: no cut without normals
         src.append(a_[ok])
         dst.append(b_[ok])
     s, d = np.concatenate(src), np.concatenate(dst)
