@@ -45,6 +45,27 @@ def test_vertex_candidates_give_the_same_hull():
     np.testing.assert_allclose(np.sort(V_all, axis=0), np.sort(V_few, axis=0))
 
 
+def test_vertex_candidates_refined_on_a_round_object_give_the_same_hull():
+    # a sphere's noisy shell leaves most points outside the 26-direction polytope: the
+    # second, 64-direction test runs (more than _REFINE_ABOVE points pass the first) and
+    # must still keep every hull vertex
+    cloud = synthetic.render("sphere", n_points=60000, seed=3)
+    p = cloud.points_camera
+    keep = hull.vertex_candidates(p)
+    saved = hull._REFINE_ABOVE
+    try:
+        hull._REFINE_ABOVE = 10 ** 9
+        coarse = hull.vertex_candidates(p)
+    finally:
+        hull._REFINE_ABOVE = saved
+    assert coarse.sum() > hull._REFINE_ABOVE  # the refinement did run
+    assert keep.sum() < 0.6 * coarse.sum()
+    assert not (keep & ~coarse).any()
+    V_all, _ = hull.convex_hull(p)
+    V_few, _ = hull.convex_hull(p[keep])
+    np.testing.assert_allclose(np.sort(V_all, axis=0), np.sort(V_few, axis=0))
+
+
 def test_offset_and_scale_grow_the_hull():
     p = _cube()
     V, T = hull.convex_hull(p)

@@ -166,9 +166,40 @@ def vertex_candidates(points: np.ndarray, cell_of_point: Optional[np.ndarray] = 
             signed += offsets
             out[todo[start:start + 8192]] = signed.max(axis=0) > -1e-5
     out[extremes] = True
+    if int(np.count_nonzero(out)) > _REFINE_ABOVE:
+        survivors = np.flatnonzero(out)
+        out[survivors] = _refine(local_t[:, survivors])
     return out
 
+
+def _refine(local_t: np.ndarray) -> np.ndarray:
+    """(M,) bool over the (3, M) float32 points that passed the 26-direction test: the ones
+    outside (or within 10 um of) the polytope spanned by their extremes along 64 more evenly
+    spread directions. A round object's noisy shell leaves most points outside the first,
+    coarse polytope (the sphere of the evaluation set: 56 000 of 95 000); this one is closer
+    to the hull and leaves about a third of them, which saves Qhull more than the test costs."""
+    m = local_t.shape[1]
+    extremes = np.unique((_DIRS_64 @ local_t).argmax(axis=1))  # (64, M): argmax along M
+    try:
+        eq = ConvexHull(local_t[:, extremes].T.astype(np.float64)).equations.astype(np.float32)
+    except QhullError:
+        return np.ones(m, dtype=bool)
+    normals_t = np.ascontiguousarray(eq[:, :3].T)
+    threshold = -eq[:, 3] - 1e-5  # outside when n . x > -d - 10 um
+    points = np.ascontiguousarray(local_t.T)
+    out = np.zeros(m, dtype=bool)
+    for start in range(0, m, 4096):
+        out[start:start + 4096] = (points[start:start + 4096] @ normals_t > threshold).any(axis=1)
+    out[extremes] = True
+    return out
+
+
+#: a second, finer polytope test when more than this many points pass the first one
+_REFINE_ABOVE = 12000
 
 # 13 directions (cube faces, edges, corners up to sign): argmax and argmin give all 26
 _DIRS_13 = np.array([[i, j, k] for i in (-1, 0, 1) for j in (-1, 0, 1) for k in (-1, 0, 1)
                      if (i, j, k) > (0, 0, 0)], dtype=np.float32)
+
+# 64 directions spread evenly over the sphere (Fibonacci lattice) for ``_refine``
+_DIRS_64 = _fibonacci_directions(64).astype(np.float32)

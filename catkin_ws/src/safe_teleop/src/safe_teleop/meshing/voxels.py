@@ -57,12 +57,15 @@ class VoxelGrid:
         n_cells = int(self.dims[0] * self.dims[1] * self.dims[2])
         self._lut: Optional[np.ndarray] = None
         if n_cells <= _DENSE_CELLS:
-            occupancy = np.bincount(key, minlength=n_cells)
-            self.keys = np.flatnonzero(occupancy)
-            self._lut = np.full(n_cells, -1, dtype=np.int64)
-            self._lut[self.keys] = np.arange(len(self.keys))
-            self.inverse = self._lut[key]
-            self.counts = occupancy[self.keys]
+            # a bool occupancy and an int32 look-up table (a fifth of the memory of an
+            # int64 bincount over every cell: fresh pages cost more than the counting)
+            occupied = np.zeros(n_cells, dtype=bool)
+            occupied[key] = True
+            self.keys = np.flatnonzero(occupied)
+            self._lut = np.full(n_cells, -1, dtype=np.int32)
+            self._lut[self.keys] = np.arange(len(self.keys), dtype=np.int32)
+            self.inverse = self._lut[key].astype(np.int64)
+            self.counts = np.bincount(self.inverse, minlength=len(self.keys))
         else:
             self.keys, self.inverse, self.counts = np.unique(
                 key, return_inverse=True, return_counts=True)
