@@ -8,8 +8,7 @@ import pytest
 from safe_teleop.errors import BadInput
 from safe_teleop.parsing import parse
 from safe_teleop.speech import faster_whisper_backend as fwb
-from safe_teleop.speech.confidence import (MESSAGE, GateConfig, command_verdict,
-                                           speech_verdict)
+from safe_teleop.speech.confidence import MESSAGE, GateConfig, command_verdict, speech_verdict
 
 OBJECTS = ["ketchup=red sauce bottle", "mustard=yellow sauce bottle", "yellow box", "gray box",
            "mug=blue coffee cup"]

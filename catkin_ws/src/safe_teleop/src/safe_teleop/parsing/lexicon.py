@@ -333,11 +333,17 @@ class Profile:
     categories: Set[str]
 
 
+#: English object nouns (what the glossary translates to): kept in an object's own name even
+#: when the same word is a function word in commands ("soup can": "can" as in "you can").
+OBJECT_NOUNS = {singular(v) for v in L.GLOSSARY.values() if " " not in v}
+
+
 def _gloss_words(text: str) -> List[str]:
     words = []
     for tok in tokenize(text):
         tok = _arabic_normal(tok)
-        if tuple([tok.norm]) in TABLE and (FUNC in TABLE[(tok.norm,)]):
+        if tuple([tok.norm]) in TABLE and (FUNC in TABLE[(tok.norm,)]) \
+                and tok.norm not in OBJECT_NOUNS:
             continue
         glossed = GLOSSARY.get(tok.norm, tok.norm)
         for w in glossed.split():
@@ -389,6 +395,8 @@ def _support(word: str, prof: Profile, heard: str = "") -> Tuple[float, bool]:
         if sim >= FUZZY_MIN:
             best = max(best, sim * 2.5)
     for known in prof.medium:
+        if known in COLORS:         # a misheard noun is not a colour of the description
+            continue                # ("cuaderno" ~ "green" of "green apple")
         sim = max(similarity(f, known) for f in forms)
         if sim >= FUZZY_MIN:
             best = max(best, sim * 1.5)
@@ -547,6 +555,14 @@ def _resolve_content(np: List[Item], content: List[Item], quant: bool, intent: s
                 ctx.grounding.append(Grounding(phrase, [match.name], "semantic",
                                                float(match.score)))
                 return [match.name]
+        partial = _partial_match(words, heard, ctx)
+        if partial:
+            chosen = _choose(partial, plural, intent, ctx)
+            known = sum(1 for w in words if _known_word(w, ctx))
+            ctx.grounding.append(Grounding(phrase, chosen, "fuzzy",
+                                           round(known / float(len(words)), 3),
+                                           ambiguous=not plural and len(chosen) > 1))
+            return chosen
         ctx.grounding.append(Grounding(phrase, [phrase], "none", 0.0))
         return [phrase]
     chosen = _choose(candidates, plural, intent, ctx)
@@ -561,6 +577,31 @@ def _resolve_content(np: List[Item], content: List[Item], quant: bool, intent: s
                                        round(least, 3),
                                        ambiguous=not plural and len(chosen) > 1))
     return chosen
+
+
+def _known_word(word: str, ctx: Context) -> bool:
+    """True when some known object's profile has ``word`` (name, description, synonym or
+    category word) or it is a colour."""
+    return word in COLORS or any(word in p.strong or word in p.medium or word in p.categories
+                                 for p in ctx.profiles)
+
+
+def _partial_match(words: List[str], heard: Sequence[str],
+                   ctx: Context) -> List[Tuple[float, int]]:
+    """"la lattina di zuppa" for the soup can when "zuppa" is a word we do not know: the
+    objects that every KNOWN word of the phrase names, when at least one of those is a word of
+    the object's name and the unknown words are at most as many as the known ones. Colours
+    count as known (a wrong colour rules an object out). Asked only after everything else."""
+    known = [(w, heard[k] if k < len(heard) else w) for k, w in enumerate(words)
+             if _known_word(w, ctx)]
+    if not known or len(words) - len(known) > len(known):
+        return []
+    out = []
+    for idx, prof in enumerate(ctx.profiles):
+        s = score([w for w, _ in known], prof, [h for _, h in known])
+        if s is not None and any(w in prof.name_words and w not in COLORS for w, _ in known):
+            out.append((s, idx))
+    return out
 
 
 def _match_with_container(words: List[str], ctx: Context) -> List[Tuple[float, int]]:

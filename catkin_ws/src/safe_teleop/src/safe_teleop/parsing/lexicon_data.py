@@ -94,7 +94,11 @@ FUNCTION_WORDS = ["the", "a", "an", "of", "to", "with", "from", "for", "please",
                   "في", "مع", "ل", "ب", "ya", "favor", "por", "please", "ok", "okay", "hey",
                   "robot", "tiago", "uh", "um", "er", "erm", "ah", "eh", "hmm", "mmm", "euh",
                   "bueno", "pues", "allora", "ehm", "now", "ahora", "maintenant", "ora", "الآن",
-                  "الان"]
+                  "الان",
+                  # time adverbs that close a command in any of the languages ("puoi toccare
+                  # il quaderno adesso", "ya puedes tocarlo ya")
+                  "adesso", "ormai", "subito", "désormais", "enseguida", "already",
+                  "anymore", "today", "hoy", "aujourd hui", "oggi"]
 #: Generic nouns that carry no identity ("the yellow thing" is "the yellow ...").
 GENERIC = ["thing", "things", "object", "objects", "item", "items", "stuff", "one", "ones",
            "obstacle", "obstacles", "of them", "cosa", "cosas", "objeto", "objetos", "chose",

@@ -1,0 +1,42 @@
+"""es/fr/it development cases (tests/data/commands/dev_multilingual.yaml: new objects, the verb
+frames, objects by name only) and the failure kinds found on them (issue 17c): a noun of an
+object's name that is also a function word ("soup can"), a closing time adverb ("adesso"), a
+misheard noun taken for a colour of the description ("cuaderno" ~ "green"), a phrase with one
+unknown word next to a known name noun ("la lattina di zuppa")."""
+
+from pathlib import Path
+
+from safe_teleop.parsing import parse, semantic, suite
+from safe_teleop.parsing.parser import ParserConfig
+
+DEV = Path(__file__).resolve().parents[1] / "data" / "commands" / "dev_multilingual.yaml"
+OBJECTS = ["hammer=steel hammer with a wooden handle", "apple=green apple",
+           "soup can=can of tomato soup", "plate=white ceramic plate", "notebook"]
+LEX = ParserConfig(resolver="lexicon")
+
+
+def test_failure_kinds_found_on_dev():
+    # "can" of "soup can" is kept although "can" is a function word in commands
+    assert parse("activa la colisión para la lata", OBJECTS, config=LEX).enable == ["soup can"]
+    assert parse("evita la lattina", OBJECTS, config=LEX).enable == ["soup can"]
+    # a closing time adverb is not part of the object phrase
+    assert parse("puoi toccare il notebook adesso", OBJECTS, active=["notebook"],
+                 config=LEX).disable == ["notebook"]
+    # an unknown noun is not matched by sound against a colour of a description
+    r = parse("quita el cuaderno", OBJECTS, active=["apple"], config=LEX)
+    assert r.disable == ["cuaderno"]
+    # one unknown word beside a known name noun: the object, marked fuzzy (partial)
+    r = parse("aggiungi la lattina di zuppa come ostacolo", OBJECTS, config=LEX)
+    assert r.enable == ["soup can"] and r.extra["grounding"][0]["how"] == "fuzzy"
+    # ... but a colour alone does not pick an object
+    assert parse("avoid yellow marks", ["yellow box", "gray box"], config=LEX).enable == [
+        "yellow marks"]
+
+
+def test_dev_multilingual_floor():
+    data = suite.load(DEV)
+    lex = suite.evaluate(data, config=LEX)
+    assert lex["correct"] >= 31, lex["failures"]          # 27/45 before issue 17c
+    if semantic.available("use_m3"):
+        full = suite.evaluate(data, config=ParserConfig(resolver="semantic"))
+        assert full["correct"] >= 39, full["failures"]    # 35/45 before issue 17c
