@@ -23,6 +23,7 @@ from safe_teleop.grounding.projection import valid_mask
 from safe_teleop.grounding.types import Detection2D
 
 NAME = "pixels"
+BEYOND_PLANE_M = 0.15   # a segment centred this far beyond the plane's far edge is not on it, m
 
 
 @dataclass
@@ -102,6 +103,10 @@ class PixelsBackend:
             if desc.is_panel(plane.d, back):
                 out.notes.append("left out a vertical face without a top (%d px, %s): a "
                                  "panel, not an object" % (desc.pixels, desc.summary()))
+            elif desc.centre[1] > back + BEYOND_PLANE_M:
+                out.notes.append("left out a segment beyond the support plane's far edge "
+                                 "(%d px, %s; the edge %.2f m away)"
+                                 % (desc.pixels, desc.summary(), back))
             else:
                 keep.append((seg, desc))
         for k, (seg, desc) in enumerate(keep):

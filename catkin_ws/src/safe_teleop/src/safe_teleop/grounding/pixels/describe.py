@@ -63,6 +63,8 @@ class Description:
                                          # nearer segment: its size is a lower bound
     top_fraction: float = 1.0            # share of its normals facing up (a visible top)
     shape_sure: bool = True              # False: the pixels do not show which shape it is
+    base_hidden: bool = False            # only its top is seen (behind a nearer object): a
+                                         # possible object, never an answer
     evidence: Dict[str, float] = field(default_factory=dict)   # the shape cues (diagnosis)
 
     def is_panel(self, camera_height_m: float, back_edge_m: float) -> bool:
@@ -75,7 +77,8 @@ class Description:
 
     def summary(self) -> str:
         """``"red cylinder (tall), 0.20 m high, 0.31 m left / 0.55 m away"``."""
-        attrs = " (%s)" % ", ".join(self.attributes) if self.attributes else ""
+        tags = self.attributes + (["top only"] if self.base_hidden else [])
+        attrs = " (%s)" % ", ".join(tags) if tags else ""
         return "%s %s%s, %.2f m high, %.2f x %.2f m, at %.2f m left / %.2f m away" % (
             self.colour, self.shape, attrs, self.height_m, self.length_m, self.width_m,
             self.centre[0], self.centre[1])
@@ -89,7 +92,8 @@ class Description:
                 "elongation": round(self.elongation, 2),
                 "centre_left_away_m": [round(c, 3) for c in self.centre],
                 "distance_m": round(self.distance_m, 3), "attributes": list(self.attributes),
-                "truncated": self.truncated, "shape_sure": self.shape_sure}
+                "truncated": self.truncated, "shape_sure": self.shape_sure,
+                "base_hidden": self.base_hidden}
 
 
 def _normals(cloud: np.ndarray, seg: Segment) -> Tuple[np.ndarray, np.ndarray]:
@@ -242,6 +246,7 @@ def describe(seg: Segment, cloud: np.ndarray, plane: Plane) -> Description:
                        volume_m3=float(volume), elongation=extents[2] / max(extents[0], 1e-3),
                        centre=centre, distance_m=float(math.hypot(*centre)),
                        attributes=attributes, truncated=seg.truncated, shape_sure=shape_sure,
+                       base_hidden=seg.base_hidden,
                        top_fraction=float(np.mean(up_dot > 0.9)) if len(up_dot) else 0.0,
                        evidence={"r4": r4, "tilted": tilted, "sphere_rms_m": rms_s,
                                  "sphere_r_m": radius_s, "sphere_centre_h_m": centre_s_h,

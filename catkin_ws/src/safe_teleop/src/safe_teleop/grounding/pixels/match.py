@@ -221,13 +221,15 @@ def score_bounds(query: Query, desc: Description, params: MatchParams,
     is defined by its shape), and the most counts it as that shape."""
     c = colour_term(query, desc, params)
     if not query.shape:
-        return c, c
-    fit = desc.shape_scores.get(query.shape, 0.0)
-    if desc.shape_sure:
-        s = c * (0.15 + 0.85 * fit)
-        return s, s
-    cap = 0.0 if strict else params.unsure_shape_cap
-    return c * (0.15 + 0.85 * min(fit, cap)), c
+        lo, hi = c, c
+    elif desc.shape_sure:
+        lo = hi = c * (0.15 + 0.85 * desc.shape_scores.get(query.shape, 0.0))
+    else:
+        cap = 0.0 if strict else params.unsure_shape_cap
+        lo, hi = c * (0.15 + 0.85 * min(desc.shape_scores.get(query.shape, 0.0), cap)), c
+    if desc.base_hidden:       # only its top is seen: it may be what is meant, never for sure
+        lo = 0.0
+    return lo, hi
 
 
 def _value(desc: Description, relation: str) -> float:

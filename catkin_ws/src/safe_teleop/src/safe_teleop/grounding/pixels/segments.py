@@ -43,7 +43,12 @@ class SegmentParams:
     panel_length_m: float = 0.2       # ... and longer than this is a panel (furniture), m
     occluder_gap_m: float = 0.02      # a neighbour this much nearer hides part of a segment, m
     sliver_px: float = 6.0            # a component this thin on average (px) joins a neighbour
+    base_hidden_fraction: float = 0.6   # a floating segment hidden below in this share of its
+                                        # columns is an object behind another (kept, never an
+                                        # answer)
     concave_deg: float = 35.0         # neighbours whose normals fold inwards by more are cut, deg
+    silhouette_lum_jump: float = 20.0   # a lightness step (CIELAB L) this big cuts at a rim
+    silhouette_facing: float = 0.3    # |normal . view ray| below this: a rim (grazing), ...
     normal_step_px: int = 2           # central differences over this many px for the normals
 
 
@@ -59,6 +64,7 @@ class Segment:
     lab: np.ndarray
     shape_hw: Tuple[int, int]
     truncated: bool = False   # touches the image border or a nearer segment hides part of it
+    base_hidden: bool = False  # floats above the plane, its lower part behind a nearer object
 
     def mask(self) -> np.ndarray:
         """(H, W) bool, True on the segment's pixels."""
@@ -91,7 +97,8 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
     if s > 1 and not np.any((idx // W) % s == 0):
         s = 1     # nothing on the coarse grid (a few thin rows): the full graph is small anyway
     if s == 1:
-        label = _components(idx, z, ch, nrm, pts, node, H, W, params, params.min_pixels)
+        label = _components(idx, z, ch, lab[:, 0], nrm, pts, node, H, W, params,
+                            params.min_pixels)
     else:
         # components on every s-th pixel, then each pixel takes its grid parent's label when
         # their depths agree (the rest is given back by the silhouette passes below)
@@ -104,7 +111,8 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
         g_idx = (v[g_nodes] // s) * Ws + u[g_nodes] // s
         g_node = np.full(Hs * Ws, -1, dtype=np.int64)
         g_node[g_idx] = np.arange(len(g_nodes))
-        g_label = _components(g_idx, z[g_nodes], ch[g_nodes], nrm[g_nodes], pts[g_nodes],
+        g_label = _components(g_idx, z[g_nodes], ch[g_nodes], lab[g_nodes, 0], nrm[g_nodes],
+                              pts[g_nodes],
                               g_node, Hs, Ws, params,
                               max(1, params.min_pixels // (s * s)))
         parent = g_node[(v // s) * Ws + u // s]
@@ -159,10 +167,15 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
         hts = flat_h[pix].astype(np.float64)
         if len(pix) < params.min_pixels:
             continue
+        base_hidden = False
         if float(np.min(hts)) > params.max_base_height_m:
-            notes.append("left out a segment of %d px floating %.2f m above the plane "
-                         "(not resting on it: robot or furniture)" % (len(pix), np.min(hts)))
-            continue
+            if not _base_hidden(pix, z_full, valid, H, W, params):
+                notes.append("left out a segment of %d px floating %.2f m above the plane "
+                             "(not resting on it: robot or furniture)" % (len(pix), np.min(hts)))
+                continue
+            base_hidden = True     # its lower part is behind a nearer object: kept as a
+            notes.append("a segment of %d px whose base is hidden %.2f m above the plane: "
+                         "kept as a possible object, never an answer" % (len(pix), np.min(hts)))
         if float(np.max(hts)) > params.max_top_m:
             notes.append("left out a segment of %d px reaching %.2f m above the plane"
                          % (len(pix), np.max(hts)))
@@ -178,9 +191,31 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
             continue
         segments.append(Segment(index=len(segments), pixels=pix, points=pts, heights=hts,
                                 lab=lab[nodes], shape_hw=(H, W),
-                                truncated=_truncated(pix, z_full, label_full, int(label_of[k]),
-                                                     valid, H, W, params)))
+                                truncated=base_hidden or _truncated(
+                                    pix, z_full, label_full, int(label_of[k]), valid, H, W,
+                                    params),
+                                base_hidden=base_hidden))
     return segments, notes
+
+
+def _base_hidden(pix: np.ndarray, z: np.ndarray, valid: np.ndarray, H: int, W: int,
+                 params: SegmentParams) -> bool:
+    """Whether a nearer surface hides the segment's lower part: below its lowest pixel in at
+    least ``base_hidden_fraction`` of its columns, one of the next 3 pixels is valid and nearer
+    by ``occluder_gap_m`` (an object behind another, only its top in view)."""
+    v, u = np.divmod(pix, W)
+    order = np.lexsort((-v, u))
+    first = np.r_[True, u[order][1:] != u[order][:-1]]
+    bottom = order[first]                  # the lowest pixel of each column
+    vb, ub, zb = v[bottom], u[bottom], z[pix[bottom]]
+    hidden = np.zeros(len(bottom), dtype=bool)
+    vflat = valid.ravel()
+    for dv in (1, 2, 3):
+        inside = vb + dv < H
+        q = (vb + dv) * W + ub
+        q = np.where(inside, q, 0)
+        hidden |= inside & vflat[q] & (z[q] < zb - params.occluder_gap_m)
+    return bool(len(bottom)) and float(np.mean(hidden)) >= params.base_hidden_fraction
 
 
 def _merge_slivers(label: np.ndarray, idx: np.ndarray, z: np.ndarray, ch: np.ndarray,
@@ -297,16 +332,22 @@ def _node_normals(flat_cloud: np.ndarray, idx: np.ndarray, above: np.ndarray, H:
     return out
 
 
-def _components(idx: np.ndarray, z: np.ndarray, ch: np.ndarray, nrm: np.ndarray,
-                pts: np.ndarray, node: np.ndarray, H: int, W: int,
+def _components(idx: np.ndarray, z: np.ndarray, ch: np.ndarray, lum: np.ndarray,
+                nrm: np.ndarray, pts: np.ndarray, node: np.ndarray, H: int, W: int,
                 params: SegmentParams, min_pixels: int) -> np.ndarray:
     """Component label of every node (-1: in a component smaller than ``min_pixels``) of the
     grid graph whose 4-neighbour edges join nodes with no depth or colour jump and no concave
     crease (normals ``nrm`` turning away from each other by more than ``concave_deg`` where the
     surface folds inwards, as where two touching objects meet; a box's convex edges stay
-    joined). idx: flat pixel index of each node in an H x W grid; pts: its point (m, camera
+    joined), and no lightness jump (``lum``: CIELAB L, more than ``silhouette_lum_jump``) where
+    one side is a silhouette (its normal unknown or at a grazing angle to the view ray): the
+    edge of a nearer object in front of one of the same chroma (a gray thermos before a white
+    mug). idx: flat pixel index of each node in an H x W grid; pts: its point (m, camera
     frame); node: node of every pixel (-1: none)."""
     cos_crease = float(np.cos(np.radians(params.concave_deg)))
+    ray = pts / np.maximum(np.linalg.norm(pts, axis=1, keepdims=True), 1e-9)
+    facing = np.abs(np.einsum("ij,ij->i", nrm, ray))
+    rim = ~(facing >= params.silhouette_facing)          # NaN (no normal) counts as rim
     n_nodes = len(idx)
     if n_nodes == 0:
         return np.zeros(0, dtype=np.int64)
@@ -326,6 +367,9 @@ def _components(idx: np.ndarray, z: np.ndarray, ch: np.ndarray, nrm: np.ndarray,
             turn = np.einsum("ij,ij->i", nb_ - na, pts[b_] - pts[a_])
             crease = (np.einsum("ij,ij->i", na, nb_) < cos_crease) & (turn < 0)
             ok &= ~crease            # NaN normals compare False: no cut without normals
+        if params.silhouette_lum_jump > 0:
+            ok &= ~((np.abs(lum[a_] - lum[b_]) > params.silhouette_lum_jump)
+                    & (rim[a_] | rim[b_]))
         src.append(a_[ok])
         dst.append(b_[ok])
     s, d = np.concatenate(src), np.concatenate(dst)
