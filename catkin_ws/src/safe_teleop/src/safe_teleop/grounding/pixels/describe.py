@@ -37,6 +37,8 @@ NORMAL_STEP = 2
 MAX_FIT_POINTS = 800   # fits and normals use at most this many evenly spread pixels
 SHAPES = ("box", "cylinder", "sphere")
 TILTED_SPHERE = 0.35     # this share of tilted normals: a sphere (boxes, cylinders show < 0.25)
+MIN_TOP_FRACTION = 0.01      # this share of up-facing normals: its top is in view
+MAX_OCCLUDED_FRACTION = 0.2   # a segment with more of its outline hidden: size unknown
 NARROW_SPAN_M = 0.03     # a cut-off segment whose sides span less than this: shape not known
 
 
@@ -65,7 +67,28 @@ class Description:
     shape_sure: bool = True              # False: the pixels do not show which shape it is
     base_hidden: bool = False            # only its top is seen (behind a nearer object): a
                                          # possible object, never an answer
+    border: bool = False                 # cut by the image border
+    occluded_fraction: float = 0.0       # share of its outline next to a nearer surface or
+                                         # on the image border
+    top_hidden: bool = False             # its top may be out of view: height a lower bound
     evidence: Dict[str, float] = field(default_factory=dict)   # the shape cues (diagnosis)
+
+    def height_known(self) -> bool:
+        """Whether its height is measured, not a lower bound: nothing nearer just above it, not
+        cut by the top border, its base not hidden, and either part of its top in view (up-
+        facing normals, ``MIN_TOP_FRACTION``: the height of a flat top, or of a sphere's apex,
+        is where it is seen) or hardly anything of it out of view."""
+        if self.top_hidden or self.base_hidden:
+            return False
+        return self.top_fraction >= MIN_TOP_FRACTION or \
+            self.occluded_fraction < MAX_OCCLUDED_FRACTION and \
+            not (self.border and self.shape == "sphere")
+
+    def size_known(self) -> bool:
+        """Whether its volume is measured, not a lower bound: its base in view and less than
+        ``MAX_OCCLUDED_FRACTION`` of its outline next to a nearer surface or on the image
+        border (a small overlap or a corner cut off hides little of it)."""
+        return not (self.base_hidden or self.occluded_fraction >= MAX_OCCLUDED_FRACTION)
 
     def is_panel(self, camera_height_m: float, back_edge_m: float) -> bool:
         """One vertical face without a top (although the camera is above it) standing at the
@@ -93,7 +116,9 @@ class Description:
                 "centre_left_away_m": [round(c, 3) for c in self.centre],
                 "distance_m": round(self.distance_m, 3), "attributes": list(self.attributes),
                 "truncated": self.truncated, "shape_sure": self.shape_sure,
-                "base_hidden": self.base_hidden}
+                "base_hidden": self.base_hidden, "border": self.border,
+                "occluded_fraction": round(self.occluded_fraction, 3),
+                "top_hidden": self.top_hidden}
 
 
 def _normals(cloud: np.ndarray, seg: Segment) -> Tuple[np.ndarray, np.ndarray]:
@@ -246,7 +271,8 @@ def describe(seg: Segment, cloud: np.ndarray, plane: Plane) -> Description:
                        volume_m3=float(volume), elongation=extents[2] / max(extents[0], 1e-3),
                        centre=centre, distance_m=float(math.hypot(*centre)),
                        attributes=attributes, truncated=seg.truncated, shape_sure=shape_sure,
-                       base_hidden=seg.base_hidden,
+                       base_hidden=seg.base_hidden, border=seg.border,
+                       occluded_fraction=seg.occluded_fraction, top_hidden=seg.top_hidden,
                        top_fraction=float(np.mean(up_dot > 0.9)) if len(up_dot) else 0.0,
                        evidence={"r4": r4, "tilted": tilted, "sphere_rms_m": rms_s,
                                  "sphere_r_m": radius_s, "sphere_centre_h_m": centre_s_h,

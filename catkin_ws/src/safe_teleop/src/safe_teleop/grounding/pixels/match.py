@@ -309,10 +309,13 @@ def decide(phrase: str, descriptions: Sequence[Description], params: MatchParams
                             "say what it looks like instead" % (phrase, what,
                                                                ranked[0].summary()))
         if q.relation in SIZE_RELATIONS:
-            # a truncated segment is at least as big as it looks: it may not lose "biggest"
-            # or "tallest" to the winner, and may not win "smallest" / "shortest"
+            # a segment partly out of view is at least as big (tall) as it looks: it may not
+            # lose "biggest" ("tallest") to the winner, and may not win "smallest" ("shortest")
             bigger_wins = q.relation in ("biggest", "tallest")
-            doubtful = [d for d in (ranked[1:] if bigger_wins else ranked[:1]) if d.truncated]
+            known = Description.height_known if q.relation in ("tallest", "shortest") \
+                else Description.size_known
+            doubtful = [d for d in (ranked[1:] if bigger_wins else ranked[:1])
+                        if not known(d)]
             if doubtful:
                 return Decision(None, 0.0, "%r: cannot compare sizes, %s is cut off or hidden "
                                 "in part" % (phrase, doubtful[0].summary()))

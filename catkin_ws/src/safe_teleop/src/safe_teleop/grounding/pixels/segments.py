@@ -65,6 +65,9 @@ class Segment:
     shape_hw: Tuple[int, int]
     truncated: bool = False   # touches the image border or a nearer segment hides part of it
     base_hidden: bool = False  # floats above the plane, its lower part behind a nearer object
+    border: bool = False       # touches the image border
+    occluded_fraction: float = 0.0   # share of its outline next to a nearer surface
+    top_hidden: bool = False   # its top may be out of view (top border, a nearer one above)
 
     def mask(self) -> np.ndarray:
         """(H, W) bool, True on the segment's pixels."""
@@ -189,11 +192,11 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
         if _is_panel(flat, plane, params):
             notes.append("left out a thin panel of %d px (furniture)" % len(pix))
             continue
+        vis = _visibility(pix, z_full, label_full, int(label_of[k]), valid, H, W, params)
         segments.append(Segment(index=len(segments), pixels=pix, points=pts, heights=hts,
                                 lab=lab[nodes], shape_hw=(H, W),
-                                truncated=base_hidden or _truncated(
-                                    pix, z_full, label_full, int(label_of[k]), valid, H, W,
-                                    params),
+                                truncated=base_hidden or vis[0], border=vis[1],
+                                occluded_fraction=vis[2], top_hidden=vis[3],
                                 base_hidden=base_hidden))
     return segments, notes
 
@@ -288,21 +291,37 @@ def _is_panel(flat: np.ndarray, plane: Plane, params: SegmentParams) -> bool:
     return float(ext[0]) < params.panel_width_m and float(ext[1]) > params.panel_length_m
 
 
-def _truncated(pix: np.ndarray, z: np.ndarray, label_full: np.ndarray, label: int,
-               valid: np.ndarray, H: int, W: int, params: SegmentParams) -> bool:
-    """Whether the segment touches the image border, or a pixel next to it is valid and nearer
-    by ``occluder_gap_m`` (something in front hides part of it)."""
+def _visibility(pix: np.ndarray, z: np.ndarray, label_full: np.ndarray, label: int,
+                valid: np.ndarray, H: int, W: int, params: SegmentParams
+                ) -> Tuple[bool, bool, float, bool]:
+    """How much of the segment may be out of view: (truncated, border, occluded_fraction,
+    top_hidden). truncated: it touches the image border (``border``), or at least 3 pixels
+    next to it are valid and nearer by ``occluder_gap_m`` in one direction (something in front
+    hides part of it); occluded_fraction: the share of its outline pixels next to such a nearer
+    pixel or on the image border; top_hidden: it touches the top border, or 3 or more of its
+    pixels have a nearer one just above them (something in front may hide its top)."""
     v, u = np.divmod(pix, W)
-    if u.min() <= 1 or v.min() <= 1 or u.max() >= W - 2 or v.max() >= H - 2:
-        return True
+    border = bool(u.min() <= 1 or v.min() <= 1 or u.max() >= W - 2 or v.max() >= H - 2)
     vflat = valid.ravel()
-    for step in (1, -1, W, -W):
-        nb = pix + step
-        other = label_full[nb] != label
+    outline = np.zeros(len(pix), dtype=bool)
+    hidden = np.zeros(len(pix), dtype=bool)
+    truncated = border
+    top_hidden = bool(v.min() <= 1)
+    for step, inside in ((1, u < W - 1), (-1, u > 0), (W, v < H - 1), (-W, v > 0)):
+        nb = np.where(inside, pix + step, pix)
+        other = inside & (label_full[nb] != label)
         near = other & vflat[nb] & (z[nb] < z[pix] - params.occluder_gap_m)
-        if np.count_nonzero(near) >= 3:
-            return True
-    return False
+        outline |= other
+        hidden |= near
+        n_near = int(np.count_nonzero(near))
+        truncated = truncated or n_near >= 3
+        if step == -W:
+            top_hidden = top_hidden or n_near >= 3
+    on_border = (u <= 1) | (v <= 1) | (u >= W - 2) | (v >= H - 2)
+    outline |= on_border
+    hidden |= on_border                  # the image border hides what lies beyond it
+    frac = float(np.count_nonzero(hidden)) / max(1, int(np.count_nonzero(outline)))
+    return truncated, border, frac, top_hidden
 
 
 def _node_normals(flat_cloud: np.ndarray, idx: np.ndarray, above: np.ndarray, H: int, W: int,
