@@ -102,11 +102,36 @@ capsules:
   p0: [-0.081898, 0.0, 0.05]
   p1: [0.081898, 0.0, 0.05]
   radius: 0.141362
-- name: torso_lift_link_0
+- name: torso_lift_link_0_p0
   link: torso_lift_link
-  p0: [-0.022882, 0.000263, -0.335185]
-  p1: [-0.022882, 0.000263, -0.06969]
-  radius: 0.228653
+  p0: [0.000932, -0.06259, -0.424979]
+  p1: [0.000932, -0.06259, -0.266983]
+  radius: 0.13769
+- name: torso_lift_link_0_p1
+  link: torso_lift_link
+  p0: [0.000932, 0.06259, -0.424979]
+  p1: [0.000932, 0.06259, -0.266983]
+  radius: 0.13769
+- name: torso_lift_link_0_p2
+  link: torso_lift_link
+  p0: [-0.092661, -0.083516, -0.150188]
+  p1: [-0.092661, -0.083516, -0.03479]
+  radius: 0.114194
+- name: torso_lift_link_0_p3
+  link: torso_lift_link
+  p0: [-0.092885, 0.083779, -0.149864]
+  p1: [-0.092885, 0.083779, -0.034901]
+  radius: 0.114556
+- name: torso_lift_link_0_p4
+  link: torso_lift_link
+  p0: [0.047003, -0.083516, -0.166797]
+  p1: [0.047003, -0.083516, -0.034861]
+  radius: 0.114424
+- name: torso_lift_link_0_p5
+  link: torso_lift_link
+  p0: [0.047003, 0.083779, -0.166758]
+  p1: [0.047003, 0.083779, -0.034925]
+  radius: 0.114636
 - name: torso_lift_link_1
   link: torso_lift_link
   p0: [0.023139, 0.183577, -0.208937]

@@ -27,6 +27,18 @@ DEFAULT_EXCLUDE = (
     "wheel_*", "caster_*", "suspension_*",
 )
 
+# Collision meshes fitted as several capsules, by mesh file name (so any URDF that uses the
+# mesh gets it): a list of bands along z (m, link frame), each (z_low, z_high, x cuts, y cuts),
+# None for unbounded; every cell of a band's x-y grid is one capsule (``fit_grid``). The
+# TIAGo++ torso lift core is a narrow column (|y| <= 0.125 m) under a wide chamfered plate
+# (|y| <= 0.168 m, from z = -0.225 m up): one capsule around both (r = 0.229 m) reached 9 cm
+# beyond the column at the shoulders, where arm_*_2_link moves. The column's two halves and the
+# plate's four quarters (6 capsules) cut the mean capsule-minus-mesh distance to the arm links
+# and hands from 64 to 43 mm (docs/controller.md, "Geometry", measured on 300 samples).
+DEFAULT_SPLIT = {
+    "torso_lift_collision_core": [(None, -0.225, [], [0.0]), (-0.225, None, [-0.023], [0.0])],
+}  # type: Dict[str, List[Tuple[Optional[float], Optional[float], List[float], List[float]]]]
+
 
 @dataclass
 class CapsuleFit:
@@ -103,6 +115,72 @@ def geometry_points(geometry: ET.Element) -> np.ndarray:
     raise BadInput("unsupported collision geometry <%s>" % shape.tag)
 
 
+def geometry_mesh(geometry: ET.Element) -> Tuple[np.ndarray, np.ndarray]:
+    """(vertices N x 3 in m, triangles M x 3) of a URDF <geometry> element, geometry frame:
+    a mesh's own triangles, the convex hull of ``geometry_points`` for a primitive."""
+    shape = geometry[0]
+    points = geometry_points(geometry)
+    if shape.tag == "mesh":
+        import trimesh
+
+        filename = shape.get("filename")
+        if filename.startswith("file://"):
+            filename = filename[len("file://"):]
+        faces = np.asarray(trimesh.load(filename, force="mesh").faces, int)
+        return points, faces
+    from scipy.spatial import ConvexHull
+
+    return points, np.asarray(ConvexHull(points).simplices, int)
+
+
+def _origin(collision: ET.Element) -> Tuple[np.ndarray, np.ndarray]:
+    origin = collision.find("origin")
+    xyz = _floats(origin.get("xyz") if origin is not None else None, (0, 0, 0))
+    rpy = _floats(origin.get("rpy") if origin is not None else None, (0, 0, 0))
+    return _rpy_matrix(rpy), np.array(xyz)
+
+
+def collision_meshes(urdf_xml: str) -> Dict[str, List[Tuple[np.ndarray, np.ndarray]]]:
+    """link name -> list of (vertices N x 3 in m, link frame; triangles M x 3), one per
+    <collision> element, in URDF order (the order of ``collision_elements``)."""
+    try:
+        root = ET.fromstring(urdf_xml)
+    except ET.ParseError as exc:
+        raise BadInput("URDF is not valid XML: %s" % exc) from exc
+    out = {}  # type: Dict[str, List[Tuple[np.ndarray, np.ndarray]]]
+    for link in root.findall("link"):
+        elements = []
+        for collision in link.findall("collision"):
+            geometry = collision.find("geometry")
+            if geometry is None or len(geometry) == 0:
+                continue
+            rot, xyz = _origin(collision)
+            pts, faces = geometry_mesh(geometry)
+            elements.append((pts @ rot.T + xyz, faces))
+        if elements:
+            out[link.get("name")] = elements
+    return out
+
+
+def collision_sources(urdf_xml: str) -> Dict[str, List[str]]:
+    """link name -> per <collision> element (order of ``collision_elements``) the mesh file's
+    name without folder and extension, or the primitive's tag (box, sphere, cylinder)."""
+    root = ET.fromstring(urdf_xml)
+    out = {}  # type: Dict[str, List[str]]
+    for link in root.findall("link"):
+        names = []
+        for collision in link.findall("collision"):
+            geometry = collision.find("geometry")
+            if geometry is None or len(geometry) == 0:
+                continue
+            shape = geometry[0]
+            names.append(Path(shape.get("filename", "")).stem if shape.tag == "mesh"
+                         else shape.tag)
+        if names:
+            out[link.get("name")] = names
+    return out
+
+
 def collision_elements(urdf_xml: str) -> Dict[str, List[np.ndarray]]:
     """link name -> list of vertex arrays (N x 3, m, link frame), one per <collision> element."""
     try:
@@ -126,8 +204,10 @@ def collision_elements(urdf_xml: str) -> Dict[str, List[np.ndarray]]:
     return out
 
 
-def _capsule_for_axis(points: np.ndarray, axis: np.ndarray) -> Tuple[np.ndarray, np.ndarray, float]:
-    """Smallest-volume capsule with the given axis direction (line through the 2D bbox centre)."""
+def _capsule_for_axis(points: np.ndarray, axis: np.ndarray,
+                      objective: str = "volume") -> Tuple[np.ndarray, np.ndarray, float]:
+    """Smallest capsule with the given axis direction (line through the 2D bbox centre):
+    smallest volume, or smallest mean ``overhang`` beyond the points (``objective``)."""
     axis = axis / np.linalg.norm(axis)
     u = np.cross(axis, [1.0, 0.0, 0.0])
     if np.linalg.norm(u) < 1e-6:
@@ -149,19 +229,28 @@ def _capsule_for_axis(points: np.ndarray, axis: np.ndarray) -> Tuple[np.ndarray,
         if t0 > t1:  # a sphere is enough: any centre in [t1, t0] works; take the middle
             t0 = t1 = 0.5 * (t0 + t1)
         length = t1 - t0
-        volume = math.pi * radius ** 2 * length + 4.0 / 3.0 * math.pi * radius ** 3
-        if best is None or volume < best[0]:
-            best = (volume, t0, t1, radius)
+        base = centre2[0] * u + centre2[1] * v
+        if objective == "overhang":
+            score = overhang([(base + t0 * axis, base + t1 * axis, radius)], points)[0]
+        else:
+            score = math.pi * radius ** 2 * length + 4.0 / 3.0 * math.pi * radius ** 3
+        if best is None or score < best[0]:
+            best = (score, t0, t1, radius)
     _, t0, t1, radius = best
     base = centre2[0] * u + centre2[1] * v
     return base + t0 * axis, base + t1 * axis, float(radius)
 
 
-def fit_capsule(points: np.ndarray) -> Tuple[np.ndarray, np.ndarray, float]:
-    """A capsule (p0, p1, radius) containing every row of ``points`` (N x 3), small volume.
+def fit_capsule(points: np.ndarray,
+                objective: str = "volume") -> Tuple[np.ndarray, np.ndarray, float]:
+    """A capsule (p0, p1, radius) containing every row of ``points`` (N x 3), small volume
+    (``objective`` "volume") or small mean ``overhang`` beyond the points ("overhang": how
+    far it reaches out of them, averaged over directions, what a distance query sees).
 
     Candidate axes: the principal axes of the points and the frame axes.
     """
+    if objective not in ("volume", "overhang"):
+        raise BadInput("fit_capsule objective must be 'volume' or 'overhang'")
     points = np.asarray(points, float)
     if (points.ndim != 2 or points.shape[1] != 3 or len(points) == 0
             or not np.all(np.isfinite(points))):
@@ -172,11 +261,156 @@ def fit_capsule(points: np.ndarray) -> Tuple[np.ndarray, np.ndarray, float]:
         axes = list(np.linalg.svd(centred, full_matrices=False)[2]) + axes
     best = None
     for axis in axes:
-        p0, p1, radius = _capsule_for_axis(points, np.asarray(axis, float))
-        volume = math.pi * radius ** 2 * np.linalg.norm(p1 - p0) + 4.0 / 3.0 * math.pi * radius ** 3
-        if best is None or volume < best[0]:
-            best = (volume, p0, p1, radius)
+        p0, p1, radius = _capsule_for_axis(points, np.asarray(axis, float), objective)
+        if objective == "overhang":
+            score = overhang([(p0, p1, radius)], points)[0]
+        else:
+            score = _capsule_volume(p0, p1, radius)
+        if best is None or score < best[0]:
+            best = (score, p0, p1, radius)
     return best[1], best[2], best[3]
+
+
+def _capsule_volume(p0: np.ndarray, p1: np.ndarray, radius: float) -> float:
+    """Volume (m^3) of a capsule."""
+    return (math.pi * radius ** 2 * float(np.linalg.norm(np.asarray(p1) - np.asarray(p0)))
+            + 4.0 / 3.0 * math.pi * radius ** 3)
+
+
+def clip_polygons(polygons: Sequence[np.ndarray], normal: np.ndarray,
+                  offset: float) -> List[np.ndarray]:
+    """Each polygon (K x 3 vertices in order, m) cut to the half-space normal . x <= offset
+    (Sutherland-Hodgman); polygons entirely outside are dropped. A surface's part in the
+    half-space is exactly the union of the clipped polygons."""
+    out = []
+    for poly in polygons:
+        s = poly @ normal - offset
+        if np.all(s <= 0.0):
+            out.append(poly)
+            continue
+        if np.all(s > 0.0):
+            continue
+        kept = []
+        for i in range(len(poly)):
+            j = (i + 1) % len(poly)
+            if s[i] <= 0.0:
+                kept.append(poly[i])
+            if (s[i] <= 0.0) != (s[j] <= 0.0):
+                kept.append(poly[i] + (s[i] / (s[i] - s[j])) * (poly[j] - poly[i]))
+        if len(kept) >= 3:
+            out.append(np.array(kept))
+    return out
+
+
+def _directions(n: int = 258) -> np.ndarray:
+    """``n`` unit vectors spread evenly over the sphere (Fibonacci lattice)."""
+    k = np.arange(n) + 0.5
+    z = 1.0 - 2.0 * k / n
+    phi = k * math.pi * (3.0 - math.sqrt(5.0))
+    rho = np.sqrt(1.0 - z * z)
+    return np.stack([rho * np.cos(phi), rho * np.sin(phi), z], axis=1)
+
+
+def overhang(fits: Sequence[Tuple[np.ndarray, np.ndarray, float]],
+             points: np.ndarray) -> Tuple[float, float]:
+    """(mean, max) over directions u of how far the capsules reach beyond ``points`` (m):
+    max over capsules of (max(p0.u, p1.u) + radius) minus max over the points of p.u, the
+    conservatism a distance query from outside sees in that direction (0: exact)."""
+    u = _directions()
+    reach = np.max(np.stack([np.maximum(u @ np.asarray(p0), u @ np.asarray(p1)) + r
+                             for p0, p1, r in fits]), axis=0)
+    excess = reach - np.max(np.asarray(points) @ u.T, axis=0)
+    return float(np.mean(excess)), float(np.max(excess))
+
+
+def fit_capsules_split(vertices: np.ndarray, triangles: np.ndarray, max_pieces: int = 1,
+                       min_gain_m: float = 0.003,
+                       cuts: int = 39) -> List[Tuple[np.ndarray, np.ndarray, float]]:
+    """At most ``max_pieces`` capsules whose union contains the triangle mesh (V x 3 vertices,
+    m; F x 3 triangles).
+
+    The mesh is cut greedily by planes normal to the frame axes and to a piece's principal
+    axes (``cuts`` positions across the piece); each step keeps the cut that most lowers the
+    mean ``overhang`` of the union (how far the capsules reach beyond the mesh, averaged over
+    directions), if by at least ``min_gain_m``. A piece is the mesh's triangles clipped to a
+    cell (``clip_polygons``: exact), and its capsule contains every vertex of the clipped
+    polygons, hence (convex) the piece; so the union contains every triangle of the mesh. For a
+    non-convex mesh (a narrow column under a wide plate) the pieces' capsules can lie well
+    inside the mesh's convex hull. ``max_pieces`` 1 is ``fit_capsule`` of the vertices.
+    """
+    vertices = np.asarray(vertices, float)
+    polys = [vertices[np.asarray(t)] for t in np.asarray(triangles, int)]
+    first = fit_capsule(vertices)
+    if not polys or max_pieces <= 1:
+        return [first]
+    pieces = [(polys, first)]
+    current = overhang([first], vertices)[0]
+    while len(pieces) < max_pieces:
+        best = None  # (mean overhang, piece index, [(polys, fit), (polys, fit)])
+        for k, (pp, _) in enumerate(pieces):
+            others = [f for i, (_, f) in enumerate(pieces) if i != k]
+            pts = np.vstack(pp)
+            normals = list(np.eye(3)) + list(
+                np.linalg.svd(pts - pts.mean(axis=0), full_matrices=False)[2])
+            for normal in normals:
+                normal = np.asarray(normal, float) / np.linalg.norm(normal)
+                proj = pts @ normal
+                lo, hi = float(proj.min()), float(proj.max())
+                for f in np.arange(1, cuts + 1) / (cuts + 1.0):
+                    offset = lo + f * (hi - lo)
+                    below = clip_polygons(pp, normal, offset)
+                    above = clip_polygons(pp, -normal, -offset)
+                    if not below or not above:
+                        continue
+                    split = [(below, fit_capsule(np.vstack(below))),
+                             (above, fit_capsule(np.vstack(above)))]
+                    mean = overhang(others + [x[1] for x in split], vertices)[0]
+                    if best is None or mean < best[0]:
+                        best = (mean, k, split)
+        if best is None or current - best[0] < min_gain_m:
+            break
+        current, k, split = best
+        pieces[k:k + 1] = split
+    return [fit for _, fit in pieces]
+
+
+def fit_grid(vertices: np.ndarray, triangles: np.ndarray,
+             bands: Sequence[Tuple[Optional[float], Optional[float], Sequence[float],
+                                   Sequence[float]]]) -> List[Tuple[np.ndarray, np.ndarray, float]]:
+    """One capsule per non-empty cell of a grid of the triangle mesh (V x 3 m, F x 3).
+
+    ``bands``: (z_low, z_high, x cuts, y cuts) (m, mesh frame; None: unbounded); the bands
+    must tile z (each z_high the next z_low, the first z_low and the last z_high None), and
+    each band is cut into cells at its x and y cuts. Every triangle is clipped to each cell
+    (``clip_polygons``, exact); the cell's capsule (``fit_capsule``) contains every vertex of
+    its clipped polygons, hence their convex hull: the union contains every triangle.
+    """
+    if not bands or bands[0][0] is not None or bands[-1][1] is not None or any(
+            bands[i][1] is None or bands[i][1] != bands[i + 1][0]
+            for i in range(len(bands) - 1)):
+        raise BadInput("split bands must tile z: (None, z1), (z1, z2), ..., (zk, None)")
+    polys = [np.asarray(vertices, float)[np.asarray(t)] for t in np.asarray(triangles, int)]
+    unit = np.eye(3)
+
+    def band(pp, axis, lo, hi):
+        if lo is not None:
+            pp = clip_polygons(pp, -unit[axis], -lo)
+        if hi is not None:
+            pp = clip_polygons(pp, unit[axis], hi)
+        return pp
+
+    fits = []
+    for z_low, z_high, x_cuts, y_cuts in bands:
+        in_z = band(polys, 2, z_low, z_high)
+        xs = [None] + sorted(x_cuts) + [None]
+        ys = [None] + sorted(y_cuts) + [None]
+        for i in range(len(xs) - 1):
+            in_x = band(in_z, 0, xs[i], xs[i + 1])
+            for j in range(len(ys) - 1):
+                cell = band(in_x, 1, ys[j], ys[j + 1])
+                if cell:
+                    fits.append(fit_capsule(np.vstack(cell)))
+    return fits
 
 
 def point_segment_distances(points: np.ndarray, p0: np.ndarray, p1: np.ndarray) -> np.ndarray:
@@ -189,9 +423,27 @@ def point_segment_distances(points: np.ndarray, p0: np.ndarray, p1: np.ndarray) 
     return np.linalg.norm(points - (p0 + s[:, None] * d), axis=1)
 
 
+def element_of(name: str, link: str) -> Tuple[int, int]:
+    """(collision element index, piece index) of a capsule named by ``fit_urdf``: ``link``,
+    ``link_<element>`` or ``link_<element>_p<piece>`` (a split element)."""
+    rest = name[len(link):].lstrip("_") if name.startswith(link) else ""
+    if not rest:
+        return 0, 0
+    element, _, piece = rest.partition("_p")
+    return int(element), int(piece) if piece else 0
+
+
 def fit_urdf(urdf_xml: str, include: Sequence[str] = ("*",),
-             exclude: Sequence[str] = DEFAULT_EXCLUDE) -> List[CapsuleFit]:
-    """One capsule per collision element of every link matching include and not exclude."""
+             exclude: Sequence[str] = DEFAULT_EXCLUDE,
+             split: Optional[Dict[str, Sequence[Tuple[Optional[float], Optional[float],
+                                                      Sequence[float], Sequence[float]]]]]
+             = None) -> List[CapsuleFit]:
+    """One capsule per collision element of every link matching include and not exclude;
+    an element whose mesh file name is in ``split`` (default ``DEFAULT_SPLIT``) gets one per
+    grid cell (``fit_grid``), named ``<link>_<element>_p<k>``."""
+    split = DEFAULT_SPLIT if split is None else split
+    meshes = collision_meshes(urdf_xml)
+    sources = collision_sources(urdf_xml)
     fits = []
     for link, elements in sorted(collision_elements(urdf_xml).items()):
         if not any(fnmatch.fnmatch(link, pat) for pat in include):
@@ -199,8 +451,19 @@ def fit_urdf(urdf_xml: str, include: Sequence[str] = ("*",),
         if any(fnmatch.fnmatch(link, pat) for pat in exclude):
             continue
         for i, pts in enumerate(elements):
-            p0, p1, radius = fit_capsule(pts)
             name = link if len(elements) == 1 else "%s_%d" % (link, i)
+            bands = split.get(sources[link][i])
+            if bands:
+                vertices, triangles = meshes[link][i]
+                pieces = fit_grid(vertices, triangles, bands)
+                if len(elements) == 1:
+                    name = "%s_0" % link
+                for k, (p0, p1, radius) in enumerate(pieces):
+                    fits.append(CapsuleFit("%s_p%d" % (name, k), link,
+                                           tuple(float(v) for v in p0),
+                                           tuple(float(v) for v in p1), radius, len(pts)))
+                continue
+            p0, p1, radius = fit_capsule(pts)
             fits.append(CapsuleFit(name, link, tuple(float(v) for v in p0),
                                    tuple(float(v) for v in p1), radius, len(pts)))
     if not fits:
@@ -287,7 +550,8 @@ def fit_cached(urdf_xml: str, cache_dir: Path, include: Sequence[str] = ("*",),
     """
     import hashlib
 
-    key = hashlib.sha256("\n".join([urdf_xml, "|".join(include), "|".join(exclude)])
+    key = hashlib.sha256("\n".join([urdf_xml, "|".join(include), "|".join(exclude),
+                                    repr(sorted(DEFAULT_SPLIT.items()))])
                          .encode("utf-8")).hexdigest()[:16]
     path = Path(cache_dir).expanduser() / ("capsules-%s.yaml" % key)
     if path.is_file():
