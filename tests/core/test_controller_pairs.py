@@ -1,17 +1,21 @@
-"""The generated self-collision pair list (``safe-teleop generate-pairs``).
+"""The generated self-collision pair list (``safe-teleop generate-pairs``), the default.
 
-The committed config/collision_pairs_generated.yaml must be what the command makes now (same
-seed: deterministic), and it must cover what the hand-written list misses: the upper arm links
-arm_*_1/2 and arm_*_3 against more than the other hand.
+The committed config/collision_pairs.yaml must be what the command makes now (same seed:
+deterministic), and it must cover what the hand-written list missed: the upper arm links
+arm_*_1/2 and arm_*_3 against more than the other hand, and arm_*_2_link against the torso lift
+core (the twin measured that contact). Pairs are dropped only when they cannot matter: same,
+rigid or adjacent links, never within d_i in the samples, or two-joint pairs whose hulls are
+certified apart (pair_clearance).
 """
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from safe_teleop import controller as C
 
-GENERATED = C.CONFIG_DIR / "collision_pairs_generated.yaml"
+GENERATED = C.PAIRS_YAML  # the default list is the generated one
 
 
 @pytest.fixture(scope="module")
@@ -43,3 +47,70 @@ def test_generated_pairs_cover_the_upper_arms_and_drop_adjacent_links(generated)
     # the controller accepts the file
     ctl = C.make_controller(pairs_path=Path(GENERATED))
     assert len(ctl.self_pairs()) == len(generated["pairs"])
+
+
+def test_shoulder_pairs_kept_or_certified(generated):
+    pairs = {frozenset(p) for p in generated["pairs"]}
+    for side, housing in (("left", "torso_lift_link_1"), ("right", "torso_lift_link_2")):
+        arm2 = "arm_%s_2_link" % side
+        # the torso core (6 capsules): arm_2 can reach its hull, every piece is a pair
+        core = [n for n in ("torso_lift_link_0_p%d" % k for k in range(6))]
+        assert all(frozenset((arm2, c)) in pairs for c in core), side
+        # the shoulder housing it is mounted next to: hulls certified >= 5 mm apart over both
+        # joint ranges (measured grid minimum 18.6 mm), so the pair is dropped
+        assert frozenset((arm2, housing)) not in pairs
+        cert = generated["certified"]["arm_%s_2_link_0|torso_lift_link_%s" % (
+            side, housing.rsplit("_", 1)[1])]
+        assert cert["certified_min_m"] > 0.005
+        assert cert["grid_min_m"] - cert["bound_m"] == pytest.approx(cert["certified_min_m"])
+    assert generated["counts"]["two_joint_hulls_never_touch"] > 0
+
+
+def test_no_pair_inside_d_s_at_the_start_postures():
+    """No generated pair is closer than d_s where the robot starts (nominal posture, the
+    scenes' start posture): a pair there would be relaxed and hold the arm at rest."""
+    import yaml
+
+    ctl = C.make_controller(C.load_params(use_head=True))
+    core = C._core()
+    d_s = float(ctl.params.d_safety_m)
+    names = list(ctl.joint_names())
+    postures = [C.nominal_q(ctl)]
+    for scene in ("pick_place_000", "pick_place_003"):
+        joints = yaml.safe_load((C.CONFIG_DIR.parent / "scenes" / ("%s.yaml" % scene))
+                                .read_text())["robot"]["joints"]
+        q = C.nominal_q(ctl).copy()
+        for name, value in joints.items():
+            if name in names:
+                q[names.index(name)] = value
+        postures.append(q)
+    for q in postures:
+        caps = {c["name"]: c for c in ctl.capsules_at(q)}
+        for a, b in ctl.self_pairs():
+            A, B = caps[a], caps[b]
+            d = core.capsule_capsule_distance(A["a"], A["b"], A["radius"], B["a"], B["b"],
+                                              B["radius"])["distance"]
+            assert d > d_s, (a, b, d)
+
+
+def test_two_joint_certificate_on_known_geometry():
+    """The bound holds: the certified minimum never exceeds a finer grid's minimum."""
+    from safe_teleop import capsules, pair_clearance, robot_model
+
+    text = robot_model.urdf_text(uri_style="path")
+    meshes = capsules.collision_meshes(text)
+    ctl = C.make_controller()
+    coarse = pair_clearance.two_joint_clearance(ctl, text, "arm_left_2_link",
+                                                meshes["arm_left_2_link"], "torso_lift_link",
+                                                [meshes["torso_lift_link"][1]],
+                                                step_rad=np.radians(6.0))
+    fine = pair_clearance.two_joint_clearance(ctl, text, "arm_left_2_link",
+                                              meshes["arm_left_2_link"], "torso_lift_link",
+                                              [meshes["torso_lift_link"][1]],
+                                              step_rad=np.radians(1.5))
+    assert coarse["certified_min_m"] <= fine["grid_min_m"]
+    assert fine["certified_min_m"] <= fine["grid_min_m"] <= coarse["grid_min_m"]
+    # three moving joints between the links: no certificate
+    assert pair_clearance.two_joint_clearance(ctl, text, "arm_left_3_link",
+                                              meshes["arm_left_3_link"], "torso_lift_link",
+                                              meshes["torso_lift_link"]) is None

@@ -24,7 +24,8 @@ def test_hand_patterns_match_nothing_on_gripper_capsule_names():
     data = yaml.safe_load((CONFIG / "collision_pairs.yaml").read_text())
     got = live_check.check_pairs(caps, data["pairs"], [])
     assert not got["ok"]
-    assert "hand_*_safety_box" in got["patterns_matching_nothing"]
+    # the shipped list is generated (explicit capsule names): the hand names match nothing
+    assert "hand_left_safety_box" in got["patterns_matching_nothing"]
     assert "gripper_left_safety_box" in got["capsules_in_no_pair"]
 
 

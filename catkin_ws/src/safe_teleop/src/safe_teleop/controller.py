@@ -169,7 +169,8 @@ def _moving_joints_between(graph: Dict[str, Tuple[str, bool]], a: str, b: str) -
 
 
 def generate_self_pairs(samples: int = 3000, seed: int = 0, always: float = 0.95,
-                        urdf_xml: Optional[str] = None) -> Dict[str, Any]:
+                        urdf_xml: Optional[str] = None,
+                        capsules_path: Path = CAPSULES_YAML) -> Dict[str, Any]:
     """Self-collision pairs from ``samples`` random configurations (see commands/generate_pairs).
 
     Returns {"pairs": [(a, b), ...], "counts": {reason: n}, "min_distance": {"a|b": m}}.
@@ -179,17 +180,34 @@ def generate_self_pairs(samples: int = 3000, seed: int = 0, always: float = 0.95
     core = _core()
     if urdf_xml is None:
         urdf_xml = robot_model.urdf_text(uri_style="package")
-    ctl = make_controller(load_params(use_head=True), urdf_xml=urdf_xml)
+    # the capsules alone (no pair list: this makes it)
+    ctl = core.Controller(urdf_xml, load_params(use_head=True), load_capsules(capsules_path), [])
     d_i = float(ctl.params.d_influence_m)
     graph = _capsule_link_graph(urdf_xml)
     caps = list(ctl.capsules())
     lo, hi = np.asarray(ctl.lower_limits()), np.asarray(ctl.upper_limits())
     q0 = nominal_q(ctl)
     rng = np.random.default_rng(seed)
-    counts = {"same_link": 0, "rigid": 0, "adjacent": 0, "default_within_d_s": 0,
+    counts = {"same_link": 0, "rigid": 0, "adjacent": 0, "two_joint_hulls_never_touch": 0,
               "always_colliding": 0, "never_within_d_i": 0, "kept": 0}
-    d_s = float(ctl.params.d_safety_m)
-    default = ctl.capsules_at(q0)
+    from safe_teleop import pair_clearance
+
+    path_urdf = robot_model.resolve_uris(urdf_xml, "path")
+    meshes = capsule_fit.collision_meshes(path_urdf)
+    certified = {}  # type: Dict[Tuple[str, int, str, int], Any]
+
+    def never_touch(a: Any, b: Any) -> bool:
+        """Two moving joints between the links and their collision hulls provably apart over
+        both joint ranges (pair_clearance: grid + bound)."""
+        ea = capsule_fit.element_of(a.name, a.link)[0]
+        eb = capsule_fit.element_of(b.name, b.link)[0]
+        key = (a.link, ea, b.link, eb)
+        if key not in certified:
+            certified[key] = pair_clearance.two_joint_clearance(
+                ctl, path_urdf, a.link, [meshes[a.link][ea]], b.link, [meshes[b.link][eb]])
+        result = certified[key]
+        return result is not None and result["certified_min_m"] > 0.0
+
     candidates = []
     for i in range(len(caps)):
         for j in range(i + 1, len(caps)):
@@ -202,13 +220,11 @@ def generate_self_pairs(samples: int = 3000, seed: int = 0, always: float = 0.95
                 counts["rigid"] += 1
             elif moving == 1:
                 counts["adjacent"] += 1
-            elif core.capsule_capsule_distance(default[i]["a"], default[i]["b"],
-                                               default[i]["radius"], default[j]["a"],
-                                               default[j]["b"],
-                                               default[j]["radius"])["distance"] < d_s:
-                # closer than d_s at the nominal posture (the setup assistant's "default"):
-                # the capsules are conservative there, a row would push the robot at rest
-                counts["default_within_d_s"] += 1
+            elif moving == 2 and never_touch(a, b):
+                # the real geometry cannot touch anywhere in the joint ranges (a certificate
+                # over both joints, not a sample): a row would only hold the arm where the
+                # conservative capsules overlap (arm_*_2_link against its shoulder housing)
+                counts["two_joint_hulls_never_touch"] += 1
             else:
                 candidates.append((i, j))
     closest = {c: np.inf for c in candidates}
@@ -236,7 +252,8 @@ def generate_self_pairs(samples: int = 3000, seed: int = 0, always: float = 0.95
     counts["kept"] = len(pairs)
     return {"pairs": pairs, "counts": counts,
             "min_distance": {"%s|%s" % (caps[i].name, caps[j].name): float(closest[(i, j)])
-                             for (i, j) in candidates}}
+                             for (i, j) in candidates},
+            "certified": {"%s_%d|%s_%d" % k: v for k, v in certified.items() if v is not None}}
 
 
 def write_pairs_yaml(path: Path, result: Dict[str, Any], command: str) -> None:
@@ -244,8 +261,9 @@ def write_pairs_yaml(path: Path, result: Dict[str, Any], command: str) -> None:
     lines = ["# Self-collision pairs of the bridge, GENERATED (do not edit by hand):",
              "#   " + command,
              "# From random configurations of the torso, arms and head: dropped pairs on the same",
-             "# link, rigidly attached or adjacent links, closer than d_s at the nominal posture,",
-             "# always colliding, never closer than d_i.",
+             "# link, rigidly attached or adjacent links, links with two moving joints between",
+             "# them whose collision hulls provably never touch over both joint ranges",
+             "# (safe_teleop.pair_clearance), always colliding, never closer than d_i.",
              "# counts: " + ", ".join("%s %d" % kv for kv in result["counts"].items()),
              "pairs:"]
     lines += ["  - [%s, %s]" % pair for pair in result["pairs"]]

@@ -35,6 +35,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-pink", action="store_true", help="skip the pink comparison")
     parser.add_argument("--pink-steps", type=int, default=300,
                         help="pink IK steps timed (default 300)")
+    parser.add_argument("--baseline", nargs=2, metavar=("CAPSULES", "PAIRS"), default=None,
+                        help="also time the bridge with these capsules.yaml and "
+                        "collision_pairs.yaml, side by side in the same run ('bridge_baseline')")
 
 
 def _references(T0, t: float, sign: float):
@@ -72,8 +75,10 @@ def _add_obstacles(ctl, q, k: int, rng) -> int:
     return added
 
 
-def _time_bridge(k: int, steps: int) -> Dict[str, Any]:
-    ctl = C.make_controller()
+def _time_bridge(k: int, steps: int, capsules_path: Any = None,
+                 pairs_path: Any = None) -> Dict[str, Any]:
+    ctl = C.make_controller(capsules_path=capsules_path or C.CAPSULES_YAML,
+                            pairs_path=pairs_path or C.PAIRS_YAML)
     q = C.nominal_q(ctl)
     rng = np.random.default_rng(k)
     placed = _add_obstacles(ctl, q, k, rng)
@@ -167,8 +172,16 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
         from safe_teleop.errors import BadInput
 
         raise BadInput("--obstacles must be >= 0 and --steps >= 1")
-    results = [_time_bridge(k, args.steps) for k in args.obstacles]
+    results = []
+    baseline = []
+    for k in args.obstacles:  # interleaved, so that both see the same machine load
+        results.append(_time_bridge(k, args.steps))
+        if args.baseline:
+            baseline.append(_time_bridge(k, args.steps, *args.baseline))
     out = {"dt_s": DT, "solver": "eiquadprog (Goldfarb-Idnani, dense)", "bridge": results}
+    if args.baseline:
+        out["bridge_baseline"] = baseline
+        out["baseline"] = {"capsules": str(args.baseline[0]), "pairs": str(args.baseline[1])}
     if not args.no_pink:
         pink_result = _time_pink(args.pink_steps)
         out["pink"] = pink_result

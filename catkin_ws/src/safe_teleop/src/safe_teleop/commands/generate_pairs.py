@@ -1,16 +1,19 @@
 """``safe-teleop generate-pairs``: the bridge's self-collision pairs from sampled configurations.
 
-    safe-teleop generate-pairs --out catkin_ws/src/safe_teleop/config/collision_pairs_generated.yaml
+    safe-teleop generate-pairs --samples 3000 --seed 0 --always 0.95 \
+        --out catkin_ws/src/safe_teleop/config/collision_pairs.yaml     # the default pair list
 
 The way a setup assistant builds a disable-collisions matrix, on the bridge's capsules: sample
 random joint configurations (uniform within the limits, torso, arms and head), measure every
-capsule pair there with the bridge's own capsule distance, and keep the pairs that can matter:
-drop pairs on the same link, on rigidly attached links (no joint between them that moves),
-on adjacent links (one moving joint between them), pairs closer than d_s at the nominal
-posture (the "default" pose: the conservative capsules overlap there), pairs in collision in
-at least
-``--always`` of the samples (always colliding: the capsules overlap by construction), and
-pairs never closer than d_i (``d_influence_m``: never a constraint row). Deterministic for a
+capsule pair there with the bridge's own capsule distance, and keep the pairs that can matter.
+Dropped: pairs on the same link, on rigidly attached links (no joint between them that moves),
+on adjacent links (one moving joint between them); pairs of links with exactly two moving
+joints between them whose collision hulls provably never touch over both joint ranges
+(``safe_teleop.pair_clearance``: a grid over the two joints plus a bound on what lies between
+grid points, a certificate rather than a sample; e.g. arm_*_2_link against its shoulder
+housing, which stays 13 mm away while the capsules overlap); pairs in collision in at least
+``--always`` of the samples (none on the TIAGo++); pairs never closer than d_i
+(``d_influence_m``: never a constraint row). Everything else is kept. Deterministic for a
 seed. Writes the collision_pairs.yaml format (explicit capsule names, ``exclude: []``).
 """
 
