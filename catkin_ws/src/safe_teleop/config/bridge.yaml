@@ -73,3 +73,5 @@ node:
   # global /safe_teleop/world_frame (config/robot.yaml: odom), else "world"; ~node/world_frame wins.
   obstacle_d_safety_m:           # own safety distance of these CollisionObject ids (m); others: d_safety_m
     support_surface: 0.01
+    support_board: 0.01          # a shelf board over it (support_surface_node, furniture)
+    support_back: 0.01           # a shelf's back panel behind it
