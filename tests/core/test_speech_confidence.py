@@ -106,3 +106,23 @@ def test_settings_are_checked():
         GateConfig.from_dict({"enabled": "yes"})
     with pytest.raises(BadInput):
         GateConfig.from_dict({"min_avg_logprob": "nan"})
+
+
+def test_copy_check_compares_the_commands():
+    objs = ["ketchup", "mustard", "yellow box", "gray box", "mug"]
+    prompt = fwb.build_prompt(objs, [], "es")
+    other = fwb.build_prompt(objs, [], "es", shift=1)
+    assert prompt != other and set(fwb._sentences(prompt)) != set(fwb._sentences(other))
+    first = fwb._sentences(prompt)[2]                       # "deja de evitar la caja amarilla"
+    assert fwb.copies_prompt(first.capitalize() + ".", prompt)
+    assert not fwb.copies_prompt("Deja de evitar la taza.", prompt)
+    cfg = GateConfig()
+    said = dict(SURE, check_text="Deja de evitar la caja gris.")
+    assert not speech_verdict(first, said, objs, cfg).accepted      # the two commands differ
+    said = dict(SURE, check_text=first.upper())
+    assert speech_verdict(first, said, objs, cfg).accepted          # the same command
+    # English sentences on request; the list stays the default
+    assert fwb.build_prompt(objs, [], "en", style="sentences").startswith("Avoid the ketchup.")
+    assert ":" in fwb.build_prompt(objs, [], "en")
+    with pytest.raises(BadInput):
+        fwb.build_prompt(objs, [], "en", style="poem")

@@ -88,3 +88,19 @@ def test_general_language_model_mode():
         make_recognizer("vosk")
     with pytest.raises(BadInput, match="bad pocketsphinx settings"):
         make_recognizer("pocketsphinx", {"beam_width": 3})
+
+
+def test_vowel_variants_for_short_u_object_words():
+    """One-syllable object words with the AH vowel get AA/AO pronunciations ("mug", "cup");
+    others are left alone. On the dev spoken set this turned misses of "the mug" into hits
+    (docs/voice.md)."""
+    import numpy as np
+
+    rec = make_recognizer("pocketsphinx", {"objects": ["mug=blue coffee cup", "drill"]})
+    rec.transcribe(np.zeros(8000, np.float32), 16000)
+    look = rec._decoder.lookup_word
+    assert look("mug(2)") == "M AA G" and look("mug(3)") == "M AO G"
+    assert look("cup(2)") == "K AA P" and look("drill(2)") is None
+    plain = make_recognizer("pocketsphinx", {"objects": ["mug"], "vowel_variants": False})
+    plain.transcribe(np.zeros(8000, np.float32), 16000)
+    assert plain._decoder.lookup_word("mug(2)") is None

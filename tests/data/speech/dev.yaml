@@ -12,7 +12,7 @@ objects:
   - {name: banana}
   - {name: drill, description: yellow power tool}
 voices:            # espeak-ng voice per language
-  en: en-gb
+  en: en         # British English (gmw/en; "en-gb+f3" silently ignores the variant, "en+f3" does not)
   es: es-419
   fr: fr-be
   it: it

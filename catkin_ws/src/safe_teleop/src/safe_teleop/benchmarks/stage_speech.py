@@ -13,6 +13,7 @@ parser against the intended command, and release -> command latency p50/p99.
 
 import argparse
 import json
+import os
 import re
 import time
 from typing import Any, Dict, List, Tuple
@@ -171,6 +172,7 @@ def run_suite(args: argparse.Namespace) -> Dict[str, Any]:
                           "latency": percentiles(all_lat, "ms"),
                           "ungated": _outcomes(tot, "ungated"),
                           "gated": _outcomes(tot, "gated")}
+    out["load_average"] = list(os.getloadavg())
     path = getattr(args, "speech_records", None)
     if path:
         with open(str(path), "w", encoding="utf-8") as f:
@@ -191,8 +193,9 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
     from safe_teleop.speech import espeak, make_recognizer
 
     repeats = max(1, int(getattr(args, "speech_repeats", 10)))
-    recognizer = make_recognizer("pocketsphinx", {
-        "objects": OBJECTS, "bestpath": bool(getattr(args, "speech_bestpath", False))})
+    settings = json.loads(getattr(args, "speech_settings", "{}") or "{}")
+    settings.update(objects=OBJECTS, bestpath=bool(getattr(args, "speech_bestpath", False)))
+    recognizer = make_recognizer("pocketsphinx", settings)
     warm_s = recognizer.warm_up()
     clips = [(espeak.synthesize(text), text, enable, disable)
              for text, enable, disable in COMMANDS]
@@ -242,4 +245,6 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
         "commands_correct": right / float(n),
         "warm_up_s": warm_s,
         "bestpath": bool(getattr(args, "speech_bestpath", False)),
+        "settings": {k: v for k, v in settings.items() if k != "objects"},
+        "load_average": list(os.getloadavg()),
     }

@@ -8,7 +8,9 @@ Two kinds of evidence, both checked by ``judge``:
   ``faster_whisper_backend.decoding_signals``): the segment mean token log-probability
   ``avg_logprob`` (nats), ``no_speech_prob``, ``compression_ratio`` (repetition loops),
   ``words_per_s`` (more words than the audio can hold), ``prompt_echo`` (the model continuing
-  its initial prompt) and, with word timestamps, ``min_word_prob``; a backend that gives none
+  its initial prompt), ``check_text`` (when the transcript repeats a sentence of the prompt:
+  a second decoding with another prompt, which must give the same command) and, with word
+  timestamps, ``min_word_prob``; a backend that gives none
   of these (pocketsphinx: a grammar search) is judged on the parse alone;
 * the parser's (``ParseResult.extra``: ``grounding`` per noun phrase, ``skipped`` clauses): a
   singular phrase that fits several objects equally ("la caja" with two boxes), a clause that
@@ -171,7 +173,14 @@ def speech_verdict(text: str, signals: Mapping[str, Any], objects: Sequence[Any]
     from safe_teleop.parsing.types import known_objects
 
     reasons = asr_reasons(signals, cfg)
-    answer = parse_lexicon(text, known_objects(objects), [], [])
+    known = known_objects(objects)
+    answer = parse_lexicon(text, known, [], [])
+    check = signals.get("check_text")
+    if check is not None:
+        again = parse_lexicon(str(check), known, [], [])
+        if (set(again.enable), set(again.disable)) != (set(answer.enable), set(answer.disable)):
+            reasons.append("the transcript repeats the prompt and a second decoding (other "
+                           "prompt) heard %r" % str(check))
     lp = signals.get("avg_logprob")
     if lp is not None and float(lp) < cfg.min_avg_logprob_unknown:
         for g in answer.grounding:

@@ -224,7 +224,8 @@ def _with_article(phrase: str, english_name: str, language: str) -> str:
 
 def build_prompt(objects: Sequence[Any], vocabulary: Sequence[Any], language: str,
                  count_tokens: Optional[Callable[[str], int]] = None,
-                 max_tokens: int = PROMPT_MAX_TOKENS) -> str:
+                 max_tokens: int = PROMPT_MAX_TOKENS, style: str = "auto",
+                 shift: int = 0) -> str:
     """The initial prompt, all in the speech's language.
 
     es/fr/it: example commands, one sentence per verb and object, taking turns ("Evita el
@@ -233,7 +234,10 @@ def build_prompt(objects: Sequence[Any], vocabulary: Sequence[Any], language: st
     left out. en/auto: the command verbs (all four lists when the language is unknown), then
     the objects' names, then their descriptions and synonyms, as a list. Sentences/phrases are
     dropped from the end until the prompt has at most ``max_tokens`` tokens (``count_tokens``:
-    the model's tokenizer; default an estimate), so the start is never cut by Whisper."""
+    the model's tokenizer; default an estimate), so the start is never cut by Whisper.
+    ``style``: ``auto`` (as above), ``sentences`` (example commands in English too: "Avoid the
+    ketchup. Remove the mustard. ...") or ``list``. ``shift``: pair verb k with object k +
+    shift (another pairing of the same sentences, for the copy check)."""
     from safe_teleop.parsing.types import KnownObject
 
     count = count_tokens or _approx_tokens
@@ -246,19 +250,23 @@ def build_prompt(objects: Sequence[Any], vocabulary: Sequence[Any], language: st
             continue
         names.append(obj.name.replace("_", " "))
         details.extend(p for p in (obj.description,) + tuple(obj.synonyms) if p)
-    if language in OBJECT_NOUNS:
+    if style not in ("auto", "sentences", "list"):
+        raise BadInput("prompt style must be auto, sentences or list, got %r" % style)
+    sentence_form = (language in OBJECT_NOUNS and style != "list") or (
+        language == "en" and style == "sentences")
+    if sentence_form:
         verbs = PROMPT_VERBS[language].split(", ")
         targets: List[str] = []
         for n in names:
-            q = translate_phrase(n, language)
+            q = n.lower() if language == "en" else translate_phrase(n, language)
             if q:
-                t = _with_article(q, n, language)
+                t = "the " + q if language == "en" else _with_article(q, n, language)
                 if t not in targets:
                     targets.append(t)
         if not targets:
             return PROMPT_VERBS[language] + "."
         sentences = ["%s %s." % (verbs[k % len(verbs)][:1].upper() + verbs[k % len(verbs)][1:],
-                                 targets[k % len(targets)])
+                                 targets[(k + shift) % len(targets)])
                      for k in range(max(len(verbs), len(targets)))]
         while len(sentences) > 1 and count(" " + " ".join(sentences)) > max_tokens:
             sentences.pop()
@@ -287,7 +295,12 @@ class FasterWhisperConfig:
     ("" = $SAFE_TELEOP_CACHE or ~/.cache/safe_teleop). pad_s: silence (s) put before and
     after the speech (0 = none, the default: on the dev speech 0.5 s gained 1 command of 24,
     es WER better, it WER worse). word_confidence: word timestamps on, so each word's
-    probability reaches the confidence gate (``min_word_prob``; one more decoder pass)."""
+    probability reaches the confidence gate (``min_word_prob``; one more decoder pass).
+    prompt_style: auto | sentences | list (build_prompt). copy_check: when a sentence of the
+    transcript is one of the prompt's own example sentences (the model may be copying its
+    prompt), decode once more with the verbs paired with other objects and hand that
+    transcript to the confidence gate as ``check_text`` (it refuses when the two commands
+    differ)."""
 
     model: str = ""
     language: str = "auto"
@@ -301,6 +314,8 @@ class FasterWhisperConfig:
     cache: str = ""
     pad_s: float = 0.0
     word_confidence: bool = False
+    prompt_style: str = "auto"
+    copy_check: bool = True
     objects: Sequence[Any] = ()
 
     def __post_init__(self) -> None:
@@ -315,6 +330,9 @@ class FasterWhisperConfig:
             raise BadInput("max_new_tokens must be in [1, 200], got %r" % self.max_new_tokens)
         if not 0.0 <= float(self.pad_s) <= 5.0:
             raise BadInput("pad_s must be in [0, 5] s, got %r" % self.pad_s)
+        if self.prompt_style not in ("auto", "sentences", "list"):
+            raise BadInput("prompt_style must be auto, sentences or list, got %r"
+                           % self.prompt_style)
 
 
 def import_faster_whisper() -> Any:
@@ -368,7 +386,7 @@ class FasterWhisperRecognizer(Recognizer):
             raise BadInput("faster_whisper language must be one of %s, got %r"
                            % (", ".join(LANGUAGES), lang))
         prompt = build_prompt(list(self.objects), list(vocabulary or []), lang,
-                              self.count_tokens) \
+                              self.count_tokens, style=self.config.prompt_style) \
             if (self.config.prompt or self.config.hotwords) else None
         kwargs = {"language": None if lang == "auto" else lang, "task": "transcribe",
                   "beam_size": int(self.config.beam_size), "temperature": 0.0,
@@ -387,6 +405,15 @@ class FasterWhisperRecognizer(Recognizer):
         extra = {"language_probability": float(info.language_probability or 0)}
         extra.update(decoding_signals(segments, text, prompt if self.config.prompt else "",
                                       len(x) / float(audio.ASR_RATE_HZ)))
+        if (self.config.copy_check and self.config.prompt and prompt
+                and copies_prompt(text, prompt)):
+            other = build_prompt(list(self.objects), list(vocabulary or []), lang,
+                                 self.count_tokens, style=self.config.prompt_style, shift=1)
+            if other != prompt:
+                kwargs["initial_prompt"] = other
+                with self._lock:
+                    again, _ = self.model.transcribe(x, **kwargs)
+                    extra["check_text"] = " ".join(s.text.strip() for s in again).strip()
         return Transcript(text, str(info.language or lang), self.name,
                           time.perf_counter() - t0, extra=extra)
 
@@ -413,6 +440,13 @@ def prompt_echo(text: str, prompt: str) -> int:
         return 0
     known = set(_sentences(prompt))
     return sum(1 for s in said if s in known)
+
+
+def copies_prompt(text: str, prompt: str) -> bool:
+    """True when a sentence of the transcript is one of the prompt's sentences verbatim (folded:
+    case and punctuation aside)."""
+    known = set(_sentences(prompt))
+    return any(s in known for s in _sentences(text))
 
 
 def decoding_signals(segments: Sequence[Any], text: str, prompt: str,

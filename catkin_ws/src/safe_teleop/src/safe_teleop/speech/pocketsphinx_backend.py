@@ -19,6 +19,9 @@ from safe_teleop.speech import audio, grammar
 from safe_teleop.speech.types import Recognizer, Transcript, object_specs
 
 LOG = logging.getLogger("safe_teleop.speech")
+#: The vowel phones of the CMU dictionary (ARPAbet, stress digits aside).
+VOWELS = {"AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER", "EY", "IH", "IY", "OW", "OY", "UH",
+          "UW"}
 #: Words a grammar path can dangle on when the utterance ends early ("... mustard and").
 _DANGLING = ("and", "then", "the")
 
@@ -40,7 +43,9 @@ class PocketsphinxConfig:
     (probability, (0, 1]); pocketsphinx's 0.65 lets the grammar append words to a short
     command on its trailing sound ("avoid the cereal and all"); 0.02 removes those insertions
     on the espeak-ng scene tests (121/133 lines over 7 voices and rates instead of 113) and
-    keeps multi-object commands."""
+    keeps multi-object commands. vowel_variants: give each one-syllable object word whose
+    vowel is AH (the "u" of "mug", "cup") the AA and AO vowels as other pronunciations: the
+    en-us model often misses espeak-ng's and other accents' short "u" (see docs/voice.md)."""
 
     hmm: str = ""
     dict: str = ""
@@ -49,6 +54,7 @@ class PocketsphinxConfig:
     language: str = "en"
     bestpath: bool = False
     wip: float = 0.02
+    vowel_variants: bool = True
     objects: Sequence[Any] = ()
 
     def __post_init__(self) -> None:
@@ -98,6 +104,28 @@ class PocketsphinxRecognizer(Recognizer):
     def _known(self, word: str) -> bool:
         return self._decoder.lookup_word(word) is not None
 
+    def _add_vowel_variants(self, objects: Sequence[str]) -> None:
+        """Other pronunciations (AA, AO) for one-syllable object words with the AH vowel."""
+        from safe_teleop.parsing.lexicon import vocabulary_words
+        from safe_teleop.parsing.types import known_objects
+
+        done = getattr(self, "_variants", set())
+        self._variants = done
+        for word in sorted(vocabulary_words(known_objects(objects))):
+            if word in done or not word.isalpha():
+                continue
+            done.add(word)
+            phones = self._decoder.lookup_word(word)
+            if not phones:
+                continue
+            ph = phones.split()
+            vowels = [p for p in ph if p[:2] in VOWELS]
+            if len(vowels) != 1 or vowels[0] != "AH":
+                continue
+            for k, v in enumerate(("AA", "AO")):
+                alt = " ".join(v if p == "AH" else p for p in ph)
+                self._decoder.add_word("%s(%d)" % (word, k + 2), alt, True)
+
     def _activate(self, vocabulary: Sequence[str]) -> None:
         objects = list(self.objects)   # set_objects may replace it from another thread
         inputs = (tuple(objects), tuple(str(v) for v in vocabulary))
@@ -107,6 +135,8 @@ class PocketsphinxRecognizer(Recognizer):
                 self._decoder.activate_search("g" + key)
                 self._active = key
             return
+        if self.config.vowel_variants:
+            self._add_vowel_variants(objects)
         jsgf, dropped = grammar.build_jsgf(objects, vocabulary, self._known)
         self.grammar_builds += 1
         key = hashlib.sha1(jsgf.encode()).hexdigest()[:12]
