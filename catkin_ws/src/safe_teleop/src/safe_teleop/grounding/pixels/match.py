@@ -32,7 +32,7 @@ import numpy as np
 
 from safe_teleop.grounding import phrases as phrase_utils
 from safe_teleop.grounding.pixels import colors
-from safe_teleop.grounding.pixels.describe import Description
+from safe_teleop.grounding.pixels.describe import MAX_OCCLUDED_FRACTION, Description
 
 SHAPE_NOUNS: Dict[str, str] = {}
 for _shape, _words in (("box", "box block cube crate carton package toolbox brick pack case "
@@ -73,7 +73,8 @@ class MatchParams:
     colour_falloff: float = 8.0  # colour term exp(-(d - d_best) / this), chroma units
     margin_side_m: float = 0.07      # left / right: lead over the second, m
     margin_distance_m: float = 0.08  # nearest / farthest: lead in distance, m
-    margin_volume: float = 1.7       # biggest / smallest: volume ratio
+    margin_volume: float = 1.7       # biggest / smallest: volume ratio, x this for each of the
+    partial_volume_factor: float = 1.25  # two fitted to a partial view
     margin_height_m: float = 0.05    # tallest / shortest: height lead, m
     between_max_offset_m: float = 0.12  # "between": farthest from the line joining the two, m
     unsure_shape_cap: float = 0.5    # a segment whose shape is not seen fits a shape word at most
@@ -244,7 +245,11 @@ def _leads(first: Description, second: Description, relation: str,
     if relation in ("biggest", "smallest"):
         a, b = first.volume_m3, second.volume_m3
         ratio = max(a, b) / max(min(a, b), 1e-9)
-        return ratio >= params.margin_volume, "volume ratio %.2f" % ratio
+        # a volume fitted to a partial view (``Description.size_known``) is less sure
+        need = params.margin_volume * params.partial_volume_factor ** sum(
+            1 for d in (first, second) if d.truncated
+            and d.occluded_fraction >= MAX_OCCLUDED_FRACTION)
+        return ratio >= need, "volume ratio %.2f, %.2f needed" % (ratio, need)
     gap = _value(first, relation) - _value(second, relation)
     margin = {"left": params.margin_side_m, "right": params.margin_side_m,
               "nearest": params.margin_distance_m, "farthest": params.margin_distance_m,
