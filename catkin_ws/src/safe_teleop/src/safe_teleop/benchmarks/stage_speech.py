@@ -150,7 +150,8 @@ def run_suite(args: argparse.Namespace) -> Dict[str, Any]:
                            "gated": gated, "reasons": verdict.reasons, "signals": signals,
                            "grounding": result.extra.get("grounding", []),
                            "skipped": result.extra.get("skipped", []),
-                           "word_probs": heard.extra.get("word_probs")}
+                           "word_probs": heard.extra.get("word_probs"),
+                           "objects": data["objects"]}
                     records.append(rec)
                     if not good:
                         out["failures"].append({k: rec[k] for k in (

@@ -48,9 +48,14 @@ class GateConfig:
     min_avg_logprob_unknown: least avg_logprob for a phrase that names no known object (it goes
     to grounding as free text); typed text (no ASR evidence) always passes this check."""
 
+    # min_avg_logprob, max_no_speech_prob, max_prompt_echo, min_fuzzy and
+    # min_avg_logprob_unknown: chosen by calibrate() on the development spoken set
+    # (tests/data/speech/dev.yaml, faster-whisper base, 144 clips: ungated 87 right / 57
+    # wrong, gated 78 right / 64 refused / 2 wrong); max_compression_ratio is Whisper's own
+    # 2.4 and max_words_per_s a physical bound (nobody says 6 words a second), not fitted.
     enabled: bool = True
-    min_avg_logprob: float = -0.8
-    max_no_speech_prob: float = 0.6
+    min_avg_logprob: float = -0.4
+    max_no_speech_prob: float = 0.7
     max_compression_ratio: float = 2.4
     max_words_per_s: float = 6.0
     max_prompt_echo: int = 0
@@ -58,7 +63,7 @@ class GateConfig:
     min_fuzzy: float = 0.0
     refuse_ambiguous: bool = True
     refuse_skipped: bool = True
-    min_avg_logprob_unknown: float = -0.3
+    min_avg_logprob_unknown: float = -0.1
 
     @classmethod
     def from_dict(cls, values: Optional[Mapping[str, Any]]) -> "GateConfig":
@@ -162,6 +167,22 @@ def judge(signals: Optional[Mapping[str, Any]], parse_extra: Mapping[str, Any],
     return Verdict(not reasons, reasons)
 
 
+_PARSES: Dict[Any, Any] = {}
+
+
+def _parse_cached(text: str, known: Sequence[Any]) -> Any:
+    """The embedded lexicon's stateless parse of ``text`` (cached: the same transcript is
+    judged once per utterance in a node, thousands of times in ``calibrate``)."""
+    from safe_teleop.parsing.lexicon import parse_lexicon
+
+    key = (text, tuple(known))
+    if key not in _PARSES:
+        if len(_PARSES) > 4096:
+            _PARSES.clear()
+        _PARSES[key] = parse_lexicon(text, list(known), [], [])
+    return _PARSES[key]
+
+
 def speech_verdict(text: str, signals: Mapping[str, Any], objects: Sequence[Any],
                    cfg: GateConfig) -> Verdict:
     """speech_node's half of the gate, before a transcript is published: the recogniser's
@@ -169,15 +190,14 @@ def speech_verdict(text: str, signals: Mapping[str, Any], objects: Sequence[Any]
     grounding, no dialogue state, no semantic resolver) heard with a low avg_logprob."""
     if not cfg.enabled or not text.strip():
         return Verdict(True, [])
-    from safe_teleop.parsing.lexicon import parse_lexicon
     from safe_teleop.parsing.types import known_objects
 
     reasons = asr_reasons(signals, cfg)
     known = known_objects(objects)
-    answer = parse_lexicon(text, known, [], [])
+    answer = _parse_cached(text, known)
     check = signals.get("check_text")
     if check is not None:
-        again = parse_lexicon(str(check), known, [], [])
+        again = _parse_cached(str(check), known)
         if (set(again.enable), set(again.disable)) != (set(answer.enable), set(answer.disable)):
             reasons.append("the transcript repeats the prompt and a second decoding (other "
                            "prompt) heard %r" % str(check))
@@ -198,3 +218,77 @@ def command_verdict(parse_extra: Mapping[str, Any], cfg: GateConfig) -> Verdict:
         return Verdict(True, [])
     reasons = parse_reasons(parse_extra, cfg, None)
     return Verdict(not reasons, reasons)
+
+
+#: The thresholds ``calibrate`` tries (each combination).
+GRID: Dict[str, Sequence[Any]] = {
+    "min_avg_logprob": (-0.2, -0.3, -0.4, -0.5, -0.6, -0.7, -0.8, -1.0, -1.5, -99.0),
+    "max_no_speech_prob": (0.3, 0.4, 0.5, 0.6, 0.7, 1.0),
+    "min_avg_logprob_unknown": (0.0, -0.1, -0.2, -0.3, -0.4, -0.5, -99.0),
+    "max_prompt_echo": (0, 1, 99),
+    "min_fuzzy": (0.0, 0.85, 0.9),
+}
+#: What a wrong command costs in right ones, for ``calibrate`` (a wrong obstacle set is worse
+#: than "please repeat": it is acted on).
+WRONG_COST = 3.0
+
+
+def outcome(record: Mapping[str, Any], cfg: GateConfig) -> str:
+    """right | refused | wrong of one bench record (``bench ... --speech-records``: heard,
+    signals, grounding, skipped, ungated, objects) under the gate ``cfg``."""
+    heard = speech_verdict(str(record["heard"]), record.get("signals") or {},
+                           record.get("objects") or [], cfg)
+    parsed = command_verdict({"grounding": record.get("grounding", []),
+                              "skipped": record.get("skipped", [])}, cfg)
+    return str(record["ungated"]) if heard.accepted and parsed.accepted else "refused"
+
+
+def calibrate(records: Sequence[Mapping[str, Any]], wrong_cost: float = WRONG_COST,
+              grid: Optional[Mapping[str, Sequence[Any]]] = None) -> List[Dict[str, Any]]:
+    """Every combination of ``grid`` on (development) records, best first by right -
+    ``wrong_cost`` x wrong, then fewer refused, then the loosest thresholds. Each row:
+    settings, right, refused, wrong, utility."""
+    import itertools
+
+    grid = dict(grid or GRID)
+    keys = sorted(grid)
+    rows: List[Dict[str, Any]] = []
+    for values in itertools.product(*(grid[k] for k in keys)):
+        settings = dict(zip(keys, values))
+        cfg = GateConfig.from_dict(settings)
+        counts = {"right": 0, "refused": 0, "wrong": 0}
+        for rec in records:
+            counts[outcome(rec, cfg)] += 1
+        rows.append(dict(counts, settings=settings,
+                         utility=counts["right"] - wrong_cost * counts["wrong"]))
+    rows.sort(key=lambda r: (-r["utility"], r["refused"],
+                             r["settings"]["min_avg_logprob"],
+                             -r["settings"]["max_no_speech_prob"]))
+    return rows
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    """``python -m safe_teleop.speech.confidence RECORDS.json [...]``: the best gate settings
+    on those (development) records, as JSON, with the ungated counts beside."""
+    import argparse
+    import json
+
+    ap = argparse.ArgumentParser(description=main.__doc__)
+    ap.add_argument("records", nargs="+")
+    ap.add_argument("--wrong-cost", type=float, default=WRONG_COST)
+    ap.add_argument("--top", type=int, default=5)
+    args = ap.parse_args(argv)
+    records: List[Dict[str, Any]] = []
+    for path in args.records:
+        with open(path, encoding="utf-8") as f:
+            records.extend(json.load(f))
+    ungated = {k: sum(1 for r in records if r["ungated"] == k)
+               for k in ("right", "refused", "wrong")}
+    rows = calibrate(records, args.wrong_cost)
+    print(json.dumps({"records": len(records), "ungated": ungated,
+                      "wrong_cost": args.wrong_cost, "best": rows[:args.top]}, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

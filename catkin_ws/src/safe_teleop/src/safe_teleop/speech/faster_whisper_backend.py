@@ -296,7 +296,9 @@ class FasterWhisperConfig:
     after the speech (0 = none, the default: on the dev speech 0.5 s gained 1 command of 24,
     es WER better, it WER worse). word_confidence: word timestamps on, so each word's
     probability reaches the confidence gate (``min_word_prob``; one more decoder pass).
-    prompt_style: auto | sentences | list (build_prompt). copy_check: when a sentence of the
+    prompt_style: sentences (default: example commands in every language with object tables
+    and in English; on the dev speech English went from 27/36 right with the list to 30/36) |
+    auto (English as a list) | list (build_prompt). copy_check: when a sentence of the
     transcript is one of the prompt's own example sentences (the model may be copying its
     prompt), decode once more with the verbs paired with other objects and hand that
     transcript to the confidence gate as ``check_text`` (it refuses when the two commands
@@ -314,7 +316,7 @@ class FasterWhisperConfig:
     cache: str = ""
     pad_s: float = 0.0
     word_confidence: bool = False
-    prompt_style: str = "auto"
+    prompt_style: str = "sentences"
     copy_check: bool = True
     objects: Sequence[Any] = ()
 
