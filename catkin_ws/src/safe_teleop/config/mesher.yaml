@@ -55,6 +55,14 @@ mesher:                     # safe_teleop.meshing.MesherParams
   complete_ray_samples: 1500  # rays completed besides the visible hull's vertices (count)
   complete_cell_px: 3.0     # silhouette grid cell, in median point spacings (ratio)
   complete_grid_points: 20000  # at most this many points build the silhouette grid (count)
+  complete_sym_min_ratio: 0.1  # a silhouette row whose left/right extremes lie this x its chord
+  #                           behind its front is taken as point-symmetric (ratio)
+  complete_sym_margin: 0.1  # ... and as deep as 2 (1 + this) x that offset (ratio)
+  complete_sym_pad_m: 0.01  # ... plus this (m; also added to the top-face depth below)
+  complete_top_min_ratio: 0.15  # a column whose points reach this x its chord behind its front
+  #                           shows the object's depth (a top face seen from above) (ratio)
+  complete_top_factor: 1.2  # ... the object reaches at most this x that behind it (ratio)
+  complete_min_cells: 32    # ... both only on chords of at least this many grid cells (count)
   fuse_max_views: 8         # views of one object kept for fusion (count)
   fuse_min_overlap: 0.9     # a new view joins when this share of its visible hull lies inside (ratio)
   fuse_overlap_margin_m: 0.03  # ... the held hull grown by this much; else the object moved (m)

@@ -75,6 +75,14 @@ class MesherParams:
     complete_ray_samples: int = 1500     # rays completed besides the hull candidates' (count)
     complete_cell_px: float = 3.0        # silhouette grid cell, in median point spacings
     complete_grid_points: int = 20000    # at most this many points build the grid (count)
+    complete_sym_min_ratio: float = 0.1  # a row's lateral extremes this x its chord behind its
+    #                                      front: its cross-section is taken as symmetric
+    complete_sym_margin: float = 0.1     # ... and as deep as 2 (1 + this) x that offset
+    complete_sym_pad_m: float = 0.01     # ... plus this (m; also after complete_top_factor)
+    complete_top_min_ratio: float = 0.15  # a column whose points reach this x its chord
+    #                                       behind its front shows the depth (a top face)
+    complete_top_factor: float = 1.2     # ... the object reaches this x that behind it
+    complete_min_cells: int = 32         # ... both only on chords of this many grid cells or more
     fuse_max_views: int = 8              # views of one object kept for fusion (count)
     fuse_min_overlap: float = 0.9        # a new view joins when this share of its visible
     #                                      hull's vertices lies inside the held hull grown by
@@ -103,11 +111,14 @@ class MesherParams:
                     "fallback_min_extent_m", "paper_voxel1_m", "paper_dbscan_eps_m",
                     "paper_voxel2_m", "paper_normal_radius_dense_m",
                     "paper_normal_radius_sparse_m", "min_thickness_m", "complete_depth_factor",
-                    "complete_min_depth_m", "complete_max_depth_m", "complete_cell_px")
+                    "complete_min_depth_m", "complete_max_depth_m", "complete_cell_px",
+                    "complete_top_factor")
         non_negative = ("filter_min_points_per_voxel", "rim_margin_px", "pixel_angle_rad",
                         "cluster_join_depth_m",
                         "cluster_join_m", "support_extend_below_m", "margin_m",
-                        "fallback_margin_m", "density_rel", "fuse_overlap_margin_m")
+                        "fallback_margin_m", "density_rel", "fuse_overlap_margin_m",
+                        "complete_sym_min_ratio", "complete_sym_margin", "complete_sym_pad_m",
+                        "complete_top_min_ratio")
         fractions = ("min_kept_frac", "cluster_keep_frac", "cluster_join_min_frac",
                      "support_min_frac", "support_max_frac",
                      "support_max_below_ratio", "paper_prune_quantile_dense",
@@ -146,7 +157,7 @@ class MesherParams:
             raise BadInput("filter_coarsen_steps must be in [0, 6]")
         if self.complete_min_depth_m > self.complete_max_depth_m:
             raise BadInput("complete_min_depth_m must be <= complete_max_depth_m")
-        if (self.complete_ray_samples < 1 or self.fuse_max_views < 1
+        if (self.complete_ray_samples < 1 or self.fuse_max_views < 1 or self.complete_min_cells < 1
                 or self.complete_grid_points < 100):
             raise BadInput("complete_ray_samples and fuse_max_views must be >= 1, "
                            "complete_grid_points >= 100")
