@@ -114,3 +114,39 @@ def test_two_joint_certificate_on_known_geometry():
     assert pair_clearance.two_joint_clearance(ctl, text, "arm_left_3_link",
                                               meshes["arm_left_3_link"], "torso_lift_link",
                                               meshes["torso_lift_link"]) is None
+
+
+@pytest.mark.slow
+def test_generate_pairs_on_a_robot_with_other_link_names(tmp_path):
+    """Robot independence: the pairs are made of the capsules of the URDF given, so a robot
+    whose hand links are named otherwise (here the TIAGo++ with hand_* renamed gripper_*, as a
+    PAL-gripper URDF names them) gets pairs on its own names, none of the shipped Hey5 names."""
+    import json
+    import subprocess
+    import sys
+
+    from safe_teleop import robot_model
+
+    urdf = tmp_path / "renamed.urdf"
+    urdf.write_text(robot_model.resolve_uris(robot_model.urdf_text(uri_style="path"), "path")
+                    .replace("hand_", "gripper_"))
+    caps = tmp_path / "caps.yaml"
+    pairs = tmp_path / "pairs.yaml"
+    cli = [sys.executable, "-m", "safe_teleop.cli"]
+    subprocess.run(cli + ["fit-capsules", "--urdf", str(urdf), "--out", str(caps), "--cache",
+                          str(tmp_path / "cache")], check=True, capture_output=True)
+    out = json.loads(subprocess.run(
+        cli + ["generate-pairs", "--samples", "60", "--urdf", str(urdf), "--capsules", str(caps),
+               "--ee-links", "gripper_left_grasping_frame", "gripper_right_grasping_frame",
+               "--out", str(pairs), "--json"], check=True, capture_output=True, text=True).stdout)
+    got, _ = C.load_pair_patterns(pairs)
+    names = {n for p in got for n in p}
+    assert out["kept"] == len(got) > 100
+    assert {"gripper_left_safety_box", "gripper_right_safety_box"} <= names
+    assert not any(n.startswith("hand_") for n in names)
+    # the fingers of the renamed hand are still left out (DEFAULT_EXCLUDE has no hand_ prefix)
+    assert not any("thumb" in n or "index" in n for n in names)
+    # a missing end-effector link is a clear error
+    proc = subprocess.run(cli + ["generate-pairs", "--samples", "5", "--urdf", str(urdf),
+                                 "--capsules", str(caps)], capture_output=True, text=True)
+    assert proc.returncode == 2 and "hand_left_grasping_frame" in proc.stderr

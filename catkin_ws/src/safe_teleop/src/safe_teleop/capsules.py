@@ -19,11 +19,13 @@ import yaml
 
 from safe_teleop.errors import BadInput
 
-# Links whose collision geometry is not fitted by default: fingers (inside the hand safety box),
-# the palm (idem), sub-centimetre tool/sensor discs, antennas, wheels and casters (at floor level).
+# Links whose collision geometry is not fitted by default: the Hey5 hand's fingers and palm
+# (inside the hand safety box), sub-centimetre tool/sensor discs, antennas, wheels and casters
+# (at floor level). The finger patterns carry no "hand_" prefix, so they hold whatever the
+# hand links are called (a renamed hand; a PAL gripper's fingers are fitted: they have no box).
 DEFAULT_EXCLUDE = (
-    "hand_*_thumb*", "hand_*_index*", "hand_*_middle*", "hand_*_ring*", "hand_*_little*",
-    "hand_*_mrl*", "hand_*_palm_link", "*_tool_link", "wrist_*_ft*", "base_antenna_*",
+    "*_thumb*", "*_index*", "*_middle*", "*_ring*", "*_little*",
+    "*_mrl*", "*_palm_link", "*_tool_link", "wrist_*_ft*", "base_antenna_*",
     "wheel_*", "caster_*", "suspension_*",
 )
 

@@ -170,7 +170,8 @@ def _moving_joints_between(graph: Dict[str, Tuple[str, bool]], a: str, b: str) -
 
 def generate_self_pairs(samples: int = 3000, seed: int = 0, always: float = 0.95,
                         urdf_xml: Optional[str] = None,
-                        capsules_path: Path = CAPSULES_YAML) -> Dict[str, Any]:
+                        capsules_path: Path = CAPSULES_YAML,
+                        ee_links: Optional[Tuple[str, str]] = None) -> Dict[str, Any]:
     """Self-collision pairs from ``samples`` random configurations (see commands/generate_pairs).
 
     Returns {"pairs": [(a, b), ...], "counts": {reason: n}, "min_distance": {"a|b": m}}.
@@ -181,7 +182,13 @@ def generate_self_pairs(samples: int = 3000, seed: int = 0, always: float = 0.95
     if urdf_xml is None:
         urdf_xml = robot_model.urdf_text(uri_style="package")
     # the capsules alone (no pair list: this makes it)
-    ctl = core.Controller(urdf_xml, load_params(use_head=True), load_capsules(capsules_path), [])
+    overrides = {} if ee_links is None else {"left_ee_link": ee_links[0],
+                                              "right_ee_link": ee_links[1]}
+    try:
+        ctl = core.Controller(urdf_xml, load_params(use_head=True, **overrides),
+                              load_capsules(capsules_path), [])
+    except ValueError as exc:
+        raise BadInput(str(exc)) from exc
     d_i = float(ctl.params.d_influence_m)
     graph = _capsule_link_graph(urdf_xml)
     caps = list(ctl.capsules())
