@@ -281,3 +281,52 @@ def test_bench_pilot_counts_a_seed_without_a_row_as_failed(tmp_path):
     assert "not run" in summary["failed_scenes"][0]["reason"]
     assert not summary["goal_no_collision_with_avoidance"]  # a failed scene fails goal 1 too
     assert not summary["goal_task_success_90pct"]
+    # per kind: seed 0 is a reach scene (its row), seed 1 a shelf scene (not run: failed)
+    assert summary["by_kind"]["reach"]["scenes"] == 1
+    assert summary["by_kind"]["reach"]["task_success"] == 1
+    assert summary["by_kind"]["shelf"] == dict(summary["by_kind"]["shelf"], scenes=1, failed=1,
+                                               task_success=0)
+
+
+def _lift_into_the_board(scene):
+    """An operator block: the right hand rises from its home pose straight into the shelf's
+    board (0.15 m above its under side), the left hand stays home."""
+    from safe_teleop.sim.scene import OperatorSpec, Waypoint
+
+    left, right = scene.operator.left[0], scene.operator.right[0]
+    board = scene.object("shelf_top")
+    up = board.pose[2] - board.size[2] / 2 + 0.15 - right.pose[2]
+    track = [Waypoint(t=round(0.1 * k, 3), pose=(right.pose[0] + 0.1 * min(k, 20) / 20,
+                                                 right.pose[1],
+                                                 right.pose[2] + up * min(k, 20) / 20)
+                      + tuple(right.pose[3:])) for k in range(31)]
+    return OperatorSpec(rate_hz=10.0, frames=dict(scene.operator.frames),
+                        left=[left, Waypoint(t=3.0, pose=left.pose)], right=track)
+
+
+@needs_core
+def test_shelf_board_is_an_obstacle_switchable_like_the_table():
+    """With avoidance the shelf's board and back panel (support_board, support_back, from the
+    head cloud) are obstacles with the support surface's small d_s: a hand driven up into the
+    board stops under it; without them (replay.furniture false) or after "you may touch the
+    shelf" it hits the board."""
+    from safe_teleop.meshing.support_surface import SUPPORT_IDS
+
+    scene = load_scene(SCENES_DIR / "pick_place_001.yaml")
+    assert scene.meta["kind"] == "shelf"
+    scene.speech = []
+    op = _lift_into_the_board(scene)
+    params = ReplayParams(record_every=10)
+    on, _, _ = run_replay(scene, avoidance=True, params=params, operator=op)
+    assert set(on["support_surface"]["furniture"]) == set(SUPPORT_IDS[1:])
+    assert all(p["d_safety_m"] == pytest.approx(0.01)
+               for p in on["support_surface"]["furniture"].values())
+    assert not on["collided"] and "shelf_top" not in on["objects_hit"], on["contact_events"]
+    off, _, _ = run_replay(scene, avoidance=True, operator=op,
+                           params=ReplayParams(record_every=10, furniture=False))
+    assert "furniture" not in off["support_surface"]
+    assert "shelf_top" in off["objects_hit"]
+    scene.speech = [SpeechEntry(t=0.2, text="you may touch the shelf")]
+    touch, _, _ = run_replay(scene, avoidance=True, params=params, operator=op)
+    assert touch["support_surface"] == {"removed_at_s": 0.2}
+    assert "shelf_top" in touch["objects_hit"]

@@ -1,6 +1,7 @@
 """The pybullet twin: scene files, kinematics against pinocchio, camera, contacts."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,6 +12,8 @@ from safe_teleop.sim.ik_baseline import DLSBaseline, PinocchioKinematics, base_m
 from safe_teleop.sim.scene import Reference, load_scene, parse_scene, reference_at, save_scene
 from safe_teleop.sim.transforms import pose_matrix, quat_to_matrix
 from safe_teleop.sim.twin import Twin
+
+SCENES = Path(__file__).resolve().parents[2] / "catkin_ws/src/safe_teleop/scenes"
 
 SCENE = {
     "robot": {"model": "tiago_dual", "base": [0.1, -0.05, 0.2],
@@ -413,3 +416,84 @@ def test_support_surface_node_switches_by_voice_and_draws_a_slab():
     assert hull.ns == MARKER_NS and len(hull.points) == 3 * len(T) and hull.color.a < 1.0
     assert label.text == "support_surface" and label.header.frame_id == "world"
     assert all(m.action == m.DELETE for m in support_markers(V, T, "world", delete=True))
+    # the shelf parts get their own marker ids and labels in the same namespace
+    board, board_label = support_markers(V, T, "world", part="support_board")
+    assert (board.ns, board.id, board_label.id, board_label.text) == (
+        MARKER_NS, 2, 3, "support_board")
+    assert support_command([], ["shelf"]) is False           # "you may touch the shelf"
+
+
+def _head_cloud_world(tw):
+    frame = Camera(tw).render()
+    cloud = frame.cloud.reshape(-1, 3).astype(float)
+    cloud = cloud[np.all(np.isfinite(cloud), axis=1)]
+    return cloud @ frame.T_world_camera[:3, :3].T + frame.T_world_camera[:3, 3]
+
+
+def _box_of(obj):
+    c, h = np.array(obj.pose[:3]), np.array(obj.size) / 2
+    return c - h, c + h
+
+
+def _furniture_of(path):
+    from safe_teleop.meshing.support_surface import detect_furniture, detect_support
+
+    scene = load_scene(path)
+    with Twin(scene) as tw:
+        world = _head_cloud_world(tw)
+        surface = detect_support(world, base_xy_yaw=tw.base)
+        return scene, surface, detect_furniture(world, surface, base_xy_yaw=tw.base)
+
+
+@pytest.mark.parametrize("seed", range(32))
+def test_shelf_board_and_back_panel_from_the_head_cloud(seed):
+    """Every committed scene: a shelf's board over the support surface and its back panel are
+    found where the generator put them (shelf_top, shelf_back), the objects standing on the
+    shelf are in neither; a table scene has no furniture."""
+    from safe_teleop.meshing.support_surface import BACK_ID, BOARD_ID
+
+    scene, _, parts = _furniture_of(SCENES / ("pick_place_%03d.yaml" % seed))
+    if scene.meta["kind"] != "shelf":
+        assert parts == {}
+        return
+    assert set(parts) == {BOARD_ID, BACK_ID}
+    top_lo, top_hi = _box_of(scene.object("shelf_top"))
+    back_lo, back_hi = _box_of(scene.object("shelf_back"))
+    board = parts[BOARD_ID][0]
+    # the board slab: under side at the board's (within 1 cm), from the board's front edge back
+    assert board[:, 2].min() == pytest.approx(top_lo[2], abs=0.01)
+    assert board[:, 2].max() >= top_hi[2] - 0.01
+    assert board[:, 0].min() == pytest.approx(top_lo[0], abs=0.01)
+    assert board[:, 0].max() >= back_lo[0] - 0.01
+    # ... covering the hands' reach sideways (|y| <= 0.38 m + most of a hand)
+    assert board[:, 1].min() < -0.40 and board[:, 1].max() > 0.40
+    back = parts[BACK_ID][0]
+    assert back[:, 0].min() == pytest.approx(back_lo[0], abs=0.01)  # its front face
+    assert back[:, 2].min() == pytest.approx(back_lo[2], abs=0.01)  # from the shelf's top ...
+    assert back[:, 2].max() >= back_hi[2] - 0.01  # ... up to the board
+    # the objects standing on the shelf (a grasp or place of them) are outside both slabs
+    for obj in scene.objects:
+        if obj.name.startswith("shelf"):
+            continue
+        lo, hi = _box_of(obj) if obj.shape == "box" else (
+            np.array(obj.pose[:3]) - 0.03, np.array(obj.pose[:3]) + 0.03)
+        for V, _ in parts.values():
+            overlap = np.all(np.minimum(hi, V.max(axis=0)) > np.maximum(lo, V.min(axis=0)))
+            assert not overlap, (obj.name, V.min(axis=0), V.max(axis=0))
+    # closed, outward boxes
+    for V, T in parts.values():
+        v = V[T]
+        volume = np.einsum("ij,ij->i", v[:, 0], np.cross(v[:, 1], v[:, 2])).sum() / 6.0
+        assert volume == pytest.approx(np.prod(V.max(axis=0) - V.min(axis=0)), rel=1e-6)
+
+
+def test_furniture_bad_input():
+    from safe_teleop.meshing.support_surface import box_mesh, detect_furniture
+
+    _, surface, _ = _furniture_of(SCENES / "pick_place_000.yaml")
+    assert detect_furniture(np.zeros((0, 3)), surface) == {}
+    assert detect_furniture(np.full((500, 3), np.nan), surface) == {}
+    with pytest.raises(BadInput, match="N x 3"):
+        detect_furniture(np.zeros((10, 2)), surface)
+    with pytest.raises(BadInput, match="hi must exceed lo"):
+        box_mesh((0, 0, 0), (1, 0, 1))

@@ -19,6 +19,7 @@ replay:
   rate_hz: 500.0                 # control rate of replays and the bench: the bridge's, Hz
   record_every: 5                # measure clearance/contacts every n-th control step (-): 100 Hz
   support_surface: true          # with avoidance, the table plane from the head cloud is an obstacle (bool)
+  furniture: true                # ... and a shelf's board / back panel over and behind it (support_board, support_back; bool)
   away_settle_s: 1.0             # bench pilot "away from obstacles": time since the last tight
                                  # velocity-damping constraint, s (5 / K_C, K_C = 5 1/s)
 node:

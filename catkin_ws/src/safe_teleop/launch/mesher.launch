@@ -13,8 +13,11 @@
   <!-- the table plane from the head cloud as the obstacle support_surface (its own, smaller
        safety distance in the bridge); support_surface:=false leaves it out -->
   <arg name="support_surface" default="true"/>
+  <!-- ... and a shelf's board / back panel over and behind it (support_board, support_back) -->
+  <arg name="furniture" default="true"/>
   <node if="$(arg support_surface)" pkg="safe_teleop" type="support_surface_node"
         name="support_surface_node" output="screen">
     <param if="$(eval arg('world_frame') != '')" name="world_frame" value="$(arg world_frame)"/>
+    <param name="furniture" value="$(arg furniture)"/>
   </node>
 </launch>

@@ -50,6 +50,9 @@ class ReplayParams:
     # with avoidance: the support plane from the head cloud becomes the obstacle
     # "support_surface" (meshing/support_surface.py); "you may touch the table" removes it
     support_surface: bool = True
+    # ... and a shelf's board and back panel over and behind it ("support_board",
+    # "support_back"), support-like, switched with it
+    furniture: bool = True
     # "away from obstacles" (bench pilot): time after the last tight velocity-damping
     # constraint before an instant counts, s
     away_settle_s: float = 1.0
@@ -62,6 +65,10 @@ class ReplayParams:
             raise BadInput("replay settle_s must be >= 0, got %r" % self.settle_s)
         if not (isinstance(self.away_settle_s, (int, float)) and self.away_settle_s >= 0):
             raise BadInput("replay away_settle_s must be >= 0, got %r" % (self.away_settle_s,))
+        for key in ("support_surface", "furniture"):
+            if not isinstance(getattr(self, key), bool):
+                raise BadInput("replay %s must be true or false, got %r"
+                               % (key, getattr(self, key)))
         if int(self.record_every) < 1:
             raise BadInput("replay record_every must be >= 1, got %r" % self.record_every)
         if not (isinstance(self.rate_hz, (int, float)) and math.isfinite(self.rate_hz)
@@ -150,10 +157,17 @@ def obstacle_names(scene: Scene) -> List[str]:
     return [o.name for o in scene.objects if o.name not in picked]
 
 
-def add_support_surface(adapter: Any, twin: Twin) -> Dict[str, Any]:
+def add_support_surface(adapter: Any, twin: Twin, furniture: bool = True) -> Dict[str, Any]:
     """Detect the support plane in the twin's head cloud and give it to the controller as the
-    obstacle ``support_surface``; returns a report (height, inliers, or why not)."""
-    from safe_teleop.meshing.support_surface import SUPPORT_ID, detect_support, support_mesh
+    obstacle ``support_surface``, and (``furniture``) a shelf's board and back panel over and
+    behind it as ``support_board`` / ``support_back`` (meshing/support_surface.py), each with
+    its own safety distance; returns a report (height, inliers, the furniture, or why not)."""
+    from safe_teleop.meshing.support_surface import (
+        SUPPORT_ID,
+        detect_furniture,
+        detect_support,
+        support_mesh,
+    )
     from safe_teleop.sim.camera import Camera
 
     controller = getattr(adapter, "controller", None)
@@ -168,10 +182,22 @@ def add_support_surface(adapter: Any, twin: Twin) -> Dict[str, Any]:
         return {"skipped": "no support plane in the head cloud"}
     vertices, triangles = support_mesh(surface)
     # its own, smaller safety distance (bridge.yaml node.obstacle_d_safety_m, as the bridge)
-    d_safety = getattr(adapter, "obstacle_d_safety", {}).get(SUPPORT_ID)
+    own = getattr(adapter, "obstacle_d_safety", {})
+    d_safety = own.get(SUPPORT_ID)
     controller.set_obstacle(SUPPORT_ID, vertices, triangles, d_safety)
-    return {"id": SUPPORT_ID, "height_m": round(surface.height_m, 4),
-            "inliers": surface.inliers, "vertices": int(len(vertices)), "d_safety_m": d_safety}
+    report: Dict[str, Any] = {"id": SUPPORT_ID, "height_m": round(surface.height_m, 4),
+                              "inliers": surface.inliers, "vertices": int(len(vertices)),
+                              "d_safety_m": d_safety}
+    if furniture:
+        parts = detect_furniture(world, surface, base_xy_yaw=twin.base)
+        report["furniture"] = {}
+        for part, (V, F) in parts.items():
+            controller.set_obstacle(part, V, F, own.get(part, d_safety))
+            report["furniture"][part] = {
+                "min": [round(float(v), 3) for v in V.min(axis=0)],
+                "max": [round(float(v), 3) for v in V.max(axis=0)],
+                "d_safety_m": own.get(part, d_safety)}
+    return report
 
 
 def support_command(report: Dict[str, Any]) -> Optional[bool]:
@@ -234,7 +260,7 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
 
         support: Optional[Dict[str, Any]] = None
         if avoidance and prm.support_surface and hasattr(adapter, "controller"):
-            support = add_support_surface(adapter, twin)
+            support = add_support_surface(adapter, twin, prm.furniture)
 
         d_i = adapter.d_influence_m() if hasattr(adapter, "d_influence_m") else None
         metrics = RunMetrics(obstacles=obstacle_names(scene), named=blockers(scene),
@@ -254,15 +280,17 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
                     report = adapter.hear(entry, twin)
                     wanted = support_command(report)
                     if wanted is not None and prm.support_surface:
-                        from safe_teleop.meshing.support_surface import SUPPORT_ID, SUPPORT_NAMES
+                        from safe_teleop.meshing.support_surface import SUPPORT_IDS, SUPPORT_NAMES
 
                         for name in SUPPORT_NAMES:  # the table is the support surface, not a hull
                             if name in adapter.controller.obstacle_ids():
                                 adapter.controller.remove_obstacle(name)
+                        for name in SUPPORT_IDS:  # the surface and the shelf parts go together
+                            if name in adapter.controller.obstacle_ids():
+                                adapter.controller.remove_obstacle(name)
                         if wanted:
-                            support = add_support_surface(adapter, twin)
+                            support = add_support_surface(adapter, twin, prm.furniture)
                         else:
-                            adapter.controller.remove_obstacle(SUPPORT_ID)
                             support = {"removed_at_s": round(t, 3)}
                         report["support_surface"] = support
                     pipeline_info.append(report)

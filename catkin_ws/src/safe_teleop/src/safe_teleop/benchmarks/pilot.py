@@ -224,6 +224,43 @@ def _frac(n: int, d: int) -> Optional[float]:
     return round(n / d, 3) if d else None
 
 
+def by_kind(rows: List[Dict[str, Any]]) -> Dict[str, Dict[str, Any]]:
+    """The goals' counts per scene kind (the kind of a row without one: the generator's
+    ``KIND_CYCLE[seed % 8]``); a failed or not-run scene counts in ``scenes`` and ``failed``
+    and fails every goal."""
+    from safe_teleop.sim.generator import KIND_CYCLE
+
+    out: Dict[str, Dict[str, Any]] = {}
+    for r in rows:
+        kind = r.get("kind") or KIND_CYCLE[r["seed"] % len(KIND_CYCLE)]
+        k = out.setdefault(kind, {"scenes": 0, "failed": 0, "collided_with_avoidance": 0,
+                                  "reactive_collided_with_avoidance": 0,
+                                  "careless_collided_with_avoidance": 0,
+                                  "self_collided_with_avoidance": 0,
+                                  "furniture_hit_with_avoidance": 0,
+                                  "reactive_replayed_without_collided": 0,
+                                  "task_success": 0, "timed_out": 0})
+        k["scenes"] += 1
+        if r.get("failed"):
+            k["failed"] += 1
+            continue
+        k["collided_with_avoidance"] += int(bool(r["collided_with_avoidance"]
+                                                 or r["careless_collided_with_avoidance"]))
+        k["reactive_collided_with_avoidance"] += int(bool(r["collided_with_avoidance"]))
+        k["careless_collided_with_avoidance"] += int(bool(
+            r["careless_collided_with_avoidance"]))
+        k["self_collided_with_avoidance"] += int(bool(r.get("reactive_self_collided")
+                                                      or r.get("careless_with_self_collided")))
+        k["furniture_hit_with_avoidance"] += int(any(
+            o in ("table", "shelf", "shelf_top", "shelf_back")
+            for o in (r.get("reactive_objects_hit") or [])
+            + (r.get("careless_with_objects_hit") or [])))
+        k["reactive_replayed_without_collided"] += int(bool(r["collided_without_avoidance"]))
+        k["task_success"] += int(bool(r["task_success"]))
+        k["timed_out"] += int(bool((r.get("operator") or {}).get("timed_out")))
+    return out
+
+
 def run(args: argparse.Namespace) -> Dict[str, Any]:
     from safe_teleop.replay import core_available
 
@@ -324,6 +361,7 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
             1 for r in ok if r["careless_task_success_with_avoidance"]),
         "time_not_ok_s_total": round(sum(r["time_not_ok_s"] or 0.0 for r in ok), 3),
         "finish_time_ratio_by_scene": {r["name"]: r.get("finish_time_ratio") for r in rows},
+        "by_kind": by_kind(rows),
         "wall_s": round(time.perf_counter() - started, 1),
     }
     if not summary["full_range"]:

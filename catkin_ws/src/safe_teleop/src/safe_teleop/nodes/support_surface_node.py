@@ -1,36 +1,44 @@
-"""support_surface_node: the table plane from the head cloud -> the obstacle "support_surface".
+"""support_surface_node: the table plane from the head cloud -> the obstacle "support_surface",
+and a shelf's board and back panel over and behind it -> "support_board", "support_back".
 
 Subscribes
   /xtion/depth_registered/points  sensor_msgs/PointCloud2 (head camera; ~cloud_topic)
   /safe_teleop/obstacle_command   safe_teleop_msgs/ObstacleCommand: a ``disable`` naming the
                                   table ("you may touch the table", SUPPORT_NAMES) removes the
-                                  support surface, an ``enable`` naming it brings it back
+                                  support surface and the shelf parts, an ``enable`` naming it
+                                  brings them back
 Publishes
   /collision_object               moveit_msgs/CollisionObject ADD id ``support_surface`` (a
-                                  thin slab under the detected plane, world frame), again every
-                                  ~resend_period_s while on (a restarted bridge gets it); REMOVE
-                                  when switched off
+                                  thin slab under the detected plane, world frame) and, with
+                                  ~furniture, ``support_board`` / ``support_back`` (boxes of the
+                                  shelf seen over / behind it, meshing/support_surface.py
+                                  ``detect_furniture``), again every ~resend_period_s while on
+                                  (a restarted bridge gets them); REMOVE when switched off
   /safe_teleop/markers            visualization_msgs/MarkerArray, ns ``safe_teleop_support``
-                                  (translucent grey-blue slab + label)
+                                  (translucent grey-blue slabs + labels)
   /safe_teleop/support_status     std_msgs/String JSON: detected, removed, enabled, rejected
 
 Parameters: ~enabled (default true; read again at each resend, so ``rosparam set`` switches it),
+~furniture (default true: the shelf's board and back panel too),
 ~resend_period_s (2.0), ~redetect_period_s (0: detect once), ~cloud_topic, ~world_frame
 (default safe_teleop.frames). The bridge gives this id its own safety distance
-(``~node/obstacle_d_safety_m: {support_surface: 0.01}``). Detection: meshing/support_surface.py.
+(``~node/obstacle_d_safety_m: {support_surface: 0.01, support_board: 0.01, support_back: 0.01}``).
+Detection: meshing/support_surface.py.
 """
 
 import json
 import threading
-from typing import Any, List, Optional
+from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 
 from safe_teleop.errors import BadInput
 from safe_teleop.meshing.support_surface import (
     SUPPORT_ID,
+    SUPPORT_IDS,
     SUPPORT_NAMES,
     SupportParams,
+    detect_furniture,
     detect_support,
     support_mesh,
 )
@@ -49,17 +57,19 @@ def support_command(enable: List[str], disable: List[str]) -> Optional[bool]:
 
 
 def support_markers(vertices: np.ndarray, triangles: np.ndarray, frame_id: str,
-                    delete: bool = False) -> List[Any]:
-    """rviz markers of the support slab (TRIANGLE_LIST) and its label, or their DELETEs."""
+                    delete: bool = False, part: str = SUPPORT_ID) -> List[Any]:
+    """rviz markers of one support-like slab ``part`` (TRIANGLE_LIST) and its label, or their
+    DELETEs (marker ids 2 k and 2 k + 1, k = the part's index in SUPPORT_IDS)."""
     from geometry_msgs.msg import Point
     from std_msgs.msg import ColorRGBA
     from visualization_msgs.msg import Marker
 
     out = []
+    base = 2 * SUPPORT_IDS.index(part)
     for k in (0, 1):
         m = Marker()
         m.header.frame_id = frame_id
-        m.ns, m.id = MARKER_NS, k
+        m.ns, m.id = MARKER_NS, base + k
         m.pose.orientation.w = 1.0
         if delete:
             m.action = Marker.DELETE
@@ -79,7 +89,7 @@ def support_markers(vertices: np.ndarray, triangles: np.ndarray, frame_id: str,
             m.pose.position.z = float(vertices[:, 2].max() + 0.03)
             m.scale.z = 0.04
             m.color = ColorRGBA(r=0.8, g=0.85, b=1.0, a=1.0)
-            m.text = SUPPORT_ID
+            m.text = part
         out.append(m)
     return out
 
@@ -100,6 +110,7 @@ class SupportSurfaceNode:
 
         self.rospy = rospy
         self.enabled_param = bool(rospy.get_param("~enabled", True))
+        self.furniture = bool(rospy.get_param("~furniture", True))
         self.commanded: Optional[bool] = None  # by voice; None: follow the parameter
         self.resend_s = float(rospy.get_param("~resend_period_s", 2.0))
         self.redetect_s = float(rospy.get_param("~redetect_period_s", 0.0))
@@ -107,6 +118,7 @@ class SupportSurfaceNode:
         self.params = SupportParams()
         self.lock = threading.Lock()
         self.mesh: Optional[Any] = None  # (vertices, triangles)
+        self.parts: Dict[str, Tuple[np.ndarray, np.ndarray]] = {}  # furniture id -> mesh
         self.last_detect = None
         self.published = False
         self.tf_buffer = tf2_ros.Buffer()
@@ -165,17 +177,24 @@ class SupportSurfaceNode:
             if surface is None:
                 raise BadInput("no support plane in the head cloud (%d points)" % len(world))
             mesh = support_mesh(surface, self.params)
+            parts = detect_furniture(world, surface, base_xy_yaw=base) if self.furniture \
+                else {}
         except BadInput as exc:
             self.rospy.logwarn_throttle(5.0, "support_surface_node: %s" % exc)
             self._status({"event": "rejected", "reason": str(exc)})
             return
         with self.lock:
             self.mesh = mesh
+            self.parts = parts
             self.last_detect = now
-        self.rospy.loginfo("support_surface_node: support plane at %.3f m (%d points)",
-                           surface.height_m, surface.inliers)
+        self.rospy.loginfo("support_surface_node: support plane at %.3f m (%d points)%s",
+                           surface.height_m, surface.inliers,
+                           "; furniture: %s" % ", ".join(sorted(parts)) if parts else "")
         self._status({"event": "detected", "height_m": round(surface.height_m, 4),
-                      "inliers": surface.inliers, "frame": self.world_frame})
+                      "inliers": surface.inliers, "frame": self.world_frame,
+                      "furniture": {k: {"min": [round(float(v), 3) for v in V.min(axis=0)],
+                                        "max": [round(float(v), 3) for v in V.max(axis=0)]}
+                                    for k, (V, _) in parts.items()}})
         self._publish()
 
     def _base_xy_yaw(self) -> Any:
@@ -198,20 +217,28 @@ class SupportSurfaceNode:
 
         with self.lock:
             mesh, on = self.mesh, self.enabled()
+            meshes = dict(self.parts)
         stamp = self.rospy.Time.now()
         if on and mesh is not None:
-            V, T = mesh
-            result = MeshResult(vertices_world=V, triangles=T, stats={"source": SUPPORT_ID})
-            self.pub_objects.publish(mesh_to_collision_object(SUPPORT_ID, result,
-                                                              self.world_frame, stamp))
-            self.pub_markers.publish(self.MarkerArray(markers=support_markers(
-                V, T, self.world_frame)))
+            meshes[SUPPORT_ID] = mesh
+            markers: List[Any] = []
+            for part in SUPPORT_IDS:
+                if part not in meshes:
+                    continue
+                V, T = meshes[part]
+                result = MeshResult(vertices_world=V, triangles=T, stats={"source": part})
+                self.pub_objects.publish(mesh_to_collision_object(part, result,
+                                                                  self.world_frame, stamp))
+                markers += support_markers(V, T, self.world_frame, part=part)
+            self.pub_markers.publish(self.MarkerArray(markers=markers))
             self.published = True
         elif self.published or not on:
-            self.pub_objects.publish(remove_collision_object(SUPPORT_ID, self.world_frame,
-                                                             stamp))
-            self.pub_markers.publish(self.MarkerArray(markers=support_markers(
-                np.zeros((1, 3)), np.zeros((0, 3), int), self.world_frame, delete=True)))
+            markers = []
+            for part in SUPPORT_IDS:
+                self.pub_objects.publish(remove_collision_object(part, self.world_frame, stamp))
+                markers += support_markers(np.zeros((1, 3)), np.zeros((0, 3), int),
+                                           self.world_frame, delete=True, part=part)
+            self.pub_markers.publish(self.MarkerArray(markers=markers))
             self.published = False
 
     def _resend(self, _event: Any) -> None:
