@@ -8,6 +8,7 @@ the speech is not processed.
 """
 
 from collections import Counter
+from functools import lru_cache
 from typing import Any, Dict, Optional
 
 import numpy as np
@@ -40,6 +41,7 @@ def rigid_offset(frame: str, ee: str, scene_name: str) -> np.ndarray:
     return offsets[0]
 
 
+@lru_cache(maxsize=None)
 def capsule_group(name: str) -> str:
     """"left" / "right" for a capsule of that arm (arm links, hand), "body" otherwise."""
     for side in ("left", "right"):
@@ -51,8 +53,9 @@ def capsule_group(name: str) -> str:
 def constraint_counts(pairs: Any) -> Dict[str, int]:
     """Velocity-damping pairs of one controller step (``StepResult.pairs``): how many are tight
     at the solution (self / obstacle), obstacle pairs in the QP (closer than d_i), and per
-    capsule group (left, right, body) ``tight_<g>`` / ``obstacle_in_qp_<g>``."""
-    out = {"active_self": 0, "active_obstacle": 0, "obstacle_in_qp": 0}
+    capsule group (left, right, body) ``tight_<g>`` / ``obstacle_in_qp_<g>``, and
+    ``tight_cross``: tight self pairs of a left-arm capsule with a right-arm one."""
+    out = {"active_self": 0, "active_obstacle": 0, "obstacle_in_qp": 0, "tight_cross": 0}
     for g in ("left", "right", "body"):
         out["tight_" + g] = 0
         out["obstacle_in_qp_" + g] = 0
@@ -62,6 +65,8 @@ def constraint_counts(pairs: Any) -> Dict[str, int]:
             groups.add(capsule_group(pair.b))
         if pair.active:
             out["active_obstacle" if pair.obstacle else "active_self"] += 1
+            if len(groups) == 2 and "body" not in groups:  # a left capsule vs a right one
+                out["tight_cross"] += 1
             for g in groups:
                 out["tight_" + g] += 1
         if pair.obstacle and pair.in_qp:
@@ -100,8 +105,9 @@ class CoreAdapter:
         self.statuses: Counter = Counter()
         self.last_solve_us: Optional[float] = None
         self.min_obstacle_distance_m = float("inf")
-        self.last_constraints: Optional[Dict[str, int]] = None
         self.last_result: Optional[Any] = None
+        self._counts_of: Optional[Any] = None  # the StepResult last_constraints was made from
+        self._counts: Optional[Dict[str, int]] = None
 
     def q(self) -> np.ndarray:
         """The controller's q from the twin's state."""
@@ -137,11 +143,22 @@ class CoreAdapter:
         self.last_result = result  # the StepResult (q_command: the certified published point)
         self.statuses[result.status] += 1
         self.last_solve_us = float(result.step_time_us)
-        self.last_constraints = constraint_counts(result.pairs)
         if result.status not in ("ok", "idle"):
             return {}
         q_new = q + np.asarray(result.qdot) * dt
         return dict(zip(self.joint_names, (float(v) for v in q_new[BASE_DOFS:])))
+
+    @property
+    def last_constraints(self) -> Optional[Dict[str, int]]:
+        """``constraint_counts`` of the last step's pairs, counted when first asked for (the
+        replay and the reactive operator look every few steps, not at each 500 Hz step)."""
+        result = self.last_result
+        if result is None:
+            return None
+        if self._counts_of is not result:
+            self._counts = constraint_counts(result.pairs)
+            self._counts_of = result
+        return self._counts
 
     def constraints(self) -> Optional[Dict[str, int]]:
         """Velocity-damping pairs of the last step: tight self / obstacle pairs, obstacle pairs

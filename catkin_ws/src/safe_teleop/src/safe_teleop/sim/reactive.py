@@ -15,6 +15,13 @@ operator does the same in simulation (docs/sim.md, "The reactive operator"):
   hand, then goes around: odd retries lift (up, over the target, down), even retries step
   sideways away from the nearest named obstacle (and a little up), each retry larger; at most
   ``max_retries`` reactions, then it keeps pushing (and the run times out: a failed task);
+  detours stay under ``detour_top_m`` above the table (and under a shelf board) and in front
+  of a back panel, and step around on the side with more room;
+* held back near a waypoint where it does nothing with the gripper (pre-grasp, lift, carry,
+  retreat, home) within ``via_accept_m``, it takes it as reached and goes on;
+* the hands held back by each other (a tight left-right pair): one of them gives way (the
+  crossing scenes' idle hand, else the one farther from its place) to its home and waits
+  there until the other has placed its object and retreated, at most ``max_yields`` times;
 * the idle arm holds its home pose.
 
 Its commands (one waypoint per tick, ``tick_hz``) are what the replay interpolates at the
@@ -22,7 +29,6 @@ control rate and what ``recorded()`` returns: the scene's operator block. Seeded
 the same scene and seed give the same commands.
 """
 
-import math
 from dataclasses import dataclass
 from typing import Any, Dict, List, Optional, Tuple
 
@@ -33,6 +39,7 @@ from safe_teleop.sim.operator import (
     HAND_ORIENTATION,
     OperatorParams,
     _keyframes,
+    _top_z,
     home_positions,
     minimum_jerk,
     task_style,
@@ -61,6 +68,11 @@ class ReactiveParams:
     side_m: Tuple[float, float] = (0.08, 0.12)  # first sidestep of a detour (grows), m
     ceiling_margin_m: float = 0.12  # keep the command this far under a shelf board, m
     max_retries: int = 4  # reactions per arm, then it keeps pushing
+    detour_top_m: float = 0.45  # detour points stay this far above the table top at most, m
+    back_margin_m: float = 0.15  # ... and this far in front of a shelf's back panel, m
+    via_accept_m: float = 0.08  # held this close to a gripper-less waypoint: reached, m
+    max_yields: int = 2  # times one hand gives way to the other (per run)
+    max_wait_s: float = 15.0  # a hand that gave way waits at most this long, s
     settle_s: float = 0.5  # after the last waypoint, s
     timeout_factor: float = 3.0  # a run ends at this times the scripted duration + 10 s
 
@@ -92,6 +104,9 @@ class _Arm:
         self.error_hist: List[float] = []
         self.done = not targets
         self.released = False  # opened the gripper at the place
+        self.wait_for: Optional[str] = None  # gave way: waits for this arm to finish
+        self.wait_until = 0.0  # ... at most until then (s)
+        self.accepted: List[Dict[str, Any]] = []  # waypoints taken as reached when held near
 
     def goal(self) -> np.ndarray:
         return self.vias[0] if self.vias else self.targets[self.index][0]
@@ -149,10 +164,18 @@ class ReactiveOperator:
                                        [(np.array(scene.meta["crossing_point"], float), "wait"),
                                         (homes[side], "")], rng, self.prm)
         self.quat = {side: np.array(matrix_to_quat(HAND_ORIENTATION[side])) for side in SIDES}
-        self.ceiling = math.inf
+        self.ceiling = _top_z(scene) + self.prm.detour_top_m
+        self.x_max = scene.robot.base[0] + REACH_X_M[1]
         for obj in scene.objects:
             if obj.name == "shelf_top":
-                self.ceiling = obj.pose[2] - obj.size[2] / 2 - self.prm.ceiling_margin_m
+                self.ceiling = min(self.ceiling, obj.pose[2] - obj.size[2] / 2
+                                   - self.prm.ceiling_margin_m)
+            if obj.name == "shelf_back":
+                self.x_max = min(self.x_max, obj.pose[0] - obj.size[0] / 2
+                                 - self.prm.back_margin_m)
+        self.homes = homes
+        self.yields: List[Dict[str, Any]] = []
+        self.cross_tight = False
         self.named = {}
         from safe_teleop.sim.generator import blockers
 
@@ -191,6 +214,7 @@ class ReactiveOperator:
         counts = getattr(adapter, "last_constraints", None) or {}
         if counts.get("active_obstacle", 0) or counts.get("active_self", 0):
             tight = True
+        self.cross_tight = bool(counts.get("tight_cross", 0))
         statuses = adapter.status_counts() if hasattr(adapter, "status_counts") else {}
         bad = sum(v for k, v in statuses.items() if k not in ("ok", "idle"))
         if bad > self.last_bad:
@@ -219,6 +243,15 @@ class ReactiveOperator:
         arm.error_hist = arm.error_hist[-int(0.2 * prm.tick_hz) - 1:]
         if t < arm.pause_until:
             return
+        if arm.wait_for is not None and not arm.vias:  # gave way: wait at home
+            other = self.arms[arm.wait_for]
+            if not (other.done or (other.released and other.index >= len(other.targets) - 1)
+                    or t >= arm.wait_until):
+                arm.start_segment(t, arm.command)
+                return
+            arm.wait_for = None
+            arm.still_since = t
+            arm.start_segment(t, arm.goal())
         target, action = arm.targets[arm.index]
         goal = arm.goal()
         segment_over = t_next >= arm.seg_t0 + arm.seg_T - 1e-9
@@ -233,7 +266,26 @@ class ReactiveOperator:
             arm.held_s = max(0.0, arm.held_s - self.dt_tick)
         stuck = segment_over and t - arm.still_since > 2.0 * prm.stall_s and \
             float(np.linalg.norm(goal - hand)) > 2 * prm.reach_tol_m
-        if (arm.held_s >= arm.reaction_s or stuck) and arm.retries < prm.max_retries and \
+        held = arm.held_s >= arm.reaction_s or stuck
+        if held and arm.wait_for is None and self.cross_tight and \
+                len(self.yields) < prm.max_yields and self._give_way(t, hand):
+            arm.command = arm.at(t_next)
+            return
+        if held and not action and not arm.vias and arm.wait_for is None and \
+                float(np.linalg.norm(target - hand)) < prm.via_accept_m:
+            # held near a waypoint where nothing is grasped or released: close enough
+            arm.accepted.append({"t": round(t, 3), "index": arm.index,
+                                 "off_m": round(float(np.linalg.norm(target - hand)), 3)})
+            arm.held_s = 0.0
+            arm.index += 1
+            if arm.index >= len(arm.targets):
+                arm.done = True
+                arm.index = len(arm.targets) - 1
+                return
+            arm.start_segment(t, arm.goal())
+            arm.command = arm.at(t_next)
+            return
+        if held and arm.wait_for is None and arm.retries < prm.max_retries and \
                 not (action and not arm.vias and float(np.linalg.norm(target - hand))
                      < 3 * prm.grasp_tol_m):
             self._react(arm, t, hand, target)
@@ -278,18 +330,25 @@ class ReactiveOperator:
         arm.reaction_s = float(arm.rng.uniform(*prm.reaction_s))
         lift = float(arm.rng.uniform(*prm.lift_m)) * ((n + 1) // 2)
         back = hand + 0.3 * (arm.command - hand)  # pull the command back towards the hand
-        if n % 2 == 1:  # lift: up, over the target, down
-            z = min(max(hand[2], target[2]) + lift, self.ceiling)
+        base_z = max(hand[2], target[2])
+        # under a ceiling (a shelf board, the reach) a lift that gains < 3 cm steps around
+        lift_kind = n % 2 == 1 and min(base_z + lift, self.ceiling) - base_z >= 0.03
+        if lift_kind:  # lift: up, over the target, down
+            z = min(base_z + lift, self.ceiling)
             vias = [np.array([hand[0], hand[1], z]), np.array([target[0], target[1], z])]
             kind = "lift"
         else:  # around: in front of or behind the nearest named obstacle, a little up
+            side = float(arm.rng.uniform(*prm.side_m)) * max(1, n // 2)
             away = -1.0
             if self.named:
                 nearest = min(self.named.values(),
                               key=lambda c: float(np.linalg.norm(c[:2] - hand[:2])))
-                away = -1.0 if nearest[0] >= hand[0] else 1.0
-            side = float(arm.rng.uniform(*prm.side_m)) * (n // 2)
-            z = min(max(hand[2], target[2]) + 0.5 * lift, self.ceiling)
+                # the side with more room once the detour is kept within reach
+                room = {a: abs(self._reachable(np.array([hand[0] + a * side, hand[1],
+                                                         hand[2]]))[0] - nearest[0])
+                        for a in (-1.0, 1.0)}
+                away = max(room, key=lambda a: (room[a], -a))
+            z = min(base_z + 0.5 * lift, self.ceiling)
             vias = [np.array([hand[0] + away * side, hand[1], z]),
                     np.array([target[0] + away * side, target[1], z])]
             kind = "around"
@@ -304,9 +363,47 @@ class ReactiveOperator:
         """Clamp a detour point to the box the hands can reach (base frame, m)."""
         bx, by, _ = self.scene.robot.base
         out = np.array(point, float)
-        out[0] = min(max(out[0], bx + REACH_X_M[0]), bx + REACH_X_M[1])
+        out[0] = min(max(out[0], bx + REACH_X_M[0]), max(self.x_max, bx + REACH_X_M[0]))
         out[1] = min(max(out[1], by - REACH_Y_M), by + REACH_Y_M)
         return out
+
+    def _give_way(self, t: float, hand: np.ndarray) -> bool:
+        """The hands hold each other back: one gives way (to its home, then waits there until
+        the other has placed and retreated). The crossing scenes' idle hand gives way, else
+        the hand farther from its place. False when neither can."""
+        working = [a for a in self.arms.values() if not a.done and a.targets]
+        if len(working) < 2:
+            return False
+        waiting = [a for a in working if a.targets[a.index][1] == "wait"]
+        if waiting:
+            arm = waiting[0]
+            arm.index = len(arm.targets) - 1  # the idle hand gives up its reach and goes home
+            arm.vias = []
+            arm.start_segment(t, arm.goal())
+            kind = "idle hand home"
+        else:
+            def to_place(a: _Arm) -> float:
+                places = [p for p, act in a.targets[a.index:] if act == "open"]
+                if not places or a.released:
+                    return -1.0
+                return float(np.linalg.norm(places[0] - a.command))
+
+            candidates = [a for a in working if to_place(a) >= 0.0]
+            if not candidates:
+                return False
+            arm = max(candidates, key=lambda a: (to_place(a), a.side == "right"))
+            others = [a for a in working if a is not arm]
+            arm.wait_for = others[0].side
+            arm.wait_until = t + self.prm.max_wait_s
+            home = self.homes[arm.side]
+            arm.vias = [np.array([home[0], home[1], max(home[2], arm.command[2])])]
+            arm.start_segment(t, arm.goal())
+            kind = "wait at home"
+        arm.held_s = 0.0
+        for a in working:
+            a.held_s = 0.0
+        self.yields.append({"t": round(t, 3), "side": arm.side, "kind": kind})
+        return True
 
     # ---------------------------------------------------------------------------- results
     def recorded(self) -> OperatorSpec:
@@ -319,6 +416,8 @@ class ReactiveOperator:
         return {"finished": all(a.done for a in self.arms.values()),
                 "retries": {s: a.retries for s, a in self.arms.items() if a.targets},
                 "reactions": {s: a.reactions for s, a in self.arms.items() if a.reactions},
+                "accepted": {s: a.accepted for s, a in self.arms.items() if a.accepted},
+                "yields": list(self.yields),
                 "end_s": round(self.end_s, 3) if self.end_s is not None else None,
                 "timed_out": self.end_s is None}
 
