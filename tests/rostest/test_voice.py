@@ -107,6 +107,35 @@ class VoiceTest(unittest.TestCase):
         items = self.commands.wait(before + 1, 10.0)
         self.assertEqual(list(items[-1][1].disable), ["gray box"])
 
+    def test_4_uncertain_command_is_refused_not_published(self):
+        """The confidence gate: "la caja" fits both boxes equally (neither avoided, so the
+        dialogue state does not decide): no
+        ObstacleCommand, a not_understood status with the please-repeat message, and the
+        dialogue state unchanged (the next "remove it" has nothing new to refer to)."""
+        statuses = Collector("/command_node/status", String)
+        time.sleep(0.5)
+        before = len(self.commands.items)
+        self.transcript_pub.publish(String(data="remove everything"))   # nothing avoided now
+        self.commands.wait(before + 1, 10.0)
+        before = len(self.commands.items)
+        self.transcript_pub.publish(String(data="evita la caja"))
+        deadline = time.monotonic() + 10.0
+        refused = None
+        while refused is None and time.monotonic() < deadline:
+            for _, msg in statuses.wait(1, 1.0):
+                info = json.loads(msg.data)
+                if info.get("event") == "not_understood" and info.get("transcript") == \
+                        "evita la caja":
+                    refused = info
+        self.assertIsNotNone(refused, "no not_understood status")
+        self.assertIn("please repeat", refused["message"])
+        self.assertTrue(any("caja" in r for r in refused["reasons"]), refused)
+        time.sleep(1.0)
+        self.assertEqual(len(self.commands.items), before)     # nothing was published
+        self.transcript_pub.publish(String(data="evita la caja amarilla"))
+        items = self.commands.wait(before + 1, 10.0)
+        self.assertEqual(list(items[before][1].enable), ["yellow box"])
+
 
 if __name__ == "__main__":
     rospy.init_node("test_voice")
