@@ -126,3 +126,17 @@ def test_copy_check_compares_the_commands():
     assert ":" in fwb.build_prompt(objs, [], "en")
     with pytest.raises(BadInput):
         fwb.build_prompt(objs, [], "en", style="poem")
+
+
+def test_back_reference_listed_with_objects_is_not_understood():
+    """pocketsphinx forces speech outside its grammar onto it: "don't hit the mustard" came out
+    as "delete it and mustard" on the dev speech. "it"/"all" listed with other objects is
+    refused; alone, or with a referent, it is a command."""
+    cfg = GateConfig()
+    for text in ("delete it and mustard", "avoid them and all cup", "add everything and the mug"):
+        r = parse(text, OBJECTS)
+        assert not command_verdict(r.extra, cfg).accepted, text
+    r = parse("remove it", OBJECTS, active=["mug"])
+    assert r.disable == ["mug"] and command_verdict(r.extra, cfg).accepted
+    r = parse("avoid everything", OBJECTS)
+    assert len(r.enable) == len(OBJECTS) and command_verdict(r.extra, cfg).accepted

@@ -478,7 +478,7 @@ def resolve(np: List[Item], intent: str, ctx: Context) -> List[str]:
     content, quant, pron, plural_pron = _content(np)
     if not content:
         names = _resolve_empty(intent, ctx, quant, pron, plural_pron)
-        if names:
+        if quant or pron:      # also "it" with nothing to refer to (names empty)
             ctx.grounding.append(Grounding(" ".join(i.spoken for i in np), names, "context"))
         return names
     names = _resolve_content(np, content, quant, intent, ctx)
@@ -742,8 +742,15 @@ def parse_lexicon(text: str, objects: Sequence[KnownObject], active: Sequence[st
         if not seg.targets and seg.exclusions:
             seg.targets = [[Item({QUANT: ""}, [Token("all", "all")])]]
         chosen: List[str] = []
+        first = len(ctx.grounding)
         for np in seg.targets:
             chosen.extend(resolve(np, intent, ctx))
+        kinds = [g.how for g in ctx.grounding[first:]]
+        if len(kinds) >= 2 and "context" in kinds:
+            # "delete it and mustard", "avoid them and all cup": a back-reference or "all"
+            # listed with other objects is not how anyone speaks; a recogniser forcing speech
+            # onto its grammar is
+            skipped.append("<'it'/'all' listed with other objects>")
         excluded: List[str] = []
         for np in seg.exclusions:
             excluded.extend(resolve(np, L.DISABLE if intent == L.ENABLE else L.ENABLE, ctx))
