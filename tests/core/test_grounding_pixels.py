@@ -185,3 +185,114 @@ def test_large_frame_with_only_off_grid_pixels_above_the_plane(backend):
     _put_box(cloud, rgb, n, slice(201, 202), slice(100, 140), 0.05, (220, 30, 30))
     result = ground(rgb, cloud, ["the red box"], backend)
     assert result.not_found == ["the red box"]
+
+
+def _desc(index, colour, shape, left, away, **kw):
+    """A hand-made Description (the matcher's input): colour distances put ``colour`` nearest."""
+    from safe_teleop.grounding.pixels.describe import Description
+
+    dist = {c: 30.0 for c in ("red", "orange", "yellow", "green", "blue", "purple", "pink",
+                              "brown", "white", "gray", "black")}
+    dist[colour] = 2.0
+    scores = {"box": 0.0, "cylinder": 0.0, "sphere": 0.0}
+    scores[shape] = 1.0
+    fields = dict(index=index, pixels=1000, colour=colour, colour_distances=dist,
+                  lab=(50.0, 0.0, 0.0), shape=shape, shape_scores=scores, height_m=0.1,
+                  length_m=0.06, width_m=0.06, volume_m3=3e-4, elongation=1.7,
+                  centre=(left, away), distance_m=float(np.hypot(left, away)))
+    fields.update(kw)
+    return Description(**fields)
+
+
+def test_a_segment_of_unseen_shape_never_wins_a_relation_and_blocks_it():
+    """A cut-off strip of a cylinder reads as a box face: its shape is unknown
+    (``shape_sure`` False). It may be a member of any shape group, so it cannot win 'the box on
+    the left' and, lying farther left, it makes the sure box's answer unsafe."""
+    sure_box = _desc(0, "yellow", "box", 0.0, 0.5)
+    strip = _desc(1, "red", "box", 0.3, 0.5, truncated=True, border=True, shape_sure=False,
+                  occluded_fraction=0.5)
+    p = MatchParams()
+    d = decide("the box on the left", [sure_box, strip], p)
+    assert d.index is None and "shape is not seen" in d.reason
+    # without it the sure box is a group of one: a comparison is still refused, not guessed
+    assert decide("the box on the left", [sure_box], p).index is None
+    # a colour alone picks it (its shape only must not contradict): the red box
+    assert decide("the red box", [sure_box, strip], p).index == 1
+    # but a sure red cylinder beside it makes "the red cylinder" ambiguous, not a guess
+    cyl = _desc(2, "red", "cylinder", -0.2, 0.5)
+    assert decide("the red cylinder", [sure_box, strip, cyl], p).index is None
+
+
+def test_an_object_seen_only_above_a_nearer_one_is_never_the_answer():
+    orange_ball = _desc(0, "orange", "sphere", 0.2, 0.4)
+    cereal_top = _desc(1, "orange", "box", -0.3, 0.6, truncated=True, base_hidden=True)
+    p = MatchParams()
+    d = decide("the orange one", [orange_ball, cereal_top], p)
+    assert d.index is None and "fit alike" in d.reason
+    assert decide("the orange one", [cereal_top], p).index is None
+    assert decide("the orange ball", [orange_ball, cereal_top], p).index == 0
+
+
+def test_sizes_compare_only_when_known():
+    big = _desc(0, "green", "box", 0.0, 0.5, volume_m3=2e-3, height_m=0.12)
+    small_cut = _desc(1, "yellow", "box", 0.3, 0.5, volume_m3=4e-4, height_m=0.05,
+                      truncated=True, border=True, occluded_fraction=0.5, top_fraction=0.0)
+    p = MatchParams()
+    # the cut-off box may be bigger than it looks: no "biggest", no "tallest"
+    assert decide("the biggest box", [big, small_cut], p).index is None
+    assert decide("the tallest box", [big, small_cut], p).index is None
+    # with its top in view its height is measured; a corner cut off hides little of it
+    seen_top = _desc(1, "yellow", "box", 0.3, 0.5, volume_m3=4e-4, height_m=0.05,
+                     truncated=True, border=True, occluded_fraction=0.5, top_fraction=0.2)
+    assert decide("the tallest box", [big, seen_top], p).index == 0
+    corner = _desc(1, "yellow", "box", 0.3, 0.5, volume_m3=4e-4, height_m=0.05,
+                   truncated=True, border=True, occluded_fraction=0.1)
+    assert decide("the biggest box", [big, corner], p).index == 0
+
+
+@pytest.fixture(scope="module")
+def dev2_frames():
+    """Scenes of the second development set (never the evaluation set) rendered once."""
+    from safe_teleop.benchmarks import ground_cases
+
+    data = ground_cases.load_set("dev2")
+    names = ("clutter_8011", "clutter_8005", "clutter_8018", "clutter_8036")
+    return {e["name"]: ground_cases.render_entry(e) for e in data["scenes"]
+            if e["name"] in names}
+
+
+def _grounded_to(frame, det):
+    seg = frame["segmentation"]
+    ids, counts = np.unique(seg[det.mask], return_counts=True)
+    inv = {body: name for name, body in frame["ids"].items()}
+    body = int(ids[np.argmax(counts)])
+    truth = seg == body
+    return inv.get(body), (truth & det.mask).sum() / float((truth | det.mask).sum())
+
+
+@pytest.mark.parametrize("scene,phrase,expected", [
+    # a red ball touching the red ketchup: split at the concave crease where they meet
+    ("clutter_8011", "the red ball", "ball"),
+    ("clutter_8011", "the red cylinder", "ketchup"),
+    ("clutter_8011", "the red one", None),
+    # a gray thermos in front of a white mug of the same (no) chroma: the lightness step at
+    # the thermos' rim cuts
+    ("clutter_8005", "the gray cylinder", "thermos"),
+    ("clutter_8005", "the white one", "mug"),
+    # a toolbox's side face at a grazing angle (a 3 px strip) joins the toolbox
+    ("clutter_8018", "the yellow box", "toolbox"),
+    ("clutter_8018", "the cylinder on the left", None),
+    # only the top of the cereal box shows above the thermos: the orange ball is not the only
+    # orange thing
+    ("clutter_8036", "the orange one", None),
+])
+def test_dev_scenes_touching_occluded_and_grazing(backend, dev2_frames, scene, phrase,
+                                                  expected):
+    frame = dev2_frames[scene]
+    result = ground(frame["rgb"], frame["cloud"], [phrase], backend)
+    if expected is None:
+        assert result.not_found == [phrase], [d.label for d in result.detections]
+    else:
+        assert len(result.detections) == 1, result.notes
+        name, iou = _grounded_to(frame, result.detections[0])
+        assert name == expected and iou > 0.8, (name, iou)
