@@ -44,8 +44,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="runs of the paper pipeline per size (it takes seconds)")
     parser.add_argument("--noise-m", type=float, default=0.003, help="depth noise sigma (m)")
     parser.add_argument("--set", dest="case_set", default="sizes",
-                        choices=("sizes", "eval", "dev", "mv", "mvdev"),
-                        help="sizes: the size sweep of --shape; eval/dev: single-view "
+                        choices=("sizes", "eval", "dev", "dev2", "mv", "mvdev"),
+                        help="sizes: the size sweep of --shape; eval/dev/dev2: single-view "
                              "whole-object cases; mv/mvdev: multi-view cases")
     parser.add_argument("--points", type=int, default=100000,
                         help="object points per view for --set eval/dev/mv/mvdev (default 100000)")
@@ -211,9 +211,9 @@ def run_cases(args: argparse.Namespace) -> Dict[str, Any]:
     angle; the goals of issue 16 checked on the pipelines that claim them."""
     import numpy as np
 
-    from safe_teleop.meshing import evalset
+    from safe_teleop.meshing import devcases, evalset
 
-    lists = {"eval": evalset.eval_cases, "dev": evalset.dev_cases,
+    lists = {"eval": evalset.eval_cases, "dev": evalset.dev_cases, "dev2": devcases.dev2_cases,
              "mv": evalset.multiview_cases, "mvdev": evalset.dev_multiview_cases}
     cases = [c for c in lists[args.case_set]() if args.cases in c.name]
     if not cases:
