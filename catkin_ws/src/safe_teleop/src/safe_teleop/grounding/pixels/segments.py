@@ -94,14 +94,14 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
     ch = chromaticity(lab)
     node = np.full(H * W, -1, dtype=np.int64)
     node[idx] = np.arange(n_nodes)
-    nrm = _node_normals(flat_cloud, idx, above.ravel(), H, W, params)
-    pts = flat_cloud[idx]
+    above_flat = above.ravel()
     s = max(1, int(params.graph_stride)) if H * W > params.full_graph_max_pixels else 1
     if s > 1 and not np.any((idx // W) % s == 0):
         s = 1     # nothing on the coarse grid (a few thin rows): the full graph is small anyway
     if s == 1:
-        label = _components(idx, z, ch, lab[:, 0], nrm, pts, node, H, W, params,
-                            params.min_pixels)
+        label = _components(idx, z, ch, lab[:, 0],
+                            _node_normals(flat_cloud, idx, above_flat, H, W, params),
+                            flat_cloud[idx], node, H, W, params, params.min_pixels)
     else:
         # components on every s-th pixel, then each pixel takes its grid parent's label when
         # their depths agree (the rest is given back by the silhouette passes below)
@@ -114,8 +114,10 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
         g_idx = (v[g_nodes] // s) * Ws + u[g_nodes] // s
         g_node = np.full(Hs * Ws, -1, dtype=np.int64)
         g_node[g_idx] = np.arange(len(g_nodes))
-        g_label = _components(g_idx, z[g_nodes], ch[g_nodes], lab[g_nodes, 0], nrm[g_nodes],
-                              pts[g_nodes],
+        g_pix = idx[g_nodes]     # normals only where the coarse graph needs them
+        g_label = _components(g_idx, z[g_nodes], ch[g_nodes], lab[g_nodes, 0],
+                              _node_normals(flat_cloud, g_pix, above_flat, H, W, params),
+                              flat_cloud[g_pix],
                               g_node, Hs, Ws, params,
                               max(1, params.min_pixels // (s * s)))
         parent = g_node[(v // s) * Ws + u // s]
@@ -233,11 +235,11 @@ def _merge_slivers(label: np.ndarray, idx: np.ndarray, z: np.ndarray, ch: np.nda
     n_lab = int(label.max()) + 1
     v, u = np.divmod(idx, W)
     count = np.bincount(label[ok], minlength=n_lab).astype(np.float64)
-    rows = np.zeros(n_lab)
-    cols = np.zeros(n_lab)
-    for key, out in ((v, rows), (u, cols)):
-        pairs = np.unique(label[ok] * (max(H, W) + 1) + key[ok])
-        out += np.bincount(pairs // (max(H, W) + 1), minlength=n_lab)
+    occ_rows = np.zeros((n_lab, H), dtype=bool)
+    occ_rows[label[ok], v[ok]] = True
+    occ_cols = np.zeros((n_lab, W), dtype=bool)
+    occ_cols[label[ok], u[ok]] = True
+    rows, cols = occ_rows.sum(axis=1), occ_cols.sum(axis=1)
     thin = (count / np.maximum(rows, 1) <= params.sliver_px) | \
         (count / np.maximum(cols, 1) <= params.sliver_px)
     thin &= count > 0
