@@ -3,7 +3,7 @@
 # --params` reads the `mesher:` section. Guide: docs/meshing.md.
 
 # world frame of the published meshes: ~world_frame, else /safe_teleop/world_frame, else world
-pipeline: fast              # fast | paper (see docs/meshing.md for the comparison)
+pipeline: complete          # complete (the whole object; a world-frame cloud: fast) | fast | paper (docs/meshing.md)
 resend_period_s: 2.0        # re-publish every held obstacle this often (s); 0 = never
 tf_timeout_s: 0.5           # wait this long for the camera -> world transform (s)
 queue_size: 8               # segmented-object arrays waiting for the worker; oldest dropped

@@ -1,7 +1,9 @@
 <!-- mesher_node: /safe_teleop/segmented_objects -> /collision_object (+ rviz markers),
      parameters from config/mesher.yaml. See docs/meshing.md. -->
 <launch>
-  <arg name="pipeline" default="fast"/>
+  <!-- complete (default): the whole object from one view, always containing the fast hull;
+       fast: the visible surface only; paper: the paper's pipeline (docs/meshing.md) -->
+  <arg name="pipeline" default="complete"/>
   <!-- world_frame: empty = /safe_teleop/world_frame, else world (safe_teleop.frames) -->
   <arg name="world_frame" default=""/>
   <node pkg="safe_teleop" type="mesher_node" name="mesher_node" output="screen">

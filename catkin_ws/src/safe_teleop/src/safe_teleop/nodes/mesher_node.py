@@ -268,7 +268,7 @@ class MesherNode:
 
         # ~world_frame, else /safe_teleop/world_frame, else world (safe_teleop.frames)
         self.world_frame = world_frame(rospy.get_param)
-        self.pipeline = str(rospy.get_param("~pipeline", "fast"))
+        self.pipeline = str(rospy.get_param("~pipeline", "complete"))
         if self.pipeline not in PIPELINES:
             raise BadInput("~pipeline must be one of %s, got %r"
                            % (", ".join(PIPELINES), self.pipeline))
