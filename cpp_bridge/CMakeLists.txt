@@ -49,12 +49,18 @@ set(CMAKE_BUILD_RPATH "${_eiq_lib}")
 set(CMAKE_INSTALL_RPATH "${_eiq_lib}")
 
 # --- the ROS-free core -------------------------------------------------------------------
-add_library(safe_teleop_core STATIC
+# An OBJECT library: every object file is linked into every binary that uses the core, so the
+# task and constraint types that register themselves in their own file (src/stack/*.cpp,
+# include/safe_teleop_core/stack/registry.hpp) are always there.
+file(GLOB _stack_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/stack/*.cpp")
+add_library(safe_teleop_core OBJECT
   src/urdf_joints.cpp
   src/kinematics.cpp
   src/collision.cpp
   src/qp.cpp
-  src/controller.cpp)
+  src/controller_params.cpp
+  src/controller.cpp
+  ${_stack_sources})
 target_include_directories(safe_teleop_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${urdfdom_INCLUDE_DIRS})
 target_include_directories(safe_teleop_core PRIVATE ${_eiq_include})

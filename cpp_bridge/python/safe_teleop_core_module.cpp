@@ -131,6 +131,13 @@ PYBIND11_MODULE(safe_teleop_core, m) {
       .def_readwrite("max_feedforward_linear_mps", &ControllerParams::max_feedforward_linear_mps)
       .def_readwrite("max_feedforward_angular_radps",
                      &ControllerParams::max_feedforward_angular_radps)
+      .def_readwrite("stack_levels", &ControllerParams::stack_levels,
+                     "Task types per priority level, level 1 first (docs/controller.md, Stack).")
+      .def_readwrite("stack_constraints", &ControllerParams::stack_constraints,
+                     "Constraint types applied to every level, and certified_command.")
+      .def_readwrite("qp_backend", &ControllerParams::qp_backend)
+      .def_readwrite("task_options", &ControllerParams::task_options,
+                     "Per-task options '<task>.<key>' -> text, e.g. {'gaze.gain': '2.0'}.")
       .def("validate", &ControllerParams::validate, "Raises ValueError naming the first bad value.");
 
   py::class_<PairInfo>(m, "PairInfo")
@@ -265,6 +272,11 @@ PYBIND11_MODULE(safe_teleop_core, m) {
            },
            py::arg("q"), py::arg("link"),
            "6 x dof [linear; angular] Jacobian of the link origin, world-aligned.")
+      .def("stack_levels", [](const Controller& c) { return c.stack().levelNames(); },
+           "Task types per level of the stack this controller runs.")
+      .def("stack_constraints", [](const Controller& c) { return c.stack().constraintNames(); },
+           "Constraint types (and certified_command) of the stack.")
+      .def("qp_backend", [](const Controller& c) { return std::string(c.stack().backendName()); })
       .def("capsules", &Controller::capsules)
       .def("self_pairs", &Controller::selfPairs)
       .def("capsules_at",
@@ -284,7 +296,9 @@ PYBIND11_MODULE(safe_teleop_core, m) {
            py::arg("q"), "World capsules at q: [{name, link, a, b, radius}].")
       .def("last_qp",
            [](const Controller& c, int level) {
-             if (level != 1 && level != 2) throw std::invalid_argument("level must be 1 or 2");
+             if (level < 1 || level > static_cast<int>(c.stack().levelNames().size())) {
+               throw std::invalid_argument("level must be in 1..number of stack levels");
+             }
              const QpProblem& p = c.lastQp(level);
              py::dict d;
              d["H"] = p.H;
@@ -298,6 +312,15 @@ PYBIND11_MODULE(safe_teleop_core, m) {
            py::arg("level"),
            "The last QP of a level: min 0.5 x'Hx + g'x s.t. Gx <= h, and the solution x.");
 
+  m.def("stack_task_types", []() { return TaskRegistry::instance().names(); },
+        "Task types that a stack level may name.");
+  m.def("stack_constraint_types",
+        []() {
+          auto names = ConstraintRegistry::instance().names();
+          names.push_back("certified_command");
+          return names;
+        },
+        "Constraint types that stack_constraints may name.");
   m.def("expand_pair_patterns", &expandPairPatterns, py::arg("capsules"), py::arg("patterns"),
         py::arg("exclude") = std::vector<std::pair<std::string, std::string>>(),
         "Self-collision pairs (capsule names) from [pattern A, pattern B] globs.");

@@ -36,6 +36,15 @@ controller:
   max_joint_acceleration: 10.0   # speed-up bound per dof (rad/s^2, m/s^2; 0 = off); slowing down is never bound
   max_feedforward_linear_mps: 0.5    # reference feedforward twist saturated to this (m/s)
   max_feedforward_angular_radps: 1.5 # (rad/s)
+  # The stack (docs/controller.md, "Stack"): task types per priority level (level 1 first), the
+  # constraint types of every level, the QP back end. Gaze (head camera toward the hands; needs
+  # use_head): level 2 = [posture, gaze].
+  stack_levels: [[cartesian_left, cartesian_right], [posture]]
+  stack_constraints: [joint_position_limits, joint_velocity_limits, joint_acceleration_limits,
+                      self_collision_damping, obstacle_damping, certified_command]
+  qp_backend: eiquadprog
+  task_options: {gaze.link: xtion_rgb_optical_frame, gaze.axis: [0, 0, 1], gaze.gain: 2.0,
+                 gaze.weight: 100.0, gaze.target: hands}  # gain 1/s; target: hands or [x, y, z] (m, world)
   q_nominal:                     # postural task target (rad, torso m); missing joints: mid-range
     torso_lift_joint: 0.15
     arm_left_1_joint: 0.37

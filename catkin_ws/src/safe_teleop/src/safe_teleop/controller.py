@@ -50,6 +50,11 @@ def load_params(path: Path = BRIDGE_YAML, **overrides: Any):
     for key, value in section.items():
         if not hasattr(params, key):
             raise BadInput("%s: unknown controller parameter %r" % (path, key))
+        if key == "task_options":  # '<task>.<key>' -> text; each task parses its own values
+            if not isinstance(value, dict):
+                raise BadInput("%s: task_options must map '<task>.<key>' to values" % path)
+            value = {str(k): " ".join(str(v) for v in val) if isinstance(val, (list, tuple))
+                     else str(val) for k, val in value.items()}
         try:
             setattr(params, key, value)
         except TypeError as exc:

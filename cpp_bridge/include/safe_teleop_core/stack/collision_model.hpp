@@ -1,0 +1,112 @@
+// The robot's collision geometry and its distances in one step (ROS-free core).
+//
+// Capsules on links (CapsuleSpec), a list of self-collision pairs and the convex obstacles
+// (world frame, each with an optional own safety distance d_s). update() places the capsules
+// at the kinematic model's q; computeDistances() evaluates every self pair (exact capsule-
+// capsule distance) and every capsule-obstacle pair that survives three broad phases (bounding
+// sphere, boxes grown by d_i, separating plane; then FCL), records each evaluated pair
+// (PairInfo), and selects the pairs closer than d_i that become damping rows: closest first,
+// at most max_pairs over self and obstacle pairs together (the rest counted as dropped).
+// commandMargin(q) is the exact check of a commanded point (docs/controller.md, "Certified
+// command"). Units: m; frame: world.
+#pragma once
+
+#include "safe_teleop_core/collision.hpp"
+#include "safe_teleop_core/controller_params.hpp"
+#include "safe_teleop_core/kinematics.hpp"
+
+#include <Eigen/Dense>
+
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace safe_teleop {
+
+struct PairInfo {
+  std::string a;  // capsule name
+  std::string b;  // capsule name, or "obstacle:<id>"
+  bool obstacle = false;
+  double distance = 0.0;  // m, signed
+  Eigen::Vector3d point_a = Eigen::Vector3d::Zero();  // world (m)
+  Eigen::Vector3d point_b = Eigen::Vector3d::Zero();
+  bool in_qp = false;     // d < d_i and kept: a constraint row
+  bool active = false;    // the row is tight at the solution (within 1e-6)
+};
+
+class CollisionModel {
+ public:
+  struct Capsule {
+    CapsuleSpec spec;
+    int link;
+    Eigen::Vector3d a, b;  // world, updated by update()
+  };
+  // A pair closer than d_i: a candidate damping row.
+  struct Candidate {
+    double distance;  // m, signed
+    int capsule_a;
+    int capsule_b;    // -1 for an obstacle
+    Eigen::Vector3d point_a, point_b, normal;  // world; normal from A toward B
+    size_t pair_index;  // in pairs()
+    double d_safety;    // m: the pair's safety distance
+  };
+
+  // Throws std::invalid_argument on an unknown link or capsule, bad geometry, a name twice.
+  CollisionModel(const KinematicModel& model, const std::vector<CapsuleSpec>& capsules,
+                 const std::vector<std::pair<std::string, std::string>>& self_pairs);
+
+  const std::vector<Capsule>& capsules() const { return caps_; }
+  const std::vector<CapsuleSpec>& capsuleSpecs() const { return specs_; }
+  const std::vector<std::pair<int, int>>& selfPairs() const { return self_pairs_; }
+
+  // Obstacles (see Controller::setObstacle).
+  void setObstacle(const std::string& id, std::unique_ptr<ConvexObstacle> obstacle,
+                   double d_safety_m, double d_influence_m);
+  double obstacleSafetyDistance(const std::string& id, double d_safety_default) const;
+  bool removeObstacle(const std::string& id);
+  void clearObstacles();
+  std::vector<std::string> obstacleIds() const;
+  const ConvexObstacle* obstacle(const std::string& id) const;
+  bool hasObstacles() const { return !obstacles_.empty(); }
+
+  // Capsules at the model's current q.
+  void update(const KinematicModel& model);
+  // Distances at the current capsules. Pairs of a kind whose rows are off (self / obstacle)
+  // are evaluated but are no candidates; with budget false no candidate is kept.
+  void computeDistances(const ControllerParams& params, bool self_rows, bool obstacle_rows,
+                        bool budget);
+
+  // Results of the last computeDistances().
+  const std::vector<PairInfo>& pairs() const { return pairs_; }
+  std::vector<PairInfo>& pairs() { return pairs_; }
+  const std::vector<Candidate>& kept() const { return kept_; }  // closest first
+  int droppedPairs() const { return dropped_; }
+  double minSelfDistance() const { return min_self_; }
+  double minObstacleDistance() const { return min_obstacle_; }
+  int distanceQueries() const { return queries_; }
+
+  // Smallest (distance - required) over every pair at the model's current q (capsules updated
+  // here): required = min(pair d_s, its distance at the last computeDistances()) - tolerance.
+  double commandMargin(const KinematicModel& model, const ControllerParams& params);
+
+ private:
+  std::vector<Capsule> caps_;
+  std::vector<CapsuleSpec> specs_;
+  std::vector<std::pair<int, int>> self_pairs_;
+  std::map<std::string, std::unique_ptr<ConvexObstacle>> obstacles_;
+  std::map<std::string, double> obstacle_d_safety_;  // own d_s of an obstacle (m), if any
+  std::map<std::string, std::string> obstacle_label_;  // "obstacle:<id>"
+  std::vector<PairInfo> pairs_;
+  std::vector<Candidate> candidates_, kept_;
+  std::vector<double> self_now_;                  // per self pair (m)
+  std::vector<std::vector<double>> obstacle_now_;  // per obstacle, per capsule (m; inf if not evaluated)
+  int dropped_ = 0;
+  int queries_ = 0;
+  double min_self_ = std::numeric_limits<double>::infinity();
+  double min_obstacle_ = std::numeric_limits<double>::infinity();
+};
+
+}  // namespace safe_teleop
