@@ -346,7 +346,7 @@ StepResult Controller::stepImpl(const Eigen::VectorXd& q, double dt) {
   std::vector<PairInfo>& pairs = collision_.pairs();
   for (const ConstraintRow* row : stack_->rowInfo()) {
     if (row->pair_index >= 0) pairs[row->pair_index].in_qp = true;
-    res.active_pairs.push_back(row->label);
+    if (row->label) res.active_pairs.push_back(*row->label);
   }
   res.constraint_rows = stack_->rows() - stack_->boxRows();
   const std::string& dropped = stack_->immovableNote();

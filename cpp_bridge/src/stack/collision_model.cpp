@@ -34,7 +34,10 @@ CollisionModel::CollisionModel(const KinematicModel& model,
     if (ia->second == ib->second) continue;
     const auto key = std::make_pair(std::min(ia->second, ib->second),
                                     std::max(ia->second, ib->second));
-    if (seen.insert(key).second) self_pairs_.push_back(std::make_pair(ia->second, ib->second));
+    if (seen.insert(key).second) {
+      self_pairs_.push_back(std::make_pair(ia->second, ib->second));
+      self_label_.push_back(caps_[ia->second].spec.name + "|" + caps_[ib->second].spec.name);
+    }
   }
 }
 
@@ -48,6 +51,10 @@ void CollisionModel::setObstacle(const std::string& id, std::unique_ptr<ConvexOb
   }
   obstacles_[id] = std::move(ob);
   obstacle_label_[id] = "obstacle:" + id;
+  last_exact_[id].assign(caps_.size(), Exact());
+  std::vector<std::string>& labels = obstacle_pair_label_[id];
+  labels.clear();
+  for (const auto& c : caps_) labels.push_back(c.spec.name + "|obstacle:" + id);
   if (std::isnan(d_safety_m)) {
     obstacle_d_safety_.erase(id);
   } else {
@@ -64,6 +71,8 @@ double CollisionModel::obstacleSafetyDistance(const std::string& id, double d_sa
 bool CollisionModel::removeObstacle(const std::string& id) {
   obstacle_d_safety_.erase(id);
   obstacle_label_.erase(id);
+  last_exact_.erase(id);
+  obstacle_pair_label_.erase(id);
   return obstacles_.erase(id) > 0;
 }
 
@@ -71,6 +80,8 @@ void CollisionModel::clearObstacles() {
   obstacles_.clear();
   obstacle_d_safety_.clear();
   obstacle_label_.clear();
+  last_exact_.clear();
+  obstacle_pair_label_.clear();
 }
 
 std::vector<std::string> CollisionModel::obstacleIds() const {
@@ -107,6 +118,19 @@ void CollisionModel::computeDistances(const ControllerParams& params, bool self_
   self_now_.assign(self_pairs_.size(), inf_d);
   obstacle_now_.resize(obstacles_.size());
   for (auto& v : obstacle_now_) v.assign(caps_.size(), inf_d);
+  pair_label_.clear();
+  mid_.resize(caps_.size());
+  reach_.resize(caps_.size());
+  for (size_t i = 0; i < caps_.size(); ++i) {
+    mid_[i] = 0.5 * (caps_[i].a + caps_[i].b);
+    reach_[i] = 0.5 * (caps_[i].b - caps_[i].a).norm() + caps_[i].spec.radius;
+  }
+  a_now_.resize(caps_.size());
+  b_now_.resize(caps_.size());
+  for (size_t i = 0; i < caps_.size(); ++i) {
+    a_now_[i] = caps_[i].a;
+    b_now_[i] = caps_[i].b;
+  }
   for (const auto& pr : self_pairs_) {
     const Capsule& ca = caps_[pr.first];
     const Capsule& cb = caps_[pr.second];
@@ -114,6 +138,7 @@ void CollisionModel::computeDistances(const ControllerParams& params, bool self_
         capsuleCapsuleDistance(ca.a, ca.b, ca.spec.radius, cb.a, cb.b, cb.spec.radius);
     min_self_ = std::min(min_self_, d.distance);
     self_now_[pairs_.size()] = d.distance;
+    pair_label_.push_back(&self_label_[pairs_.size()]);
     pairs_.emplace_back();
     PairInfo& info = pairs_.back();
     info.a = ca.spec.name;
@@ -132,8 +157,15 @@ void CollisionModel::computeDistances(const ControllerParams& params, bool self_
     const auto own = obstacle_d_safety_.find(kv.first);
     const double d_s_ob = own == obstacle_d_safety_.end() ? params.d_safety_m : own->second;
     const std::string& label = obstacle_label_.at(kv.first);
+    std::vector<Exact>& exact = last_exact_[kv.first];
+    const std::vector<std::string>& labels = obstacle_pair_label_[kv.first];
     for (int ci = 0; ci < static_cast<int>(caps_.size()); ++ci) {
       const Capsule& c = caps_[ci];
+      // Bounding spheres: beyond d_i and not below the running minimum -> nothing to learn
+      // (every bound below is at least this one, so the minimum does not change).
+      const double sphere =
+          (mid_[ci] - ob.center()).norm() - reach_[ci] - ob.boundingRadius();
+      if (sphere > d_i && sphere >= min_obstacle_) continue;
       // Broad phase: obstacle bounding sphere against the capsule.
       double s = 0, t = 0;
       closestPointsSegments(c.a, c.b, ob.center(), ob.center(), s, t);
@@ -160,10 +192,21 @@ void CollisionModel::computeDistances(const ControllerParams& params, bool self_
         min_obstacle_ = std::min(min_obstacle_, plane_bound);
         continue;
       }
+      // Fourth: temporal coherence (the last exact distance minus the motion since).
+      Exact& last = exact[ci];
+      const double coherent = last.distance - std::max((c.a - last.a).norm(), (c.b - last.b).norm());
+      if (coherent > d_i) {
+        min_obstacle_ = std::min(min_obstacle_, coherent);
+        continue;
+      }
       ++queries_;
       const DistanceResult d = ob.distanceToCapsule(c.a, c.b, c.spec.radius);
+      last.distance = d.distance;
+      last.a = c.a;
+      last.b = c.b;
       obstacle_now_[obstacle_k][ci] = d.distance;
       min_obstacle_ = std::min(min_obstacle_, d.distance);
+      pair_label_.push_back(&labels[ci]);
       pairs_.emplace_back();
       PairInfo& info = pairs_.back();
       info.a = c.spec.name;
@@ -193,14 +236,43 @@ void CollisionModel::computeDistances(const ControllerParams& params, bool self_
 double CollisionModel::commandMargin(const KinematicModel& model, const ControllerParams& params) {
   update(model);
   const double tol = params.command_check_tolerance_m;
-  double margin = std::numeric_limits<double>::infinity();
+  const double inf = std::numeric_limits<double>::infinity();
+  // How far each capsule moved from the step's q: a pair's distance here is at least its
+  // distance then minus the motion of its capsules, so a pair whose bound cannot lower the
+  // running minimum is not computed (the minimum is the same as computing every pair).
+  moved_.resize(caps_.size());
+  for (size_t i = 0; i < caps_.size(); ++i) {
+    moved_[i] = std::max((caps_[i].a - a_now_[i]).norm(), (caps_[i].b - b_now_[i]).norm());
+  }
+  double margin = inf;
+  // Self pairs: the one with the smallest bound first, so the running minimum is tight early.
+  size_t first = 0;
+  double first_bound = inf;
   for (size_t i = 0; i < self_pairs_.size(); ++i) {
+    const double required = std::min(params.d_safety_m, self_now_[i]) - tol;
+    const double bound = self_now_[i] - moved_[self_pairs_[i].first] -
+                         moved_[self_pairs_[i].second] - required;
+    if (bound < first_bound) {
+      first_bound = bound;
+      first = i;
+    }
+  }
+  auto self_margin = [&](size_t i) {
     const Capsule& ca = caps_[self_pairs_[i].first];
     const Capsule& cb = caps_[self_pairs_[i].second];
     const double required = std::min(params.d_safety_m, self_now_[i]) - tol;
     const DistanceResult d =
         capsuleCapsuleDistance(ca.a, ca.b, ca.spec.radius, cb.a, cb.b, cb.spec.radius);
-    margin = std::min(margin, d.distance - required);
+    return d.distance - required;
+  };
+  if (!self_pairs_.empty()) margin = self_margin(first);
+  for (size_t i = 0; i < self_pairs_.size(); ++i) {
+    if (i == first) continue;
+    const double required = std::min(params.d_safety_m, self_now_[i]) - tol;
+    const double bound = self_now_[i] - moved_[self_pairs_[i].first] -
+                         moved_[self_pairs_[i].second] - required;
+    if (bound > margin) continue;
+    margin = std::min(margin, self_margin(i));
   }
   size_t k = 0;
   for (const auto& kv : obstacles_) {
@@ -209,7 +281,9 @@ double CollisionModel::commandMargin(const KinematicModel& model, const Controll
     const double d_s = own == obstacle_d_safety_.end() ? params.d_safety_m : own->second;
     for (size_t ci = 0; ci < caps_.size(); ++ci) {
       const Capsule& c = caps_[ci];
-      const double required = std::min(d_s, obstacle_now_[k][ci]) - tol;
+      const double now = obstacle_now_[k][ci];
+      const double required = std::min(d_s, now) - tol;
+      if (std::isfinite(now) && now - moved_[ci] - required > margin) continue;  // cannot lower it
       double s = 0, t = 0;
       closestPointsSegments(c.a, c.b, ob.center(), ob.center(), s, t);
       const double lower_bound =

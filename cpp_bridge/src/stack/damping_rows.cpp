@@ -59,7 +59,7 @@ void appendDampingRows(const StackContext& ctx, bool obstacles, Eigen::MatrixXd&
     ConstraintRow ri;
     ri.rank = static_cast<double>(r);
     ri.relaxable = recoverable && rhs < 0;
-    ri.label = pair.a + "|" + pair.b;
+    ri.label = &cm.pairLabel(row.pair_index);
     ri.pair_index = static_cast<int>(row.pair_index);
     info.push_back(std::move(ri));
     ++rows;

@@ -231,7 +231,8 @@ StackSolution Stack::solve(const ControllerParams& params) {
         std::string names;
         for (int i = 0; i < ns; ++i) {
           h_[soft[i]] += std::max(0.0, xr[na + i]);  // later levels keep this relaxation
-          names += (i ? ", " : "") + row_info_[soft[i] - nbox]->label;
+          const std::string* label = row_info_[soft[i] - nbox]->label;
+          names += (i ? ", " : "") + (label ? *label : std::string("row"));
         }
         out.relaxed_rows = ns;
         out.qp_status = "relaxed";
@@ -255,25 +256,28 @@ StackSolution Stack::solve(const ControllerParams& params) {
 
   // --- levels 2..L: each in the null space of the levels before it ------------------------
   t0 = Clock::now();
-  Eigen::MatrixXd A_acc = l1.A;  // stacked task matrices of the solved levels
+  A_acc_ = l1.A;  // stacked task matrices of the solved levels
   for (size_t l = 1; l < levels_.size(); ++l) {
     Level& level = levels_[l];
     QpProblem& qp = problems_[l];
-    qp = QpProblem();
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A_acc.transpose());
-    qr.setThreshold(1e-9);
-    const int rank = static_cast<int>(qr.rank());
+    qp.status.clear();
+    qr_.setThreshold(1e-9);
+    qr_.compute(A_acc_.transpose());
+    const int rank = static_cast<int>(qr_.rank());
     const int k = na - rank;
     if (k <= 0) {
+      qp = QpProblem();
       qp.status = "no_null_space";
       clearProblemsFrom(static_cast<int>(l) + 2);
       for (size_t m = l + 1; m < levels_.size(); ++m) problems_[m].status = "no_null_space";
       break;
     }
-    const Eigen::MatrixXd Q = qr.householderQ();
-    const Eigen::MatrixXd N = Q.rightCols(k);
-    Eigen::MatrixXd M = level.A.transpose() * level.A;
-    M.diagonal().array() += params.damping_level2;
+    Q_ = qr_.householderQ();
+    N_ = Q_.rightCols(k);
+    const Eigen::MatrixXd& N = N_;
+    M_.noalias() = level.A.transpose() * level.A;
+    M_.diagonal().array() += params.damping_level2;
+    const Eigen::MatrixXd& M = M_;
     qp.H = N.transpose() * M * N;
     qp.g = N.transpose() * (M * out.x - level.A.transpose() * level.b);
     qp.G = G_ * N;
@@ -287,9 +291,9 @@ StackSolution Stack::solve(const ControllerParams& params) {
     }
     out.x += N * qp.x;
     if (l + 1 < levels_.size()) {
-      Eigen::MatrixXd next(A_acc.rows() + level.A.rows(), na);
-      next << A_acc, level.A;
-      A_acc.swap(next);
+      Eigen::MatrixXd next(A_acc_.rows() + level.A.rows(), na);
+      next << A_acc_, level.A;
+      A_acc_.swap(next);
     }
   }
   out.qp2_us = levels_.size() > 1 ? microsSince(t0) : 0.0;

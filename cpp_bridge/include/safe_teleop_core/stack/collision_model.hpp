@@ -7,6 +7,11 @@
 // sphere, boxes grown by d_i, separating plane; then FCL), records each evaluated pair
 // (PairInfo), and selects the pairs closer than d_i that become damping rows: closest first,
 // at most max_pairs over self and obstacle pairs together (the rest counted as dropped).
+// A capsule-obstacle pair whose last exact distance minus how far the capsule's ends have
+// moved since is still beyond d_i is not queried again (temporal coherence: it is beyond d_i
+// now; its lower bound enters min_obstacle_distance_m, it is no PairInfo that step). Before the
+// broad phases, a capsule's bounding sphere against the obstacle's skips a pair that is beyond
+// d_i and cannot lower min_obstacle_distance_m (the same minimum as without it).
 // commandMargin(q) is the exact check of a commanded point (docs/controller.md, "Certified
 // command"). Units: m; frame: world.
 #pragma once
@@ -83,6 +88,7 @@ class CollisionModel {
   const std::vector<PairInfo>& pairs() const { return pairs_; }
   std::vector<PairInfo>& pairs() { return pairs_; }
   const std::vector<Candidate>& kept() const { return kept_; }  // closest first
+  const std::string& pairLabel(size_t pair_index) const { return *pair_label_[pair_index]; }
   int droppedPairs() const { return dropped_; }
   double minSelfDistance() const { return min_self_; }
   double minObstacleDistance() const { return min_obstacle_; }
@@ -103,6 +109,22 @@ class CollisionModel {
   std::vector<Candidate> candidates_, kept_;
   std::vector<double> self_now_;                  // per self pair (m)
   std::vector<std::vector<double>> obstacle_now_;  // per obstacle, per capsule (m; inf if not evaluated)
+  // Capsule ends at the last computeDistances() (world), for the certification bounds.
+  std::vector<Eigen::Vector3d> a_now_, b_now_;
+  std::vector<double> moved_;                      // per capsule: max end displacement (m)
+  std::vector<Eigen::Vector3d> mid_;               // per capsule: segment midpoint (world)
+  std::vector<double> reach_;                      // per capsule: half length + radius (m)
+  std::vector<std::string> self_label_;            // per self pair: "a|b"
+  std::map<std::string, std::vector<std::string>> obstacle_pair_label_;  // per capsule: "a|obstacle:id"
+  std::vector<const std::string*> pair_label_;     // per entry of pairs_: its "a|b"
+  // Temporal coherence: per obstacle, per capsule, the last exact distance (m) and the
+  // capsule's ends then; the distance now is at least that minus how far an end has moved
+  // (every point of the segment moves at most that far).
+  struct Exact {
+    double distance = -std::numeric_limits<double>::infinity();
+    Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+  };
+  std::map<std::string, std::vector<Exact>> last_exact_;
   int dropped_ = 0;
   int queries_ = 0;
   double min_self_ = std::numeric_limits<double>::infinity();

@@ -26,7 +26,7 @@ namespace safe_teleop {
 struct ConstraintRow {
   double rank = 0;         // rows are placed by ascending rank
   bool relaxable = false;  // may get a slack (0 <= s <= -h) if level 1 is infeasible
-  std::string label;       // "a|b" for a pair
+  const std::string* label = nullptr;  // "a|b" for a pair (owned by the CollisionModel)
   int pair_index = -1;     // index in CollisionModel::pairs(), -1 if none
 };
 

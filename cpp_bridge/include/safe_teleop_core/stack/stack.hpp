@@ -105,6 +105,9 @@ class Stack {
   std::vector<std::pair<double, std::pair<int, int>>> order_;  // (rank, (constraint, row))
   std::string deep_, immovable_;
   Eigen::VectorXd lo_, hi_;
+  // Workspaces of solve(), kept across steps (no allocation once the sizes are reached).
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_;
+  Eigen::MatrixXd A_acc_, Q_, N_, M_;
 };
 
 }  // namespace safe_teleop
