@@ -343,6 +343,31 @@ def test_hands_driven_together_report_a_self_contact():
         c = between[0]
         assert c.distance_m < 0.0 and not tw.adjacent(tw.link_index[c.object],
                                                       tw.link_index[c.link])
+        # the true meshes (not the hulls) of the two links: they meet too (within 2 mm)
+        mesh = tw.mesh_distance(c.object, c.link)
+        assert mesh is not None and mesh <= 0.002, mesh
+        from safe_teleop.sim.metrics import RunMetrics
+
+        metrics = RunMetrics(obstacles=[])
+        metrics.record(tw, 0.0, frames, {"left": None, "right": None})
+        out = metrics.summary()
+        if mesh <= 0.0:
+            assert out["self_collided"] and out["self_collided_hull"]
+        # a contact of the hulls whose meshes stay apart is reported apart, not counted
+        real = tw.mesh_distance
+        tw.mesh_distance = lambda a, b: 0.004
+        apart = RunMetrics(obstacles=[])
+        apart.record(tw, 0.0, frames, {"left": None, "right": None})
+        tw.mesh_distance = real
+        out = apart.summary()
+        assert not out["self_collided"] and out["self_collided_hull"]
+        assert out["self_contacts_hull_only"] >= 1 and out["self_contact_depth_max_m"] == 0.0
+        assert out["self_contact_hull_events"][0]["mesh_distance_m"] == 0.004
+        # the hulls contain the meshes: a mesh distance is never below the hull distance
+        a, b = tw.link_index["arm_right_2_link"], tw.link_index["torso_lift_link"]
+        hull = min(pt[8] for pt in tw.p.getClosestPoints(tw.robot, tw.robot, 0.3, a, b,
+                                                         physicsClientId=tw.client))
+        assert tw.mesh_distance("arm_right_2_link", "torso_lift_link") >= hull - 1e-4
         tw.set_gripper("right", 1.0)  # closing fingers touch their own palm: not counted
         assert all("hand_right" not in x.object or "hand_right" not in x.link
                    for x in tw.self_contacts())

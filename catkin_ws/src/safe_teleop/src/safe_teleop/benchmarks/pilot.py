@@ -106,7 +106,8 @@ def _collided(result: Dict[str, Any]) -> bool:
 
 
 def _run_keys(result: Dict[str, Any], prefix: str) -> Dict[str, Any]:
-    keys = ("collided", "objects_hit", "self_collided", "self_contacts",
+    keys = ("collided", "objects_hit", "self_collided", "self_contacts", "self_collided_hull",
+            "self_contacts_hull_only",
             "self_contact_depth_max_m", "min_clearance_m", "min_clearance_object",
             "tracking_rmse_m", "task_success", "place_error_m", "time_to_finish_s",
             "duration_s", "time_not_ok_s", "controller_status", "payload_collided", "wall_s")
@@ -339,6 +340,10 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
                                                 if r["careless_collided_with_avoidance"]),
         "self_collided_with_avoidance": sum(1 for r in ok if r["reactive_self_collided"]
                                             or r["careless_with_self_collided"]),
+        # the same on pybullet's convex hulls alone (the figure before the true-mesh check)
+        "self_collided_hull_with_avoidance": sum(
+            1 for r in ok if r.get("reactive_self_collided_hull")
+            or r.get("careless_with_self_collided_hull")),
         "table_hit_with_avoidance": sum(1 for r in ok if any(
             o in ("table", "shelf", "shelf_top", "shelf_back")
             for o in (r["reactive_objects_hit"] or []) + (r["careless_with_objects_hit"] or []))),

@@ -5,7 +5,11 @@ Per recorded step the replay measures (world frame, metres):
 * the smallest distance between the robot's collision geometry (the twin's URDF meshes) and
   each obstacle (every object but the ones being picked, the table included), and the contacts
   (distance <= 0);
-* self-contacts: penetrating pairs of non-adjacent robot links (``Twin.self_contacts``);
+* self-contacts: penetrating pairs of non-adjacent robot links (``Twin.self_contacts``, on
+  pybullet's convex hulls of the collision meshes), each checked on the true meshes
+  (``Twin.mesh_distance``): a contact of the hulls whose meshes stay apart is a hull-only
+  contact, reported apart (``self_contacts_hull_only``) and not a self-collision; the hull
+  figure is kept beside it (``self_collided_hull``);
 * each engaged arm's position error |p_frame - p_ref| and, for the one tracking metric of the
   pilot study, the distance from that arm's REFERENCE position to the nearest obstacle (a
   property of the operator's path, not of the run).
@@ -60,6 +64,7 @@ class RunMetrics:
     samples: List[Sample] = field(default_factory=list)
     contact_events: List[Dict[str, object]] = field(default_factory=list)
     self_contact_events: List[Dict[str, object]] = field(default_factory=list)
+    self_contact_hull_events: List[Dict[str, object]] = field(default_factory=list)
     solve_us: List[float] = field(default_factory=list)
     payload_events: List[Dict[str, object]] = field(default_factory=list)
     min_self_distance_m: float = 0.0  # deepest self penetration seen (<= 0), m
@@ -88,11 +93,20 @@ class RunMetrics:
         self_touching = {}
         for c in twin.self_contacts():
             key = (c.object, c.link)
-            self_touching[key] = True
-            self.min_self_distance_m = min(self.min_self_distance_m, c.distance_m)
-            if key not in self._self_touching:
-                self.self_contact_events.append({"t": round(t, 3), "links": [c.object, c.link],
-                                                 "depth_m": round(-c.distance_m, 4)})
+            mesh = twin.mesh_distance(c.object, c.link) if hasattr(twin, "mesh_distance") \
+                else None
+            real = mesh is None or mesh <= 0.0  # the true meshes touch too (or cannot say)
+            was = self._self_touching.get(key)
+            self_touching[key] = real or bool(was)
+            if real:
+                self.min_self_distance_m = min(self.min_self_distance_m, c.distance_m)
+            event = {"t": round(t, 3), "links": [c.object, c.link],
+                     "depth_m": round(-c.distance_m, 4),
+                     "mesh_distance_m": None if mesh is None else round(mesh, 4)}
+            if was is None:
+                self.self_contact_hull_events.append(event)
+            if real and not was:
+                self.self_contact_events.append(event)
         self._self_touching = self_touching
         payload = {}
         for held, _ in twin.held.values():
@@ -119,7 +133,8 @@ class RunMetrics:
         named = [closest[n][0] for n in self.named if n in closest]
         named_clearance = min(named) if named else clearance
         sample = Sample(t, clearance, nearest, named_clearance, errors, positions, refs,
-                        reference_clearance_m=ref_clear, self_contact=bool(self_touching))
+                        reference_clearance_m=ref_clear,
+                        self_contact=any(self_touching.values()))
         self.samples.append(sample)
         return sample
 
@@ -138,6 +153,11 @@ class RunMetrics:
             "self_contacts": len(self.self_contact_events),
             "self_contact_events": self.self_contact_events[:20],
             "self_contact_depth_max_m": round(-self.min_self_distance_m, 4),
+            "self_collided_hull": bool(self.self_contact_hull_events),
+            "self_contacts_hull_only": sum(1 for e in self.self_contact_hull_events
+                                           if e["mesh_distance_m"] is not None
+                                           and e["mesh_distance_m"] > 0.0),
+            "self_contact_hull_events": self.self_contact_hull_events[:20],
             "min_clearance_m": round(float(min(clearances)), 4) if clearances else None,
             "min_clearance_object": self.samples[worst].nearest if worst >= 0 else None,
             "min_clearance_t": round(self.samples[worst].t, 3) if worst >= 0 else None,

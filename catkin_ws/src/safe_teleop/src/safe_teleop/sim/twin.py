@@ -17,7 +17,7 @@ import os
 import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -489,6 +489,69 @@ class Twin:
             out.append(Contact(object=a, link=b, distance_m=float(pt[8]),
                                position_on_robot=tuple(pt[5]), position_on_object=tuple(pt[6])))
         return sorted(out, key=lambda x: x.distance_m)
+
+    def _mesh_model(self) -> Any:
+        """pinocchio's collision model of the robot (coal BVH of each URDF collision mesh, NOT
+        convexified), built on first use: (model, data, geometry, geometry data, link -> the
+        geometry indices of that pybullet link and the fixed links merged into it)."""
+        if getattr(self, "_mesh", None) is None:
+            import pinocchio as pin
+
+            urdf = _urdf_file(self.scene.robot.model)
+            with stdout_silenced():
+                model = pin.buildModelFromUrdf(urdf)
+                geom = pin.buildGeomFromUrdf(model, urdf, pin.GeometryType.COLLISION)
+            by_joint: Dict[int, List[int]] = {}
+            for k, g in enumerate(geom.geometryObjects):
+                by_joint.setdefault(int(g.parentJoint), []).append(k)
+            link_geoms: Dict[str, List[int]] = {}
+            for name, j in self.link_index.items():
+                if j < 0:
+                    jid = 0
+                else:
+                    jname = self.p.getJointInfo(self.robot, j, physicsClientId=self.client)[1]
+                    jid = int(model.getJointId(jname.decode()))
+                    if jid >= model.njoints:  # a fixed joint pybullet kept: no pinocchio joint
+                        continue
+                link_geoms[name] = by_joint.get(jid, [])
+            self._mesh = (model, model.createData(), geom, pin.GeometryData(geom), link_geoms)
+        return self._mesh
+
+    def mesh_distance(self, a: str, b: str) -> Optional[float]:
+        """Smallest distance (m; <= 0 when they intersect) between the TRUE collision meshes
+        of robot links ``a`` and ``b`` (URDF meshes as coal BVHs, not pybullet's convex hulls)
+        at the current joint positions; None when a link has no collision mesh here."""
+        import coal
+        import pinocchio as pin
+
+        model, data, geom, gdata, link_geoms = self._mesh_model()
+        ga, gb = link_geoms.get(a), link_geoms.get(b)
+        if not ga or not gb:
+            return None
+        q = pin.neutral(model)
+        for name, value in self.positions.items():
+            if not model.existJointName(name):
+                continue
+            joint = model.joints[model.getJointId(name)]
+            if joint.nq == 1:
+                q[joint.idx_q] = value
+            elif joint.nq == 2:  # continuous: cos, sin
+                q[joint.idx_q:joint.idx_q + 2] = (math.cos(value), math.sin(value))
+        pin.forwardKinematics(model, data, q)
+        pin.updateGeometryPlacements(model, data, geom, gdata)
+        best = math.inf
+        for i in ga:
+            Ti = coal.Transform3s(gdata.oMg[i].rotation, gdata.oMg[i].translation)
+            for k in gb:
+                Tk = coal.Transform3s(gdata.oMg[k].rotation, gdata.oMg[k].translation)
+                gi, gk = geom.geometryObjects[i].geometry, geom.geometryObjects[k].geometry
+                if coal.collide(gi, Ti, gk, Tk, coal.CollisionRequest(),
+                                coal.CollisionResult()):
+                    return 0.0
+                res = coal.DistanceResult()
+                best = min(best, float(coal.distance(gi, Ti, gk, Tk, coal.DistanceRequest(),
+                                                     res)))
+        return best
 
     def point_clearance(self, point: Sequence[float], names: Sequence[str],
                         query_m: float) -> float:
