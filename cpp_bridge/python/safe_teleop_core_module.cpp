@@ -119,6 +119,17 @@ PYBIND11_MODULE(safe_teleop_core, m) {
       .def_readwrite("avoidance", &ControllerParams::avoidance)
       .def_readwrite("d_influence_m", &ControllerParams::d_influence_m)
       .def_readwrite("d_safety_m", &ControllerParams::d_safety_m)
+      .def_property(
+          "self_d_safety_m",
+          [](const ControllerParams& p) -> py::object {
+            if (std::isnan(p.self_d_safety_m)) return py::none();
+            return py::float_(p.self_d_safety_m);
+          },
+          [](ControllerParams& p, py::object v) {
+            p.self_d_safety_m = v.is_none() ? std::numeric_limits<double>::quiet_NaN()
+                                            : v.cast<double>();
+          },
+          "d_s of the robot's own pairs (m); None = d_safety_m")
       .def_readwrite("epsilon", &ControllerParams::epsilon)
       .def_readwrite("max_pairs", &ControllerParams::max_pairs)
       .def_readwrite("max_separation_velocity_mps",

@@ -54,6 +54,10 @@ void ControllerParams::validate() const {
   require(std::isfinite(d_safety_m) && d_safety_m >= 0, "d_safety_m must be >= 0");
   require(std::isfinite(d_influence_m) && d_influence_m > d_safety_m,
           "d_influence_m must be > d_safety_m");
+  require(std::isnan(self_d_safety_m) ||
+              (std::isfinite(self_d_safety_m) && self_d_safety_m >= 0 &&
+               self_d_safety_m < d_influence_m),
+          "self_d_safety_m must be NaN (= d_safety_m) or in [0, d_influence_m)");
   require(epsilon > 0 && epsilon <= 1.0, "epsilon must be in (0, 1]");
   require(max_pairs >= 0, "max_pairs must be >= 0");
   require(max_separation_velocity_mps > 0 && std::isfinite(max_separation_velocity_mps),

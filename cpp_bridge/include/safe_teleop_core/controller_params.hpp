@@ -5,6 +5,8 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
+#include <cmath>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -45,6 +47,14 @@ struct ControllerParams {
   bool avoidance = true;
   double d_influence_m = 0.15;         // d_i: pairs closer than this enter the QP (m)
   double d_safety_m = 0.03;            // d_s: the distance never to cross (m)
+  // d_s of the robot's own pairs (m, in [0, d_influence_m)); NaN = d_safety_m. The self
+  // geometry is known exactly (the capsules contain the link meshes), so it needs no margin for
+  // perception error; obstacles keep d_safety_m (or their own, setObstacle).
+  double self_d_safety_m = std::numeric_limits<double>::quiet_NaN();
+  // The d_s every self pair uses: self_d_safety_m, or d_safety_m where it is NaN (m).
+  double selfSafetyDistance() const {
+    return std::isnan(self_d_safety_m) ? d_safety_m : self_d_safety_m;
+  }
   double epsilon = 0.5;                // damping gain eps (-), in (0, 1]
   int max_pairs = 40;                  // most constraint rows kept (closest first)
   // A pair already closer than d_s (an obstacle that arrived around a link, an overshoot) is

@@ -148,7 +148,7 @@ void CollisionModel::computeDistances(const ControllerParams& params, bool self_
     info.point_b = d.point_b;
     if (d.distance < d_i && self_rows) {
       candidates_.push_back({d.distance, pr.first, pr.second, d.point_a, d.point_b, d.normal,
-                             pairs_.size() - 1, params.d_safety_m});
+                             pairs_.size() - 1, params.selfSafetyDistance()});
     }
   }
   size_t obstacle_k = 0;
@@ -249,7 +249,7 @@ double CollisionModel::commandMargin(const KinematicModel& model, const Controll
   size_t first = 0;
   double first_bound = inf;
   for (size_t i = 0; i < self_pairs_.size(); ++i) {
-    const double required = std::min(params.d_safety_m, self_now_[i]) - tol;
+    const double required = std::min(params.selfSafetyDistance(), self_now_[i]) - tol;
     const double bound = self_now_[i] - moved_[self_pairs_[i].first] -
                          moved_[self_pairs_[i].second] - required;
     if (bound < first_bound) {
@@ -260,7 +260,7 @@ double CollisionModel::commandMargin(const KinematicModel& model, const Controll
   auto self_margin = [&](size_t i) {
     const Capsule& ca = caps_[self_pairs_[i].first];
     const Capsule& cb = caps_[self_pairs_[i].second];
-    const double required = std::min(params.d_safety_m, self_now_[i]) - tol;
+    const double required = std::min(params.selfSafetyDistance(), self_now_[i]) - tol;
     const DistanceResult d =
         capsuleCapsuleDistance(ca.a, ca.b, ca.spec.radius, cb.a, cb.b, cb.spec.radius);
     return d.distance - required;
@@ -268,7 +268,7 @@ double CollisionModel::commandMargin(const KinematicModel& model, const Controll
   if (!self_pairs_.empty()) margin = self_margin(first);
   for (size_t i = 0; i < self_pairs_.size(); ++i) {
     if (i == first) continue;
-    const double required = std::min(params.d_safety_m, self_now_[i]) - tol;
+    const double required = std::min(params.selfSafetyDistance(), self_now_[i]) - tol;
     const double bound = self_now_[i] - moved_[self_pairs_[i].first] -
                          moved_[self_pairs_[i].second] - required;
     if (bound > margin) continue;
