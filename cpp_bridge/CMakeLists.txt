@@ -54,7 +54,8 @@ add_library(safe_teleop_core STATIC
   src/kinematics.cpp
   src/collision.cpp
   src/qp.cpp
-  src/controller.cpp)
+  src/controller.cpp
+  src/shapes.cpp)
 target_include_directories(safe_teleop_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${urdfdom_INCLUDE_DIRS})
 target_include_directories(safe_teleop_core PRIVATE ${_eiq_include})
@@ -78,7 +79,7 @@ else()
   # --- standalone: tests, benchmark, Python module --------------------------------------
   enable_testing()
   find_package(GTest REQUIRED)
-  add_executable(test_core test/test_urdf_joints.cpp test/test_controller.cpp)
+  add_executable(test_core test/test_urdf_joints.cpp test/test_controller.cpp test/test_shapes.cpp)
   target_link_libraries(test_core safe_teleop_core GTest::gtest_main)
   include(GoogleTest)
   set(SAFE_TELEOP_TIAGO_URDF "" CACHE FILEPATH "tiago_dual.urdf for the tests that load it")
