@@ -69,7 +69,9 @@ if(CATKIN_DEVEL_PREFIX)
       visualization_msgs shape_msgs std_srvs moveit_msgs safe_teleop_msgs tf2_ros)
   find_package(catkin REQUIRED COMPONENTS ${_bridge_ros_deps})
   catkin_package(CATKIN_DEPENDS ${_bridge_ros_deps})
-  add_executable(safe_teleop_bridge_node src/bridge_node.cpp)
+  add_executable(safe_teleop_bridge_node src/bridge_node.cpp src/bridge/params.cpp
+    src/bridge/obstacle_store.cpp src/bridge/control_loop.cpp src/bridge/markers.cpp
+    src/bridge/status.cpp)
   target_include_directories(safe_teleop_bridge_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(safe_teleop_bridge_node safe_teleop_core ${catkin_LIBRARIES})
   add_dependencies(safe_teleop_bridge_node ${catkin_EXPORTED_TARGETS})

@@ -37,28 +37,28 @@ controller:
   max_feedforward_linear_mps: 0.5    # reference feedforward twist saturated to this (m/s)
   max_feedforward_angular_radps: 1.5 # (rad/s)
   q_nominal:                     # postural task target (rad, torso m); missing joints: mid-range
-    torso_lift_joint: 0.15
-    arm_left_1_joint: 0.37
-    arm_left_2_joint: -0.17
-    arm_left_3_joint: 1.49
-    arm_left_4_joint: 1.98
-    arm_left_5_joint: 0.02
-    arm_left_6_joint: -0.10
-    arm_left_7_joint: 0.23
-    arm_right_1_joint: 0.37
-    arm_right_2_joint: -0.17
-    arm_right_3_joint: 1.49
-    arm_right_4_joint: 1.98
-    arm_right_5_joint: 0.02
-    arm_right_6_joint: -0.10
-    arm_right_7_joint: 0.23
-    head_1_joint: 0.0
-    head_2_joint: 0.0
+    torso_lift_joint: 0.15       # m
+    arm_left_1_joint: 0.37       # rad
+    arm_left_2_joint: -0.17      # rad
+    arm_left_3_joint: 1.49       # rad
+    arm_left_4_joint: 1.98       # rad
+    arm_left_5_joint: 0.02       # rad
+    arm_left_6_joint: -0.10      # rad
+    arm_left_7_joint: 0.23       # rad
+    arm_right_1_joint: 0.37      # rad
+    arm_right_2_joint: -0.17     # rad
+    arm_right_3_joint: 1.49      # rad
+    arm_right_4_joint: 1.98      # rad
+    arm_right_5_joint: 0.02      # rad
+    arm_right_6_joint: -0.10     # rad
+    arm_right_7_joint: 0.23      # rad
+    head_1_joint: 0.0            # rad
+    head_2_joint: 0.0            # rad
 node:
   rate_hz: 500.0                 # control rate, closed loop on /joint_states (Hz)
   status_rate_hz: 50.0           # ControllerStatus rate (Hz)
   marker_rate_hz: 10.0           # MarkerArray rate (Hz)
-  realtime_priority: 0           # > 0: the control thread runs SCHED_FIFO at this priority (where permitted)
+  realtime_priority: 0           # > 0: the control thread runs SCHED_FIFO at this priority, where permitted (1-99, 0 = off)
   command_timeout_s: 0.25        # a reference older than this stops the arms (s)
   joint_state_timeout_s: 1.0     # no /joint_states this long before start: HALT_STALE_JOINT_STATE, keep waiting (s)
   joint_state_stale_s: 0.5       # after start: no /joint_states this long -> hold (HALT_STALE_JOINT_STATE) (s)
@@ -72,6 +72,6 @@ node:
   # world_frame (frame of the references and obstacles, tf2): not set here, so the node uses the
   # global /safe_teleop/world_frame (config/robot.yaml: odom), else "world"; ~node/world_frame wins.
   obstacle_d_safety_m:           # own safety distance of these CollisionObject ids (m); others: d_safety_m
-    support_surface: 0.01
-    support_board: 0.01          # a shelf board over it (support_surface_node, furniture)
-    support_back: 0.01           # a shelf's back panel behind it
+    support_surface: 0.01        # m
+    support_board: 0.01          # m: a shelf board over it (support_surface_node, furniture)
+    support_back: 0.01           # m: a shelf's back panel behind it

@@ -13,6 +13,10 @@ robot:
   hand_capsules:               # capsule names of the hands in capsules.yaml / collision_pairs.yaml
     left: hand_left_safety_box
     right: hand_right_safety_box
+  # The bridge reads controllers, optional_controllers, command_topic, base_command_topic and
+  # base_frame from here (/safe_teleop/robot/*, or its own ~robot/*), checked at start: every
+  # joint a controller names must be a joint of the QP, none in two controllers, and every joint
+  # that moves in the QP must be in one.
   controllers:                 # JointTrajectory controllers the bridge commands: name -> joints
     arm_left_controller: [arm_left_1_joint, arm_left_2_joint, arm_left_3_joint, arm_left_4_joint,
                           arm_left_5_joint, arm_left_6_joint, arm_left_7_joint]
@@ -23,4 +27,5 @@ robot:
   optional_controllers:        # commanded only when enabled (bridge.yaml use_head / use_base)
     head_controller: [head_1_joint, head_2_joint]
   command_topic: "/{controller}/command"   # trajectory_msgs/JointTrajectory topic of each
+  base_command_topic: /mobile_base_controller/cmd_vel  # geometry_msgs/Twist of the base (use_base)
   gripper_controllers: {left: hand_left_controller, right: hand_right_controller}

@@ -1,0 +1,487 @@
+// The control loop of the live node (control_loop.hpp).
+#include "control_loop.hpp"
+
+#include <geometry_msgs/Twist.h>
+#include <sensor_msgs/JointState.h>
+#include <trajectory_msgs/JointTrajectory.h>
+
+#include <pthread.h>
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace st = safe_teleop;
+using safe_teleop_msgs::ControllerStatus;
+
+namespace safe_teleop_bridge {
+
+ControlLoop::ControlLoop(const NodeParams& params, std::unique_ptr<st::Controller> controller,
+                         std::vector<TrajectoryGroup> groups, ros::NodeHandle& nh)
+    : params_(params),
+      controller_(std::move(controller)),
+      groups_(std::move(groups)),
+      joint_names_(controller_->jointNames()),
+      period_error_us_(new std::atomic<double>[kWindow]) {
+  for (size_t i = 0; i < kWindow; ++i) period_error_us_[i] = 0.0;
+  const int n = controller_->dof();
+  q_ = qdot_ = q_cmd_ = q_meas_ = q_hold_ = q_open_ = q_meas_in_ = Eigen::VectorXd::Zero(n);
+  inbox_.q_measured = Eigen::VectorXd::Zero(n);
+  std::map<std::string, int> index;
+  for (int i = 0; i < n; ++i) index[joint_names_[i]] = i;
+  for (const auto& g : groups_) {
+    std::vector<int> idx;
+    for (const auto& j : g.joints) idx.push_back(index.at(j));
+    group_index_.push_back(idx);
+    trajectory_pubs_.push_back(nh.advertise<trajectory_msgs::JointTrajectory>(g.topic, 1));
+  }
+  cmd_vel_pub_ = nh.advertise<geometry_msgs::Twist>(params_.base_command_topic, 1);
+  joint_command_pub_ = nh.advertise<sensor_msgs::JointState>("/safe_teleop/joint_command", 1);
+  snapshot_.avoidance = controller_->avoidance();
+}
+
+ControlLoop::~ControlLoop() { stop(); }
+
+void ControlLoop::start() {
+  start_time_ = ros::Time::now();
+  running_ = true;
+  thread_ = std::thread(&ControlLoop::run, this);
+}
+
+void ControlLoop::stop() {
+  running_ = false;
+  if (thread_.joinable()) thread_.join();
+}
+
+bool ControlLoop::waitApplied(uint64_t request, double timeout_s) const {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (applied_.load() < request) {
+    if (std::chrono::steady_clock::now() > deadline || !running_) return false;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  return true;
+}
+
+void ControlLoop::lateness(double& p50, double& p99, double& max) const {
+  const size_t n = std::min(period_error_count_.load(), kWindow);
+  std::vector<double> e(n);
+  for (size_t i = 0; i < n; ++i) e[i] = period_error_us_[i].load(std::memory_order_relaxed);
+  p50 = p99 = max = 0.0;
+  if (e.empty()) return;
+  std::sort(e.begin(), e.end());
+  p50 = e[e.size() / 2];
+  p99 = e[std::min(e.size() - 1, (e.size() * 99) / 100)];
+  max = e.back();
+}
+
+// Absolute-time sleeps on CLOCK_MONOTONIC (the period does not drift); optional SCHED_FIFO.
+void ControlLoop::run() {
+  if (params_.realtime_priority > 0) {
+    sched_param sp;
+    sp.sched_priority = params_.realtime_priority;
+    if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) != 0) {
+      ROS_WARN("safe_teleop_bridge: SCHED_FIFO %d not permitted: normal priority",
+               params_.realtime_priority);
+    }
+  }
+  const long period_ns = static_cast<long>(std::llround(1e9 / params_.rate_hz));
+  timespec next;
+  clock_gettime(CLOCK_MONOTONIC, &next);
+  while (running_ && ros::ok()) {
+    next.tv_nsec += period_ns;
+    while (next.tv_nsec >= 1000000000L) {
+      next.tv_nsec -= 1000000000L;
+      ++next.tv_sec;
+    }
+    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+    timespec woke;
+    clock_gettime(CLOCK_MONOTONIC, &woke);
+    const double late_us =
+        (woke.tv_sec - next.tv_sec) * 1e6 + (woke.tv_nsec - next.tv_nsec) * 1e-3;
+    const size_t k = period_error_count_.load(std::memory_order_relaxed);
+    period_error_us_[k % kWindow].store(late_us, std::memory_order_relaxed);
+    period_error_count_.store(k + 1, std::memory_order_release);
+    const ros::Time now = ros::Time::now();
+    drainInbox();
+    applyObstacles();
+    applyMeasurement();
+    applyReferences(now);
+    onControl(now);
+    publishSnapshot();
+    if (late_us > 50 * 1e6 / params_.rate_hz) {  // fell far behind (suspended): do not catch up
+      clock_gettime(CLOCK_MONOTONIC, &next);
+    }
+  }
+}
+
+void ControlLoop::drainInbox() {
+  std::unique_lock<std::mutex> lock(inbox_.mutex, std::try_to_lock);
+  if (!lock.owns_lock()) {
+    ++inbox_busy_;  // a writer holds it for a copy: its input is taken next cycle
+    return;
+  }
+  if (inbox_.has_measurement) {
+    q_meas_in_ = inbox_.q_measured;  // same size: no allocation
+    meas_time_in_ = inbox_.measured_time;
+    meas_stamp_in_ = inbox_.measured_stamp;
+    inbox_.has_measurement = false;
+    measurement_pending_ = true;
+  }
+  if (!inbox_.waiting_message.empty()) waiting_message_.swap(inbox_.waiting_message);
+  inbox_.waiting_message.clear();
+  references_.swap(inbox_.references);  // references_ was empty: the inbox gets its capacity
+  for (auto& op : inbox_.obstacles) obstacles_.push_back(std::move(op));
+  inbox_.obstacles.clear();
+  if (inbox_.avoidance >= 0) avoidance_request_ = inbox_.avoidance;
+  inbox_.avoidance = -1;
+  requests_seen_ = inbox_.requests;
+  recovered_ = recovered_ || inbox_.recovered;  // after the ops above: they are applied first
+  if (!inbox_.bad_input.empty()) {
+    last_bad_input_.swap(inbox_.bad_input);
+    last_bad_input_time_ = inbox_.bad_input_time;
+    inbox_.bad_input.clear();
+  }
+}
+
+void ControlLoop::applyObstacles() {
+  for (auto& op : obstacles_) {
+    if (op.kind == ObstacleOp::kClear) {
+      controller_->clearObstacles();
+      objects_.clear();
+      continue;
+    }
+    const std::string prefix = op.id + "#";
+    for (const auto& oid : controller_->obstacleIds()) {
+      if (oid.compare(0, prefix.size(), prefix) == 0) controller_->removeObstacle(oid);
+    }
+    objects_.erase(op.id);
+    if (op.kind == ObstacleOp::kSet) {
+      for (size_t k = 0; k < op.parts.size(); ++k) {
+        controller_->setObstacle(prefix + std::to_string(k), std::move(op.parts[k]),
+                                 op.d_safety_m);
+      }
+      objects_.insert(op.id);
+    }
+  }
+  obstacles_.clear();
+  if (avoidance_request_ >= 0) {
+    controller_->setAvoidance(avoidance_request_ == 1);
+    avoidance_request_ = -1;
+  }
+  applied_.store(requests_seen_);
+}
+
+// The node starts once every controlled joint has been seen (the spinner thread only hands
+// over complete measurements, base from tf).
+void ControlLoop::applyMeasurement() {
+  if (!measurement_pending_ || !recovered_) return;  // a restarted node first gets its obstacles
+  measurement_pending_ = false;
+  q_meas_ = q_meas_in_;
+  q_meas_time_ = meas_time_in_;
+  q_meas_stamp_ = meas_stamp_in_;
+  if (!started_) {
+    q_ = q_open_ = q_meas_;
+    started_ = true;
+    ROS_INFO("safe_teleop_bridge: started from /joint_states (closed loop)");
+  }
+}
+
+void ControlLoop::badInput(const std::string& what, const ros::Time& now) {
+  ROS_WARN_THROTTLE(1.0, "safe_teleop_bridge: %s", what.c_str());
+  last_bad_input_ = what;
+  last_bad_input_time_ = now;
+}
+
+void ControlLoop::holdArm(int arm) {
+  // An engaged arm holds its measured pose from the next step; a held arm keeps its hold.
+  controller_->holdArm(arm == 0 ? "left" : "right");
+  last_engaged_[arm] = false;
+}
+
+void ControlLoop::applyReferences(const ros::Time& now) {
+  for (const ReferenceEvent& ev : references_) {
+    const int arm = ev.arm;
+    const char* name = arm == 0 ? "left" : "right";
+    if (ev.hold) {
+      holdArm(arm);
+      continue;
+    }
+    if (ev.ref.engaged) {
+      // An absurd jump from the last accepted reference (or, on engaging, from the hand).
+      Eigen::Vector3d last;
+      if (last_engaged_[arm]) {
+        last = last_ref_[arm].translation();
+      } else {
+        last = controller_
+                   ->linkPose(q_, arm == 0 ? params_.controller.left_ee_link
+                                           : params_.controller.right_ee_link)
+                   .translation();
+      }
+      const double jump = (ev.ref.T_world_ee.translation() - last).norm();
+      if (started_ && jump > params_.max_reference_jump_m) {
+        holdArm(arm);
+        badInput(std::string(name) + " reference jumped by " + std::to_string(jump) +
+                     " m: dropped",
+                 now);
+        continue;
+      }
+    }
+    try {
+      controller_->setReference(name, ev.ref);
+    } catch (const std::exception& ex) {
+      holdArm(arm);
+      badInput(ex.what(), now);
+      continue;
+    }
+    last_ref_[arm] = ev.ref.T_world_ee;
+    last_engaged_[arm] = ev.ref.engaged;
+    last_ref_time_[arm] = ev.received;
+    stale_[arm] = false;
+  }
+  references_.clear();
+}
+
+void ControlLoop::onControl(const ros::Time& now) {
+  if (!recovered_) {
+    state_ = ControllerStatus::WAITING_FOR_STATE;
+    state_message_ = "recovering the obstacle set (/safe_teleop/get_collision_objects)";
+    return;
+  }
+  if (!started_) {
+    state_ = (now - start_time_).toSec() > params_.joint_state_timeout_s
+                 ? ControllerStatus::HALT_STALE_JOINT_STATE
+                 : ControllerStatus::WAITING_FOR_STATE;
+    state_message_ = waiting_message_;
+    return;
+  }
+  if (!closedLoop(now)) {
+    publishCommands(now);  // the hold point, zero velocity
+    return;
+  }
+  bool stale_any = false;
+  for (int arm = 0; arm < 2; ++arm) {
+    if (last_engaged_[arm] && (now - last_ref_time_[arm]).toSec() > params_.command_timeout_s) {
+      holdArm(arm);
+      stale_[arm] = true;
+      ROS_WARN("safe_teleop_bridge: %s reference stream stale: holding",
+               arm == 0 ? "left" : "right");
+    }
+    stale_any = stale_any || stale_[arm];
+  }
+  const double dt = 1.0 / params_.rate_hz;
+  last_ = controller_->step(q_, dt);
+  result_pending_ = true;
+  if (last_.status == "ok") {
+    qdot_ = last_.qdot;
+    q_cmd_ = last_.q_command;  // q + qdot * lead: the point the controller certified
+    q_ += qdot_ * dt;
+    q_open_ += qdot_ * dt;
+    state_ = ControllerStatus::RUNNING;
+    state_message_ = last_.message;  // empty, or which violated rows were relaxed
+    if (last_.relaxed_rows > 0) {
+      ROS_WARN_THROTTLE(1.0, "safe_teleop_bridge: %s", last_.message.c_str());
+    }
+    if (last_.dropped_pairs > 0) {
+      ROS_WARN_THROTTLE(5.0, "safe_teleop_bridge: %d pairs closer than d_i left out of the QP "
+                        "(max_pairs = %d keeps the closest)", last_.dropped_pairs,
+                        params_.controller.max_pairs);
+    }
+  } else {
+    qdot_.setZero();
+    q_cmd_ = q_;  // hold where it is
+    if (last_.status == "idle") {
+      state_ = stale_any ? ControllerStatus::HALT_STALE_REFERENCE : ControllerStatus::IDLE;
+      state_message_ = stale_any ? "reference stream stale: holding" : last_.message;
+    } else if (last_.status == "bad_input") {
+      state_ = ControllerStatus::HALT_BAD_INPUT;
+      state_message_ = last_.message;
+    } else {
+      state_ = ControllerStatus::HALT_QP_FAILURE;
+      state_message_ = last_.message;
+      ROS_ERROR_THROTTLE(1.0, "safe_teleop_bridge: %s: zero velocity", last_.message.c_str());
+    }
+  }
+  if (!last_bad_input_.empty() && (now - last_bad_input_time_).toSec() < 1.0 &&
+      state_ != ControllerStatus::HALT_QP_FAILURE) {
+    if (state_ != ControllerStatus::RUNNING) state_ = ControllerStatus::HALT_BAD_INPUT;
+    state_message_ = "dropped: " + last_bad_input_;
+  }
+  // q_open_ forgets a mismatch over ~node/divergence_window_s (a leak toward the measurement):
+  // a robot that follows late or slowly stays below max_tracking_error, one that does not
+  // follow at all (blocked, pushed, stopped) reaches it.
+  q_open_ += (q_meas_ - q_open_) * std::min(1.0, dt / params_.divergence_window_s);
+  open_history_.emplace_back(now, q_open_);
+  while (!open_history_.empty() && (now - open_history_.front().first).toSec() > 1.0) {
+    open_history_.pop_front();
+  }
+  publishCommands(now);
+}
+
+// Integration-point policy (docs/controller.md, "Closed loop"). Two integrals of the
+// commanded qdot: q_ (the QP's integration point) and q_open_ (never reset while running:
+// where the commands say the robot should be). Each cycle, over the active dofs:
+//  * |q_ - q_meas_| <= ~node/integration_tolerance: the step starts from q_ (the measurement
+//    lags the command by the controllers' latency); beyond: it starts from q_meas_;
+//  * |q_open_ - q_meas_| > ~node/max_tracking_error (an arm blocked, pushed, e-stopped, a
+//    robot that does not follow): HALT_TRACKING_DIVERGED: it commands the measured pose at
+//    the halt with zero velocity, and resumes (from the measured state) only once the robot
+//    has been within integration_tolerance of that hold point for ~node/divergence_resume_s;
+//  * no /joint_states for ~node/joint_state_stale_s: HALT_STALE_JOINT_STATE (holds the last
+//    commanded point), resumes from the measured state when they come back.
+// Returns true when the controller may step from q_.
+bool ControlLoop::closedLoop(const ros::Time& now) {
+  const double age = (now - q_meas_time_).toSec();
+  tracking_error_ = 0.0;
+  double start_error = 0.0;
+  const std::vector<bool> active = controller_->activeMask();
+  for (int i = 0; i < static_cast<int>(active.size()); ++i) {
+    if (active[i]) start_error = std::max(start_error, std::abs(q_[i] - q_meas_[i]));
+  }
+  // Tracking error: the measurement against where the commands put the robot at the
+  // measurement's stamp, allowing ~node/tracking_latency_s before it (transport, the
+  // controllers): the smallest error over that window of q_open_'s history.
+  tracking_error_ = std::numeric_limits<double>::infinity();
+  for (const auto& h : open_history_) {
+    if (h.first < q_meas_stamp_ - ros::Duration(params_.tracking_latency_s)) continue;
+    if (h.first > q_meas_stamp_ && tracking_error_ < std::numeric_limits<double>::infinity()) {
+      break;
+    }
+    double e = 0.0;
+    for (int i = 0; i < static_cast<int>(active.size()); ++i) {
+      if (active[i]) e = std::max(e, std::abs(h.second[i] - q_meas_[i]));
+    }
+    tracking_error_ = std::min(tracking_error_, e);
+  }
+  if (!std::isfinite(tracking_error_)) {  // no history yet (just started or resumed)
+    tracking_error_ = 0.0;
+    for (int i = 0; i < static_cast<int>(active.size()); ++i) {
+      if (active[i]) tracking_error_ = std::max(tracking_error_, std::abs(q_open_[i] - q_meas_[i]));
+    }
+  }
+  auto halt = [&](uint8_t state, const std::string& why) {
+    if (state_ != state) ROS_ERROR("safe_teleop_bridge: %s", why.c_str());
+    state_ = state;
+    state_message_ = why;
+    qdot_.setZero();
+    q_ = q_open_ = q_cmd_ = q_hold_;  // joint_command and the trajectories carry the hold point
+    open_history_.clear();
+    controller_->resetMotion();
+    return false;
+  };
+  if (age > params_.joint_state_stale_s) {
+    if (!joint_state_stale_) q_hold_ = q_;  // hold the last commanded point
+    joint_state_stale_ = true;
+    return halt(ControllerStatus::HALT_STALE_JOINT_STATE,
+                "no /joint_states for " + std::to_string(age) + " s: holding");
+  }
+  if (joint_state_stale_) {
+    joint_state_stale_ = false;
+    q_ = q_open_ = q_meas_;
+    ROS_WARN("safe_teleop_bridge: /joint_states back: resuming from the measured state");
+  }
+  if (diverged_) {
+    double off = 0.0;
+    for (int i = 0; i < static_cast<int>(active.size()); ++i) {
+      if (active[i]) off = std::max(off, std::abs(q_hold_[i] - q_meas_[i]));
+    }
+    if (off > params_.integration_tolerance) {
+      in_tolerance_since_ = ros::Time();
+    } else if (in_tolerance_since_.isZero()) {
+      in_tolerance_since_ = now;
+    }
+    if (in_tolerance_since_.isZero() ||
+        (now - in_tolerance_since_).toSec() < params_.divergence_resume_s) {
+      return halt(ControllerStatus::HALT_TRACKING_DIVERGED,
+                  "tracking diverged (" + std::to_string(off) +
+                      " from the hold point): holding until back in tolerance");
+    }
+    diverged_ = false;
+    q_ = q_open_ = q_meas_;
+    ROS_WARN("safe_teleop_bridge: back in tolerance: resuming from the measured state");
+    return true;
+  }
+  if (tracking_error_ > params_.max_tracking_error) {
+    diverged_ = true;
+    in_tolerance_since_ = ros::Time();
+    q_hold_ = q_meas_;
+    int worst = 0;
+    for (int i = 0; i < static_cast<int>(active.size()); ++i) {
+      if (active[i] &&
+          std::abs(q_open_[i] - q_meas_[i]) > std::abs(q_open_[worst] - q_meas_[worst])) {
+        worst = i;
+      }
+    }
+    return halt(ControllerStatus::HALT_TRACKING_DIVERGED,
+                "tracking diverged: |q_command - q_measured| = " +
+                    std::to_string(tracking_error_) + " > max_tracking_error " +
+                    std::to_string(params_.max_tracking_error) + " (worst: " +
+                    joint_names_[worst] + ", commanded " + std::to_string(q_open_[worst]) +
+                    ", measured " + std::to_string(q_meas_[worst]) + ")");
+  }
+  // Restart from a measurement once per new measurement (joint states come slower than the
+  // loop: snapping to the same old one every cycle would stall the command).
+  if (start_error > params_.integration_tolerance && q_meas_time_ != resync_meas_time_) {
+    q_ = q_meas_;  // this step starts from the measurement
+    resync_meas_time_ = q_meas_time_;
+    ++resyncs_;
+  }
+  return true;
+}
+
+void ControlLoop::publishCommands(const ros::Time& now) {
+  for (size_t g = 0; g < groups_.size(); ++g) {
+    trajectory_msgs::JointTrajectory traj;
+    traj.header.stamp = now;
+    traj.joint_names = groups_[g].joints;
+    trajectory_msgs::JointTrajectoryPoint pt;
+    for (int i : group_index_[g]) {
+      pt.positions.push_back(q_cmd_[i]);
+      pt.velocities.push_back(qdot_[i]);
+    }
+    pt.time_from_start = ros::Duration(params_.trajectory_lead_s);
+    traj.points.push_back(pt);
+    trajectory_pubs_[g].publish(traj);
+  }
+  if (params_.controller.use_base) {
+    geometry_msgs::Twist tw;
+    const double c = std::cos(q_[2]), s = std::sin(q_[2]);
+    tw.linear.x = c * qdot_[0] + s * qdot_[1];
+    tw.linear.y = -s * qdot_[0] + c * qdot_[1];
+    tw.angular.z = qdot_[2];
+    cmd_vel_pub_.publish(tw);
+  }
+  sensor_msgs::JointState js;
+  js.header.stamp = now;
+  js.name = joint_names_;
+  js.position.assign(q_.data(), q_.data() + q_.size());
+  js.velocity.assign(qdot_.data(), qdot_.data() + qdot_.size());
+  joint_command_pub_.publish(js);
+}
+
+void ControlLoop::publishSnapshot() {
+  std::vector<st::Controller::CapsuleWorld> capsules;
+  const bool capsules_now = started_ && want_capsules_.exchange(false);
+  if (capsules_now) capsules = controller_->capsulesAt(q_);
+  std::unique_lock<std::mutex> lock(snapshot_.mutex, std::try_to_lock);
+  if (!lock.owns_lock()) {
+    if (capsules_now) want_capsules_ = true;  // again next cycle
+    return;
+  }
+  snapshot_.started = started_;
+  snapshot_.state = state_;
+  snapshot_.message = state_message_;
+  if (result_pending_) {
+    std::swap(snapshot_.last, last_);  // O(1); last_ is overwritten by the next step
+    result_pending_ = false;
+  }
+  snapshot_.tracking_error = tracking_error_;
+  snapshot_.measured_time = q_meas_time_;
+  snapshot_.avoidance = controller_->avoidance();
+  snapshot_.obstacle_count = static_cast<uint32_t>(objects_.size());
+  snapshot_.inbox_busy = inbox_busy_;
+  if (capsules_now) snapshot_.capsules.swap(capsules);
+}
+
+}  // namespace safe_teleop_bridge

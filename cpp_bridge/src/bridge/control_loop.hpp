@@ -1,0 +1,157 @@
+// The control loop of the live node: its own thread at ~node/rate_hz, the only thread that
+// touches the controller. Inputs arrive through an Inbox and results leave through a Snapshot;
+// the loop only ever try-locks either (a busy mutex means: this cycle uses what it already has,
+// the input waits one cycle), so no spinner thread (tf lookups, obstacle conversion, services,
+// status, markers) can delay or block it. Safety policy: docs/controller.md.
+#pragma once
+
+#include <ros/ros.h>
+#include <safe_teleop_msgs/ControllerStatus.h>
+
+#include <array>
+#include <atomic>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "obstacle_store.hpp"
+#include "params.hpp"
+#include "safe_teleop_core/controller.hpp"
+
+namespace safe_teleop_bridge {
+
+// A reference (or an order to hold) for one arm, already in the world frame.
+struct ReferenceEvent {
+  int arm = 0;                 // 0 left, 1 right
+  bool hold = false;           // true: hold the arm (bad, unresolvable reference); ref unused
+  safe_teleop::ArmReference ref;
+  ros::Time received;          // receipt time (the stale-stream timeout counts from it)
+};
+
+// Spinner threads -> loop. Writers lock (for a copy or a move), the loop only try-locks.
+struct Inbox {
+  std::mutex mutex;
+  bool has_measurement = false;
+  Eigen::VectorXd q_measured;  // all dofs (base from tf), rad or m
+  ros::Time measured_time;     // receipt time
+  ros::Time measured_stamp;    // header stamp (receipt time when 0)
+  std::string waiting_message;
+  std::vector<ReferenceEvent> references;
+  std::vector<ObstacleOp> obstacles;
+  int avoidance = -1;          // -1 unchanged, 0 off, 1 on
+  uint64_t requests = 0;       // service requests queued (acknowledged through applied_)
+  std::string bad_input;       // the last bad input of a spinner thread (for the status)
+  ros::Time bad_input_time;
+  bool recovered = false;      // the obstacle recovery at start is done (its ops queued before)
+};
+
+// Loop -> status and markers: the loop try-locks once per cycle and swaps in what is new.
+struct Snapshot {
+  std::mutex mutex;
+  bool started = false;
+  uint8_t state = safe_teleop_msgs::ControllerStatus::WAITING_FOR_STATE;
+  std::string message = "waiting for /joint_states";
+  safe_teleop::StepResult last;
+  double tracking_error = 0.0;
+  ros::Time measured_time;
+  bool avoidance = true;
+  uint32_t obstacle_count = 0;  // objects the controller holds (not yet handed over: not counted)
+  std::vector<safe_teleop::Controller::CapsuleWorld> capsules;  // when markers asked for them
+  uint64_t inbox_busy = 0;      // cycles whose inbox try-lock failed
+};
+
+class ControlLoop {
+ public:
+  ControlLoop(const NodeParams& params, std::unique_ptr<safe_teleop::Controller> controller,
+              std::vector<TrajectoryGroup> groups, ros::NodeHandle& nh);
+  ~ControlLoop();
+  void start();
+  void stop();
+
+  Inbox& inbox() { return inbox_; }
+  Snapshot& snapshot() { return snapshot_; }
+  // Asks the loop to put the capsules at the current state into the snapshot (markers).
+  void requestCapsules() { want_capsules_ = true; }
+  // Blocks the caller (a service thread) until the loop has applied every request queued so
+  // far, or timeout_s; false on timeout.
+  bool waitApplied(uint64_t request, double timeout_s) const;
+  // The control thread's wake-up lateness over the last kWindow cycles (us).
+  void lateness(double& p50, double& p99, double& max) const;
+  const std::vector<std::string>& jointNames() const { return joint_names_; }
+  static constexpr size_t kWindow = 2500;  // 5 s at 500 Hz
+
+ private:
+  void run();
+  void drainInbox();
+  void applyObstacles();
+  void applyMeasurement();
+  void applyReferences(const ros::Time& now);
+  void onControl(const ros::Time& now);
+  bool closedLoop(const ros::Time& now);
+  void holdArm(int arm);
+  void badInput(const std::string& what, const ros::Time& now);
+  void publishCommands(const ros::Time& now);
+  void publishSnapshot();
+
+  const NodeParams params_;
+  std::unique_ptr<safe_teleop::Controller> controller_;
+  const std::vector<TrajectoryGroup> groups_;
+  std::vector<std::string> joint_names_;
+  std::vector<std::vector<int>> group_index_;  // dof index of each group's joints
+  std::vector<ros::Publisher> trajectory_pubs_;
+  ros::Publisher cmd_vel_pub_, joint_command_pub_;
+
+  Inbox inbox_;
+  Snapshot snapshot_;
+  std::atomic<bool> want_capsules_{false};
+  std::atomic<uint64_t> applied_{0};
+  std::unique_ptr<std::atomic<double>[]> period_error_us_;
+  std::atomic<size_t> period_error_count_{0};
+  std::thread thread_;
+  std::atomic<bool> running_{false};
+
+  // --- loop-thread state (nothing else reads or writes it) ---
+  // taken from the inbox each cycle (swapped, so the buffers keep their capacity)
+  std::vector<ReferenceEvent> references_;
+  std::vector<ObstacleOp> obstacles_;
+  int avoidance_request_ = -1;
+  uint64_t requests_seen_ = 0;
+  bool measurement_pending_ = false;
+  Eigen::VectorXd q_meas_in_;
+  ros::Time meas_time_in_, meas_stamp_in_;
+  std::string waiting_message_ = "waiting for /joint_states with every controlled joint";
+  uint64_t inbox_busy_ = 0;
+  bool recovered_ = false;  // nothing moves before the obstacle set is recovered (restart)
+
+  std::set<std::string> objects_;  // object ids the controller holds
+  Eigen::VectorXd q_, qdot_;
+  Eigen::VectorXd q_cmd_;   // the published trajectory point (certified), size dof
+  Eigen::VectorXd q_meas_;  // measured state (/joint_states, base from tf), size dof
+  Eigen::VectorXd q_hold_;  // the point held while halted (divergence, stale joint states)
+  Eigen::VectorXd q_open_;  // the commands integrated without resets (divergence check)
+  ros::Time q_meas_time_, resync_meas_time_;
+  ros::Time q_meas_stamp_;  // header stamp of the last measurement (receipt time when 0)
+  std::deque<std::pair<ros::Time, Eigen::VectorXd>> open_history_;  // (time, q_open_), 1 s
+  double tracking_error_ = 0.0;
+  bool diverged_ = false, joint_state_stale_ = false;
+  ros::Time in_tolerance_since_;
+  uint64_t resyncs_ = 0;
+  bool started_ = false;
+  ros::Time start_time_;
+  Eigen::Isometry3d last_ref_[2] = {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
+  bool last_engaged_[2] = {false, false};
+  bool stale_[2] = {false, false};
+  ros::Time last_ref_time_[2];
+  safe_teleop::StepResult last_;
+  bool result_pending_ = false;  // last_ is newer than the snapshot's
+  uint8_t state_ = safe_teleop_msgs::ControllerStatus::WAITING_FOR_STATE;
+  std::string state_message_ = "waiting for /joint_states";
+  std::string last_bad_input_;
+  ros::Time last_bad_input_time_;
+};
+
+}  // namespace safe_teleop_bridge

@@ -1,0 +1,22 @@
+// ControllerStatus of the live node (/safe_teleop/controller_status): what the control loop
+// last handed over (its Snapshot), its wake-up lateness and the rejected obstacles. Pure.
+#pragma once
+
+#include <safe_teleop_msgs/ControllerStatus.h>
+
+#include <map>
+#include <string>
+#include <utility>
+
+#include "control_loop.hpp"
+
+namespace safe_teleop_bridge {
+
+// id -> (when, why) of obstacles rejected in the last 10 s (older entries are erased here).
+using RejectedMap = std::map<std::string, std::pair<ros::Time, std::string>>;
+
+// Fills the message from a snapshot (the caller holds snapshot.mutex) and the loop's lateness.
+safe_teleop_msgs::ControllerStatus buildStatus(const Snapshot& snapshot, const ControlLoop& loop,
+                                               RejectedMap& rejected, const ros::Time& now);
+
+}  // namespace safe_teleop_bridge
