@@ -6,8 +6,15 @@ the test measures the reaction time: from the injection to the first ControllerS
 in the expected state. While halted the bridge commands zero velocity. Faults: stale joint
 states, a blocked arm (tracking divergence) and its recovery, NaN in the joint states, a stale
 reference stream, a NaN reference, a jumped reference, a rejected obstacle (non-convex mesh,
-unknown frame), an obstacle placed on the hand (deeper than max_recovery_depth_m: the QP is
-infeasible, zero velocity), and a burst of 50 obstacles (the loop keeps its rate).
+unknown frame), an obstacle placed on the hand (deeper than max_recovery_depth_m: only motions
+that do not approach), a burst of 50 obstacles (the loop keeps its rate), a QP that the solver
+cannot solve (an obstacle of absurd but finite size makes the level-1 problem non-finite:
+HALT_QP_FAILURE, zero velocity, resumes when it is removed), and the node killed and restarted
+by roslaunch (respawn) while the left hand is held at d_s from a wall: the restarted node
+recovers the obstacle set from /safe_teleop/get_collision_objects (served here, as the mesher
+does) before it moves, starts from the measured state, and no commanded point comes closer
+to the wall than d_s - 1 mm (distances of the commanded points computed here with the pybind
+controller on the same wall).
 """
 
 import json
@@ -27,6 +34,7 @@ from shape_msgs.msg import Mesh, MeshTriangle, SolidPrimitive
 
 from safe_teleop import controller as C
 from safe_teleop_msgs.msg import CartesianReference, ControllerStatus
+from safe_teleop_msgs.srv import GetCollisionObjects, GetCollisionObjectsResponse
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 from bridge_robot import EchoRobot, publish_world_base  # noqa: E402
@@ -34,6 +42,18 @@ from bridge_robot import pose_msg as _pose  # noqa: E402
 
 LEFT = ["arm_left_%d_joint" % i for i in range(1, 8)]
 S = ControllerStatus
+D_SAFETY = 0.03  # config/bridge.yaml controller/d_safety_m (m)
+LEAD = 0.1       # config/bridge.yaml node/trajectory_lead_s (s)
+DT = 0.002       # 1 / node/rate_hz (s)
+
+
+def _box_vertices(center, size):
+    """The 8 corners (m, world) of an axis-aligned box, and its hull's triangles."""
+    from scipy.spatial import ConvexHull
+
+    h = 0.5 * np.asarray(size, float)
+    V = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * h + center
+    return V, ConvexHull(V).simplices
 
 
 
@@ -47,11 +67,13 @@ class BridgeFaultsTest(unittest.TestCase):
         cls.names = cls.ctl.joint_names()
         cls.statuses = []
         cls.commands = []
+        cls.positions = []  # (t, q, qdot) of /safe_teleop/joint_command
         cls.command_count = 0
         cls.lock = threading.Lock()
         rospy.Subscriber("/safe_teleop/controller_status", ControllerStatus, cls._on_status)
         rospy.Subscriber("/safe_teleop/joint_command", JointState, cls._on_command)
         cls.obj_pub = rospy.Publisher("/collision_object", CollisionObject, queue_size=100)
+        cls.held = {}  # id -> the ADD message: what a mesher would return after a restart
         cls.ref_pub = {arm: rospy.Publisher("/safe_teleop/%s/reference" % arm,
                                             CartesianReference, queue_size=10)
                        for arm in ("left", "right")}
@@ -74,8 +96,10 @@ class BridgeFaultsTest(unittest.TestCase):
     def _on_command(cls, msg):
         with cls.lock:
             cls.commands.append((time.time(), np.array(msg.velocity)))
+            cls.positions.append((time.time(), np.array(msg.position), np.array(msg.velocity)))
             cls.command_count += 1
             del cls.commands[:-2000]
+            del cls.positions[:-2000]
 
     @classmethod
     def _stream(cls):
@@ -199,7 +223,7 @@ class BridgeFaultsTest(unittest.TestCase):
         gp.position.x, gp.position.y, gp.position.z = self.T0["right"][:3, 3] + [0.4, -0.2, 0]
         gp.orientation.w = 1.0
         good.primitive_poses = [gp]
-        self.obj_pub.publish(good)
+        self._publish(good)
         bad = CollisionObject(id="concave", operation=CollisionObject.ADD)
         bad.header.frame_id = "world"
         bad.pose.orientation.w = 1.0
@@ -240,7 +264,7 @@ class BridgeFaultsTest(unittest.TestCase):
             op.position.x, op.position.y, op.position.z = 3.0 + 0.2 * k, 0.0, 1.0
             op.orientation.w = 1.0
             o.primitive_poses = [op]
-            self.obj_pub.publish(o)
+            self._publish(o)
         deadline = time.time() + 10.0
         while time.time() < deadline and self._last().obstacle_count < 51:
             time.sleep(0.02)
@@ -274,7 +298,7 @@ class BridgeFaultsTest(unittest.TestCase):
         onhand.primitive_poses = [hp]
         held_before = self._last().obstacle_count
         t = time.time()
-        self.obj_pub.publish(onhand)
+        self._publish(onhand)
         self.reactions["obstacle_on_hand_reported"] = self._wait_state(
             S.RUNNING, t, 5.0, "deep obstacle reported", message="deeper than max_recovery")
         t_deep = time.time()
@@ -285,13 +309,157 @@ class BridgeFaultsTest(unittest.TestCase):
         self.assertGreater(len(d), 20)
         self.assertLess(d[0], -0.1)
         self.assertGreaterEqual(min(np.diff(d)), -2e-3, "a link approached the deep obstacle")
-        self.obj_pub.publish(CollisionObject(id="on_hand", operation=CollisionObject.REMOVE))
+        self._publish(CollisionObject(id="on_hand", operation=CollisionObject.REMOVE))
         self._running("running after the obstacle was removed")
+
+        self._qp_failure()
+        self._kill_and_restart()
 
         s = self._last()
         self.reactions["loop_period_error_p99_us"] = s.loop_period_error_p99_us
         self.reactions["loop_period_error_max_us"] = s.loop_period_error_max_us
         print("REACTIONS " + json.dumps({k: round(v, 3) for k, v in self.reactions.items()}))
+
+    def _publish(self, obj):
+        """Publishes a CollisionObject and keeps the set a mesher would hold."""
+        if obj.operation == CollisionObject.ADD:
+            type(self).held[obj.id] = obj
+        elif obj.operation == CollisionObject.REMOVE:
+            type(self).held.pop(obj.id, None)
+        self.obj_pub.publish(obj)
+
+    def _qp_failure(self):
+        """9. An obstacle 1e200 m across around the left hand: finite, convex, accepted, but its
+        distances overflow (-inf), the level-1 QP is not finite and the solver refuses it:
+        HALT_QP_FAILURE with zero velocity and a constant commanded point; removed: RUNNING."""
+        time.sleep(1.1)  # past the bad-input window of the step before
+        TL = self.ctl.link_pose(self.q, "hand_left_grasping_frame")
+        c = TL[:3, 3]
+        huge = CollisionObject(id="huge", operation=CollisionObject.ADD)
+        huge.header.frame_id = "world"
+        huge.pose.orientation.w = 1.0
+        s = 1e200
+        V = [c + [s, 0, 0], c + [-s, s, 0], c + [-s, -s, 0], c + [0, 0, s]]
+        huge.meshes = [Mesh(vertices=[Point(*v) for v in V],
+                            triangles=[MeshTriangle(vertex_indices=t) for t in
+                                       ([0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2])])]
+        t = time.time()
+        self.obj_pub.publish(huge)  # not kept for the restart
+        self.reactions["qp_failure_halted"] = self._wait_state(
+            S.HALT_QP_FAILURE, t, 5.0, "HALT_QP_FAILURE")
+        halted = t + self.reactions["qp_failure_halted"]
+        self.assertIn("level 1 QP", self._last().message)
+        time.sleep(0.5)
+        with self.lock:
+            held = [(q, v) for tc, q, v in self.positions if tc >= halted + 0.03]
+        self.assertGreater(len(held), 50)
+        self.assertTrue(all(np.all(v == 0.0) for _, v in held), "moved during a QP failure")
+        spread = max(float(np.max(np.abs(q - held[0][0]))) for q, _ in held)
+        self.assertLess(spread, 1e-9, "the commanded point moved during a QP failure")
+        t = time.time()
+        self.obj_pub.publish(CollisionObject(id="huge", operation=CollisionObject.REMOVE))
+        self.reactions["qp_failure_resumed"] = self._wait_state(
+            S.RUNNING, t, 5.0, "RUNNING after the unsolvable obstacle was removed")
+
+    def _kill_and_restart(self):
+        """10. The node killed (rosnode kill) and restarted by roslaunch (respawn) while the
+        left hand is pushed against a wall and held at d_s by the constraints."""
+        # the left hand stops circling and is driven 12 cm forward, into a wall 5 cm ahead
+        type(self).left_override = _pose(self.T0["left"])
+        time.sleep(1.0)
+        pos = self.robot.positions()
+        q = self.q.copy()
+        for i, n in enumerate(self.names):
+            if n in pos:
+                q[i] = pos[n]
+        TL = self.ctl.link_pose(q, "hand_left_grasping_frame")[:3, 3]
+        size = (0.1, 0.3, 0.3)
+        lo, hi = 0.0, 0.5  # bisection on the wall's x offset: distance 5 cm from the robot at q
+        for _ in range(30):
+            x = 0.5 * (lo + hi)
+            d = self._distance(q, _box_vertices(TL + [x, 0, 0], size))
+            lo, hi = (x, hi) if d < 0.05 else (lo, x)
+        center = TL + [hi, 0, 0]
+        wall_mesh = _box_vertices(center, size)
+        wall = CollisionObject(id="wall", operation=CollisionObject.ADD)
+        wall.header.frame_id = "world"
+        wall.pose.orientation.w = 1.0
+        wall.primitives = [SolidPrimitive(type=SolidPrimitive.BOX, dimensions=list(size))]
+        wp = Pose()
+        wp.position.x, wp.position.y, wp.position.z = center
+        wp.orientation.w = 1.0
+        wall.primitive_poses = [wp]
+        self._publish(wall)
+        into = self.T0["left"].copy()
+        into[:3, 3] += [0.12, 0.0, 0.0]
+        type(self).left_override = _pose(into)
+        time.sleep(2.0)
+        with self.lock:
+            before = [m for tm, m in self.statuses if tm > time.time() - 0.5]
+            count_before = before[-1].obstacle_count
+            pushed = [(q, v) for tc, q, v in self.positions if tc > time.time() - 0.5]
+        self.assertEqual(count_before, len(self.held))
+        d_before = min(self._distance(self._commanded(q, v), wall_mesh) for q, v in pushed[::25])
+        self.assertGreater(d_before, D_SAFETY - 1e-3, "pushed through the wall before the kill")
+        self.assertLess(d_before, 0.045, "the hand did not reach the wall")
+        # the mesher's service, as a restarted node finds it
+        srv = rospy.Service("/safe_teleop/get_collision_objects", GetCollisionObjects,
+                            lambda _req: GetCollisionObjectsResponse(
+                                objects=list(type(self).held.values())))
+        import rosnode
+
+        t = time.time()
+        rosnode.kill_nodes(["/safe_teleop_bridge"])
+        deadline = time.time() + 5.0
+        while time.time() < deadline:  # the stream stops
+            with self.lock:
+                last_cmd = self.positions[-1][0]
+            if time.time() - last_cmd > 0.2:
+                break
+            time.sleep(0.02)
+        self.reactions["killed_commands_stopped"] = last_cmd - t
+        self.reactions["restart_waiting"] = self._wait_state(
+            S.WAITING_FOR_STATE, t, 20.0, "the restarted node's first status")
+        self.reactions["restart_running"] = self._wait_state(
+            S.RUNNING, t + self.reactions["restart_waiting"], 20.0, "RUNNING after the restart") + \
+            self.reactions["restart_waiting"]
+        restarted = t + self.reactions["restart_running"]
+        time.sleep(1.5)
+        srv.shutdown()
+        with self.lock:
+            after = [m for tm, m in self.statuses if tm >= restarted]
+            first_status = [m for tm, m in self.statuses if tm >= t + 0.5]
+            cmds = [(tc, q, v) for tc, q, v in self.positions if tc >= t + 0.5]
+        self.assertEqual(after[0].obstacle_count, count_before, "obstacles not recovered")
+        self.assertTrue(all(m.state != S.RUNNING or m.obstacle_count == count_before
+                            for m in first_status), "ran before the obstacles were recovered")
+        self.assertGreater(len(cmds), 100)
+        # it starts from the measured state: the first command is one step from where it stood
+        q_stood = pushed[-1][0]
+        jump = float(np.max(np.abs(cmds[0][1][3:] - q_stood[3:])))
+        self.reactions["restart_first_command_jump_rad"] = jump
+        self.assertLess(jump, 0.01)
+        d_after = [self._distance(self._commanded(q, v), wall_mesh) for _, q, v in cmds[::10]]
+        self.reactions["restart_min_commanded_distance_m"] = min(d_after)
+        self.reactions["before_kill_min_commanded_distance_m"] = d_before
+        self.assertGreater(min(d_after), D_SAFETY - 1e-3, "a commanded point entered d_s")
+        self.assertGreater(min(d_after), d_before - 2e-3, "moved toward the wall after the restart")
+        type(self).left_override = None
+
+    @staticmethod
+    def _commanded(q, qdot):
+        """The published trajectory point q + qdot * lead from /safe_teleop/joint_command
+        (which carries q after this cycle's step: q_before + qdot * dt)."""
+        return q + qdot * (LEAD - DT)
+
+    def _distance(self, q, mesh):
+        """Smallest capsule distance (m) of the robot at q to one convex mesh (the pybind core)."""
+        V, F = mesh
+        self.ctl.clear_obstacles()
+        self.ctl.set_obstacle("probe", np.asarray(V, float), np.asarray(F))
+        d = self.ctl.step(np.asarray(q, float), DT).min_obstacle_distance_m
+        self.ctl.clear_obstacles()
+        return d
 
 
 if __name__ == "__main__":
