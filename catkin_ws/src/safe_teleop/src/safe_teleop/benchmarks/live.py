@@ -7,11 +7,16 @@ CollisionObjects, each a convex mesh of ``--triangles`` triangles (a sphere's hu
 set_avoidance / clear_obstacles service calls in between. The figures are the bridge's own
 wake-up lateness of its control thread over its last 2500 cycles (ControllerStatus
 loop_period_error_p50/p99/max_us), read 1 s after the burst. Needs a built catkin workspace.
+
+``--baseline-binary PATH`` (e.g. a copy of an older build's safe_teleop_bridge_node) runs the
+same sequence with that binary before this build's, per rate, in the same run (same roscore,
+same load): rows carry ``bridge: baseline`` or ``bridge: this build``.
 """
 
 import argparse
 import os
 import subprocess
+import tempfile
 import threading
 import time
 from typing import Any, Dict
@@ -29,6 +34,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--port", type=int, default=11391)
     parser.add_argument("--realtime-priority", type=int, default=50,
                         help="SCHED_FIFO priority of the control thread (0: off)")
+    parser.add_argument("--baseline-binary", default=None,
+                        help="another safe_teleop_bridge_node to measure side by side")
 
 
 def _sphere_mesh(triangles: int):
@@ -114,12 +121,27 @@ def _measure(args: argparse.Namespace) -> Dict[str, Any]:
     mesh = Mesh(vertices=[Point(*v) for v in V],
                 triangles=[MeshTriangle(vertex_indices=[int(i) for i in f]) for f in F])
     results = []
-    for rate in args.rates:
+    variants = [("this build", "")]
+    if args.baseline_binary:
+        binary = os.path.abspath(args.baseline_binary)
+        if not os.access(binary, os.X_OK):
+            from safe_teleop.errors import BadInput
+
+            raise BadInput("--baseline-binary %s is not an executable" % binary)
+        # roslaunch runs "<launch_prefix> <the package's node> <args>": the wrapper drops the
+        # package's node and runs the baseline with the same arguments
+        wrapper = os.path.join(tempfile.mkdtemp(prefix="bench_live_"), "baseline.sh")
+        with open(wrapper, "w") as f:
+            f.write('#!/bin/sh\nshift\nexec "%s" "$@"\n' % binary)
+        os.chmod(wrapper, 0o755)
+        variants.insert(0, ("baseline", wrapper))
+    runs = [(rate, label, prefix) for rate in args.rates for label, prefix in variants]
+    for rate, label, prefix in runs:
         state["status"] = None
         launch = subprocess.Popen(
             ["roslaunch", "safe_teleop", "bridge.launch", "description:=true",
              "rate_hz:=%g" % rate, "output:=log",
-             "realtime_priority:=%d" % args.realtime_priority],
+             "realtime_priority:=%d" % args.realtime_priority, "launch_prefix:=%s" % prefix],
             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         try:
             deadline = time.time() + 60
@@ -152,7 +174,7 @@ def _measure(args: argparse.Namespace) -> Dict[str, Any]:
             after = state["status"]
             clear()
             results.append({
-                "rate_hz": rate, "running": running, "objects_held": int(peak),
+                "rate_hz": rate, "bridge": label, "running": running, "objects_held": int(peak),
                 "burst_held_s": round(held_s, 3), "state_after": int(after.state),
                 "before_p50_us": before.loop_period_error_p50_us,
                 "before_p99_us": before.loop_period_error_p99_us,
@@ -169,4 +191,5 @@ def _measure(args: argparse.Namespace) -> Dict[str, Any]:
     state["on"] = False
     return {"objects": args.objects, "triangles_each": int(len(F)),
             "realtime_priority": args.realtime_priority, "window_cycles": 2500,
+            "baseline_binary": args.baseline_binary,
             "results": results}
