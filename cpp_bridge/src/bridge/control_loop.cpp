@@ -52,7 +52,12 @@ void ControlLoop::start() {
 
 void ControlLoop::stop() {
   running_ = false;
-  if (thread_.joinable()) thread_.join();
+  if (thread_.joinable()) {
+    thread_.join();
+    ROS_INFO("safe_teleop_bridge: control loop stopped after %zu cycles; the inbox was busy "
+             "(input taken a cycle later) in %llu", period_error_count_.load(),
+             static_cast<unsigned long long>(inbox_busy_));
+  }
 }
 
 bool ControlLoop::waitApplied(uint64_t request, double timeout_s) const {

@@ -43,7 +43,16 @@ class Section {
   }
   void num(const std::string& key, double& v) { read(key, v, "a number"); }
   void flag(const std::string& key, bool& v) { read(key, v, "true or false"); }
-  void integer(const std::string& key, int& v) { read(key, v, "an integer"); }
+  // strictly an integer: roscpp would round a double (40.5 -> 41) without a word
+  void integer(const std::string& key, int& v) {
+    XmlRpc::XmlRpcValue x;
+    read(key, x, "an integer");
+    if (x.getType() == XmlRpc::XmlRpcValue::TypeInvalid) return;  // not set
+    if (x.getType() != XmlRpc::XmlRpcValue::TypeInt) {
+      throw std::invalid_argument("~" + ns_ + "/" + key + " must be an integer");
+    }
+    v = static_cast<int>(x);
+  }
   void text(const std::string& key, std::string& v) { read(key, v, "a string"); }
   void known(const std::string& key) { known_.insert(key); }
 
