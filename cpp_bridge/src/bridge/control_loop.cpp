@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace st = safe_teleop;
@@ -54,9 +55,10 @@ void ControlLoop::stop() {
   running_ = false;
   if (thread_.joinable()) {
     thread_.join();
-    ROS_INFO("safe_teleop_bridge: control loop stopped after %zu cycles; the inbox was busy "
-             "(input taken a cycle later) in %llu", period_error_count_.load(),
-             static_cast<unsigned long long>(inbox_busy_));
+    // stderr, not rosconsole: this runs after ros::shutdown (SIGINT)
+    std::fprintf(stderr, "safe_teleop_bridge: control loop stopped after %zu cycles; the inbox "
+                 "was busy (input taken a cycle later) in %llu\n", period_error_count_.load(),
+                 static_cast<unsigned long long>(inbox_busy_));
   }
 }
 
