@@ -57,8 +57,10 @@ void ControlLoop::stop() {
     thread_.join();
     // stderr, not rosconsole: this runs after ros::shutdown (SIGINT)
     std::fprintf(stderr, "safe_teleop_bridge: control loop stopped after %zu cycles; the inbox "
-                 "was busy (input taken a cycle later) in %llu\n", period_error_count_.load(),
-                 static_cast<unsigned long long>(inbox_busy_));
+                 "was busy (input taken a cycle later) in %llu; longest cycle %.0f us, %llu "
+                 "cycles longer than the period\n", period_error_count_.load(),
+                 static_cast<unsigned long long>(inbox_busy_), max_cycle_us_,
+                 static_cast<unsigned long long>(overruns_));
   }
 }
 
@@ -117,6 +119,17 @@ void ControlLoop::run() {
     applyReferences(now);
     onControl(now);
     publishSnapshot();
+    timespec done;
+    clock_gettime(CLOCK_MONOTONIC, &done);
+    const double cycle_us =
+        (done.tv_sec - woke.tv_sec) * 1e6 + (done.tv_nsec - woke.tv_nsec) * 1e-3;
+    max_cycle_us_ = std::max(max_cycle_us_, cycle_us);
+    if (cycle_us > 1e6 / params_.rate_hz) {  // this cycle's own work overran the period
+      ++overruns_;
+      ROS_WARN_THROTTLE(5.0, "safe_teleop_bridge: a control cycle took %.0f us (period %.0f us; "
+                        "%llu so far)", cycle_us, 1e6 / params_.rate_hz,
+                        static_cast<unsigned long long>(overruns_));
+    }
     if (late_us > 50 * 1e6 / params_.rate_hz) {  // fell far behind (suspended): do not catch up
       clock_gettime(CLOCK_MONOTONIC, &next);
     }

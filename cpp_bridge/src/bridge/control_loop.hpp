@@ -125,6 +125,8 @@ class ControlLoop {
   ros::Time meas_time_in_, meas_stamp_in_;
   std::string waiting_message_ = "waiting for /joint_states with every controlled joint";
   uint64_t inbox_busy_ = 0;
+  double max_cycle_us_ = 0.0;  // longest cycle (wake-up to snapshot) so far (us)
+  uint64_t overruns_ = 0;      // cycles longer than the period
   bool recovered_ = false;  // nothing moves before the obstacle set is recovered (restart)
 
   std::set<std::string> objects_;  // object ids the controller holds
