@@ -5,8 +5,11 @@
 #include <xmlrpcpp/XmlRpcValue.h>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
 
 namespace st = safe_teleop;
 
@@ -79,6 +82,83 @@ class Section {
   std::set<std::string> known_;
 };
 
+// The stack's configuration (stack_levels, stack_constraints, qp_backend, task_options) where
+// this build's ControllerParams has it: read like safe_teleop.controller.load_params does
+// (task_options values as text, lists joined by spaces), so the node and the pybind module
+// compose the same stack. Detected at compile time, so the node builds with or without them.
+template <class P, class = void>
+struct HasStackParams : std::false_type {};
+template <class P>
+struct HasStackParams<P, std::void_t<decltype(std::declval<P&>().stack_levels),
+                                     decltype(std::declval<P&>().stack_constraints),
+                                     decltype(std::declval<P&>().qp_backend),
+                                     decltype(std::declval<P&>().task_options)>>
+    : std::true_type {};
+
+std::string xmlText(XmlRpc::XmlRpcValue& v) {
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeString: return static_cast<std::string>(v);
+    case XmlRpc::XmlRpcValue::TypeInt: return std::to_string(static_cast<int>(v));
+    case XmlRpc::XmlRpcValue::TypeBoolean: return static_cast<bool>(v) ? "True" : "False";
+    case XmlRpc::XmlRpcValue::TypeDouble: {
+      char buf[32];
+      std::snprintf(buf, sizeof(buf), "%.17g", static_cast<double>(v));
+      return buf;
+    }
+    case XmlRpc::XmlRpcValue::TypeArray: {
+      std::string out;
+      for (int i = 0; i < v.size(); ++i) out += (i ? " " : "") + xmlText(v[i]);
+      return out;
+    }
+    default: throw std::invalid_argument("expected a string, a number or a list of them");
+  }
+}
+
+template <class P>
+void readStack(Section& c, ros::NodeHandle& pnh, P& p) {
+  if constexpr (HasStackParams<P>::value) {
+    c.known("stack_levels");
+    XmlRpc::XmlRpcValue levels;
+    if (pnh.getParam("controller/stack_levels", levels)) {
+      const std::string what = "~controller/stack_levels must be a list of lists of task types";
+      if (levels.getType() != XmlRpc::XmlRpcValue::TypeArray) throw std::invalid_argument(what);
+      p.stack_levels.clear();
+      for (int l = 0; l < levels.size(); ++l) {
+        if (levels[l].getType() != XmlRpc::XmlRpcValue::TypeArray) throw std::invalid_argument(what);
+        std::vector<std::string> level;
+        for (int t = 0; t < levels[l].size(); ++t) {
+          if (levels[l][t].getType() != XmlRpc::XmlRpcValue::TypeString) {
+            throw std::invalid_argument(what);
+          }
+          level.push_back(static_cast<std::string>(levels[l][t]));
+        }
+        p.stack_levels.push_back(level);
+      }
+    }
+    c.read("stack_constraints", p.stack_constraints, "a list of constraint types");
+    c.text("qp_backend", p.qp_backend);
+    c.known("task_options");
+    XmlRpc::XmlRpcValue options;
+    if (pnh.getParam("controller/task_options", options)) {
+      if (options.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
+        throw std::invalid_argument("~controller/task_options must map '<task>.<key>' to values");
+      }
+      p.task_options.clear();
+      for (auto it = options.begin(); it != options.end(); ++it) {
+        try {
+          p.task_options[it->first] = xmlText(it->second);
+        } catch (const std::exception& ex) {
+          throw std::invalid_argument("~controller/task_options/" + it->first + ": " + ex.what());
+        }
+      }
+    }
+  } else {
+    (void)c;
+    (void)pnh;
+    (void)p;
+  }
+}
+
 void readController(ros::NodeHandle& pnh, st::ControllerParams& p) {
   Section c(pnh, "controller");
   c.flag("use_base", p.use_base);
@@ -118,6 +198,7 @@ void readController(ros::NodeHandle& pnh, st::ControllerParams& p) {
   std::map<std::string, double> nominal;
   c.read("q_nominal", nominal, "a map joint -> number (rad or m)");
   if (!nominal.empty()) p.q_nominal = nominal;
+  readStack(c, pnh, p);
   c.rejectUnknown();
 }
 
