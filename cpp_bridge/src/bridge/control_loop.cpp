@@ -58,9 +58,10 @@ void ControlLoop::stop() {
     // stderr, not rosconsole: this runs after ros::shutdown (SIGINT)
     std::fprintf(stderr, "safe_teleop_bridge: control loop stopped after %zu cycles; the inbox "
                  "was busy (input taken a cycle later) in %llu; longest cycle %.0f us, %llu "
-                 "cycles longer than the period\n", period_error_count_.load(),
-                 static_cast<unsigned long long>(inbox_busy_), max_cycle_us_,
-                 static_cast<unsigned long long>(overruns_));
+                 "cycles longer than the period; the cycle during shutdown %.0f us\n",
+                 period_error_count_.load(), static_cast<unsigned long long>(inbox_busy_),
+                 max_cycle_us_, static_cast<unsigned long long>(overruns_),
+                 shutdown_cycle_us_);
   }
 }
 
@@ -123,6 +124,10 @@ void ControlLoop::run() {
     clock_gettime(CLOCK_MONOTONIC, &done);
     const double cycle_us =
         (done.tv_sec - woke.tv_sec) * 1e6 + (done.tv_nsec - woke.tv_nsec) * 1e-3;
+    if (!running_ || !ros::ok()) {  // the node is shutting down: publishing may block
+      shutdown_cycle_us_ = cycle_us;
+      break;
+    }
     max_cycle_us_ = std::max(max_cycle_us_, cycle_us);
     if (cycle_us > 1e6 / params_.rate_hz) {  // this cycle's own work overran the period
       ++overruns_;
@@ -157,7 +162,7 @@ void ControlLoop::drainInbox() {
   if (inbox_.avoidance >= 0) avoidance_request_ = inbox_.avoidance;
   inbox_.avoidance = -1;
   requests_seen_ = inbox_.requests;
-  recovered_ = recovered_ || inbox_.recovered;  // after the ops above: they are applied first
+  recovery_seen_ = recovery_seen_ || inbox_.recovered;  // after the ops queued before it
   if (!inbox_.bad_input.empty()) {
     last_bad_input_.swap(inbox_.bad_input);
     last_bad_input_time_ = inbox_.bad_input_time;
@@ -165,32 +170,40 @@ void ControlLoop::drainInbox() {
   }
 }
 
+// At most kOpsPerCycle operations per cycle (a burst of 50 objects is spread over a few
+// cycles, each a pointer move or the removal of one object's parts); requests are acknowledged,
+// and the start-up recovery counts as done, only once every operation queued before them is in.
 void ControlLoop::applyObstacles() {
-  for (auto& op : obstacles_) {
+  for (size_t n = 0; n < kOpsPerCycle && !obstacles_.empty(); ++n) {
+    ObstacleOp& op = obstacles_.front();
     if (op.kind == ObstacleOp::kClear) {
       controller_->clearObstacles();
       objects_.clear();
-      continue;
-    }
-    const std::string prefix = op.id + "#";
-    for (const auto& oid : controller_->obstacleIds()) {
-      if (oid.compare(0, prefix.size(), prefix) == 0) controller_->removeObstacle(oid);
-    }
-    objects_.erase(op.id);
-    if (op.kind == ObstacleOp::kSet) {
-      for (size_t k = 0; k < op.parts.size(); ++k) {
-        controller_->setObstacle(prefix + std::to_string(k), std::move(op.parts[k]),
-                                 op.d_safety_m);
+    } else {
+      const std::string prefix = op.id + "#";
+      auto held = objects_.find(op.id);
+      if (held != objects_.end()) {
+        for (size_t k = 0; k < held->second; ++k) controller_->removeObstacle(prefix + std::to_string(k));
+        objects_.erase(held);
       }
-      objects_.insert(op.id);
+      if (op.kind == ObstacleOp::kSet) {
+        for (size_t k = 0; k < op.parts.size(); ++k) {
+          controller_->setObstacle(prefix + std::to_string(k), std::move(op.parts[k]),
+                                   op.d_safety_m);
+        }
+        objects_[op.id] = op.parts.size();
+      }
     }
+    obstacles_.pop_front();
   }
-  obstacles_.clear();
   if (avoidance_request_ >= 0) {
     controller_->setAvoidance(avoidance_request_ == 1);
     avoidance_request_ = -1;
   }
-  applied_.store(requests_seen_);
+  if (obstacles_.empty()) {
+    recovered_ = recovered_ || recovery_seen_;
+    applied_.store(requests_seen_);
+  }
 }
 
 // The node starts once every controlled joint has been seen (the spinner thread only hands

@@ -11,6 +11,7 @@
 #include <array>
 #include <atomic>
 #include <deque>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -117,7 +118,8 @@ class ControlLoop {
   // --- loop-thread state (nothing else reads or writes it) ---
   // taken from the inbox each cycle (swapped, so the buffers keep their capacity)
   std::vector<ReferenceEvent> references_;
-  std::vector<ObstacleOp> obstacles_;
+  std::deque<ObstacleOp> obstacles_;  // applied in order, at most kOpsPerCycle per cycle
+  static constexpr size_t kOpsPerCycle = 8;
   int avoidance_request_ = -1;
   uint64_t requests_seen_ = 0;
   bool measurement_pending_ = false;
@@ -127,9 +129,11 @@ class ControlLoop {
   uint64_t inbox_busy_ = 0;
   double max_cycle_us_ = 0.0;  // longest cycle (wake-up to snapshot) so far (us)
   uint64_t overruns_ = 0;      // cycles longer than the period
+  double shutdown_cycle_us_ = 0.0;  // the cycle that saw the shutdown (not counted above)
   bool recovered_ = false;  // nothing moves before the obstacle set is recovered (restart)
+  bool recovery_seen_ = false;  // the recovery is done; recovered_ once its ops are applied
 
-  std::set<std::string> objects_;  // object ids the controller holds
+  std::map<std::string, size_t> objects_;  // object id -> parts "<id>#k" the controller holds
   Eigen::VectorXd q_, qdot_;
   Eigen::VectorXd q_cmd_;   // the published trajectory point (certified), size dof
   Eigen::VectorXd q_meas_;  // measured state (/joint_states, base from tf), size dof
