@@ -60,6 +60,7 @@ add_library(safe_teleop_core OBJECT
   src/qp.cpp
   src/controller_params.cpp
   src/controller.cpp
+  src/shapes.cpp
   ${_stack_sources})
 target_include_directories(safe_teleop_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${urdfdom_INCLUDE_DIRS})
@@ -74,7 +75,9 @@ if(CATKIN_DEVEL_PREFIX)
       visualization_msgs shape_msgs std_srvs moveit_msgs safe_teleop_msgs tf2_ros)
   find_package(catkin REQUIRED COMPONENTS ${_bridge_ros_deps})
   catkin_package(CATKIN_DEPENDS ${_bridge_ros_deps})
-  add_executable(safe_teleop_bridge_node src/bridge_node.cpp)
+  add_executable(safe_teleop_bridge_node src/bridge_node.cpp src/bridge/params.cpp
+    src/bridge/obstacle_store.cpp src/bridge/control_loop.cpp src/bridge/markers.cpp
+    src/bridge/status.cpp)
   target_include_directories(safe_teleop_bridge_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(safe_teleop_bridge_node safe_teleop_core ${catkin_LIBRARIES})
   add_dependencies(safe_teleop_bridge_node ${catkin_EXPORTED_TARGETS})
@@ -84,7 +87,7 @@ else()
   # --- standalone: tests, benchmark, Python module --------------------------------------
   enable_testing()
   find_package(GTest REQUIRED)
-  add_executable(test_core test/test_urdf_joints.cpp test/test_controller.cpp)
+  add_executable(test_core test/test_urdf_joints.cpp test/test_controller.cpp test/test_shapes.cpp)
   target_link_libraries(test_core safe_teleop_core GTest::gtest_main)
   include(GoogleTest)
   set(SAFE_TELEOP_TIAGO_URDF "" CACHE FILEPATH "tiago_dual.urdf for the tests that load it")
