@@ -185,6 +185,7 @@ void readController(ros::NodeHandle& pnh, st::ControllerParams& p) {
   c.flag("avoidance", p.avoidance);
   c.num("d_influence_m", p.d_influence_m);
   c.num("d_safety_m", p.d_safety_m);
+  c.num("self_d_safety_m", p.self_d_safety_m);  // unset: NaN = d_safety_m
   c.num("epsilon", p.epsilon);
   c.integer("max_pairs", p.max_pairs);
   c.num("max_separation_velocity_mps", p.max_separation_velocity_mps);
