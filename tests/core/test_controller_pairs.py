@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 from safe_teleop import controller as C
+from safe_teleop.errors import BadInput
 
 GENERATED = C.PAIRS_YAML  # the default list is the generated one
 
@@ -53,9 +54,13 @@ def test_shoulder_pairs_kept_or_certified(generated):
     pairs = {frozenset(p) for p in generated["pairs"]}
     for side, housing in (("left", "torso_lift_link_1"), ("right", "torso_lift_link_2")):
         arm2 = "arm_%s_2_link" % side
-        # the torso core (6 capsules): arm_2 can reach its hull, every piece is a pair
+        # the torso core (6 capsules, element 0): arm_2 reaches its convex hull but its mesh
+        # (a column under a wide plate) is certified apart over both shoulder joints (grid
+        # minimum 10.2 mm, bound 5.5 mm at 2 deg), so no piece is a pair
         core = [n for n in ("torso_lift_link_0_p%d" % k for k in range(6))]
-        assert all(frozenset((arm2, c)) in pairs for c in core), side
+        assert not any(frozenset((arm2, c)) in pairs for c in core), side
+        cert = generated["certified"]["arm_%s_2_link_0|torso_lift_link_0" % side]
+        assert cert["geometry"] == "mesh" and cert["certified_min_m"] > 0.0
         # the shoulder housing it is mounted next to: hulls certified >= 5 mm apart over both
         # joint ranges (measured grid minimum 18.6 mm), so the pair is dropped
         assert frozenset((arm2, housing)) not in pairs
@@ -63,7 +68,7 @@ def test_shoulder_pairs_kept_or_certified(generated):
             side, housing.rsplit("_", 1)[1])]
         assert cert["certified_min_m"] > 0.005
         assert cert["grid_min_m"] - cert["bound_m"] == pytest.approx(cert["certified_min_m"])
-    assert generated["counts"]["two_joint_hulls_never_touch"] > 0
+    assert generated["counts"]["two_joint_never_touch"] > 0
 
 
 def test_no_pair_inside_d_s_at_the_start_postures():
@@ -150,3 +155,24 @@ def test_generate_pairs_on_a_robot_with_other_link_names(tmp_path):
     proc = subprocess.run(cli + ["generate-pairs", "--samples", "5", "--urdf", str(urdf),
                                  "--capsules", str(caps)], capture_output=True, text=True)
     assert proc.returncode == 2 and "hand_left_grasping_frame" in proc.stderr
+
+
+def test_mesh_certificate_is_never_weaker_than_the_hull_one():
+    """arm_2 beside the torso lift core (a column under a wide plate): its convex hull fills the
+    space under the plate that the mesh leaves empty, so the hulls touch over the two shoulder
+    joints while the meshes provably stay apart; the mesh distance is never below the hull's."""
+    from safe_teleop import capsules, pair_clearance, robot_model
+
+    text = robot_model.urdf_text(uri_style="path")
+    meshes = capsules.collision_meshes(text)
+    ctl = C.make_controller()
+    core = [meshes["torso_lift_link"][0]]
+    out = {g: pair_clearance.two_joint_clearance(ctl, text, "arm_left_2_link",
+                                                 meshes["arm_left_2_link"], "torso_lift_link",
+                                                 core, geometry=g)
+           for g in ("hull", "mesh")}
+    assert out["mesh"]["grid_min_m"] >= out["hull"]["grid_min_m"]
+    assert out["hull"]["certified_min_m"] <= 0.0 < out["mesh"]["certified_min_m"]
+    with pytest.raises(BadInput):
+        pair_clearance.two_joint_clearance(ctl, text, "arm_left_2_link", meshes["arm_left_2_link"],
+                                           "torso_lift_link", core, geometry="sphere")

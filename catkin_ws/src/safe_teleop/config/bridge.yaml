@@ -26,6 +26,7 @@ controller:
   avoidance: true                # self- and obstacle-collision constraints on (bool)
   d_influence_m: 0.15            # d_i: pairs closer than this become constraints (m)
   d_safety_m: 0.03               # d_s: distance the velocity damping never lets a pair cross (m)
+  # self_d_safety_m: 0.01        # d_s of the robot's own pairs (m); unset = d_safety_m
   epsilon: 0.5                   # velocity damping gain eps (-), in (0, 1]
   max_pairs: 40                  # most constraint rows kept, closest first (-)
   max_separation_velocity_mps: 0.1  # a pair already inside d_s is asked to separate at most this fast (m/s)

@@ -1,10 +1,10 @@
 # Self-collision pairs of the bridge, GENERATED (do not edit by hand):
-#   safe-teleop generate-pairs --samples 3000 --seed 0 --always 0.95 --out catkin_ws/src/safe_teleop/config/collision_pairs.yaml
+#   safe-teleop generate-pairs --samples 3000 --seed 0 --always 0.95 --clearance-geometry mesh --out catkin_ws/src/safe_teleop/config/collision_pairs.yaml
 # From random configurations of the torso, arms and head: dropped pairs on the same
 # link, rigidly attached or adjacent links, links with two moving joints between
-# them whose collision hulls provably never touch over both joint ranges
+# them whose collision geometry provably never touches over both joint ranges
 # (safe_teleop.pair_clearance), always colliding, never closer than d_i.
-# counts: same_link 37, rigid 5, adjacent 76, two_joint_hulls_never_touch 40, always_colliding 0, never_within_d_i 43, kept 205
+# counts: same_link 37, rigid 5, adjacent 76, two_joint_never_touch 52, always_colliding 0, never_within_d_i 43, kept 193
 pairs:
   - [arm_left_1_link, arm_left_4_link]
   - [arm_left_1_link, arm_left_5_link]
@@ -21,12 +21,6 @@ pairs:
   - [arm_left_2_link, head_1_link]
   - [arm_left_2_link, head_2_link]
   - [arm_left_2_link, torso_fixed_column_link]
-  - [arm_left_2_link, torso_lift_link_0_p0]
-  - [arm_left_2_link, torso_lift_link_0_p1]
-  - [arm_left_2_link, torso_lift_link_0_p2]
-  - [arm_left_2_link, torso_lift_link_0_p3]
-  - [arm_left_2_link, torso_lift_link_0_p4]
-  - [arm_left_2_link, torso_lift_link_0_p5]
   - [arm_left_3_link, arm_left_6_link]
   - [arm_left_3_link, arm_right_5_link]
   - [arm_left_3_link, arm_right_6_link]
@@ -110,12 +104,6 @@ pairs:
   - [arm_right_2_link, head_1_link]
   - [arm_right_2_link, head_2_link]
   - [arm_right_2_link, torso_fixed_column_link]
-  - [arm_right_2_link, torso_lift_link_0_p0]
-  - [arm_right_2_link, torso_lift_link_0_p1]
-  - [arm_right_2_link, torso_lift_link_0_p2]
-  - [arm_right_2_link, torso_lift_link_0_p3]
-  - [arm_right_2_link, torso_lift_link_0_p4]
-  - [arm_right_2_link, torso_lift_link_0_p5]
   - [arm_right_3_link, arm_right_6_link]
   - [arm_right_3_link, base_link]
   - [arm_right_3_link, hand_left_safety_box]

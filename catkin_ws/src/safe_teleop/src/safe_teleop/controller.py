@@ -176,8 +176,13 @@ def _moving_joints_between(graph: Dict[str, Tuple[str, bool]], a: str, b: str) -
 def generate_self_pairs(samples: int = 3000, seed: int = 0, always: float = 0.95,
                         urdf_xml: Optional[str] = None,
                         capsules_path: Path = CAPSULES_YAML,
-                        ee_links: Optional[Tuple[str, str]] = None) -> Dict[str, Any]:
+                        ee_links: Optional[Tuple[str, str]] = None,
+                        clearance_geometry: str = "mesh") -> Dict[str, Any]:
     """Self-collision pairs from ``samples`` random configurations (see commands/generate_pairs).
+
+    ``clearance_geometry``: a pair with two moving joints between its links is dropped when
+    its links' collision "mesh"es (or their convex "hull"s) provably never touch over both
+    joint ranges.
 
     Returns {"pairs": [(a, b), ...], "counts": {reason: n}, "min_distance": {"a|b": m}}.
     """
@@ -200,7 +205,7 @@ def generate_self_pairs(samples: int = 3000, seed: int = 0, always: float = 0.95
     lo, hi = np.asarray(ctl.lower_limits()), np.asarray(ctl.upper_limits())
     q0 = nominal_q(ctl)
     rng = np.random.default_rng(seed)
-    counts = {"same_link": 0, "rigid": 0, "adjacent": 0, "two_joint_hulls_never_touch": 0,
+    counts = {"same_link": 0, "rigid": 0, "adjacent": 0, "two_joint_never_touch": 0,
               "always_colliding": 0, "never_within_d_i": 0, "kept": 0}
     from safe_teleop import pair_clearance
 
@@ -209,14 +214,15 @@ def generate_self_pairs(samples: int = 3000, seed: int = 0, always: float = 0.95
     certified = {}  # type: Dict[Tuple[str, int, str, int], Any]
 
     def never_touch(a: Any, b: Any) -> bool:
-        """Two moving joints between the links and their collision hulls provably apart over
-        both joint ranges (pair_clearance: grid + bound)."""
+        """Two moving joints between the links and their collision meshes (or hulls) provably
+        apart over both joint ranges (pair_clearance: grid + bound)."""
         ea = capsule_fit.element_of(a.name, a.link)[0]
         eb = capsule_fit.element_of(b.name, b.link)[0]
         key = (a.link, ea, b.link, eb)
         if key not in certified:
             certified[key] = pair_clearance.two_joint_clearance(
-                ctl, path_urdf, a.link, [meshes[a.link][ea]], b.link, [meshes[b.link][eb]])
+                ctl, path_urdf, a.link, [meshes[a.link][ea]], b.link, [meshes[b.link][eb]],
+                geometry=clearance_geometry)
         result = certified[key]
         return result is not None and result["certified_min_m"] > 0.0
 
@@ -236,7 +242,7 @@ def generate_self_pairs(samples: int = 3000, seed: int = 0, always: float = 0.95
                 # the real geometry cannot touch anywhere in the joint ranges (a certificate
                 # over both joints, not a sample): a row would only hold the arm where the
                 # conservative capsules overlap (arm_*_2_link against its shoulder housing)
-                counts["two_joint_hulls_never_touch"] += 1
+                counts["two_joint_never_touch"] += 1
             else:
                 candidates.append((i, j))
     closest = {c: np.inf for c in candidates}
@@ -274,7 +280,7 @@ def write_pairs_yaml(path: Path, result: Dict[str, Any], command: str) -> None:
              "#   " + command,
              "# From random configurations of the torso, arms and head: dropped pairs on the same",
              "# link, rigidly attached or adjacent links, links with two moving joints between",
-             "# them whose collision hulls provably never touch over both joint ranges",
+             "# them whose collision geometry provably never touches over both joint ranges",
              "# (safe_teleop.pair_clearance), always colliding, never closer than d_i.",
              "# counts: " + ", ".join("%s %d" % kv for kv in result["counts"].items()),
              "pairs:"]

@@ -3,8 +3,9 @@
 A pair of links with exactly two moving joints between them (say arm_left_2_link and the
 torso's shoulder housing: arm_left_1_joint and arm_left_2_joint) has a relative pose that
 depends on those two joints only. ``two_joint_clearance`` evaluates the distance between the
-convex hulls of the URDF collision elements (coal; what the twin's pybullet collides, and
-they contain the meshes) on a grid over both joint ranges and bounds what
+URDF collision elements (coal) on a grid over both joint ranges (``geometry="mesh"``: the
+meshes' own triangles, the robot's collision geometry, what the twin confirms contacts on;
+``"hull"``: their convex hulls, what pybullet collides, which contain the meshes) and bounds what
 lies between grid points: moving joint j by at most h_j / 2 moves a point of the distal mesh by
 at most L_j h_j / 2 (L_j: the largest distance of a distal vertex from joint j's axis origin
 over the grid, 1 for a prismatic joint, in m per m). So if the grid minimum exceeds
@@ -77,6 +78,18 @@ def _hull(vertices: np.ndarray):
     return model.convex
 
 
+def _mesh(vertices: np.ndarray, triangles: np.ndarray):
+    """coal BVH of an element's own triangles (link frame): the collision mesh itself."""
+    import coal
+
+    model = coal.BVHModelOBBRSS()
+    model.beginModel(len(triangles), len(vertices))
+    model.addVertices(np.asarray(vertices, float))
+    model.addTriangles(np.asarray(triangles, int))
+    model.endModel()
+    return model
+
+
 def _transform(T: np.ndarray):
     import coal
 
@@ -90,16 +103,21 @@ def two_joint_clearance(controller: Any, urdf_xml: str, link_a: str,
                         meshes_a: Sequence[Tuple[np.ndarray, np.ndarray]], link_b: str,
                         meshes_b: Sequence[Tuple[np.ndarray, np.ndarray]],
                         step_rad: float = math.radians(2.0),
-                        step_m: float = 0.005) -> Optional[Dict[str, float]]:
+                        step_m: float = 0.005,
+                        geometry: str = "mesh") -> Optional[Dict[str, float]]:
     """Grid minimum (m) of the mesh distance between link_a and link_b over the two moving
     joints between them, and the bound on what the grid can miss; None when the path does not
     have exactly two moving joints that are controller dofs with finite limits.
 
     ``meshes_*``: the links' collision elements (vertices N x 3 m in the link frame,
     triangles M x 3). Returns {"grid_min_m", "bound_m", "certified_min_m" = grid_min - bound,
-    "evaluations"}; overlapping hulls count as distance 0.
+    "evaluations"}; touching geometry counts as distance 0. ``geometry``: "mesh" (the
+    triangles) or "hull" (their convex hulls; never farther apart than the meshes).
     """
     import coal
+
+    if geometry not in ("mesh", "hull"):
+        raise BadInput("geometry must be 'mesh' or 'hull', not %r" % (geometry,))
 
     tree = joint_tree(urdf_xml)
     path = moving_path(tree, link_a, link_b)
@@ -114,8 +132,9 @@ def two_joint_clearance(controller: Any, urdf_xml: str, link_a: str,
     grids = [np.linspace(lo[i], hi[i], max(2, int(math.ceil((hi[i] - lo[i]) / h)) + 1))
              for i, h in zip(idx, steps)]
     steps = [float(g[1] - g[0]) for g in grids]
-    bvh_a = [_hull(V) for V, _ in meshes_a]
-    bvh_b = [_hull(V) for V, _ in meshes_b]
+    make = (lambda V, F: _mesh(V, F)) if geometry == "mesh" else (lambda V, F: _hull(V))
+    bvh_a = [make(V, F) for V, F in meshes_a]
+    bvh_b = [make(V, F) for V, F in meshes_b]
     verts = {"a": np.vstack([V for V, _ in meshes_a]), "b": np.vstack([V for V, _ in meshes_b])}
     q = np.asarray(controller.nominal_posture(), float).copy()
     best = math.inf
@@ -142,5 +161,5 @@ def two_joint_clearance(controller: Any, urdf_xml: str, link_a: str,
                 origin = np.asarray(controller.link_pose(q, child))[:3, 3]
                 lever[k] = max(lever[k], float(np.max(np.linalg.norm(world - origin, axis=1))))
     bound = sum(L * h / 2.0 for L, h in zip(lever, steps))
-    return {"grid_min_m": float(best), "bound_m": float(bound),
+    return {"geometry": geometry, "grid_min_m": float(best), "bound_m": float(bound),
             "certified_min_m": float(best - bound), "evaluations": count}

@@ -49,6 +49,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         "capsules fitted to it now, as fit-capsules does)")
     parser.add_argument("--ee-links", nargs=2, default=None, metavar=("LEFT", "RIGHT"),
                         help="end-effector links of that URDF (default: bridge.yaml's)")
+    parser.add_argument("--clearance-geometry", choices=("mesh", "hull"), default="mesh",
+                        help="what a two-joint pair must provably never touch on to be dropped: "
+                        "the collision meshes (default, the robot's collision geometry) or "
+                        "their convex hulls (what pybullet collides; drops fewer pairs)")
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
@@ -57,8 +61,9 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
     from safe_teleop import capsules, robot_model
     from safe_teleop.errors import BadInput
 
-    command = "safe-teleop generate-pairs --samples %d --seed %d --always %g" % (
-        args.samples, args.seed, args.always)
+    command = ("safe-teleop generate-pairs --samples %d --seed %d --always %g "
+               "--clearance-geometry %s" % (args.samples, args.seed, args.always,
+                                            args.clearance_geometry))
     urdf_xml = None
     caps_path = args.capsules or C.CAPSULES_YAML
     with tempfile.TemporaryDirectory() as tmp:
@@ -78,7 +83,8 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
         result = C.generate_self_pairs(samples=args.samples, seed=args.seed,
                                        always=args.always, urdf_xml=urdf_xml,
                                        capsules_path=caps_path,
-                                       ee_links=tuple(args.ee_links) if args.ee_links else None)
+                                       ee_links=tuple(args.ee_links) if args.ee_links else None,
+                                       clearance_geometry=args.clearance_geometry)
     if args.out is not None:
         C.write_pairs_yaml(args.out, result, command + " --out " + str(args.out))
     return {"command": command, "kept": len(result["pairs"]), "counts": result["counts"],
