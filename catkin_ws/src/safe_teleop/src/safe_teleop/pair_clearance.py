@@ -78,7 +78,7 @@ def _hull(vertices: np.ndarray):
     return model.convex
 
 
-def _mesh(vertices: np.ndarray, triangles: np.ndarray):
+def mesh_bvh(vertices: np.ndarray, triangles: np.ndarray):
     """coal BVH of an element's own triangles (link frame): the collision mesh itself."""
     import coal
 
@@ -90,7 +90,7 @@ def _mesh(vertices: np.ndarray, triangles: np.ndarray):
     return model
 
 
-def _transform(T: np.ndarray):
+def coal_transform(T: np.ndarray):
     import coal
 
     tf = coal.Transform3s()
@@ -132,7 +132,7 @@ def two_joint_clearance(controller: Any, urdf_xml: str, link_a: str,
     grids = [np.linspace(lo[i], hi[i], max(2, int(math.ceil((hi[i] - lo[i]) / h)) + 1))
              for i, h in zip(idx, steps)]
     steps = [float(g[1] - g[0]) for g in grids]
-    make = (lambda V, F: _mesh(V, F)) if geometry == "mesh" else (lambda V, F: _hull(V))
+    make = (lambda V, F: mesh_bvh(V, F)) if geometry == "mesh" else (lambda V, F: _hull(V))
     bvh_a = [make(V, F) for V, F in meshes_a]
     bvh_b = [make(V, F) for V, F in meshes_b]
     verts = {"a": np.vstack([V for V, _ in meshes_a]), "b": np.vstack([V for V, _ in meshes_b])}
@@ -146,7 +146,7 @@ def two_joint_clearance(controller: Any, urdf_xml: str, link_a: str,
             q[idx[0]], q[idx[1]] = v0, v1
             Ta = np.asarray(controller.link_pose(q, link_a))
             Tb = np.asarray(controller.link_pose(q, link_b))
-            ta, tb = _transform(Ta), _transform(Tb)
+            ta, tb = coal_transform(Ta), coal_transform(Tb)
             for ma in bvh_a:
                 for mb in bvh_b:
                     result = coal.DistanceResult()

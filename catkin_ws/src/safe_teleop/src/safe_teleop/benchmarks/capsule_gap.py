@@ -21,6 +21,7 @@ import yaml
 
 from safe_teleop import capsules as K
 from safe_teleop import controller as C
+from safe_teleop import pair_clearance as PC
 from safe_teleop import robot_model
 
 NAME = "capsule-gap"
@@ -38,26 +39,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="links measured against it (arm links 2-6, hands)")
     parser.add_argument("--within", type=float, default=0.15,
                         help="only cases whose meshes are closer than this (m, 0.15)")
-
-
-def _bvh(vertices: np.ndarray, triangles: np.ndarray):
-    import coal
-
-    model = coal.BVHModelOBBRSS()
-    model.beginModel(len(triangles), len(vertices))
-    model.addVertices(np.asarray(vertices, float))
-    model.addTriangles(np.asarray(triangles, int))
-    model.endModel()
-    return model
-
-
-def _tf(T: np.ndarray):
-    import coal
-
-    tf = coal.Transform3s()
-    tf.setRotation(np.asarray(T[:3, :3], float))
-    tf.setTranslation(np.asarray(T[:3, 3], float))
-    return tf
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
@@ -84,8 +65,8 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
         "committed": [(np.asarray(c.p0), np.asarray(c.p1), float(c.radius)) for c in committed],
         "single_capsule": [K.fit_capsule(V)],
     }
-    target_mesh = _bvh(V, F)
-    link_meshes = {link: [_bvh(v, f) for v, f in meshes[link]] for link in args.links}
+    target_mesh = PC.mesh_bvh(V, F)
+    link_meshes = {link: [PC.mesh_bvh(v, f) for v, f in meshes[link]] for link in args.links}
     link_caps = {link: [c.name for c in ctl.capsules() if c.link == link] for link in args.links}
 
     def measure(q: np.ndarray) -> List[Dict[str, Any]]:
@@ -93,8 +74,9 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
         world = {c["name"]: c for c in ctl.capsules_at(q)}
         rows = []
         for link in args.links:
-            tl = _tf(np.asarray(ctl.link_pose(q, link)))
-            mesh = min(coal.distance(target_mesh, _tf(T), m, tl, coal.DistanceRequest(),
+            tl = PC.coal_transform(np.asarray(ctl.link_pose(q, link)))
+            tt = PC.coal_transform(T)
+            mesh = min(coal.distance(target_mesh, tt, m, tl, coal.DistanceRequest(),
                                      coal.DistanceResult()) for m in link_meshes[link])
             row = {"link": link, "mesh_m": float(mesh)}
             for name, fits in variants.items():
