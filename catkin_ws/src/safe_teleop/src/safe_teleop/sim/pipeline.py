@@ -32,6 +32,25 @@ from safe_teleop.sim.twin import Twin
 Mesh = Tuple[np.ndarray, np.ndarray]  # vertices (N x 3, m, world), triangles (M x 3)
 
 
+def mesher_config() -> Tuple[str, Any]:
+    """(pipeline, MesherParams) of the mesher node: config/mesher.yaml's ``pipeline`` and
+    ``mesher:`` section."""
+    import yaml
+
+    from safe_teleop import resources
+    from safe_teleop.meshing.params import load_yaml
+
+    path = resources.config_dir() / "mesher.yaml"
+    try:
+        data = yaml.safe_load(path.read_text()) or {}
+    except (OSError, yaml.YAMLError) as exc:
+        raise BadInput("cannot read %s: %s" % (path, exc)) from exc
+    pipeline = str(data.get("pipeline", "complete"))
+    if pipeline not in ("fast", "complete", "paper"):
+        raise BadInput("%s: pipeline must be fast, complete or paper, got %r" % (path, pipeline))
+    return pipeline, load_yaml(str(path))
+
+
 class ObstaclePipeline:
     """Parser + grounding + mesher on a twin; keeps the current obstacle set.
 
@@ -39,7 +58,7 @@ class ObstaclePipeline:
     """
 
     def __init__(self, scene: Scene, twin: Twin, camera_params: Optional[CameraParams] = None,
-                 parser_backend: str = "lexicon", mesh_pipeline: str = "fast",
+                 parser_backend: str = "lexicon", mesh_pipeline: Optional[str] = None,
                  asr_backend: str = "pocketsphinx", grounding: str = "pixels") -> None:
         if grounding not in ("pixels", "oracle"):
             raise BadInput("pipeline grounding must be pixels or oracle, got %r" % (grounding,))
@@ -47,7 +66,11 @@ class ObstaclePipeline:
         self.twin = twin
         self.camera = Camera(twin, camera_params or CameraParams())
         self.parser_backend = parser_backend
-        self.mesh_pipeline = mesh_pipeline
+        # the mesher node's pipeline and parameters (config/mesher.yaml), so the twin's
+        # obstacles are the ones the robot's mesher makes; mesh_pipeline overrides the pipeline
+        self.mesh_pipeline, self.mesh_params = mesher_config()
+        if mesh_pipeline is not None:
+            self.mesh_pipeline = mesh_pipeline
         self.known = [{"name": o.name, "description": o.description} for o in scene.objects]
         self.oracle_objects = [{"id": body, "name": obj.name, "description": obj.description}
                                for body, obj in twin.objects.items()]
@@ -125,7 +148,7 @@ class ObstaclePipeline:
             report["meshes"] = []
             for det in grounded.detections:
                 try:
-                    mesh = mesh_object(det.points, frame.T_world_camera,
+                    mesh = mesh_object(det.points, frame.T_world_camera, self.mesh_params,
                                        pipeline=self.mesh_pipeline)
                 except BadInput as exc:
                     report.setdefault("mesh_errors", []).append("%s: %s" % (det.phrase, exc))
