@@ -330,3 +330,22 @@ def test_shelf_board_is_an_obstacle_switchable_like_the_table():
     touch, _, _ = run_replay(scene, avoidance=True, params=params, operator=op)
     assert touch["support_surface"] == {"removed_at_s": 0.2}
     assert "shelf_top" in touch["objects_hit"]
+
+
+def test_twin_meshes_with_the_mesher_nodes_configuration(tmp_path):
+    """The twin's pipeline and parameters are config/mesher.yaml's (what mesher_node runs); an
+    unknown pipeline or an unreadable file is a clear error."""
+    from safe_teleop.errors import BadInput
+    from safe_teleop.sim.pipeline import mesher_config
+
+    shipped = yaml.safe_load((SCENES_DIR.parent / "config/mesher.yaml").read_text())
+    pipeline, params = mesher_config()
+    assert pipeline == shipped["pipeline"]
+    for key, value in shipped["mesher"].items():
+        assert getattr(params, key) == value, key
+    bad = tmp_path / "mesher.yaml"
+    bad.write_text("pipeline: poisson\nmesher: {}\n")
+    with pytest.raises(BadInput, match="pipeline must be one of"):
+        mesher_config(bad)
+    with pytest.raises(BadInput, match="cannot read"):
+        mesher_config(tmp_path / "missing.yaml")

@@ -132,7 +132,7 @@ def two_joint_clearance(controller: Any, urdf_xml: str, link_a: str,
     grids = [np.linspace(lo[i], hi[i], max(2, int(math.ceil((hi[i] - lo[i]) / h)) + 1))
              for i, h in zip(idx, steps)]
     steps = [float(g[1] - g[0]) for g in grids]
-    make = (lambda V, F: mesh_bvh(V, F)) if geometry == "mesh" else (lambda V, F: _hull(V))
+    make = mesh_bvh if geometry == "mesh" else (lambda V, F: _hull(V))
     bvh_a = [make(V, F) for V, F in meshes_a]
     bvh_b = [make(V, F) for V, F in meshes_b]
     verts = {"a": np.vstack([V for V, _ in meshes_a]), "b": np.vstack([V for V, _ in meshes_b])}

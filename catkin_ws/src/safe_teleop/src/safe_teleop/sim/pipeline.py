@@ -20,6 +20,7 @@ as its vocabulary (separate phrases).
 """
 
 import time
+from pathlib import Path
 from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
@@ -32,22 +33,23 @@ from safe_teleop.sim.twin import Twin
 Mesh = Tuple[np.ndarray, np.ndarray]  # vertices (N x 3, m, world), triangles (M x 3)
 
 
-def mesher_config() -> Tuple[str, Any]:
-    """(pipeline, MesherParams) of the mesher node: config/mesher.yaml's ``pipeline`` and
-    ``mesher:`` section."""
+def mesher_config(path: Optional[Path] = None) -> Tuple[str, Any]:
+    """(pipeline, MesherParams) of the mesher node: ``pipeline`` and the ``mesher:`` section of
+    ``path`` (default config/mesher.yaml). BadInput for an unreadable file or unknown pipeline."""
     import yaml
 
     from safe_teleop import resources
-    from safe_teleop.meshing.params import load_yaml
+    from safe_teleop.meshing.params import PIPELINES, load_yaml
 
-    path = resources.config_dir() / "mesher.yaml"
+    path = Path(path) if path is not None else resources.config_dir() / "mesher.yaml"
     try:
         data = yaml.safe_load(path.read_text()) or {}
     except (OSError, yaml.YAMLError) as exc:
         raise BadInput("cannot read %s: %s" % (path, exc)) from exc
     pipeline = str(data.get("pipeline", "complete"))
-    if pipeline not in ("fast", "complete", "paper"):
-        raise BadInput("%s: pipeline must be fast, complete or paper, got %r" % (path, pipeline))
+    if pipeline not in PIPELINES:  # the mesher node's own check
+        raise BadInput("%s: pipeline must be one of %s, got %r"
+                       % (path, ", ".join(PIPELINES), pipeline))
     return pipeline, load_yaml(str(path))
 
 
