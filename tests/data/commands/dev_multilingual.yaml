@@ -61,3 +61,11 @@ cases:
   - {text: "non colpire il piatto", enable: [plate], disable: [], tags: [it, contact]}
   - {text: "il piatto non è più un ostacolo", active: [plate], enable: [], disable: [plate], tags: [it, obstacle]}
   - {text: "attiva la collisione per la lattina", enable: [soup can], disable: [], tags: [it, frame]}
+  # --- session 3: Whisper writes a list as sentences ("Evita la caja amarilla. El plátano."):
+  # a sentence without a verb continues the previous verb's list (multi-word names first) ---
+  - {text: "Evita la lata de sopa. El martillo.", enable: [soup can, hammer], disable: [], tags: [es, transcript, compound]}
+  - {text: "Quita el plato blanco. La manzana.", active: [plate, apple], enable: [], disable: [plate, apple], tags: [es, transcript, compound]}
+  - {text: "Évite la boîte de soupe. Le marteau.", enable: [soup can, hammer], disable: [], tags: [fr, transcript, compound]}
+  - {text: "Evita il piatto bianco. La mela.", enable: [plate, apple], disable: [], tags: [it, transcript, compound]}
+  - {text: "Avoid the soup can. The hammer.", enable: [soup can, hammer], disable: [], tags: [en, transcript, compound]}
+  - {text: "Evita el martillo. Quita la manzana.", active: [apple], enable: [hammer], disable: [apple], tags: [es, transcript, compound]}
