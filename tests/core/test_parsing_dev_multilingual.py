@@ -28,6 +28,13 @@ def test_failure_kinds_found_on_dev():
     # one unknown word beside a known name noun: the object, marked fuzzy (partial)
     r = parse("aggiungi la lattina di zuppa come ostacolo", OBJECTS, config=LEX)
     assert r.enable == ["soup can"] and r.extra["grounding"][0]["how"] == "fuzzy"
+    # a list Whisper writes as sentences: the full stop separates the phrases (session 3)
+    r = parse("Evita la lata de sopa. El martillo.", OBJECTS, config=LEX)
+    assert sorted(r.enable) == ["hammer", "soup can"]
+    assert parse("Avoid the soup can. The hammer.", OBJECTS, config=LEX).enable == [
+        "soup can", "hammer"]
+    # ... and a negation does not reach across it ("No. Avoid the hammer." avoids it)
+    assert parse("No. Avoid the hammer.", OBJECTS, config=LEX).enable == ["hammer"]
     # ... but a colour alone does not pick an object
     assert parse("avoid yellow marks", ["yellow box", "gray box"], config=LEX).enable == [
         "yellow marks"]
@@ -36,7 +43,9 @@ def test_failure_kinds_found_on_dev():
 def test_dev_multilingual_floor():
     data = suite.load(DEV)
     lex = suite.evaluate(data, config=LEX)
-    assert lex["correct"] >= 31, lex["failures"]          # 27/45 before issue 17c
+    # 27/45 before issue 17c; 34/51 with session 3's six sentence-break cases, before the fix
+    assert lex["correct"] >= 36, lex["failures"]
     if semantic.available("use_m3"):
         full = suite.evaluate(data, config=ParserConfig(resolver="semantic"))
-        assert full["correct"] >= 39, full["failures"]    # 35/45 before issue 17c
+        # 35/45 before issue 17c; 42/51 with the sentence-break cases, before the fix
+        assert full["correct"] >= 45, full["failures"]

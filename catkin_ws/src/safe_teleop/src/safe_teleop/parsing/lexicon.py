@@ -7,6 +7,7 @@ phonetic/spelling similarity (for misheard names), by the dialogue state ("it", 
 kept as the new noun phrase as spoken. See docs/voice.md for the rules.
 """
 
+import re
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, FrozenSet, List, Optional, Sequence, Set, Tuple
 
@@ -29,6 +30,14 @@ PLURAL_PRONOUNS = {fold(w) for w in ["them", "those", "these", "los", "las", "le
                                      "quelli"]}
 
 
+#: The token a sentence end (". ! ? ;" then a space or the end) becomes in ``lex``: a
+#: separator, so "Evita la caja amarilla. El plátano." (how Whisper writes a spoken list) is two
+#: noun phrases of one verb, not one phrase "caja amarilla el plátano", and no phrase or negation
+#: reaches across it.
+SENTENCE_END = "."
+_SENTENCE_SPLIT = re.compile(r"[.!?;]+(?=\s|$)")
+
+
 def _phrases(words: Sequence[str]) -> List[Tuple[str, ...]]:
     return [tuple(fold(w).replace("'", " ").split()) for w in words]
 
@@ -49,6 +58,7 @@ def _build_table() -> Dict[Tuple[str, ...], Dict[str, str]]:
     put(L.NEGATION_AFTER, NEG_AFTER)
     put(L.EXCLUSION, EXCL)
     put(L.SEPARATORS, SEP)
+    put([SENTENCE_END], SEP)
     put(L.QUANTIFIERS, QUANT)
     put(L.PRONOUNS, PRON)
     put(L.FUNCTION_WORDS, FUNC)
@@ -140,8 +150,13 @@ def _starts_clause(tokens: List[Token], i: int) -> bool:
 def lex(text: str) -> List[Item]:
     """Longest-match the phrase tables over the tokens; unknown words become WORD items."""
     tokens: List[Token] = []
-    for tok in tokenize(text):
-        tokens.extend(_split_clitic(_arabic_normal(tok)))
+    for j, sentence in enumerate(_SENTENCE_SPLIT.split(text)):
+        if j and tokens and tokens[-1].norm != SENTENCE_END:
+            tokens.append(Token(SENTENCE_END, SENTENCE_END))
+        for tok in tokenize(sentence):
+            tokens.extend(_split_clitic(_arabic_normal(tok)))
+    while tokens and tokens[-1].norm == SENTENCE_END:
+        tokens.pop()
     items: List[Item] = []
     i = 0
     while i < len(tokens):
@@ -252,6 +267,8 @@ def _next_verb_within(items: List[Item], k: int, reach: int = 2) -> bool:
             continue
         if NEG in items[j].kinds:
             continue
+        if items[j].norm == SENTENCE_END:
+            return False            # "No. Avoid the mug.": the negation ends with its sentence
         seen += 1
         if seen >= reach:
             return False
