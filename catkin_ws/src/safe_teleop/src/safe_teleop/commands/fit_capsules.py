@@ -4,7 +4,9 @@
     safe-teleop fit-capsules ROBOT.urdf --out CAPSULES.yaml          # the same (old spelling)
     safe-teleop fit-capsules --from-param --set-param /safe_teleop_bridge
         # the running robot's /robot_description, fitted once and cached by its hash in
-        # ~/.ros/safe_teleop/capsules/, loaded as /safe_teleop_bridge/capsules for the bridge
+        # ~/.ros/safe_teleop/capsules/, loaded as /safe_teleop_bridge/capsules for the bridge;
+        # a robot profile on the master (/safe_teleop/robot) must match that URDF (exit 2
+        # naming every missing link and joint)
 
 Mesh URIs: ``package://`` resolves through rospkg (ROS_PACKAGE_PATH) or the example-robot-data
 wheel, ``file://`` and plain paths as they are. Prints the capsules and, with --coverage, the
@@ -15,7 +17,7 @@ import argparse
 import os
 import xmlrpc.client
 from pathlib import Path
-from typing import Any, Dict, List
+from typing import Any, Dict
 
 from safe_teleop import capsules, robot_model
 from safe_teleop.errors import BadInput
@@ -66,6 +68,7 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
         raise BadInput("give exactly one of URDF, --urdf FILE or --from-param")
     if args.from_param:
         where, raw = "/robot_description", robot_model.urdf_source(source="param")[1]
+        _check_profile(raw)
     else:
         path = chosen[0]
         if not path.is_file():
@@ -94,6 +97,13 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
     return result
 
 
-def capsule_links(caps: List[Dict[str, Any]]) -> List[str]:
-    """The links the capsules are attached to, sorted."""
-    return sorted({str(c["link"]) for c in caps})
+def _check_profile(raw: str) -> None:
+    """The robot profile on the master, when loaded, must name links and joints of ``raw``
+    (BadInput naming each missing one): a Hey5 profile on a PAL-gripper URDF stops here."""
+    from safe_teleop import robot_profile
+
+    profile = robot_profile.master_param(robot_profile.PROFILE_PARAM)
+    if isinstance(profile, dict):
+        robot_profile.require_match(profile, raw, robot_profile.PROFILE_PARAM,
+                                    "/robot_description")
+
