@@ -69,6 +69,26 @@ def test_profile_mismatch_stops_the_recipe_steps_naming_the_links(master, tmp_pa
     assert not (tmp_path / "p").exists()  # nothing generated
 
 
+def test_robot_bridge_stops_before_the_bridge_on_a_mismatch(master, monkeypatch, capsys):  # noqa: F811
+    from safe_teleop import robot_bridge
+
+    _set(master, "/robot_description", gripper_variant())
+    _set(master, "/safe_teleop/robot", HEY5)
+    execs = []
+    monkeypatch.setattr(robot_bridge.os, "execvp", lambda *a: execs.append(a))
+    with pytest.raises(SystemExit) as done:
+        robot_bridge.main(["__name:=safe_teleop_bridge", "__log:=/tmp/x.log"])
+    assert done.value.code == 2 and execs == []
+    err = capsys.readouterr().err
+    assert "missing links hand_left_grasping_frame, hand_right_grasping_frame" in err
+    code, _, _ = xmlrpc.client.ServerProxy(master).getParam(
+        "/test", "/safe_teleop_bridge/controller/left_ee_link")
+    assert code != 1  # nothing set
+    assert robot_bridge.node_namespace(["__name:=my_bridge"]) == "/my_bridge"
+    with pytest.raises(BadInput):
+        robot_bridge.node_namespace(["__name:=ns/bridge"])
+
+
 @pytest.mark.slow  # the pair generator: about 1 CPU minute
 def test_generate_pairs_from_param_on_the_variant(master, tmp_path):  # noqa: F811
     _set(master, "/robot_description", gripper_variant())

@@ -2,17 +2,17 @@
 #   rosparam load $(rospack find safe_teleop)/config/robot.yaml /safe_teleop
 # TIAGo++ with Hey5 hands and a fixed base (config/robot_pal_gripper.yaml: PAL grippers).
 # Frames are tf frames of the robot's URDF; topics are the robot's ros_control controllers.
+# Checked against /robot_description by `safe-teleop fit-capsules --from-param` and
+# `generate-pairs --from-param`: a missing link or joint is named and stops them (exit 2).
 world_frame: odom              # the shared world frame (safe_teleop.frames): the mobile base
                                # controller publishes odom -> base_footprint; `world` is the twin's
 robot:
   end_effector: hey5
   base_frame: base_footprint
-  ee_links:                    # frames tracking the references (= bridge.yaml left_ee_link/right_ee_link)
+  ee_links:                    # frames tracking the references: the recipe copies them to the
+                               # bridge's controller/{left,right}_ee_link and vr_node's tool_frames
     left: hand_left_grasping_frame
     right: hand_right_grasping_frame
-  hand_capsules:               # capsule names of the hands in capsules.yaml / collision_pairs.yaml
-    left: hand_left_safety_box
-    right: hand_right_safety_box
   # The bridge reads controllers, optional_controllers, command_topic, base_command_topic and
   # base_frame from here (/safe_teleop/robot/*, or its own ~robot/*), checked at start: every
   # joint a controller names must be a joint of the QP, none in two controllers, and every joint

@@ -1,20 +1,21 @@
 # The robot, for every node and for `safe-teleop doctor --live`: load it first, into /safe_teleop
 #   rosparam load $(rospack find safe_teleop)/config/robot_pal_gripper.yaml /safe_teleop
 # TIAGo++ with PAL parallel grippers and a fixed base (config/robot.yaml: Hey5 hands).
-# Link names follow PAL's tiago_dual_description with end_effector:=pal-gripper (not checked
-# here against that URDF: fit capsules to it with `safe-teleop fit-capsules --from-param`).
+# Link names follow PAL's tiago_dual_description with end_effector:=pal-gripper. NOT CHECKED
+# against PAL's URDF (none is available offline here); tested only on the TIAGo++ URDF with its
+# hand_* links renamed gripper_*. On a URDF that lacks any of base_frame, ee_links or the
+# controllers' joints, `safe-teleop fit-capsules --from-param` and `generate-pairs --from-param`
+# stop (exit 2) naming every missing link and joint (safe_teleop.robot_profile).
 # Frames are tf frames of the robot's URDF; topics are the robot's ros_control controllers.
 world_frame: odom              # the shared world frame (safe_teleop.frames): the mobile base
                                # controller publishes odom -> base_footprint; `world` is the twin's
 robot:
   end_effector: pal-gripper
   base_frame: base_footprint
-  ee_links:                    # frames tracking the references (= bridge.yaml left_ee_link/right_ee_link)
+  ee_links:                    # frames tracking the references: the recipe copies them to the
+                               # bridge's controller/{left,right}_ee_link and vr_node's tool_frames
     left: gripper_left_grasping_frame
     right: gripper_right_grasping_frame
-  hand_capsules:               # capsule names of the hands in capsules.yaml / collision_pairs.yaml
-    left: gripper_left_link
-    right: gripper_right_link
   # The bridge reads controllers, optional_controllers, command_topic, base_command_topic and
   # base_frame from here (/safe_teleop/robot/*, or its own ~robot/*), checked at start: every
   # joint a controller names must be a joint of the QP, none in two controllers, and every joint
