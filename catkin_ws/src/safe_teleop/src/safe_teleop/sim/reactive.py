@@ -22,6 +22,11 @@ operator does the same in simulation (docs/sim.md, "The reactive operator"):
 * the hands held back by each other (a tight left-right pair): one of them gives way (the
   crossing scenes' idle hand, else the one farther from its place) to its home and waits
   there until the other has placed its object and retreated, at most ``max_yields`` times;
+* it carries the OBJECT along the plan, not the hand: when the hand closed off the grasp point
+  (held beside it, at most ``3 * grasp_tol_m`` away), the object sits off the hand by as much,
+  so from the lift to the place its waypoints are shifted by that offset, seen once the grasp
+  is done (the object's position in the hand, as a person watching the camera sees it), and
+  the object, not the hand, is put down on its place;
 * the idle arm holds its home pose.
 
 Its commands (one waypoint per tick, ``tick_hz``) are what the replay interpolates at the
@@ -107,6 +112,8 @@ class _Arm:
         self.wait_for: Optional[str] = None  # gave way: waits for this arm to finish
         self.wait_until = 0.0  # ... at most until then (s)
         self.accepted: List[Dict[str, Any]] = []  # waypoints taken as reached when held near
+        self.close_index: Optional[int] = None  # the grasp target closed at, until carried
+        self.carry_shifts: List[Dict[str, Any]] = []  # the carry's offsets (object vs plan)
 
     def goal(self) -> np.ndarray:
         return self.vias[0] if self.vias else self.targets[self.index][0]
@@ -223,7 +230,10 @@ class ReactiveOperator:
         t_next = t + self.dt_tick
         for side in SIDES:
             hand, _ = twin.link_pose(self.frames[side])
-            self._decide(self.arms[side], t, t_next, np.asarray(hand, float), tight)
+            arm = self.arms[side]
+            if arm.close_index is not None and t >= arm.pause_until:
+                self._shift_carry(arm, t, twin)
+            self._decide(arm, t, t_next, np.asarray(hand, float), tight)
             self.track[side].append(self._waypoint(t_next, side))
         if self.end_s is None and all(a.done for a in self.arms.values()):
             self.end_s = t_next + self.prm.settle_s
@@ -310,6 +320,7 @@ class ReactiveOperator:
             if action == "close":
                 arm.gripper = "closed"
                 arm.pause_until = t + prm.gripper_pause_s
+                arm.close_index = arm.index
             elif action == "open":
                 arm.gripper = "open"
                 arm.released = True
@@ -321,6 +332,40 @@ class ReactiveOperator:
                 arm.index = len(arm.targets) - 1
                 return
             arm.start_segment(t, arm.goal())
+
+    def _shift_carry(self, arm: _Arm, t: float, twin: Any) -> None:
+        """The grasp is done: shift the carry's waypoints (after the grasp, up to and with the
+        place) so that the object, not the hand, follows the plan. The offset is where the
+        object sits in the hand vs where the plan put it (hand at the grasp point), bounded by
+        ``3 * grasp_tol_m`` (the hand is then as close to the grasp as the policy lets it
+        close); nothing when no object is held (the twin did not attach one)."""
+        index, arm.close_index = arm.close_index, None
+        task = self.tasks.get(arm.side)
+        held = getattr(twin, "held", {}).get(arm.side)
+        if task is None or task.pick is None or held is None or held[0] != task.pick:
+            return
+        hand, _ = twin.link_pose(self.frames[arm.side])
+        obj, _ = twin.object_pose(task.pick)
+        planned = arm.targets[index][0] - np.array(self.scene.object(task.pick).pose[:3], float)
+        shift = (np.asarray(hand, float) - np.asarray(obj, float)) - planned
+        norm = float(np.linalg.norm(shift))
+        limit = 3.0 * self.prm.grasp_tol_m
+        if norm < 1e-4:
+            return
+        if norm > limit:
+            shift = shift * (limit / norm)
+        last = next((i for i in range(index + 1, len(arm.targets))
+                     if arm.targets[i][1] == "open"), None)
+        if last is None:
+            return
+        for i in range(index + 1, last + 1):
+            arm.targets[i] = (arm.targets[i][0] + shift, arm.targets[i][1])
+        arm.vias = [v + shift for v in arm.vias]
+        if arm.index > index:  # the segment to the next waypoint was started unshifted
+            arm.start_segment(t, arm.goal())
+        arm.carry_shifts.append({"t": round(t, 3), "index": index,
+                                 "shift": [round(float(v), 4) for v in shift],
+                                 "seen_m": round(norm, 4)})
 
     def _react(self, arm: _Arm, t: float, hand: np.ndarray, target: np.ndarray) -> None:
         prm = self.prm
@@ -417,6 +462,8 @@ class ReactiveOperator:
                 "retries": {s: a.retries for s, a in self.arms.items() if a.targets},
                 "reactions": {s: a.reactions for s, a in self.arms.items() if a.reactions},
                 "accepted": {s: a.accepted for s, a in self.arms.items() if a.accepted},
+                "carry_shifts": {s: a.carry_shifts for s, a in self.arms.items()
+                                 if a.carry_shifts},
                 "yields": list(self.yields),
                 "end_s": round(self.end_s, 3) if self.end_s is not None else None,
                 "timed_out": self.end_s is None}
