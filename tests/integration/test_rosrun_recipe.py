@@ -1,12 +1,21 @@
 """README's "On the robot with rosrun" and "First run on hardware", run as written, on the twin.
 
 The fenced blocks after ``<!-- recipe:twin -->``, ``<!-- recipe:robot -->``,
-``<!-- recipe:station -->`` and ``<!-- recipe:firstrun -->`` in README.md are extracted and run
-with bash against a real roscore on a free port (ROS_MASTER_URI and ROS_IP preset, as the
-recipes allow; the station's backends set to the twin's: scripted VR, audio from the topic,
-oracle grounding). The twin stands in for PAL's bringup and publishes what the robot does:
-/robot_description, /joint_states, odom -> base_footprint (world frame odom), the controllers'
-command topics.
+``<!-- recipe:station -->``, ``<!-- recipe:rviz -->`` and ``<!-- recipe:firstrun -->`` in
+README.md are extracted and run with bash against a real roscore on a free port (ROS_MASTER_URI
+and ROS_IP preset, as the recipes allow; the station's backends set to the twin's: scripted VR,
+audio from the topic, oracle grounding). The twin stands in for PAL's bringup and publishes what
+the robot does: /robot_description, /joint_states, odom -> base_footprint (world frame odom),
+the controllers' command topics.
+
+The robot is NOT the shipped URDF: /robot_description is a variant whose end-effector links
+have other names (the TIAGo++ with its ``hand_*`` links named ``gripper_*``, as a PAL-gripper
+URDF names them; ``robot_variant``), and the recipe runs with ``ROBOT_PROFILE`` =
+config/robot_pal_gripper.yaml, so every name the bridge, vr_node and the doctor use comes
+from the recipe's steps (profile, fitted capsules, generated pairs), none from the shipped
+Hey5 files. The twin's own physics keeps the example-robot-data URDF (same joints); only the
+test's copy of the twin block says so (``SAFE_TELEOP_URDF_SOURCE=wheel`` for sim_node,
+``SAFE_TELEOP_URDF=<variant>`` for description.launch).
 
 What is checked (expected values from the recipe's intent, not from the code's output):
   * every command of the robot and station blocks exits 0 (``set -e``) and every node started
@@ -16,6 +25,11 @@ What is checked (expected values from the recipe's intent, not from the code's o
     and the capsules the bridge loaded (fitted by the recipe to /robot_description) contain
     100 % of each link's collision-mesh vertices; every collision-pair pattern the bridge
     loaded matches a capsule;
+  * the generated pairs the bridge loaded are made of the variant's capsules (gripper_*, no
+    hand_*); the Hey5 profile on this URDF stops the pair step naming the missing links;
+  * rviz (real, on its own Xvfb display) with the recipe's config: alive, no ERROR on its log,
+    subscribed to every topic the config's displays name, and the robot drawn (the base's
+    orange band in a screenshot);
   * the bridge leaves WAITING_FOR_STATE (it started on the twin's joint states), publishes
     joint commands, and, with the scripted operator engaged, is RUNNING part of the time;
   * each first-run command runs; the continuous ones (``rostopic hz``) are stopped after a few
@@ -33,11 +47,15 @@ import socket
 import subprocess
 import time
 from pathlib import Path
-from typing import Dict, List
+from typing import Dict, List, Optional
 
 import pytest
+import yaml
+
+from tests.integration.robot_variant import write_gripper_variant
 
 ROOT = Path(__file__).resolve().parents[2]
+CONFIG = ROOT / "catkin_ws" / "src" / "safe_teleop" / "config"
 README = ROOT / "README.md"
 pytestmark = pytest.mark.slow
 
@@ -65,24 +83,44 @@ class Graph:
         self.env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % self.port,
                         ROS_IP="127.0.0.1", ROS_HOME=str(tmp / "ros_home"),
                         HOME=str(tmp / "home"), VR_BACKEND="scripted", AUDIO_SOURCE="topic",
-                        GROUNDING_BACKEND="oracle", PYTHONUNBUFFERED="1")
+                        GROUNDING_BACKEND="oracle", PYTHONUNBUFFERED="1",
+                        ROBOT_PROFILE=str(CONFIG / "robot_pal_gripper.yaml"))
         self.env.pop("ROS_HOSTNAME", None)
+        for name in ("SAFE_TELEOP_URDF", "SAFE_TELEOP_URDF_SOURCE", "DISPLAY"):
+            self.env.pop(name, None)
         (tmp / "home").mkdir()
         self.procs = []  # type: List[subprocess.Popen]
+        self.display = ""
 
-    def start(self, name: str, args: List[str]) -> subprocess.Popen:
+    def start_xvfb(self) -> str:
+        """A virtual X display of its own for rviz (the first free number from the port's)."""
+        for n in range(100 + self.port % 400, 600):
+            if not (Path("/tmp/.X11-unix/X%d" % n).exists() or Path("/tmp/.X%d-lock" % n).exists()):
+                break
+        self.start("xvfb", ["Xvfb", ":%d" % n, "-screen", "0", "1280x1024x24", "-nolisten",
+                            "tcp"])
+        deadline = time.monotonic() + 30
+        while not Path("/tmp/.X11-unix/X%d" % n).exists():
+            assert time.monotonic() < deadline, (self.tmp / "xvfb.log").read_text()
+            time.sleep(0.2)
+        self.display = ":%d" % n
+        return self.display
+
+    def start(self, name: str, args: List[str],
+              env: Optional[Dict[str, str]] = None) -> subprocess.Popen:
         log = open(self.tmp / ("%s.log" % name), "w")
-        proc = subprocess.Popen(args, cwd=str(ROOT), env=self.env, stdout=log,
-                                stderr=subprocess.STDOUT, start_new_session=True)
+        proc = subprocess.Popen(args, cwd=str(ROOT), env=dict(self.env, **(env or {})),
+                                stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
         self.procs.append(proc)
         return proc
 
-    def bash(self, name: str, script: str, timeout: float = 240.0) -> subprocess.CompletedProcess:
+    def bash(self, name: str, script: str, timeout: float = 240.0,
+             env: Optional[Dict[str, str]] = None) -> subprocess.Popen:
         """Run a recipe block with bash -e; its background nodes stay in its process group."""
         path = self.tmp / ("%s.sh" % name)
         path.write_text("set -e\n" + script + "\nsleep infinity\n")
         log = self.tmp / ("%s.log" % name)
-        proc = self.start(name, ["bash", str(path)])
+        proc = self.start(name, ["bash", str(path)], env)
         # The block is done when its last foreground command has run: wait for its marker.
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
@@ -148,14 +186,23 @@ def graph(tmp_path_factory):
     while g.sh("rosparam list >/dev/null 2>&1").returncode != 0:
         assert time.monotonic() < deadline, "roscore did not come up"
         time.sleep(0.5)
+    variant = write_gripper_variant(tmp / "tiago_dual_gripper_names.urdf")
+    twin = recipe("twin")
+    for old, new in (("roslaunch safe_teleop description.launch",
+                      "SAFE_TELEOP_URDF=%s roslaunch safe_teleop description.launch" % variant),
+                     ("rosrun safe_teleop sim_node",
+                      "SAFE_TELEOP_URDF_SOURCE=wheel rosrun safe_teleop sim_node")):
+        assert twin.count(old) == 1, twin
+        twin = twin.replace(old, new)
     try:
-        g.bash("twin", recipe("twin"))
+        g.bash("twin", twin)
         deadline = time.monotonic() + 90
         while "/sim_node" not in g.sh("rosnode list").stdout:
             assert time.monotonic() < deadline, (tmp / "twin.log").read_text()[-3000:]
             time.sleep(1.0)
-        g.bash("robot", recipe("robot"), timeout=300)
+        g.bash("robot", recipe("robot"), timeout=900)  # generates the variant's pairs
         g.bash("station", recipe("station"), timeout=240)
+        g.bash("rviz", recipe("rviz"), timeout=120, env={"DISPLAY": g.start_xvfb()})
         yield g
     finally:
         g.close()
@@ -183,9 +230,12 @@ def test_doctor_live_on_the_twin(graph):
     assert result["profile"]["world_frame"] == "odom"
     assert result["profile"]["capsules"] == "/safe_teleop_bridge/capsules"
     assert result["links"]["missing"] == [] and result["links"]["needed"] >= 20
+    assert result["profile"]["source"] == "/safe_teleop/robot"
+    assert result["profile"]["ee_links"] == {"left": "gripper_left_grasping_frame",
+                                             "right": "gripper_right_grasping_frame"}
     assert set(result["tf"]["transforms"]) == {"odom -> base_footprint",
-                                               "odom -> hand_left_grasping_frame",
-                                               "odom -> hand_right_grasping_frame"}
+                                               "odom -> gripper_left_grasping_frame",
+                                               "odom -> gripper_right_grasping_frame"}
     for name, ctrl in result["controllers"]["command_topics"].items():
         assert ctrl["subscribers"] == ["/sim_node"], name
     per_link = result["coverage"]["per_link"]
@@ -193,6 +243,94 @@ def test_doctor_live_on_the_twin(graph):
     assert result["bridge"]["running"] is True
     assert result["pairs"]["ok"] and result["pairs"]["patterns_matching_nothing"] == []
     assert result["pairs"]["source"] == "/safe_teleop_bridge/collision_pairs"
+    assert "gripper_left_safety_box" in per_link and "hand_left_safety_box" not in per_link
+
+
+def test_the_bridge_has_the_variants_own_pairs(graph):
+    out = graph.sh("rosparam get /safe_teleop_bridge/collision_pairs/pairs")
+    assert out.returncode == 0, out.stdout
+    pairs = yaml.safe_load(out.stdout)
+    names = {n for pair in pairs for n in pair}
+    assert {"gripper_left_safety_box", "gripper_right_safety_box", "arm_left_1_link"} <= names
+    assert not any(n.startswith("hand_") for n in names), sorted(names)
+    assert len(pairs) > 100 and all(len(p) == 2 for p in pairs)  # about 190 on this robot
+    for arm in ("left", "right"):
+        got = graph.sh("rosparam get /safe_teleop_bridge/controller/%s_ee_link" % arm)
+        assert got.stdout.strip() == "gripper_%s_grasping_frame" % arm
+    assert graph.sh("rosparam get /vr_node/tool_frames/left").stdout.strip() == \
+        "gripper_left_grasping_frame"
+
+
+def test_hey5_profile_on_this_urdf_stops_the_pair_step(graph):
+    out = graph.sh("rosparam load $CFG/robot.yaml /safe_teleop; "
+                   "safe-teleop generate-pairs --from-param --set-param /pairs_check; rc=$?; "
+                   "rosparam load $ROBOT_PROFILE /safe_teleop; exit $rc", timeout=120)
+    assert out.returncode == 2, out.stdout[-2000:]
+    assert "missing links hand_left_grasping_frame, hand_right_grasping_frame" in out.stdout
+    assert "robot_pal_gripper.yaml" in out.stdout
+    assert graph.sh("rosparam get /pairs_check").returncode != 0  # nothing set
+
+
+def _rviz_topics(config: Path) -> List[str]:
+    """Every topic the displays of an .rviz config name (``... Topic: /x``), enabled or not."""
+    found = []  # type: List[str]
+
+    def walk(node) -> None:
+        if isinstance(node, dict):
+            for key, value in node.items():
+                if str(key).endswith("Topic") and isinstance(value, str) and value:
+                    found.append(value)
+                walk(value)
+        elif isinstance(node, list):
+            for item in node:
+                walk(item)
+
+    walk(yaml.safe_load(config.read_text()))
+    return sorted(set(found))
+
+
+# rviz's own start-up lines that are not about the config: its plugin search asks rospack for
+# media_export (a build-time package that ROS on Debian does not ship), and rospack says so.
+RVIZ_KNOWN_NOISE = ("no such package media_export", "error while executing command")
+BASE_ORANGE = (238, 122, 11)  # the PMB2 base's orange band as rviz shades it (rviz_robot.test)
+
+
+def test_rviz_runs_the_recipes_config(graph, monkeypatch):
+    import sys
+    import xmlrpc.client
+
+    sys.path.insert(0, str(ROOT / "tests" / "rostest"))
+    from screenshot import count_color, grab
+
+    topics = _rviz_topics(CONFIG / "safe_teleop.rviz")
+    assert {"/safe_teleop/markers", "/safe_teleop/bridge_markers",
+            "/xtion/rgb/image_raw"} <= set(topics), topics
+    master = xmlrpc.client.ServerProxy(graph.env["ROS_MASTER_URI"])
+    deadline = time.monotonic() + 120
+    while True:
+        subs = {t: n for t, n in master.getSystemState("/test")[2][1]}
+        missing = [t for t in topics + ["/tf", "/tf_static"] if "/rviz" not in subs.get(t, [])]
+        if not missing or time.monotonic() > deadline:
+            break
+        time.sleep(2.0)
+    log = (graph.tmp / "rviz.log").read_text()
+    assert not missing, "rviz does not subscribe to %s\n%s" % (missing, log[-3000:])
+    monkeypatch.setenv("DISPLAY", graph.display)
+    shot = graph.tmp / "rviz_recipe.png"
+    deadline = time.monotonic() + 90
+    while True:
+        orange = count_color(grab(str(shot)), BASE_ORANGE, tol=30)
+        if orange >= 150 or time.monotonic() > deadline:
+            break
+        time.sleep(3.0)
+    print("rviz: subscribed to %s; base-orange pixels %d (%s)" % (topics, orange, shot))
+    assert orange >= 150, "robot not drawn by rviz (see %s)\n%s" % (shot, log[-2000:])
+    assert "/rviz" in graph.sh("rosnode list").stdout.split()
+    log = (graph.tmp / "rviz.log").read_text()
+    errors = [ln for ln in log.splitlines()
+              if ("[ERROR]" in ln or "[FATAL]" in ln or "Error" in ln)
+              and not any(known in ln for known in RVIZ_KNOWN_NOISE)]
+    assert not errors, "\n".join(errors[:20])
 
 
 def test_bridge_runs_on_the_twin(graph):

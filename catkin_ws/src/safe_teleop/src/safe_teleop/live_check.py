@@ -39,8 +39,9 @@ STATE_NAMES = {0: "RUNNING", 1: "IDLE", 2: "WAITING_FOR_STATE", 3: "HALT_STALE_R
 
 def default_profile(end_effector: str = "hey5") -> Dict[str, Any]:
     """The robot profile of config/robot.yaml (hey5) or config/robot_pal_gripper.yaml."""
-    name = "robot.yaml" if end_effector == "hey5" else "robot_pal_gripper.yaml"
-    return yaml.safe_load((CONFIG / name).read_text())["robot"]
+    from safe_teleop import robot_profile
+
+    return robot_profile.load_profile(robot_profile.profile_file(end_effector))
 
 
 def urdf_names(urdf_xml: str) -> Dict[str, List[str]]:
