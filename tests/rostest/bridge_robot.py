@@ -34,14 +34,15 @@ def pose_msg(T: np.ndarray) -> Pose:
     return p
 
 
-def publish_world_base():
-    """Latch the identity transform world -> base_footprint; returns the broadcaster (keep it)."""
+def publish_world_base(world_frame: str = "world"):
+    """Latch the identity transform ``world_frame`` -> base_footprint (odom on the robot);
+    returns the broadcaster (keep it)."""
     import tf2_ros
 
     broadcaster = tf2_ros.StaticTransformBroadcaster()
     world = TransformStamped()
     world.header.stamp = rospy.Time.now()
-    world.header.frame_id, world.child_frame_id = "world", "base_footprint"
+    world.header.frame_id, world.child_frame_id = world_frame, "base_footprint"
     world.transform.rotation.w = 1.0
     broadcaster.sendTransform(world)
     return broadcaster

@@ -16,27 +16,20 @@ import unittest
 
 import rospy
 import rostest
-import tf2_ros
 import yaml
-from geometry_msgs.msg import TransformStamped
 
 from safe_teleop import controller as C
 from safe_teleop_msgs.msg import ControllerStatus
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-from bridge_robot import EchoRobot  # noqa: E402
+from bridge_robot import EchoRobot, publish_world_base  # noqa: E402
 
 WAITING_FOR_STATE = 2
 
 
 class RobotLaunchTest(unittest.TestCase):
     def test_robot_launch_prepares_and_runs_the_bridge(self):
-        broadcaster = tf2_ros.StaticTransformBroadcaster()
-        odom = TransformStamped()
-        odom.header.stamp = rospy.Time.now()
-        odom.header.frame_id, odom.child_frame_id = "odom", "base_footprint"
-        odom.transform.rotation.w = 1.0
-        broadcaster.sendTransform(odom)
+        self.tf = publish_world_base("odom")  # kept: the static tf lives with its broadcaster
         ctl = C.make_controller()
         echo = EchoRobot(ctl.joint_names(), C.nominal_q(ctl))
         statuses = []
