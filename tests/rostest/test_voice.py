@@ -54,6 +54,11 @@ class VoiceTest(unittest.TestCase):
             time.sleep(0.1)
         status = rospy.wait_for_message("/speech_node/status", String, timeout=60.0)
         assert json.loads(status.data)["event"] in ("ready", "recording", "transcript")
+        # command_node subscribes to the transcript only after loading its semantic resolver
+        # (~2 s idle, 9.5 s at load 16); the test's own transcript subscriber already counts
+        # as a connection, so wait for command_node's latched status (published after it
+        # subscribed), else the first transcript is lost (the session-2 flake of test_1)
+        rospy.wait_for_message("/command_node/status", String, timeout=90.0)
 
     def say(self, text):
         clip = espeak.synthesize(text)

@@ -65,6 +65,8 @@ class VoiceObjectsTest(unittest.TestCase):
             while pub.get_num_connections() == 0 and time.monotonic() < deadline:
                 time.sleep(0.1)
         rospy.wait_for_message("/speech_node/status", String, timeout=60.0)
+        # command_node subscribes to the transcript after loading its resolver: wait for it
+        rospy.wait_for_message("/command_node/status", String, timeout=90.0)
         assert not rospy.has_param("/safe_teleop/objects")
 
     def say(self, text):

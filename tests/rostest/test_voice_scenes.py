@@ -56,6 +56,8 @@ class VoiceScenesTest(unittest.TestCase):
             while pub.get_num_connections() == 0 and time.monotonic() < deadline:
                 time.sleep(0.1)
         rospy.wait_for_message("/speech_node/status", String, timeout=60.0)
+        # command_node subscribes to the transcript after loading its resolver: wait for it
+        rospy.wait_for_message("/command_node/status", String, timeout=90.0)
         report, wrong, total = [], 0, 0
         for path in SCENES:
             scene = load_scene(path)
