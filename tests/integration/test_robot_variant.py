@@ -89,7 +89,7 @@ def test_robot_bridge_stops_before_the_bridge_on_a_mismatch(master, monkeypatch,
         robot_bridge.node_namespace(["__name:=ns/bridge"])
 
 
-@pytest.mark.slow  # the pair generator: about 1 CPU minute
+@pytest.mark.slow  # the pair generator: about 20 CPU seconds
 def test_generate_pairs_from_param_on_the_variant(master, tmp_path):  # noqa: F811
     _set(master, "/robot_description", gripper_variant())
     _set(master, "/safe_teleop/robot", PAL)
@@ -102,8 +102,10 @@ def test_generate_pairs_from_param_on_the_variant(master, tmp_path):  # noqa: F8
                  "--use", str(shipped)], tmp_path)
     assert used.returncode == 2, used.stderr
     assert "hand_left_safety_box" in used.stderr and "match no capsule" in used.stderr
+    # few samples and the hull certificate (cheaper than the mesh one): what is checked here is
+    # the glue (names, cache, parameters), not the pair rule; the recipe test runs the default
     gen = ["generate-pairs", "--from-param", "--set-param", "/safe_teleop_bridge", "--samples",
-           "200", "--cache", str(tmp_path / "p"), "--json"]
+           "60", "--clearance-geometry", "hull", "--cache", str(tmp_path / "p"), "--json"]
     first = _cli(gen, tmp_path)
     assert first.returncode == 0, first.stderr
     out = json.loads(first.stdout)
