@@ -256,3 +256,21 @@ def test_bench_mesh_small(capsys):
     row = result["sizes"]["3000"]
     assert row["fast"]["containment"] >= 0.99 and row["fast"]["count"] == 2
     assert row["paper"]["count"] == 1 and row["speedup_p50"] > 1.0
+    # the CPU time of each stage comes with the wall figure (the fast and complete paths)
+    assert set(row["fast"]["cpu_stages_ms"]) == set(row["fast"]["stages_ms"])
+
+
+@pytest.mark.parametrize("pipeline", ["fast", "complete"])
+def test_stage_cpu_times_cover_the_pipeline(pipeline):
+    from safe_teleop.meshing import mesh_object
+
+    cloud = synthetic.render("sphere", n_points=20000, seed=2)
+    res = mesh_object(cloud.points_camera, cloud.T_world_camera, pipeline=pipeline)
+    wall, cpu = res.stats["stages"], res.stats["stages_cpu"]
+    expected = {"to_world", "filters", "hull_candidates"} | (
+        {"hull"} if pipeline == "fast" else {"visible_hull", "back_points", "completed_hull"})
+    assert set(wall) == set(cpu) == expected
+    assert all(v >= 0.0 for v in list(wall.values()) + list(cpu.values()))
+    # the stages are disjoint parts of the call: together no more than its CPU time
+    assert sum(cpu.values()) <= res.stats["cpu_seconds"] + 1e-6
+    assert sum(cpu.values()) > 0.5 * res.stats["cpu_seconds"]

@@ -77,7 +77,14 @@ def _measure(cloud, pipeline: str, repeats: int) -> Dict[str, Any]:
     out["triangles"] = int(len(result.triangles))
     out["fallback"] = bool(result.fallback)
     out["stages_ms"] = {k: round(v * 1e3, 2) for k, v in result.stats["stages"].items()}
+    out["cpu_stages_ms"] = _cpu_stages_ms(result)
     return out
+
+
+def _cpu_stages_ms(result) -> Dict[str, float]:
+    """The last run's CPU milliseconds per stage (``stats["stages_cpu"]``; {} when the
+    pipeline does not record them)."""
+    return {k: round(v * 1e3, 2) for k, v in result.stats.get("stages_cpu", {}).items()}
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
@@ -154,7 +161,8 @@ def _score(result, visible, whole, true_volume: float, times_ms, cpu_ms) -> Dict
             "volume_ratio": round(float(result.volume_m3 / true_volume), 3),
             "p50_ms": round(float(percentiles(times_ms)["p50_ms"]), 2),
             "cpu_p50_ms": round(float(percentiles(cpu_ms)["p50_ms"]), 2),
-            "fallback": bool(result.fallback), "triangles": int(len(result.triangles))}
+            "fallback": bool(result.fallback), "triangles": int(len(result.triangles)),
+            "cpu_stages_ms": _cpu_stages_ms(result)}
 
 
 def _single_runners(cloud) -> Dict[str, Any]:

@@ -10,7 +10,7 @@ from safe_teleop.meshing import pipeline_complete, pipeline_fast, pipeline_paper
 from safe_teleop.meshing.blas import single_threaded
 from safe_teleop.meshing.obstacle import box_fallback
 from safe_teleop.meshing.params import PIPELINES, MesherParams
-from safe_teleop.meshing.result import MeshResult, mesh_volume
+from safe_teleop.meshing.result import MeshResult, StageClock, mesh_volume
 from safe_teleop.meshing.validation import check_transform, finite_points, to_world
 from safe_teleop.meshing.voxels import column_bounds
 
@@ -54,14 +54,14 @@ def _mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
     stats = {"pipeline": pipeline, "fallback": False, "fallback_reason": "",
              "stages": {}, "counts": {"input": int(len(P_cam) + n_dropped),
                                       "non_finite_dropped": n_dropped, "finite": len(P_cam)}}
-    t0 = time.perf_counter()
+    clock = StageClock(stats)
     P_world = to_world(P_cam, T)
     low, high = column_bounds(P_world)
     extent = float((high - low).max())
     if extent > params.max_extent_m:
         raise BadInput("cloud spans %.1f m, more than max_extent_m=%.1f: not one object"
                        % (extent, params.max_extent_m))
-    stats["stages"]["to_world"] = time.perf_counter() - t0
+    clock.lap("to_world")
     spread = _second_extent(P_world)
     if len(P_world) < params.min_points:
         V, Tri = box_fallback(P_world, params, "only %d finite points (< min_points=%d)"

@@ -8,7 +8,6 @@ on it, join the fast hull's vertices in one convex hull. The result contains the
 own hull, so the obstacle is never smaller than the fast path's.
 """
 
-import time
 from typing import Any, Dict
 
 import numpy as np
@@ -23,7 +22,7 @@ from safe_teleop.meshing.obstacle import (
 )
 from safe_teleop.meshing.params import MesherParams
 from safe_teleop.meshing.pipeline_fast import filtered_candidates
-from safe_teleop.meshing.result import MeshResult
+from safe_teleop.meshing.result import MeshResult, StageClock, mesh_volume
 
 
 def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any],
@@ -32,24 +31,22 @@ def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any],
     ``stats`` gets stages, counts, fallback and ``completion`` (the prior's figures,
     fast_volume_m3)."""
     filt, kept, cand = filtered_candidates(points_world, params, stats, camera_world)
-    stages, counts = stats["stages"], stats["counts"]
-    t2 = time.perf_counter()
+    counts = stats["counts"]
+    clock = StageClock(stats)
     if len(cand) < 4:
         V, T = box_fallback(kept, params, "%d object points" % len(cand), stats)
         return MeshResult(vertices_world=V, triangles=T, stats=stats)
     range_m = median_range(kept, camera_world)
     fast_info: Dict[str, Any] = {}
     V_fast, T_fast = conservative_hull(cand, params, filt.support, fast_info, range_m=range_m)
-    t3 = time.perf_counter()
-    stages["visible_hull"] = t3 - t2
+    clock.lap("visible_hull")
     if fast_info.get("fallback"):  # planar / degenerate: the fast path's box, as it would be
         stats.update(fast_info)
         return MeshResult(vertices_world=V_fast, triangles=T_fast, stats=stats)
     info: Dict[str, Any] = {"fast_volume_m3": None}
     back = completion.completion_points(kept, V_fast, camera_world, filt.support, params, info)
     counts["back_points"] = int(len(back))
-    t4 = time.perf_counter()
-    stages["back_points"] = t4 - t3
+    clock.lap("back_points")
     # the visible part keeps the fast path's scale and margin; the occluded part is the
     # prior's (not scaled again), extended down to the support plane like the fast hull
     back, _ = extend_to_support(back, filt.support, params)
@@ -58,9 +55,7 @@ def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any],
     V, T = hull.limit_triangles(V, T, params.max_triangles)
     stats["extended_to_support"] = bool(fast_info.get("extended_to_support", False))
     stats["margin_m"] = fast_info.get("margin_m", 0.0)
-    stages["completed_hull"] = time.perf_counter() - t4
-    from safe_teleop.meshing.result import mesh_volume
-
+    clock.lap("completed_hull")
     info["fast_volume_m3"] = mesh_volume(V_fast, T_fast)
     stats["completion"] = info
     view = ViewHulls(camera_world=np.asarray(camera_world, float).copy(), visible=V_fast,

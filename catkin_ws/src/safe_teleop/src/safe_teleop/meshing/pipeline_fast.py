@@ -7,7 +7,6 @@ see ``hull.vertex_candidates``), so it is at least as conservative as
 the hull of any reconstruction that stays inside the points' hull.
 """
 
-import time
 from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
@@ -16,7 +15,7 @@ from safe_teleop.meshing import hull
 from safe_teleop.meshing.filters import FilterResult, filter_leakage, require_object
 from safe_teleop.meshing.obstacle import box_fallback, conservative_hull, median_range
 from safe_teleop.meshing.params import MesherParams
-from safe_teleop.meshing.result import MeshResult
+from safe_teleop.meshing.result import MeshResult, StageClock
 
 
 def filtered_candidates(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any],
@@ -26,20 +25,19 @@ def filtered_candidates(points_world: np.ndarray, params: MesherParams, stats: D
     pipeline that starts from the visible hull shares this step).
 
     Returns (the filter result, the kept (K, 3) world points, the (C, 3) candidates, m);
-    ``stats`` gets the stages ``filters`` and ``hull_candidates`` (s) and the counts. Raises
+    ``stats`` gets the stages ``filters`` and ``hull_candidates`` (s, wall and CPU:
+    ``result.StageClock``) and the counts. Raises
     BadInput (``require_object``) when too little of an object is left."""
-    stages = stats.setdefault("stages", {})
     counts = stats.setdefault("counts", {})
-    t0 = time.perf_counter()
+    clock = StageClock(stats)
     filt = filter_leakage(points_world, params, camera_world)
     counts.update(filt.counts)
-    t1 = time.perf_counter()
-    stages["filters"] = t1 - t0
+    clock.lap("filters")
     require_object(filt, params)
     kept = points_world[filt.keep]
     candidates = kept[hull.vertex_candidates(kept)]
     counts["hull_candidates"] = int(len(candidates))
-    stages["hull_candidates"] = time.perf_counter() - t1
+    clock.lap("hull_candidates")
     return filt, kept, candidates
 
 
@@ -48,13 +46,12 @@ def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any],
     """Mesh finite world-frame (N, 3) points; ``stats`` gets stages, counts, fallback.
     camera_world: the camera position in the world frame (m), for the component filter."""
     filt, kept, points = filtered_candidates(points_world, params, stats, camera_world)
-    stages = stats["stages"]
-    t2 = time.perf_counter()
+    clock = StageClock(stats)
     if len(points) < 4:
         V, T = box_fallback(kept, params, "%d object points" % len(points),
                             stats)
     else:
         V, T = conservative_hull(points, params, filt.support, stats,
                                  range_m=median_range(kept, camera_world))
-    stages["hull"] = time.perf_counter() - t2
+    clock.lap("hull")
     return MeshResult(vertices_world=V, triangles=T, stats=stats)
