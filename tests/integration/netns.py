@@ -111,14 +111,20 @@ class TwoHosts:
 
     @staticmethod
     def _stop(proc: subprocess.Popen) -> None:
-        if proc.poll() is not None:
-            return
+        stop_group(proc, timeout_s=10.0)
+
+
+def stop_group(proc: subprocess.Popen, sig: int = signal.SIGINT, timeout_s: float = 15.0) -> None:
+    """Signal ``proc``'s process group (started with start_new_session) and reap it; SIGKILL
+    when it has not ended after ``timeout_s``."""
+    if proc.poll() is not None:
+        return
+    try:
+        os.killpg(proc.pid, sig)
+        proc.wait(timeout=timeout_s)
+    except (subprocess.TimeoutExpired, ProcessLookupError):
         try:
-            os.killpg(proc.pid, signal.SIGINT)
-            proc.wait(timeout=10)
-        except (subprocess.TimeoutExpired, ProcessLookupError):
-            try:
-                os.killpg(proc.pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
-            proc.wait(timeout=5)
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        proc.wait(timeout=5)

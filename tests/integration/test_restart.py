@@ -29,6 +29,8 @@ from typing import Any, Callable, Dict, List, Optional
 
 import pytest
 
+from tests.integration.netns import stop_group
+
 SCENE = (Path(__file__).resolve().parents[2] / "catkin_ws" / "src" / "safe_teleop" / "scenes"
          / "pick_place_000.yaml")
 CRATE_CENTRE_M = (1.3, 0.0, 1.0)   # world frame: in front of the robot, beyond its reach
@@ -189,21 +191,6 @@ class Events:
     def last_status(self, since: float = 0.0) -> Optional[Dict[str, Any]]:
         st = self.of("status", since)
         return st[-1] if st else None
-
-
-def stop_group(proc: subprocess.Popen, sig: int = signal.SIGINT, timeout_s: float = 15.0) -> None:
-    """Signal ``proc``'s process group (started with start_new_session) and reap it."""
-    if proc.poll() is not None:
-        return
-    try:
-        os.killpg(proc.pid, sig)
-        proc.wait(timeout=timeout_s)
-    except (subprocess.TimeoutExpired, ProcessLookupError):
-        try:
-            os.killpg(proc.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-        proc.wait(timeout=5)
 
 
 class LocalGraph:
