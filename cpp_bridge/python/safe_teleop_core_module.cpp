@@ -187,6 +187,7 @@ PYBIND11_MODULE(safe_teleop_core, m) {
       .def_readonly("min_command_margin_m", &StepResult::min_command_margin_m)
       .def_readonly("certify_us", &StepResult::certify_us)
       .def_readonly("active_pairs", &StepResult::active_pairs)
+      .def_readonly("limiting_joints", &StepResult::limiting_joints)
       .def_readonly("pairs", &StepResult::pairs)
       .def_property_readonly("ok", [](const StepResult& r) { return r.status == "ok"; });
 

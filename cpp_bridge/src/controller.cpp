@@ -387,6 +387,15 @@ StepResult Controller::stepImpl(const Eigen::VectorXd& q, double dt) {
     }
   }
   for (int j = 0; j < na; ++j) res.qdot[active_[j]] = x[j];
+  if (const Constraint* limits = stack_->constraint("joint_position_limits")) {
+    std::vector<std::string> dof_names;  // filled on the first dof at its limit (rarely)
+    for (int j = 0; j < na; ++j) {
+      if (x[j] >= limits->upper()[j] - 1e-6 || x[j] <= limits->lower()[j] + 1e-6) {
+        if (dof_names.empty()) dof_names = model_.dofNames();
+        res.limiting_joints.push_back(dof_names[active_[j]]);
+      }
+    }
+  }
   if (!deep.empty()) res.message = res.message.empty() ? deep : res.message + "; " + deep;
   res.pairs = std::move(pairs);
   // --- certify the commanded point q + qdot H with exact distances --------------------------

@@ -61,6 +61,9 @@ struct StepResult {
   double min_command_margin_m = 0;
   double certify_us = 0;
   std::vector<std::string> active_pairs;  // "a|b" of the rows in the QP
+  // Dofs held at a position limit: qdot at the joint_position_limits bound (q + qdot H at the
+  // limit, within 1e-6) at the solution. What stops a hand whose reference is out of reach.
+  std::vector<std::string> limiting_joints;
   std::vector<PairInfo> pairs;            // every pair evaluated this step
 };
 

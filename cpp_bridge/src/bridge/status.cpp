@@ -23,6 +23,10 @@ safe_teleop_msgs::ControllerStatus buildStatus(const Snapshot& snap, const Contr
                                            : std::numeric_limits<double>::infinity();
   s.active_constraint_count = static_cast<uint32_t>(last.active_pairs.size());
   s.active_pairs = last.active_pairs;
+  for (const auto& pair : last.pairs) {
+    if (pair.active) s.limiting_pairs.push_back(pair.a + "|" + pair.b);
+  }
+  s.limiting_joints = last.limiting_joints;
   s.tracking_error = snap.tracking_error;
   s.joint_state_age_s = snap.started ? (now - snap.measured_time).toSec()
                                      : std::numeric_limits<double>::infinity();

@@ -176,6 +176,13 @@ void Stack::assemble(int na) {
   }
 }
 
+const Constraint* Stack::constraint(const std::string& type) const {
+  for (size_t i = 0; i < constraints_.size(); ++i) {
+    if (constraint_names_[i] == type) return constraints_[i].get();
+  }
+  return nullptr;
+}
+
 StackSolution Stack::solve(const ControllerParams& params) {
   StackSolution out;
   const int na = static_cast<int>(G_.cols());

@@ -24,6 +24,9 @@ float64 min_self_distance_m      # smallest capsule-capsule distance (m)
 float64 min_obstacle_distance_m  # smallest link-obstacle distance (m); inf when no obstacle
 uint32 active_constraint_count
 string[] active_pairs            # "link_a|link_b" or "link|obstacle_id" of constraints in the QP
+string[] limiting_pairs           # the subset of active_pairs whose row is tight at the QP solution:
+                                 # these constraints are what holds or slows the motion now
+string[] limiting_joints          # joints held at a position limit at the QP solution
 
 # Closed loop on /joint_states (docs/controller.md, "Closed loop").
 float64 tracking_error           # max |q_integration - q_measured| over the active dofs (rad or m)

@@ -73,6 +73,8 @@ class Stack {
 
   // After assemble(): the rows (h as relaxed by the last solve()).
   int boxRows() const { return box_rows_; }
+  // The constraint of this type in the stack, nullptr if none.
+  const Constraint* constraint(const std::string& type) const;
   int rows() const { return static_cast<int>(h_.size()); }
   const Eigen::MatrixXd& G() const { return G_; }
   const Eigen::VectorXd& h() const { return h_; }
