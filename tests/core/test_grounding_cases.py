@@ -18,7 +18,7 @@ def test_eval_set_is_frozen():
         ground_cases.write_set("eval")
 
 
-@pytest.mark.parametrize("split", ["eval", "dev", "dev2"])
+@pytest.mark.parametrize("split", ["eval", "dev", "dev2", "dev3"])
 def test_sets_are_well_formed_and_disjoint(split):
     data = ground_cases.load_set(split)
     names = [s["name"] for s in data["scenes"]]
@@ -36,7 +36,7 @@ def test_sets_are_well_formed_and_disjoint(split):
         else:
             assert case["expected"] in [o["name"] for o in scene["objects"]]
             assert scene["visible_px"][case["expected"]] >= data["target_px"]
-    for other_split in ("eval", "dev", "dev2"):
+    for other_split in ("eval", "dev", "dev2", "dev3"):
         if other_split != split:
             other = ground_cases.load_set(other_split)
             assert not set(names) & {s["name"] for s in other["scenes"]}

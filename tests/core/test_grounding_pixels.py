@@ -296,3 +296,148 @@ def test_dev_scenes_touching_occluded_and_grazing(backend, dev2_frames, scene, p
         assert len(result.detections) == 1, result.notes
         name, iou = _grounded_to(frame, result.detections[0])
         assert name == expected and iou > 0.8, (name, iou)
+
+
+def test_flat_sides_rule_out_round_shapes():
+    """A side whose normals do not turn over its span cannot belong to a cylinder or sphere of
+    any radius the fits name: a flat strip of a box cut by the image border is no rival of a
+    sure cylinder (pilot scene pick_place_009: a 1.6 cm strip of the sugar box beside the
+    thermos), while a strip too short to show a bend, or one that bends, stays possible."""
+    from safe_teleop.grounding.pixels.describe import SHAPES, _possible_shapes
+
+    assert _possible_shapes(False, 75, 0.0156, 0.0, 0.0) == ("box",)
+    assert _possible_shapes(True, 75, 0.0156, 0.0, 0.0) == SHAPES        # shape seen
+    assert _possible_shapes(False, 14, 0.0051, 1e-4, 0.0) == ("box",)    # the same, 5 mm
+    assert _possible_shapes(False, 75, 0.001, 0.0, 0.0) == SHAPES        # too short
+    assert _possible_shapes(False, 5, 0.0156, 0.0, 0.0) == SHAPES        # too few sides
+    # a 4 cm cylinder seen over 1.6 cm: its normals turn by ~0.4 rad
+    assert "cylinder" in _possible_shapes(False, 75, 0.0156, 0.0156 / 0.04, 0.0)
+    # a bend of a 25 cm radius: no cylinder the fits name (< 0.2 m x 1.5) is ruled out
+    assert set(_possible_shapes(False, 75, 0.05, 0.05 / 0.25, 0.0)) == set(SHAPES)
+    thermos = _desc(0, "gray", "cylinder", 0.2, 0.47, height_m=0.26)
+    strip = _desc(1, "gray", "box", 0.37, 0.46, truncated=True, border=True, shape_sure=False,
+                  occluded_fraction=0.68, width_m=0.0, length_m=0.03, volume_m3=0.0)
+    known = [{"name": "thermos", "description": "gray thermos", "shape": "cylinder"}]
+    p = MatchParams()
+    # shape unseen and not ruled out: a possible thermos, the phrase is ambiguous
+    d = decide("thermos", [thermos, strip], p, known)
+    assert d.index is None and "fit alike" in d.reason and d.candidates == [0, 1]
+    strip.possible_shapes = ("box",)
+    d = decide("thermos", [thermos, strip], p, known)
+    assert d.index == 0 and d.candidates == []
+    assert decide("the gray cylinder", [thermos, strip], p).index == 0
+    # it may still be a box: "the gray box" is not the thermos
+    assert decide("the gray box", [thermos, strip], p).index == 1
+
+
+def test_ambiguous_candidates_are_every_segment_that_may_be_meant():
+    p = MatchParams()
+    a = _desc(0, "red", "box", 0.20, 0.5)
+    b = _desc(1, "red", "box", 0.17, 0.5)
+    c = _desc(2, "red", "box", -0.3, 0.5)
+    g = _desc(3, "green", "box", 0.5, 0.5)
+    d = decide("the red box", [a, b, c, g], p)
+    assert d.index is None and d.candidates == [0, 1, 2]       # never the green one
+    d = decide("the red box on the left", [a, b, c, g], p)
+    assert d.index is None and "too close" in d.reason and sorted(d.candidates) == [0, 1]
+    assert decide("the red box on the left", [a, c], p).candidates == []   # answered
+    d = decide("the green box on the left", [a, g], p)       # a comparison of one member
+    assert d.index is None and d.candidates == [3]
+    assert decide("the purple elephant", [a, g], p).candidates == []   # nothing to check
+    # sizes not known: a cut-off box may be bigger than it looks, so for "smallest" the next
+    # one may be meant too; for "biggest" it may be the biggest
+    cut = _desc(4, "yellow", "box", 0.3, 0.5, volume_m3=1e-4, height_m=0.05, truncated=True,
+                border=True, occluded_fraction=0.5, top_fraction=0.0)
+    mid = _desc(5, "green", "box", 0.0, 0.5, volume_m3=6e-4)
+    big = _desc(6, "red", "box", -0.3, 0.5, volume_m3=3e-3)
+    assert decide("the smallest box", [cut, mid, big], p).candidates == [4, 5]
+    assert decide("the biggest box", [cut, mid, big], p).candidates == [6, 4]
+    assert decide("the blue box", [a, g], p).candidates == []          # nothing fits
+
+
+def test_an_enable_grounds_every_candidate_an_identification_none(frame, backend):
+    """The box and the bottle are too close in volume to tell 'the biggest object': an
+    identification (what a DISABLE needs) refuses; an ENABLE grounds both, each its own
+    obstacle (``key``), and says so. A phrase nothing fits is refused by both."""
+    from safe_teleop.errors import BadInput
+    from safe_teleop.grounding.types import keys_of
+
+    phrases = ["the biggest object", "yellow box", "the green mug"]
+    ident = ground(frame.rgb, frame.cloud, phrases, backend)
+    assert [d.phrase for d in ident.detections] == ["yellow box"]
+    assert ident.not_found == ["the biggest object", "the green mug"]
+    enable = ground(frame.rgb, frame.cloud, phrases, backend, intent="enable")
+    assert enable.not_found == ["the green mug"]               # nothing fits: still refused
+    things = [d for d in enable.detections if d.phrase == "the biggest object"]
+    assert [d.candidate for d in things] == [1, 2]
+    assert [d.key for d in things] == ["the biggest object", "the biggest object#2"]
+    assert things[0].label.startswith("pixels:yellow box") and "candidate 1/2" in things[0].label
+    assert things[1].label.startswith("pixels:red cylinder")
+    assert not (things[0].mask & things[1].mask).any()
+    assert any("biggest" in n and "every one of its 2 candidates" in n for n in enable.notes)
+    yellow = [d for d in enable.detections if d.phrase == "yellow box"]
+    assert len(yellow) == 1 and yellow[0].candidate == 0 and yellow[0].key == "yellow box"
+    assert (yellow[0].mask == ident.detections[0].mask).all()
+    keys = ["the thing", "the thing#2", "the thing#x", "the things", "yellow box"]
+    assert keys_of("the thing", keys) == ["the thing", "the thing#2"]
+    with pytest.raises(BadInput):
+        ground(frame.rgb, frame.cloud, phrases, backend, intent="remove")
+
+
+def test_pilot_scene_009_grounds_the_thermos():
+    """pick_place_009 (in dev3, never in the eval set): "évite le thermos gris" through the obstacle
+    pipeline the pilot runs (parser, pixels, mesher): the thermos is grounded and meshed, from
+    the thermos' own pixels (the twin's true segmentation)."""
+    from safe_teleop import resources
+    from safe_teleop.sim.pipeline import ObstaclePipeline
+    from safe_teleop.sim.scene import load_scene
+    from safe_teleop.sim.twin import Twin
+
+    scene = load_scene(resources.scenes_dir() / "pick_place_009.yaml")
+    twin = Twin(scene)
+    try:
+        pipe = ObstaclePipeline(scene, twin)
+        report, add, remove = pipe.hear(scene.speech[0])
+        assert report["grounding"] == "pixels" and report["not_found"] == [], report
+        assert list(add) == ["thermos"] and remove == []
+        frame = pipe.camera.render()
+        view = pipe.grounder.last_view
+        thermos = next(b for b, o in twin.objects.items() if o.name == "thermos")
+        masks = [s.mask() for s in view.segments]
+        best = max(masks, key=lambda m: int((frame.segmentation[m] == thermos).sum()))
+        truth = frame.segmentation == thermos
+        assert (truth & best).sum() / float((truth | best).sum()) > 0.8
+    finally:
+        close = getattr(twin, "close", None)
+        if close:
+            close()
+
+
+def test_disabling_a_name_removes_its_candidates_in_the_mesher():
+    """mesher_node's command handler (the real method on a real registry; publishers recorded):
+    disabling 'thermos' removes 'thermos' and 'thermos#2' (both grounded for an ambiguous
+    enable), not 'thermos_lid' nor 'mug'."""
+    import threading
+    import types
+
+    from safe_teleop.meshing import MeshResult
+    from safe_teleop.meshing.fallback import oriented_box
+    from safe_teleop.meshing.registry import Registry
+    from safe_teleop.nodes import mesher_node as node
+
+    V, T = oriented_box(np.random.default_rng(0).uniform(-0.1, 0.1, (200, 3)), 0.0, 0.0)
+    reg = Registry()
+    for key in ("thermos", "thermos#2", "thermos_lid", "mug"):
+        reg.put(key, MeshResult(V, T, {}))
+    sent = []
+    pub = types.SimpleNamespace(publish=sent.append)
+    fake = types.SimpleNamespace(
+        registry=reg, views_lock=threading.Lock(), views={}, pub_objects=pub, pub_markers=pub,
+        _MarkerArray=lambda markers: ("markers", len(markers)), world_frame="world",
+        rospy=types.SimpleNamespace(Time=types.SimpleNamespace(now=lambda: None),
+                                    loginfo=lambda *a: None),
+        _save=lambda: None, _status=lambda s: None)
+    node.MesherNode._handle_command(fake, types.SimpleNamespace(disable=["thermos"]))
+    assert reg.ids() == ["mug", "thermos_lid"]
+    removed = [m.id for m in sent if hasattr(m, "id")]
+    assert removed == ["thermos", "thermos#2"]

@@ -74,11 +74,16 @@ SPLITS = {
     # generator seeds 300..311 + clutter seeds 8000..8059, more clutter like the eval set's
     "dev2": {"scene_files": False, "generator_seeds": tuple(range(300, 312)),
              "clutter_seeds": tuple(range(8000, 8060))},
+    # a third (session 3), for a failure the pilot met: the pilot's scene files whose names the
+    # eval set does not hold (shelves, objects cut by the image border next to the named one)
+    "dev3": {"scene_files": tuple("pick_place_%03d" % k for k in (
+        2, 3, 6, 8, 9, 12, 16, 17, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31)),
+        "generator_seeds": (), "clutter_seeds": ()},
 }
 
 
 def set_path(split: str) -> Path:
-    """Where the frozen file of ``split`` ("eval", "dev" or "dev2") lives."""
+    """Where the frozen file of ``split`` ("eval", "dev", "dev2" or "dev3") lives."""
     if split not in SPLITS:
         raise BadInput("grounding set must be one of %s, got %r" % (", ".join(SPLITS), split))
     return DATA_DIR / ("ground_%s.json" % split)
@@ -278,8 +283,12 @@ def build_set(split: str) -> Dict[str, Any]:
 
     spec = SPLITS[split]
     scenes = []
-    if spec["scene_files"]:
+    if spec["scene_files"] is True:
         for path in sorted(SCENES_DIR.glob("*.yaml")):
+            scenes.append((load_scene(path), "scene file %s" % path.name))
+    elif spec["scene_files"]:       # these scene files only
+        for name in spec["scene_files"]:
+            path = SCENES_DIR / ("%s.yaml" % name)
             scenes.append((load_scene(path), "scene file %s" % path.name))
     for seed in spec["generator_seeds"]:
         scenes.append((generate_scene(seed), "generate_scene(%d)" % seed))

@@ -44,7 +44,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="ground: device of the transformers runs (default auto)")
     parser.add_argument("--ground-sets", default="eval,dev",
                         help="ground: frozen sets to score, comma-separated among eval, dev, "
-                             "dev2, or none (default eval,dev)")
+                             "dev2, dev3, or none (default eval,dev)")
     parser.add_argument("--ground-scenes", type=int, default=0,
                         help="ground: score only the first N scenes of each set (0: all)")
     parser.add_argument("--ground-set-backends", default="pixels,oracle",
@@ -141,8 +141,8 @@ def _score_sets(args: argparse.Namespace) -> Dict[str, Any]:
     backends = [x.strip() for x in str(getattr(args, "ground_set_backends",
                                                "pixels,oracle")).split(",") if x.strip()]
     for name in sets:
-        if name not in ("eval", "dev", "dev2"):
-            raise BadInput("--ground-sets: unknown set %r (eval, dev, dev2, none)" % name)
+        if name not in ("eval", "dev", "dev2", "dev3"):
+            raise BadInput("--ground-sets: unknown set %r (eval, dev, dev2, dev3, none)" % name)
     for name in backends:
         if name not in ("pixels", "oracle"):
             raise BadInput("--ground-set-backends: %r cannot be scored (pixels, oracle)" % name)

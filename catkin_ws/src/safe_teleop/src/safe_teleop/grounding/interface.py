@@ -82,7 +82,7 @@ def check_image(rgb: Any) -> np.ndarray:
 def ground(rgb: Any, cloud_camera: Any, phrases: Sequence[str],
            backend: Union[str, Any] = "oracle", segmentation: Optional[Any] = None,
            objects: Optional[Iterable[Any]] = None, min_points: int = 10,
-           params: Optional[GroundingParams] = None) -> GroundingResult:
+           params: Optional[GroundingParams] = None, intent: str = "identify") -> GroundingResult:
     """Ground every phrase of one command in one frame: best detection per phrase, its mask's
     valid points of the organized cloud, and the phrases not found.
 
@@ -90,6 +90,10 @@ def ground(rgb: Any, cloud_camera: Any, phrases: Sequence[str],
     or the defaults: fine for the oracle, slow for transformers: load once and pass it).
     segmentation / objects: for the oracle (body id per pixel; {id, name, description} table).
     min_points: detections with fewer valid points than this go to ``not_found``.
+    intent: "identify" (one object per phrase or none; what a DISABLE needs) or "enable" (the
+    phrases become obstacles: with the pixels backend, a phrase that several segments may mean
+    grounds every one of them, each its own detection with ``candidate`` k and obstacle id
+    ``key`` = phrase, phrase#2, ...: obstacles only grow; other backends answer as identify).
     Raises BadInput for malformed inputs (shapes, dtypes, no phrase).
     """
     t0 = time.perf_counter()
@@ -107,7 +111,7 @@ def ground(rgb: Any, cloud_camera: Any, phrases: Sequence[str],
         backend = make_backend(p, objects)
     kwargs = {}  # type: Dict[str, Any]
     if getattr(backend, "name", "") == "pixels":
-        kwargs = {"cloud": cloud}
+        kwargs = {"cloud": cloud, "intent": intent}
         if objects is not None:
             kwargs["objects"] = known_objects(objects)
     elif getattr(backend, "name", "") == "oracle":
@@ -123,24 +127,31 @@ def ground(rgb: Any, cloud_camera: Any, phrases: Sequence[str],
     if isinstance(found, tuple):      # (detections, notes): the pixels backend says why
         found, notes = found
         result.notes.extend(notes)
-    by_phrase = {d.phrase: d for d in found}
+    by_phrase: Dict[str, List[Any]] = {}
+    for d in found:
+        by_phrase.setdefault(d.phrase, []).append(d)
     view = getattr(backend, "last_view", None) if result.backend == "pixels" else None
     valid = getattr(view, "valid", None)
     if found and (valid is None or valid.shape != cloud.shape[:2]):
         valid = valid_mask(cloud)
     for phrase in wanted:
-        det = by_phrase.get(phrase)
-        if det is None:
+        dets = by_phrase.get(phrase)
+        if not dets:
             result.not_found.append(phrase)
             continue
-        points = points_from_mask(cloud, det.mask, valid)
-        if points.shape[0] < max(1, int(min_points)):
+        kept = 0
+        for det in dets:
+            points = points_from_mask(cloud, det.mask, valid)
+            if points.shape[0] < max(1, int(min_points)):
+                result.notes.append("%r: detected (%s, score %.2f) but only %d valid 3-D points"
+                                    % (phrase, det.label, det.score, points.shape[0]))
+                continue
+            kept += 1
+            result.detections.append(Detection(phrase=phrase, score=det.score, box=det.box,
+                                               mask=det.mask, points=points, label=det.label,
+                                               candidate=getattr(det, "candidate", 0)))
+        if not kept:
             result.not_found.append(phrase)
-            result.notes.append("%r: detected (%s, score %.2f) but only %d valid 3-D points"
-                                % (phrase, det.label, det.score, points.shape[0]))
-            continue
-        result.detections.append(Detection(phrase=phrase, score=det.score, box=det.box,
-                                           mask=det.mask, points=points, label=det.label))
     t3 = time.perf_counter()
     result.timings = {"setup": t1 - t0, "detect": t2 - t1, "project": t3 - t2}
     if view is not None:

@@ -133,7 +133,8 @@ def check_organized_cloud(cloud: np.ndarray) -> np.ndarray:
 def valid_mask(cloud: np.ndarray) -> np.ndarray:
     """(H, W) bool: pixels whose point is finite and in front of the camera (z > 0)."""
     c = check_organized_cloud(cloud)
-    return np.all(np.isfinite(c), axis=2) & (c[:, :, 2] > 0.0)
+    z = c[:, :, 2]        # per component: the same mask as np.all(isfinite, axis=2), faster
+    return np.isfinite(c[:, :, 0]) & np.isfinite(c[:, :, 1]) & np.isfinite(z) & (z > 0.0)
 
 
 def points_from_mask(cloud: np.ndarray, mask: np.ndarray,

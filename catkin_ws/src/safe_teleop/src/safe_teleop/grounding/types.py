@@ -10,6 +10,26 @@ from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 
+CANDIDATE_SEP = "#"   # the obstacle of a phrase's k-th candidate (k >= 2) is "<phrase>#<k>"
+
+
+def obstacle_key(phrase: str, candidate: int = 0) -> str:
+    """The obstacle id of a detection: the phrase for the answer (candidate 0) and for the
+    first candidate of an ambiguous enable, ``"<phrase>#<k>"`` for its k-th (k >= 2)."""
+    return phrase if candidate <= 1 else "%s%s%d" % (phrase, CANDIDATE_SEP, candidate)
+
+
+def keys_of(name: str, keys: Any) -> List[str]:
+    """The obstacle ids among ``keys`` made for ``name``: ``name`` itself and its further
+    candidates ``name#k`` (what removing ``name`` removes)."""
+    out = []
+    for key in keys:
+        if key == name:
+            out.append(key)
+        elif key.startswith(name + CANDIDATE_SEP) and key[len(name) + 1:].isdigit():
+            out.append(key)
+    return out
+
 
 @dataclass
 class Detection2D:
@@ -21,6 +41,8 @@ class Detection2D:
     score: confidence in [0, 1].
     label: what the backend itself calls the detection (Grounding DINO's decoded text label,
     the oracle's object name), for logs.
+    candidate: 0 for the answer; k >= 1 for the k-th of the candidates an ambiguous phrase of an
+    enable grounds (the pixels backend, ``intent="enable"``; ``obstacle_key``).
     """
 
     phrase: str
@@ -28,6 +50,7 @@ class Detection2D:
     box: Tuple[float, float, float, float]
     mask: np.ndarray
     label: str = ""
+    candidate: int = 0
 
 
 @dataclass
@@ -40,6 +63,12 @@ class Detection:
     mask: np.ndarray
     points: np.ndarray
     label: str = ""
+    candidate: int = 0     # as Detection2D.candidate
+
+    @property
+    def key(self) -> str:
+        """Its obstacle id (``obstacle_key``)."""
+        return obstacle_key(self.phrase, self.candidate)
 
     def as_dict(self, with_points: bool = True, with_mask: bool = False) -> Dict[str, Any]:
         """JSON-friendly view (points as lists of [x, y, z] in metres, camera frame)."""
@@ -48,6 +77,7 @@ class Detection:
             "score": float(self.score),
             "box": [float(v) for v in self.box],
             "label": self.label,
+            "candidate": int(self.candidate),
             "mask_pixels": int(self.mask.sum()),
             "point_count": int(self.points.shape[0]),
         }  # type: Dict[str, Any]
@@ -62,7 +92,9 @@ class Detection:
 class GroundingResult:
     """All phrases of one command, grounded in one frame.
 
-    detections: the best detection per phrase that was found (in the order of the phrases).
+    detections: the best detection per phrase that was found (in the order of the phrases);
+    for an ambiguous phrase of an enable (pixels, ``intent="enable"``) every candidate, each
+    with its ``candidate`` number and obstacle id ``key``.
     not_found: phrases with no detection above the thresholds, or whose mask had no valid point.
     backend: "oracle" or "transformers" (so no one mistakes the oracle for perception).
     seconds: wall time of the whole call (detection + masks + projection), s.

@@ -446,7 +446,13 @@ class MesherNode:
                           "views": int(s.get("views", 1))})
 
     def _handle_command(self, msg) -> None:
-        for name in msg.disable:
+        from safe_teleop.grounding.types import keys_of
+
+        # a name's further candidates (``name#2``, ...: segmentation_node grounds every
+        # segment an ambiguous enable may mean) go with it
+        names = [k for n in msg.disable
+                 for k in [n] + [c for c in keys_of(n, self.registry.ids()) if c != n]]
+        for name in names:
             entry = self.registry.remove(name)
             with self.views_lock:
                 self.views.pop(name, None)

@@ -19,7 +19,10 @@ Subscribes (topics are private parameters, defaults for TIAGo's xtion):
   command with ``enable`` phrases is grounded in the latest synchronized frame.
 
 Publishes ``~output_topic`` /safe_teleop/segmented_objects (safe_teleop_msgs/SegmentedObjectArray:
-best detection per phrase, its points in the camera frame, ``not_found``) and ``~status``
+best detection per phrase, its points in the camera frame, ``not_found``; with pixels, a
+phrase several segments may mean is grounded as every one of them, ids ``id``, ``id#2``, ...:
+an enable must not leave the named object out; mesher_node removes them with ``id``) and
+``~status``
 (std_msgs/String, one JSON object per command: backend, found, not_found, reasons (phrase ->
 why it was not grounded: nothing fits, two objects fit alike, ...), seconds, error). A phrase
 not grounded is also a warning on the log; it never becomes an object.
@@ -51,6 +54,7 @@ from safe_teleop.grounding import (
 )
 from safe_teleop.grounding import phrases as phrase_utils
 from safe_teleop.grounding.projection import CameraIntrinsics, cloud_from_depth
+from safe_teleop.grounding.types import obstacle_key
 from safe_teleop_msgs.msg import ObstacleCommand, SegmentedObject, SegmentedObjectArray
 
 DEFAULTS: Dict[str, Any] = {
@@ -253,8 +257,11 @@ class SegmentationNode:
             frame = self._latest_frame()
             rgb, cloud, seg, frame_id = self._decode(frame)
             out.header.stamp, out.header.frame_id = frame["stamp"], frame_id
+            # the command's enable list: a phrase several segments may be grounds every one
+            # of them (pixels), each its own obstacle id (id, id#2, ...): obstacles only grow
             result = ground(rgb, cloud, phrases, self.backend, segmentation=seg,
-                            objects=frame["objects"], min_points=self.params.min_points)
+                            objects=frame["objects"], min_points=self.params.min_points,
+                            intent="enable")
         except BadInput as exc:
             out.not_found = phrases
             status.update(error=str(exc), not_found=phrases)
@@ -268,7 +275,7 @@ class SegmentationNode:
             for det in result.detections:
                 obj = SegmentedObject()
                 obj.header = out.header
-                obj.id = object_id(det.phrase)
+                obj.id = obstacle_key(object_id(det.phrase), det.candidate)
                 obj.phrase = det.phrase
                 obj.score = float(det.score)
                 obj.cloud = ros_codec.points_to_cloud(det.points, out.header)

@@ -10,7 +10,9 @@ process on the twin's head camera so that a replay stays deterministic:
    ``pixels`` backend (default: support plane, segments, descriptions matched to the object's
    description from the scene, no weights), or, for diagnosis, the ``oracle`` (the simulator's
    segmentation; every report says which one ran, ``grounding``). A name the backend cannot
-   ground is reported in ``not_found`` with the reason (``not_grounded``), never meshed;
+   ground is reported in ``not_found`` with the reason (``not_grounded``), never meshed; a
+   name that several segments may be (ambiguous) grounds every one of them (an enable: the
+   obstacles only grow), each its own obstacle ``name``, ``name#2``, ... (``Detection.key``);
 3. ``safe_teleop.meshing.mesh_object`` makes a conservative convex hull in the world frame,
    which goes to the controller as an obstacle (``set_obstacle``); disabled names are removed.
 
@@ -103,8 +105,9 @@ class ObstaclePipeline:
                                           vocabulary=self.vocabulary).text
 
     def hear(self, entry: SpeechEntry) -> Tuple[Dict[str, Any], Dict[str, Mesh], List[str]]:
-        """Process one utterance: (report, meshes to add, names to remove)."""
+        """Process one utterance: (report, meshes to add, obstacle ids to remove)."""
         from safe_teleop.grounding import ground
+        from safe_teleop.grounding.types import keys_of
         from safe_teleop.meshing.api import mesh_object
         from safe_teleop.parsing.parser import parse
 
@@ -125,9 +128,11 @@ class ObstaclePipeline:
         report.update({"enable": list(parsed.enable), "disable": list(parsed.disable),
                        "parser": parsed.backend})
         add: Dict[str, Mesh] = {}
-        remove = [n for n in parsed.disable if n in self.meshes]
+        # a name's obstacles: its own and those of further candidates (``name#k``, below)
+        remove = [k for n in parsed.disable for k in keys_of(n, list(self.meshes))]
         for name in remove:
             self.meshes.pop(name, None)
+        for name in parsed.disable:
             if name in self.active:
                 self.active.remove(name)
         wanted = [n for n in parsed.enable if n not in self.meshes]
@@ -141,8 +146,10 @@ class ObstaclePipeline:
                     from safe_teleop.grounding import GroundingParams, make_backend
 
                     self.grounder = make_backend(GroundingParams(backend="pixels"))
+                # an enable: a name several segments may be grounds every one of them, each
+                # its own obstacle (det.key: name, name#2, ...), so none is left out
                 grounded = ground(frame.rgb, frame.cloud, wanted, self.grounder,
-                                  objects=self.known_objects)
+                                  objects=self.known_objects, intent="enable")
             report["grounding"] = grounded.backend
             report["not_found"] = list(grounded.not_found)
             if grounded.not_found:
@@ -155,12 +162,12 @@ class ObstaclePipeline:
                 except BadInput as exc:
                     report.setdefault("mesh_errors", []).append("%s: %s" % (det.phrase, exc))
                     continue
-                add[det.phrase] = (np.asarray(mesh.vertices_world, float),
-                                   np.asarray(mesh.triangles, np.int64))
-                self.meshes[det.phrase] = add[det.phrase]
+                add[det.key] = (np.asarray(mesh.vertices_world, float),
+                                np.asarray(mesh.triangles, np.int64))
+                self.meshes[det.key] = add[det.key]
                 if det.phrase not in self.active:
                     self.active.append(det.phrase)
-                report["meshes"].append({"object": det.phrase, "points": int(len(det.points)),
+                report["meshes"].append({"object": det.key, "points": int(len(det.points)),
                                          "vertices": int(len(mesh.vertices_world)),
                                          "fallback": mesh.fallback,
                                          "volume_m3": round(float(mesh.volume_m3), 6)})

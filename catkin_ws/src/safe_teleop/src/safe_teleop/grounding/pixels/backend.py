@@ -5,6 +5,13 @@ Per command (one frame, all its phrases): the support plane (``plane``), the obj
 descriptions (``match``). A phrase that fits nothing, or fits two segments alike, is not
 grounded: it goes to ``not_found`` and the reason to the result's notes (the node puts them on
 its status topic and its log), so no obstacle is ever made of a guessed object.
+
+Intent (``detect(..., intent=)``): ``"identify"`` (the default; also what a DISABLE needs)
+answers one segment or none. ``"enable"`` (an avoid command: the phrase's object becomes an
+obstacle) answers the same where the phrase is grounded; where it is not grounded only because
+several segments may be the object (``Decision.candidates``), it grounds every candidate, one
+detection each (``Detection2D.candidate`` 1, 2, ...), since leaving the named object out is a
+collision downstream while an extra obstacle only holds the arm back. A note says so.
 """
 
 import time
@@ -23,6 +30,7 @@ from safe_teleop.grounding.projection import valid_mask
 from safe_teleop.grounding.types import Detection2D
 
 NAME = "pixels"
+INTENTS = ("identify", "enable")
 BEYOND_PLANE_M = 0.15   # a segment centred this far beyond the plane's far edge is not on it, m
 
 
@@ -118,12 +126,16 @@ class PixelsBackend:
         return out
 
     def detect(self, rgb: np.ndarray, phrases: Sequence[str], cloud: Optional[np.ndarray] = None,
-               objects: Optional[Sequence[Dict[str, Any]]] = None
+               objects: Optional[Sequence[Dict[str, Any]]] = None, intent: str = "identify"
                ) -> Tuple[List[Detection2D], List[str]]:
         """The segment each phrase means (phrases without one are left out) and the notes:
-        one line per phrase not grounded, saying why."""
+        one line per phrase not grounded, saying why. intent: "identify" or "enable" (module
+        docstring: an enable grounds every candidate of an ambiguous phrase)."""
         if cloud is None:
             raise BadInput("the pixels backend needs the organized cloud registered to the image")
+        if intent not in INTENTS:
+            raise BadInput("grounding intent must be one of %s, got %r"
+                           % (", ".join(INTENTS), intent))
         known = list(objects) if objects is not None else self.known
         view = self.view(rgb, cloud)
         self.last_view = view
@@ -135,15 +147,25 @@ class PixelsBackend:
                 notes.append("%r: not grounded: no support plane in view" % phrase)
                 continue
             decision = decide(phrase, view.descriptions, self.match_params, known)
-            if decision.index is None:
+            if decision.index is not None:
+                picked, rank = [decision.index], 0
+            elif intent == "enable" and decision.candidates:
+                picked, rank = list(decision.candidates), 1
+                notes.append("%r: ambiguous, so every one of its %d candidates is grounded (an "
+                             "enable: obstacles only grow): %s"
+                             % (phrase, len(picked), decision.reason))
+            else:
                 notes.append("%r: not grounded: %s" % (phrase, decision.reason))
                 continue
-            seg = view.segments[decision.index]
-            desc = view.descriptions[decision.index]
-            mask = seg.mask()
-            found.append(Detection2D(phrase=phrase, score=float(min(1.0, decision.score)),
-                                     box=_box_of(mask), mask=mask,
-                                     label="pixels:%s %s #%d" % (desc.colour, desc.shape,
-                                                                 desc.index)))
+            for k, index in enumerate(picked):
+                seg = view.segments[index]
+                desc = view.descriptions[index]
+                mask = seg.mask()
+                found.append(Detection2D(
+                    phrase=phrase, score=float(min(1.0, decision.score)), box=_box_of(mask),
+                    mask=mask, candidate=rank + k if rank else 0,
+                    label="pixels:%s %s #%d%s" % (desc.colour, desc.shape, desc.index,
+                                                  " candidate %d/%d" % (k + 1, len(picked))
+                                                  if rank else "")))
         view.timings["match"] = time.perf_counter() - t0
         return found, notes

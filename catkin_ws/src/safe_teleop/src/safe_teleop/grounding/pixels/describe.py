@@ -32,6 +32,7 @@ import numpy as np
 from safe_teleop.grounding.pixels import colors
 from safe_teleop.grounding.pixels.plane import Plane
 from safe_teleop.grounding.pixels.segments import Segment
+from safe_teleop.grounding.pixels.vec import cross_rows, norm_rows
 
 NORMAL_STEP = 2
 MAX_FIT_POINTS = 800   # fits and normals use at most this many evenly spread pixels
@@ -40,6 +41,10 @@ TILTED_SPHERE = 0.35     # this share of tilted normals: a sphere (boxes, cylind
 MIN_TOP_FRACTION = 0.01      # this share of up-facing normals: its top is in view
 MAX_OCCLUDED_FRACTION = 0.2   # a segment with more of its outline hidden: size unknown
 NARROW_SPAN_M = 0.03     # a cut-off segment whose sides span less than this: shape not known
+# the roundest primitives the fits name (``circle_ok``: radius < 0.2 m; ``sphere_fit``: < 0.3 m)
+MAX_RADIUS_M = {"cylinder": 0.2, "sphere": 0.3}
+FLAT_RADIUS_FACTOR = 1.5  # sides flatter than this x a shape's largest radius rule it out
+MIN_FLAT_SPAN_M = 0.002   # ... over a span of at least this (side points ~2 px apart)
 
 
 @dataclass
@@ -71,6 +76,8 @@ class Description:
     occluded_fraction: float = 0.0       # share of its outline next to a nearer surface or
                                          # on the image border
     top_hidden: bool = False             # its top may be out of view: height a lower bound
+    possible_shapes: Tuple[str, ...] = SHAPES   # when its shape is not seen: the shapes the
+                                         # pixels do not rule out (``_possible_shapes``)
     evidence: Dict[str, float] = field(default_factory=dict)   # the shape cues (diagnosis)
 
     def height_known(self) -> bool:
@@ -130,7 +137,7 @@ class Description:
                 "truncated": self.truncated, "shape_sure": self.shape_sure,
                 "base_hidden": self.base_hidden, "border": self.border,
                 "occluded_fraction": round(self.occluded_fraction, 3),
-                "top_hidden": self.top_hidden}
+                "top_hidden": self.top_hidden, "possible_shapes": list(self.possible_shapes)}
 
 
 def _normals(cloud: np.ndarray, seg: Segment) -> Tuple[np.ndarray, np.ndarray]:
@@ -151,8 +158,8 @@ def _normals(cloud: np.ndarray, seg: Segment) -> Tuple[np.ndarray, np.ndarray]:
     flat = cloud.reshape(-1, 3)
     du = flat[p + s].astype(np.float64) - flat[p - s]
     dv = flat[p + s * W].astype(np.float64) - flat[p - s * W]
-    n = np.cross(du, dv)
-    norm = np.linalg.norm(n, axis=1)
+    n = cross_rows(du, dv)
+    norm = norm_rows(n)
     good = np.isfinite(norm) & (norm > 1e-12)
     n, idx = n[good] / norm[good, None], idx[good]
     flip = np.einsum("ij,ij->i", n, flat[p[good]].astype(np.float64)) > 0
@@ -185,6 +192,33 @@ def _fit_round_trimmed(p: np.ndarray) -> Tuple[np.ndarray, float, float]:
     return c, r, rms
 
 
+def _turn(ang: np.ndarray) -> float:
+    """How far horizontal normal directions ``ang`` (rad) turn: the 2nd-98th percentile range
+    of their deviations from the mean direction (rad)."""
+    z = np.exp(1j * ang)
+    dev = np.angle(z * np.conj(z.mean()))
+    lo, hi = np.quantile(dev, [0.02, 0.98])
+    return float(hi - lo)
+
+
+def _possible_shapes(shape_sure: bool, n_sides: int, side_span: float, turn: float,
+                     tilted: float) -> Tuple[str, ...]:
+    """The shapes a segment may be when its shape is not seen: all of them, except that a side
+    that does not bend cannot belong to a round primitive. On a cylinder (sphere) of radius r
+    the side normals turn by span / r over a horizontal span of side points; sides spanning
+    ``MIN_FLAT_SPAN_M`` or more that turn so little that r would be over
+    ``FLAT_RADIUS_FACTOR`` x the largest radius the fits name (``MAX_RADIUS_M``), with no tilted
+    normals (sphere evidence), rule the shape out. Noise only adds turn, so it keeps shapes
+    possible (the safe side: a possible rival refuses a guess)."""
+    if shape_sure:
+        return SHAPES
+    if n_sides < 10 or side_span < MIN_FLAT_SPAN_M or tilted >= TILTED_SPHERE:
+        return SHAPES
+    radius = side_span / max(turn, 1e-9)
+    return tuple(s for s in SHAPES if s not in MAX_RADIUS_M
+                 or radius <= FLAT_RADIUS_FACTOR * MAX_RADIUS_M[s])
+
+
 def describe(seg: Segment, cloud: np.ndarray, plane: Plane) -> Description:
     """The description of one segment (see the module docstring)."""
     basis = plane.basis()
@@ -205,12 +239,14 @@ def describe(seg: Segment, cloud: np.ndarray, plane: Plane) -> Description:
     side = up_dot < 0.35
     r4 = 0.0
     theta0 = 0.0
+    turn = math.pi
     if np.count_nonzero(side) >= 10:
         hn = normals[side] @ basis[:2].T
         ang = np.arctan2(hn[:, 1], hn[:, 0])
         z4 = np.exp(4j * ang).mean()
         r4 = float(abs(z4))
         theta0 = float(np.angle(z4)) / 4.0
+        turn = _turn(ang)
     side_pts = uv_all[nidx[side]] if np.count_nonzero(side) >= 10 else uv
     centre_c, radius_c, rms_c = _fit_round(side_pts) if len(side_pts) >= 5 \
         else (uv.mean(axis=0), 0.0, 1.0)
@@ -249,6 +285,7 @@ def describe(seg: Segment, cloud: np.ndarray, plane: Plane) -> Description:
     shape_sure = not ((n_sides < 10 and tilted < TILTED_SPHERE)
                       or (seg.truncated and sphere < 1.0 and narrow)
                       or (seg.truncated and sphere_fit and tilted <= 0.08))
+    possible = _possible_shapes(shape_sure, n_sides, side_span, turn, tilted)
 
     if shape == "box":
         c, s = math.cos(theta0), math.sin(theta0)
@@ -285,10 +322,12 @@ def describe(seg: Segment, cloud: np.ndarray, plane: Plane) -> Description:
                        attributes=attributes, truncated=seg.truncated, shape_sure=shape_sure,
                        base_hidden=seg.base_hidden, border=seg.border,
                        occluded_fraction=seg.occluded_fraction, top_hidden=seg.top_hidden,
+                       possible_shapes=possible,
                        top_fraction=float(np.mean(up_dot > 0.9)) if len(up_dot) else 0.0,
                        evidence={"r4": r4, "tilted": tilted, "sphere_fit": float(sphere_fit),
                                  "circle_ok": float(circle_ok), "sphere_rms_m": rms_s,
                                  "sphere_r_m": radius_s, "sphere_centre_h_m": centre_s_h,
                                  "circle_rms_m": rms_c, "circle_r_m": radius_c,
                                  "side_span_m": side_span, "sides": float(n_sides),
+                                 "turn_rad": turn,
                                  "normals": float(len(up_dot))})

@@ -217,13 +217,15 @@ def score_bounds(query: Query, desc: Description, params: MatchParams,
                  strict: bool = False) -> Tuple[float, float]:
     """The least and the most the segment may fit the query: colour term x shape term
     (0.15 + 0.85 x the shape score). They differ when the query names a shape and the pixels
-    do not show the segment's shape (``Description.shape_sure`` False): then the least counts
-    its shape score up to ``unsure_shape_cap`` only (none when ``strict``: a relation's group
-    is defined by its shape), and the most counts it as that shape."""
+    do not show the segment's shape (``Description.shape_sure`` False) but do not rule the
+    asked one out either (``Description.possible_shapes``): then the least counts its shape
+    score up to ``unsure_shape_cap`` only (none when ``strict``: a relation's group is defined
+    by its shape), and the most counts it as that shape."""
     c = colour_term(query, desc, params)
     if not query.shape:
         lo, hi = c, c
-    elif desc.shape_sure:
+    elif desc.shape_sure or query.shape not in desc.possible_shapes:
+        # shape seen, or the one asked for ruled out (flat sides cannot be round)
         lo = hi = c * (0.15 + 0.85 * desc.shape_scores.get(query.shape, 0.0))
     else:
         cap = 0.0 if strict else params.unsure_shape_cap
@@ -259,11 +261,19 @@ def _leads(first: Description, second: Description, relation: str,
 
 @dataclass
 class Decision:
-    """The answer for one phrase: the segment index (or None) and why."""
+    """The answer for one phrase: the segment index (or None) and why.
+
+    candidates: when the phrase is not grounded only because several segments may be what it
+    means (an ambiguity: they fit alike, their places or sizes are too close to tell, or a
+    comparison has one member), every one of them, best first; empty otherwise (nothing fits,
+    or the phrase says nothing pixels can check). An ENABLE may ground them all (the obstacles
+    only grow, ``PixelsBackend.detect``); an identification never does.
+    """
 
     index: Optional[int]
     score: float
     reason: str
+    candidates: List[int] = field(default_factory=list)
 
 
 def decide(phrase: str, descriptions: Sequence[Description], params: MatchParams,
@@ -305,14 +315,20 @@ def decide(phrase: str, descriptions: Sequence[Description], params: MatchParams
                             % (phrase, what, scored[0][1].summary(), scored[0][0]))
         group.sort(key=lambda t: -_value(t[1], q.relation))
         if group[0][0] < params.min_score:
+            # every member up to the first sure one may be the extreme one that is meant
+            first = next(k for k, (s, _) in enumerate(group) if s >= params.min_score)
             return Decision(None, 0.0, "%r: the %s one may not be a %s at all (%s, fit %.2f%s)"
                             % (phrase, q.relation, what, group[0][1].summary(), group[0][0],
-                               "" if group[0][1].shape_sure else "; its shape is not seen"))
+                               "" if group[0][1].shape_sure else "; its shape is not seen"),
+                            [d.index for _, d in group[:first + 1]]
+                            + [d.index for _, d in group[first + 1:]
+                               if not _leads(group[first][1], d, q.relation, params)[0]])
         ranked = [d for _, d in group]
         if len(ranked) == 1:
             return Decision(None, 0.0, "%r compares, but only one segment fits (%s): %s; "
                             "say what it looks like instead" % (phrase, what,
-                                                               ranked[0].summary()))
+                                                               ranked[0].summary()),
+                            [ranked[0].index])
         if q.relation in SIZE_RELATIONS:
             # a segment partly out of view is at least as big (tall) as it looks: it may not
             # lose "biggest" ("tallest") to the winner, and may not win "smallest" ("shortest")
@@ -323,11 +339,14 @@ def decide(phrase: str, descriptions: Sequence[Description], params: MatchParams
                         if not known(d)]
             if doubtful:
                 return Decision(None, 0.0, "%r: cannot compare sizes, %s is cut off or hidden "
-                                "in part" % (phrase, doubtful[0].summary()))
+                                "in part" % (phrase, doubtful[0].summary()),
+                                _size_candidates(ranked, q.relation, known, params))
         ok, gap = _leads(ranked[0], ranked[1], q.relation, params)
         if not ok:
             return Decision(None, 0.0, "ambiguous %r: %s and %s are too close (%s)"
-                            % (phrase, ranked[0].summary(), ranked[1].summary(), gap))
+                            % (phrase, ranked[0].summary(), ranked[1].summary(), gap),
+                            [ranked[0].index] + [d.index for d in ranked[1:] if not _leads(
+                                ranked[0], d, q.relation, params)[0]])
         return Decision(ranked[0].index, score(q, ranked[0], params),
                         "%s of %d (%s)" % (q.relation, len(ranked), gap))
     best_s, best = scored[0]
@@ -339,9 +358,31 @@ def decide(phrase: str, descriptions: Sequence[Description], params: MatchParams
         unsure = "" if rivals[0][1].shape_sure else ", its shape not seen"
         return Decision(None, best_s, "ambiguous %r (%s): %s (%.2f) and %s (%.2f%s) fit alike"
                         % (phrase, what, best.summary(), best_s, rivals[0][1].summary(),
-                           rivals[0][0], unsure))
+                           rivals[0][0], unsure),
+                        [best.index] + [d.index for h, d in rivals
+                                        if h > params.max_ratio * best_s])
     return Decision(best.index, best_s, "best fit (%.2f; next %.2f)"
                     % (best_s, rivals[0][0] if rivals else 0.0))
+
+
+def _size_candidates(ranked: List[Description], relation: str, known: Any,
+                     params: MatchParams) -> List[int]:
+    """Every member that may be the biggest / tallest (smallest / shortest) one when some
+    sizes are not known (``known``: ``Description.size_known`` or ``height_known``); ranked:
+    the group by its seen sizes, the extreme first. A member of unknown size is at least as big
+    as it looks: for biggest, the first and every member of unknown size or too close to it
+    may win; for smallest, a first of unknown size may be bigger than it looks, so the next
+    ones may win too, down to the first member of known size."""
+    out: List[int] = []
+    bigger_wins = relation in ("biggest", "tallest")
+    for k, first in enumerate(ranked):
+        for d in ranked[k:]:
+            if d.index not in out and (d is first or not _leads(first, d, relation, params)[0]
+                                       or (bigger_wins and not known(d))):
+                out.append(d.index)
+        if bigger_wins or known(first):
+            break
+    return out
 
 
 def _between(phrase: str, q: Query, scored: List[Tuple[float, Description]],
@@ -372,7 +413,8 @@ def _between(phrase: str, q: Query, scored: List[Tuple[float, Description]],
     cands.sort(key=lambda t: t[0])
     if len(cands) > 1 and cands[1][0] - cands[0][0] < params.margin_side_m:
         return Decision(None, 0.0, "ambiguous %r: %s and %s are both between"
-                        % (phrase, cands[0][1].summary(), cands[1][1].summary()))
+                        % (phrase, cands[0][1].summary(), cands[1][1].summary()),
+                        [d.index for c, d in cands if c - cands[0][0] < params.margin_side_m])
     d = cands[0][1]
     return Decision(d.index, score(q, d, params), "between %s and %s"
                     % (ends[0].summary(), ends[1].summary()))

@@ -7,12 +7,13 @@ subsample of the valid points, keeps the one with the most points within ``inlie
 refines it by least squares on its inliers. Seeded, so a frame always gives the same plane.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Optional, Tuple
 
 import numpy as np
 
 from safe_teleop.errors import BadInput
+from safe_teleop.grounding.pixels.vec import cross_rows, norm_rows
 
 
 @dataclass
@@ -22,6 +23,7 @@ class Plane:
     normal: np.ndarray
     d: float
     inlier_fraction: float  # of the subsampled valid points, within inlier_m
+    _basis: Optional[np.ndarray] = field(default=None, init=False, repr=False, compare=False)
 
     def height(self, points: np.ndarray) -> np.ndarray:
         """Signed height above the plane (m) of points (..., 3)."""
@@ -30,14 +32,18 @@ class Plane:
     def basis(self) -> np.ndarray:
         """Rows: left, away, up (unit, camera frame). ``left`` is the camera's -x and ``away``
         its +z, both projected onto the plane: the view frame on the table (for a head looking
-        straight ahead, the robot's left and forward)."""
+        straight ahead, the robot's left and forward). Computed once (read only)."""
+        if self._basis is not None and np.array_equal(self._basis[2], self.normal):
+            return self._basis
         up = self.normal
         away = np.array([0.0, 0.0, 1.0]) - up * up[2]
         if np.linalg.norm(away) < 1e-6:        # camera looking straight down
             away = np.array([0.0, -1.0, 0.0]) - up * (-up[1])
         away /= np.linalg.norm(away)
         left = np.cross(up, away)
-        return np.stack([left, away, up])
+        self._basis = np.stack([left, away, up])
+        self._basis.flags.writeable = False
+        return self._basis
 
 
 def _ransac(sub: np.ndarray, rng: np.random.Generator, inlier_m: float,
@@ -48,8 +54,8 @@ def _ransac(sub: np.ndarray, rng: np.random.Generator, inlier_m: float,
     test = sub if sub.shape[0] <= 2000 else sub[rng.choice(sub.shape[0], 2000, replace=False)]
     tri = rng.integers(0, sub.shape[0], size=(iterations, 3))
     a, b, c = sub[tri[:, 0]], sub[tri[:, 1]], sub[tri[:, 2]]
-    normals = np.cross(b - a, c - a)
-    norms = np.linalg.norm(normals, axis=1)
+    normals = cross_rows(b - a, c - a)
+    norms = norm_rows(normals)
     ok = norms > 1e-9
     normals, a = normals[ok] / norms[ok, None], a[ok]
     if not len(normals):

@@ -21,6 +21,7 @@ from scipy.sparse.csgraph import connected_components
 
 from safe_teleop.grounding.pixels.colors import chromaticity, rgb_to_lab_fast
 from safe_teleop.grounding.pixels.plane import Plane
+from safe_teleop.grounding.pixels.vec import cross_rows, norm_rows
 
 
 @dataclass
@@ -95,8 +96,9 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
     node = np.full(H * W, -1, dtype=np.int64)
     node[idx] = np.arange(n_nodes)
     above_flat = above.ravel()
+    v, u = np.divmod(idx, W)          # pixel row, column of every node
     s = max(1, int(params.graph_stride)) if H * W > params.full_graph_max_pixels else 1
-    if s > 1 and not np.any((idx // W) % s == 0):
+    if s > 1 and not np.any(v % s == 0):
         s = 1     # nothing on the coarse grid (a few thin rows): the full graph is small anyway
     if s == 1:
         label = _components(idx, z, ch, lab[:, 0],
@@ -106,7 +108,6 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
         # components on every s-th pixel, then each pixel takes its grid parent's label when
         # their depths agree (the rest is given back by the silhouette passes below)
         Hs, Ws = (H + s - 1) // s, (W + s - 1) // s
-        v, u = np.divmod(idx, W)
         on_grid = (v % s == 0) & (u % s == 0)
         g_nodes = np.flatnonzero(on_grid)
         if not len(g_nodes):
@@ -154,7 +155,7 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
                 changed = True
         if not changed:
             break
-    label = _merge_slivers(label, idx, z, ch, node, H, W, params)
+    label = _merge_slivers(label, idx, z, ch, node, H, W, params, v, u)
     segments: List[Segment] = []
     keep = np.flatnonzero(label >= 0)
     order = keep[np.argsort(label[keep], kind="stable")]
@@ -224,16 +225,17 @@ def _base_hidden(pix: np.ndarray, z: np.ndarray, valid: np.ndarray, H: int, W: i
 
 
 def _merge_slivers(label: np.ndarray, idx: np.ndarray, z: np.ndarray, ch: np.ndarray,
-                   node: np.ndarray, H: int, W: int, params: SegmentParams) -> np.ndarray:
+                   node: np.ndarray, H: int, W: int, params: SegmentParams,
+                   v: np.ndarray, u: np.ndarray) -> np.ndarray:
     """Join each sliver (a component at most ``sliver_px`` wide or high on average, e.g. a box
     face seen at a grazing angle, whose depth jumps from pixel to pixel across it) to the
     neighbouring component it touches most along pixels of similar depth (``reattach_m``) and
-    similar mean chromaticity (``chroma_jump``). Labels per node; returns the new labels."""
+    similar mean chromaticity (``chroma_jump``). Labels per node (v, u: their pixel rows and
+    columns); returns the new labels."""
     ok = label >= 0
     if not ok.any():
         return label
     n_lab = int(label.max()) + 1
-    v, u = np.divmod(idx, W)
     count = np.bincount(label[ok], minlength=n_lab).astype(np.float64)
     occ_rows = np.zeros((n_lab, H), dtype=bool)
     occ_rows[label[ok], v[ok]] = True
@@ -249,9 +251,12 @@ def _merge_slivers(label: np.ndarray, idx: np.ndarray, z: np.ndarray, ch: np.nda
                         for j in range(2)], axis=1) / np.maximum(count, 1)[:, None]
     # contacts between a thin component and any other, over 4-neighbours (up to 2 px away)
     src, dst = [], []
-    for step, valid_step in ((1, u < W - 1), (-1, u > 0), (W, v < H - 1), (-W, v > 0),
-                             (2, u < W - 2), (-2, u > 1), (2 * W, v < H - 2), (-2 * W, v > 1)):
-        a = np.flatnonzero(ok & valid_step & thin[np.maximum(label, 0)])
+    tn = np.flatnonzero(ok & thin[np.maximum(label, 0)])     # the nodes of thin components
+    ut, vt = u[tn], v[tn]
+    for step, valid_step in ((1, ut < W - 1), (-1, ut > 0), (W, vt < H - 1), (-W, vt > 0),
+                             (2, ut < W - 2), (-2, ut > 1), (2 * W, vt < H - 2),
+                             (-2 * W, vt > 1)):
+        a = tn[valid_step]
         nb = node[idx[a] + step]
         has = nb >= 0
         a, nb = a[has], nb[has]
@@ -343,8 +348,8 @@ def _node_normals(flat_cloud: np.ndarray, idx: np.ndarray, above: np.ndarray, H:
     dv = flat_cloud[p + s * W] - flat_cloud[p - s * W]
     near = (np.abs(du[:, 2]) < params.reattach_m) & (np.abs(dv[:, 2]) < params.reattach_m)
     k, p, du, dv = k[near], p[near], du[near], dv[near]
-    n = np.cross(du, dv)
-    norm = np.linalg.norm(n, axis=1)
+    n = cross_rows(du, dv)
+    norm = norm_rows(n)
     good = norm > 1e-12
     n = n[good] / norm[good, None]
     flip = np.einsum("ij,ij->i", n, flat_cloud[p[good]]) > 0
@@ -366,7 +371,7 @@ def _components(idx: np.ndarray, z: np.ndarray, ch: np.ndarray, lum: np.ndarray,
     mug). idx: flat pixel index of each node in an H x W grid; pts: its point (m, camera
     frame); node: node of every pixel (-1: none)."""
     cos_crease = float(np.cos(np.radians(params.concave_deg)))
-    ray = pts / np.maximum(np.linalg.norm(pts, axis=1, keepdims=True), 1e-9)
+    ray = pts / np.maximum(norm_rows(pts)[:, None], 1e-9)
     facing = np.abs(np.einsum("ij,ij->i", nrm, ray))
     rim = ~(facing >= params.silhouette_facing)          # NaN (no normal) counts as rim
     n_nodes = len(idx)
@@ -385,8 +390,10 @@ def _components(idx: np.ndarray, z: np.ndarray, ch: np.ndarray, lum: np.ndarray,
             ((dch[:, 0] ** 2 + dch[:, 1] ** 2) < params.chroma_jump ** 2)
         if params.concave_deg < 180:
             na, nb_ = nrm[a_], nrm[b_]
-            turn = np.einsum("ij,ij->i", nb_ - na, pts[b_] - pts[a_])
-            crease = (np.einsum("ij,ij->i", na, nb_) < cos_crease) & (turn < 0)
+            crease = np.einsum("ij,ij->i", na, nb_) < cos_crease
+            e = np.flatnonzero(crease)     # the few edges that fold: inwards or outwards?
+            ea, eb = a_[e], b_[e]
+            crease[e] = np.einsum("ij,ij->i", nb_[e] - na[e], pts[eb] - pts[ea]) < 0
             ok &= ~crease            # NaN normals compare False: no cut without normals
         if params.silhouette_lum_jump > 0:
             ok &= ~((np.abs(lum[a_] - lum[b_]) > params.silhouette_lum_jump)
