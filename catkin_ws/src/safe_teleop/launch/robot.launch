@@ -10,10 +10,13 @@
 <launch>
   <arg name="profile" default="$(find safe_teleop)/config/robot.yaml"/>
   <arg name="pairs" default=""/>
+  <!-- generate_args: more generate-pairs options in one string when pairs is empty (the
+       sample count, the seed, the clearance geometry: safe-teleop generate-pairs -h) -->
+  <arg name="generate_args" default=""/>
   <arg name="bridge_config" default="$(find safe_teleop)/config/bridge.yaml"/>
   <rosparam command="load" file="$(arg profile)" ns="/safe_teleop"/>
   <node pkg="safe_teleop" type="robot_bridge" name="safe_teleop_bridge" output="screen"
-        required="true" args="--pairs '$(arg pairs)'">
+        required="true" args="--pairs '$(arg pairs)' --generate-args='$(arg generate_args)'">
     <rosparam command="load" file="$(arg bridge_config)"/>
   </node>
 </launch>

@@ -9,8 +9,8 @@ roslaunch starts these steps strictly before the bridge and stops the launch whe
 3. capsules fitted to /robot_description (``fit-capsules --from-param``, cached by the URDF's
    hash) are set as ``~capsules``;
 4. ``~collision_pairs``: generated from those capsules (``generate-pairs --from-param``,
-   cached), or ``--pairs FILE``, checked against them (exit 2 naming the names that match no
-   capsule);
+   cached; ``--generate-args`` adds generator settings), or ``--pairs FILE``, checked against
+   them (exit 2 naming the names that match no capsule);
 5. the process becomes ``safe_teleop_bridge_node`` (exec, same pid) with roslaunch's
    remappings (``__name:=``, ``__log:=``), so roslaunch supervises the bridge itself.
 
@@ -20,8 +20,9 @@ launch file). No rospy: the master is reached over XML-RPC.
 
 import argparse
 import os
+import shlex
 import sys
-from typing import List, Optional
+from typing import List, Optional, Sequence
 
 from safe_teleop import cli
 from safe_teleop.errors import BadInput
@@ -51,7 +52,7 @@ def _step(argv: List[str]) -> None:
     print("robot_bridge: safe-teleop %s -> %s" % (" ".join(argv), shown), flush=True)
 
 
-def setup(ns: str, pairs: Optional[str]) -> None:
+def setup(ns: str, pairs: Optional[str], generate_args: Sequence[str] = ()) -> None:
     """Steps 1-4 (see the module docstring) for the bridge in namespace ``ns``."""
     from safe_teleop import robot_model, robot_profile
     from safe_teleop.commands.fit_capsules import set_master_param
@@ -67,7 +68,7 @@ def setup(ns: str, pairs: Optional[str]) -> None:
         set_master_param("%s/controller/%s_ee_link" % (ns, arm), link)
     _step(["fit-capsules", "--from-param", "--set-param", ns])  # checks the profile first
     gen = ["generate-pairs", "--from-param", "--set-param", ns]
-    _step(gen + (["--use", pairs] if pairs else []))
+    _step(gen + (["--use", pairs] if pairs else list(generate_args)))
 
 
 def main(argv: Optional[List[str]] = None) -> None:
@@ -76,9 +77,11 @@ def main(argv: Optional[List[str]] = None) -> None:
     parser = argparse.ArgumentParser(prog="robot_bridge", description=__doc__.split("\n")[0])
     parser.add_argument("--pairs", default="",
                         help="pair list to use (checked); empty: generate the robot's own")
+    parser.add_argument("--generate-args", default="",
+                        help="more generate-pairs arguments, one string (e.g. '--samples 3000')")
     args = parser.parse_args([a for a in argv if ":=" not in a])
     try:
-        setup(node_namespace(ros_args), args.pairs or None)
+        setup(node_namespace(ros_args), args.pairs or None, shlex.split(args.generate_args))
     except BadInput as exc:
         print("robot_bridge: %s" % str(exc).replace("\n", " "), file=sys.stderr, flush=True)
         sys.exit(2)
