@@ -63,21 +63,34 @@ def rgb_to_lab(rgb: np.ndarray) -> np.ndarray:
 
 _LUT_BITS = 6
 _LUT = None  # type: object
+_CHROMA_LUT = None  # type: object
 
 
 def rgb_to_lab_fast(rgb: np.ndarray) -> np.ndarray:
     """``rgb_to_lab`` through a table of 64 levels per channel (built on first use, 3 MB):
     at most about 1 Lab unit off, several times faster on many pixels (N, 3) uint8."""
-    global _LUT
+    key = _lut_key(rgb)
+    return _LUT[key]  # type: ignore[index]
+
+
+def rgb_to_lab_chroma_fast(rgb: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """``rgb_to_lab_fast(rgb)`` and its ``chromaticity`` (tabled too: the same values)."""
+    key = _lut_key(rgb)
+    return _LUT[key], _CHROMA_LUT[key]  # type: ignore[index]
+
+
+def _lut_key(rgb: np.ndarray) -> np.ndarray:
+    """The table row of each colour (builds the tables on first use)."""
+    global _LUT, _CHROMA_LUT
     if _LUT is None:
         levels = np.arange(1 << _LUT_BITS, dtype=np.int64)
         centre = np.clip((levels << (8 - _LUT_BITS)) + (1 << (7 - _LUT_BITS)), 0, 255)
         grid = np.stack(np.meshgrid(centre, centre, centre, indexing="ij"), axis=-1)
         _LUT = rgb_to_lab(grid.reshape(-1, 3).astype(np.uint8))
+        _CHROMA_LUT = chromaticity(_LUT)
     q = np.asarray(rgb, dtype=np.uint8) >> (8 - _LUT_BITS)
-    key = (q[..., 0].astype(np.int32) << (2 * _LUT_BITS)) | (q[..., 1].astype(np.int32)
-                                                              << _LUT_BITS) | q[..., 2]
-    return _LUT[key]  # type: ignore[index]
+    return (q[..., 0].astype(np.int32) << (2 * _LUT_BITS)) | (q[..., 1].astype(np.int32)
+                                                             << _LUT_BITS) | q[..., 2]
 
 
 def chromaticity(lab: np.ndarray) -> np.ndarray:

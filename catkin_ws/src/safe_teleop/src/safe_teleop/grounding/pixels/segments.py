@@ -19,7 +19,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from safe_teleop.grounding.pixels.colors import chromaticity, rgb_to_lab_fast
+from safe_teleop.grounding.pixels.colors import rgb_to_lab_chroma_fast
 from safe_teleop.grounding.pixels.plane import Plane
 from safe_teleop.grounding.pixels.vec import cross_rows, norm_rows
 
@@ -91,8 +91,7 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
     n_nodes = len(idx)
     flat_cloud = cloud.reshape(-1, 3)
     z = flat_cloud[idx, 2]
-    lab = rgb_to_lab_fast(rgb.reshape(-1, 3)[idx])
-    ch = chromaticity(lab)
+    lab, ch = rgb_to_lab_chroma_fast(rgb.reshape(-1, 3)[idx])
     node = np.full(H * W, -1, dtype=np.int64)
     node[idx] = np.arange(n_nodes)
     above_flat = above.ravel()
@@ -168,11 +167,11 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
     label_of = ids
     for k in range(len(ids)):
         nodes = order[starts[k]:ends[k]]
+        if len(nodes) < params.min_pixels:
+            continue
         pix = idx[nodes]
         pts = flat_cloud[pix].astype(np.float64)
         hts = flat_h[pix].astype(np.float64)
-        if len(pix) < params.min_pixels:
-            continue
         base_hidden = False
         if float(np.min(hts)) > params.max_base_height_m:
             if not _base_hidden(pix, z_full, valid, H, W, params):
