@@ -10,9 +10,14 @@ confidence gate (~confidence, speech/confidence.py) refuses — a singular phras
 several objects, a clause not understood — is not published and changes no state: ~status gets
 ``not_understood`` with "did not understand, please repeat". Status and errors as JSON on
 ~status. Parameters: config/command.yaml.
+
+The topics are set up before the parser and its resolver load (seconds): a transcript that
+arrives meanwhile waits in the subscriber's queue (10) and is parsed once ``ready`` is on
+~status, instead of being lost because nobody was subscribed yet.
 """
 
 import json
+import threading
 import time
 from typing import Any, Dict, List, Sequence
 
@@ -45,6 +50,13 @@ def objects_param(file_objects: Sequence[Any] = ()) -> List[Any]:
 
 class CommandNode:
     def __init__(self) -> None:
+        self._ready = threading.Event()  # set once the parser (and its resolver) is loaded
+        # Topics first, the slow load after: a subscriber that connects while the node loads is
+        # connected by the time the first command is published, and no transcript is missed.
+        self.pub = rospy.Publisher("/safe_teleop/obstacle_command", ObstacleCommand,
+                                   queue_size=10)
+        self.status_pub = rospy.Publisher("~status", String, queue_size=10, latch=True)
+        rospy.Subscriber("/safe_teleop/transcript", String, self._on_transcript, queue_size=10)
         config = ParserConfig(backend=rospy.get_param("~backend", "lexicon"),
                               openai=dict(rospy.get_param("~openai", {}) or {}),
                               llama=dict(rospy.get_param("~llama", {}) or {}),
@@ -66,10 +78,7 @@ class CommandNode:
         if not isinstance(confidence, dict):
             raise BadInput("~confidence must be a mapping of gate settings")
         self.gate = GateConfig.from_dict(confidence)
-        self.pub = rospy.Publisher("/safe_teleop/obstacle_command", ObstacleCommand,
-                                   queue_size=10)
-        self.status_pub = rospy.Publisher("~status", String, queue_size=10, latch=True)
-        rospy.Subscriber("/safe_teleop/transcript", String, self._on_transcript, queue_size=10)
+        self._ready.set()
         self._status("ready", backend=config.backend,
                      resolver="semantic" if self.parser.resolver is not None else "lexicon",
                      objects=[o.name for o in self.parser.objects])
@@ -89,6 +98,10 @@ class CommandNode:
                          objects=[o.name for o in self.parser.objects])
 
     def _on_transcript(self, msg: String) -> None:
+        # rospy's callback thread: a transcript from before the parser loaded waits for it
+        while not self._ready.wait(0.5):
+            if rospy.is_shutdown():
+                return
         text = msg.data
         if not text.strip():
             rospy.loginfo("command_node: empty transcript ignored")
