@@ -34,7 +34,7 @@ class CommandStartupTest(unittest.TestCase):
         while pub.get_num_connections() == 0 and rospy.Time.now() < deadline:
             rospy.sleep(0.01)
         self.assertGreater(pub.get_num_connections(), 0, "command_node never subscribed")
-        rospy.sleep(0.2)  # the subscriber's handshake
+        # a counted connection is an established link: publish at once, while it still loads
         sent_before_ready = not ready.is_set()
         pub.publish(String(data="avoid the ketchup"))
         rospy.loginfo("transcript sent %s command_node's ready status",
