@@ -115,3 +115,25 @@ def test_rows_dropped_and_minimum_are_those_of_every_pair():
     assert checked == 100
     assert crowded > 50, crowded  # the budget was binding in most checked steps
     assert compared > 50, compared
+
+
+def test_pairs_beyond_the_budget_are_not_queried():
+    """Speed, not semantics: in the crowded scene, capsule-obstacle pairs that are certainly
+    within d_i but beyond the budget are counted as dropped without an exact query, so the
+    queries per step stay below the obstacle pairs within d_i (those the budget had to rank)."""
+    ctl, q, meshes = _crowded_controller()
+    d_i = ctl.params.d_influence_m
+    T0 = [ctl.link_pose(q, link) for link in EE]
+    fewer = checked = 0
+    for i in range(120):
+        for arm, T in (("left", T0[0]), ("right", T0[1])):
+            ctl.set_reference(arm, T, np.zeros(6), True)
+        r = ctl.step(q, DT)
+        assert r.status == "ok", r.message
+        if i >= 20 and i % 5 == 0:
+            truth = _oracle(ctl, q, meshes, [], d_i)
+            within = sum(d < d_i for d in truth.values())
+            checked += 1
+            fewer += r.distance_queries < within
+        q = q + np.asarray(r.qdot) * DT
+    assert fewer == checked == 20

@@ -7,6 +7,19 @@
 
 namespace safe_teleop {
 
+namespace {
+
+// Round-off allowance on the temporal bounds of a deferred pair (m): the exact distances come
+// from GJK at a 1e-12 tolerance.
+constexpr double kBoundSlack = 1e-9;
+
+// How far any point of the capsule's segment moved since the last exact query (m).
+double coherent_motion(const CollisionModel::Capsule& c, const CollisionModel::Exact& last) {
+  return std::max((c.a - last.a).norm(), (c.b - last.b).norm());
+}
+
+}  // namespace
+
 CollisionModel::CollisionModel(const KinematicModel& model,
                                const std::vector<CapsuleSpec>& capsules,
                                const std::vector<std::pair<std::string, std::string>>& self_pairs)
@@ -108,8 +121,12 @@ void CollisionModel::computeDistances(const ControllerParams& params, bool self_
   const double d_i = params.d_influence_m;
   const double inf_d = std::numeric_limits<double>::infinity();
   pairs_.clear();
-  pairs_.reserve(self_pairs_.size() + 16);
+  // pairs_ was handed to the last StepResult: size it once for what the last step listed.
+  pairs_.reserve(std::max(self_pairs_.size() + 16, last_pair_count_ + 16));
   candidates_.clear();
+  deferred_.clear();
+  far_.clear();
+  const bool defer = budget && obstacle_rows;
   kept_.clear();
   dropped_ = 0;
   queries_ = 0;
@@ -118,6 +135,8 @@ void CollisionModel::computeDistances(const ControllerParams& params, bool self_
   self_now_.assign(self_pairs_.size(), inf_d);
   obstacle_now_.resize(obstacles_.size());
   for (auto& v : obstacle_now_) v.assign(caps_.size(), inf_d);
+  obstacle_lower_.resize(obstacles_.size());
+  for (auto& v : obstacle_lower_) v.assign(caps_.size(), -inf_d);
   pair_label_.clear();
   mid_.resize(caps_.size());
   reach_.resize(caps_.size());
@@ -161,76 +180,181 @@ void CollisionModel::computeDistances(const ControllerParams& params, bool self_
     const std::vector<std::string>& labels = obstacle_pair_label_[kv.first];
     for (int ci = 0; ci < static_cast<int>(caps_.size()); ++ci) {
       const Capsule& c = caps_[ci];
-      // Bounding spheres: beyond d_i and not below the running minimum -> nothing to learn
-      // (every bound below is at least this one, so the minimum does not change).
+      Exact& last = exact[ci];
+      // Far: the bounding spheres or temporal coherence (the last exact distance minus the
+      // motion since) put the pair beyond d_i. The broad phase (farBound) would cull it too
+      // (each of its bounds is at least the spheres' one, coherence is its last stage), so it
+      // is no candidate, no query, no PairInfo; its bound only matters for
+      // min_obstacle_distance_m when no pair is within d_i, and is computed then (settleFar).
       const double sphere =
           (mid_[ci] - ob.center()).norm() - reach_[ci] - ob.boundingRadius();
-      if (sphere > d_i && sphere >= min_obstacle_) continue;
-      // Broad phase: obstacle bounding sphere against the capsule.
-      double s = 0, t = 0;
-      closestPointsSegments(c.a, c.b, ob.center(), ob.center(), s, t);
-      const double lower_bound =
-          (c.a + s * (c.b - c.a) - ob.center()).norm() - c.spec.radius - ob.boundingRadius();
-      if (lower_bound > d_i) {
-        min_obstacle_ = std::min(min_obstacle_, lower_bound);
+      if (sphere > d_i + kBoundSlack) {
+        far_.push_back({&ob, ci, &last});
         continue;
       }
-      // Second broad phase: the capsule's box grown by d_i against the obstacle's box.
-      const double grow = c.spec.radius + d_i;
-      const Eigen::Vector3d c_lo = c.a.cwiseMin(c.b).array() - grow;
-      const Eigen::Vector3d c_hi = c.a.cwiseMax(c.b).array() + grow;
-      const Eigen::Vector3d gap =
-          (ob.boxMin() - c_hi).cwiseMax(c_lo - ob.boxMax()).cwiseMax(0.0);
-      if (gap.maxCoeff() > 0.0) {
-        // The boxes are apart along an axis: distance > d_i (+ the gap along that axis).
-        min_obstacle_ = std::min(min_obstacle_, std::max(lower_bound, d_i + gap.maxCoeff()));
+      const double motion = coherent_motion(c, last);
+      if (last.distance - motion > d_i) {
+        far_.push_back({&ob, ci, &last});
         continue;
       }
-      // Third: the separating plane normal to the centre-to-capsule axis.
-      const double plane_bound = ob.separationLowerBound(c.a, c.b, c.spec.radius);
-      if (plane_bound > d_i) {
-        min_obstacle_ = std::min(min_obstacle_, plane_bound);
-        continue;
+      // Certainly within d_i (|distance - last| <= motion): no broad phase bound exceeds d_i.
+      const double lower = last.distance - motion - kBoundSlack;
+      const double upper = last.distance + motion + kBoundSlack;
+      const bool near = last.distance > 0 && upper < d_i;
+      if (!near) {
+        const double bound = farBound(c, ob, last, d_i);
+        if (bound > d_i) {
+          min_obstacle_ = std::min(min_obstacle_, bound);
+          continue;
+        }
       }
-      // Fourth: temporal coherence (the last exact distance minus the motion since).
-      Exact& last = exact[ci];
-      const double coherent = last.distance - std::max((c.a - last.a).norm(), (c.b - last.b).norm());
-      if (coherent > d_i) {
-        min_obstacle_ = std::min(min_obstacle_, coherent);
-        continue;
-      }
-      ++queries_;
-      const DistanceResult d = ob.distanceToCapsule(c.a, c.b, c.spec.radius);
-      last.distance = d.distance;
-      last.a = c.a;
-      last.b = c.b;
-      obstacle_now_[obstacle_k][ci] = d.distance;
-      min_obstacle_ = std::min(min_obstacle_, d.distance);
       pair_label_.push_back(&labels[ci]);
       pairs_.emplace_back();
-      PairInfo& info = pairs_.back();
-      info.a = c.spec.name;
-      info.b = label;
-      info.obstacle = true;
-      info.distance = d.distance;
-      info.point_a = d.point_a;
-      info.point_b = d.point_b;
-      if (d.distance < d_i && obstacle_rows) {
-        candidates_.push_back({d.distance, ci, -1, d.point_a, d.point_b, d.normal,
-                               pairs_.size() - 1, d_s_ob});
+      // Budget deferral: a pair that is certainly a candidate (its distance is within
+      // [last - motion, last + motion], all of it below d_i and at or beyond its d_s) is
+      // queried only if the budget needs it (selectDeferred).
+      if (defer && near && lower > 0 && lower >= d_s_ob) {
+        deferred_.push_back({lower, ci, obstacle_k, &ob, &last, &label, pairs_.size() - 1,
+                             d_s_ob});
+        continue;
       }
+      exactObstacle(ob, ci, obstacle_k, last, label, pairs_.size() - 1, d_s_ob, params,
+                    obstacle_rows);
     }
     ++obstacle_k;
   }
+  last_pair_count_ = pairs_.size();
   if (budget) {
+    size_t skipped = 0;
+    if (!deferred_.empty()) skipped = selectDeferred(params);
     std::sort(candidates_.begin(), candidates_.end(),
               [](const Candidate& x, const Candidate& y) { return x.distance < y.distance; });
     for (const Candidate& r : candidates_) {
       if (static_cast<int>(kept_.size()) >= params.max_pairs) break;
       kept_.push_back(r);
     }
-    dropped_ = static_cast<int>(candidates_.size() - kept_.size());  // the farthest ones
+    // the farthest ones (a skipped deferred pair is a candidate beyond every kept one)
+    dropped_ = static_cast<int>(candidates_.size() + skipped - kept_.size());
   }
+  settleFar(d_i);
+}
+
+double CollisionModel::farBound(const Capsule& c, const ConvexObstacle& ob, const Exact& last,
+                                double d_i) const {
+  // 1. The obstacle's bounding sphere against the capsule.
+  double s = 0, t = 0;
+  closestPointsSegments(c.a, c.b, ob.center(), ob.center(), s, t);
+  const double lower_bound =
+      (c.a + s * (c.b - c.a) - ob.center()).norm() - c.spec.radius - ob.boundingRadius();
+  if (lower_bound > d_i) return lower_bound;
+  // 2. The capsule's box grown by d_i against the obstacle's box.
+  const double grow = c.spec.radius + d_i;
+  const Eigen::Vector3d c_lo = c.a.cwiseMin(c.b).array() - grow;
+  const Eigen::Vector3d c_hi = c.a.cwiseMax(c.b).array() + grow;
+  const Eigen::Vector3d gap = (ob.boxMin() - c_hi).cwiseMax(c_lo - ob.boxMax()).cwiseMax(0.0);
+  // The boxes are apart along an axis: distance > d_i (+ the gap along that axis).
+  if (gap.maxCoeff() > 0.0) return std::max(lower_bound, d_i + gap.maxCoeff());
+  // 3. The separating plane normal to the centre-to-capsule axis.
+  const double plane_bound = ob.separationLowerBound(c.a, c.b, c.spec.radius);
+  if (plane_bound > d_i) return plane_bound;
+  // 4. Temporal coherence.
+  return last.distance - coherent_motion(c, last);
+}
+
+void CollisionModel::settleFar(double d_i) {
+  // With a pair within d_i the minimum is below every far pair's bound (> d_i): done.
+  if (min_obstacle_ < d_i || far_.empty()) {
+    far_.clear();
+    return;
+  }
+  for (const Far& f : far_) {
+    const double bound = farBound(caps_[f.capsule], *f.ob, *f.last, d_i);
+    min_obstacle_ = std::min(min_obstacle_, bound);
+  }
+  far_.clear();
+}
+
+void CollisionModel::exactObstacle(const ConvexObstacle& ob, int ci, size_t obstacle_k,
+                                   Exact& last, const std::string& label, size_t slot,
+                                   double d_s_ob, const ControllerParams& params,
+                                   bool obstacle_rows) {
+  const Capsule& c = caps_[ci];
+  ++queries_;
+  const DistanceResult d = ob.distanceToCapsule(c.a, c.b, c.spec.radius);
+  last.distance = d.distance;
+  last.a = c.a;
+  last.b = c.b;
+  obstacle_now_[obstacle_k][ci] = d.distance;
+  min_obstacle_ = std::min(min_obstacle_, d.distance);
+  PairInfo& info = pairs_[slot];
+  info.a = c.spec.name;
+  info.b = label;
+  info.obstacle = true;
+  info.distance = d.distance;
+  info.point_a = d.point_a;
+  info.point_b = d.point_b;
+  if (d.distance < params.d_influence_m && obstacle_rows) {
+    candidates_.push_back({d.distance, ci, -1, d.point_a, d.point_b, d.normal, slot, d_s_ob});
+  }
+}
+
+size_t CollisionModel::selectDeferred(const ControllerParams& params) {
+  // Deferred pairs by their lower bound: query them in that order while one could still be
+  // kept (its bound is not beyond the max_pairs-th closest candidate so far) or be the closest
+  // obstacle pair (its bound is not beyond min_obstacle_); the rest are candidates beyond every
+  // kept row (dropped), so the kept rows, their order, the dropped count and the minimum are
+  // those of querying every pair.
+  std::sort(deferred_.begin(), deferred_.end(),
+            [](const Deferred& x, const Deferred& y) { return x.lower < y.lower; });
+  const int budget = std::max(0, params.max_pairs);
+  size_t next = 0;
+  for (; next < deferred_.size(); ++next) {
+    const Deferred& df = deferred_[next];
+    double tau = std::numeric_limits<double>::infinity();
+    if (budget == 0) {
+      tau = -tau;
+    } else if (static_cast<int>(candidates_.size()) >= budget) {
+      tau_scratch_.resize(candidates_.size());
+      for (size_t i = 0; i < candidates_.size(); ++i) tau_scratch_[i] = candidates_[i].distance;
+      std::nth_element(tau_scratch_.begin(), tau_scratch_.begin() + (budget - 1),
+                       tau_scratch_.end());
+      tau = tau_scratch_[budget - 1];
+    }
+    if (df.lower > tau && df.lower > min_obstacle_) break;
+    exactObstacle(*df.ob, df.capsule, df.obstacle_k, *df.last, *df.label, df.slot, df.d_safety,
+                  params, true);
+  }
+  const size_t skipped = deferred_.size() - next;
+  for (size_t i = next; i < deferred_.size(); ++i) {
+    obstacle_lower_[deferred_[i].obstacle_k][deferred_[i].capsule] = deferred_[i].lower;
+  }
+  // Drop the skipped pairs' empty PairInfo slots (keeping the order of the rest) and put the
+  // candidates back in pair order, the order in which querying every pair would list them.
+  if (skipped > 0) {
+    std::vector<char>& gone = gone_scratch_;
+    gone.assign(pairs_.size(), 0);
+    for (size_t i = next; i < deferred_.size(); ++i) gone[deferred_[i].slot] = 1;
+    std::vector<size_t>& remap = remap_scratch_;
+    remap.resize(pairs_.size());
+    size_t w = 0;
+    for (size_t i = 0; i < pairs_.size(); ++i) {
+      remap[i] = w;
+      if (gone[i]) continue;
+      if (w != i) {
+        pairs_[w] = std::move(pairs_[i]);
+        pair_label_[w] = pair_label_[i];
+      }
+      ++w;
+    }
+    pairs_.resize(w);
+    pair_label_.resize(w);
+    for (Candidate& cd : candidates_) cd.pair_index = remap[cd.pair_index];
+  }
+  if (next > 0) {
+    std::sort(candidates_.begin(), candidates_.end(),
+              [](const Candidate& x, const Candidate& y) { return x.pair_index < y.pair_index; });
+  }
+  return skipped;
 }
 
 double CollisionModel::commandMargin(const KinematicModel& model, const ControllerParams& params) {
@@ -284,6 +408,13 @@ double CollisionModel::commandMargin(const KinematicModel& model, const Controll
       const double now = obstacle_now_[k][ci];
       const double required = std::min(d_s, now) - tol;
       if (std::isfinite(now) && now - moved_[ci] - required > margin) continue;  // cannot lower it
+      // A deferred pair not queried: its lower bound then (>= d_s, so required is d_s - tol).
+      if (obstacle_lower_[k][ci] - moved_[ci] - required > margin) continue;
+      // The spheres at the step's q less the motion since: at most the bound below, so a pair
+      // it lets pass would pass that test too.
+      const double sphere = (mid_[ci] - ob.center()).norm() - reach_[ci] - ob.boundingRadius() -
+                            moved_[ci] - kBoundSlack;
+      if (sphere - required > margin || sphere > required + d_s) continue;
       double s = 0, t = 0;
       closestPointsSegments(c.a, c.b, ob.center(), ob.center(), s, t);
       const double lower_bound =

@@ -12,6 +12,13 @@
 // now; its lower bound enters min_obstacle_distance_m, it is no PairInfo that step). Before the
 // broad phases, a capsule's bounding sphere against the obstacle's skips a pair that is beyond
 // d_i and cannot lower min_obstacle_distance_m (the same minimum as without it).
+// A pair the spheres or coherence put beyond d_i skips the other broad phases (they would cull
+// it too); its bound enters min_obstacle_distance_m only when no pair is within d_i (the same
+// minimum). A pair certainly within d_i by coherence (|distance - last| <= motion, last > 0)
+// skips the broad phases (none can cull it); if it is also at or beyond its d_s it is deferred:
+// queried only while it could still be kept by the budget or be the closest obstacle pair, the
+// rest counted as dropped without a query (no PairInfo that step): the kept rows, their order,
+// dropped_pairs and the minimum are those of querying every pair.
 // commandMargin(q) is the exact check of a commanded point (docs/controller.md, "Certified
 // command"). Units: m; frame: world.
 #pragma once
@@ -57,6 +64,15 @@ class CollisionModel {
     Eigen::Vector3d point_a, point_b, normal;  // world; normal from A toward B
     size_t pair_index;  // in pairs()
     double d_safety;    // m: the pair's safety distance
+  };
+
+  // Temporal coherence: per obstacle, per capsule, the last exact distance (m) and the
+  // capsule's ends then; the distance now is within that plus or minus how far an end has
+  // moved (every point of the segment moves at most that far; the distance between separated
+  // convex sets is 1-Lipschitz in that motion).
+  struct Exact {
+    double distance = -std::numeric_limits<double>::infinity();
+    Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
   };
 
   // Throws std::invalid_argument on an unknown link or capsule, bad geometry, a name twice.
@@ -109,6 +125,8 @@ class CollisionModel {
   std::vector<Candidate> candidates_, kept_;
   std::vector<double> self_now_;                  // per self pair (m)
   std::vector<std::vector<double>> obstacle_now_;  // per obstacle, per capsule (m; inf if not evaluated)
+  // per obstacle, per capsule: lower bound of a deferred pair left unqueried (m; -inf otherwise)
+  std::vector<std::vector<double>> obstacle_lower_;
   // Capsule ends at the last computeDistances() (world), for the certification bounds.
   std::vector<Eigen::Vector3d> a_now_, b_now_;
   std::vector<double> moved_;                      // per capsule: max end displacement (m)
@@ -117,14 +135,39 @@ class CollisionModel {
   std::vector<std::string> self_label_;            // per self pair: "a|b"
   std::map<std::string, std::vector<std::string>> obstacle_pair_label_;  // per capsule: "a|obstacle:id"
   std::vector<const std::string*> pair_label_;     // per entry of pairs_: its "a|b"
-  // Temporal coherence: per obstacle, per capsule, the last exact distance (m) and the
-  // capsule's ends then; the distance now is at least that minus how far an end has moved
-  // (every point of the segment moves at most that far).
-  struct Exact {
-    double distance = -std::numeric_limits<double>::infinity();
-    Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
-  };
   std::map<std::string, std::vector<Exact>> last_exact_;
+  // A capsule-obstacle pair that is certainly a candidate row, queried only if needed.
+  struct Deferred {
+    double lower;  // m: lower bound on its distance now
+    int capsule;
+    size_t obstacle_k;
+    const ConvexObstacle* ob;
+    Exact* last;
+    const std::string* label;  // "obstacle:<id>"
+    size_t slot;               // its (empty) entry in pairs_
+    double d_safety;           // m
+  };
+  std::vector<Deferred> deferred_;
+  size_t last_pair_count_ = 0;  // pairs_.size() at the last computeDistances()
+  std::vector<double> tau_scratch_;
+  std::vector<char> gone_scratch_;
+  std::vector<size_t> remap_scratch_;
+  // A capsule-obstacle pair beyond d_i by the spheres or temporal coherence.
+  struct Far {
+    const ConvexObstacle* ob;
+    int capsule;
+    const Exact* last;
+  };
+  std::vector<Far> far_;
+  // The broad phase's bound of a pair: the first of its bounds above d_i (bounding sphere,
+  // boxes grown by d_i, separating plane, temporal coherence), else the coherence bound.
+  double farBound(const Capsule& c, const ConvexObstacle& ob, const Exact& last,
+                  double d_i) const;
+  void settleFar(double d_i);
+  void exactObstacle(const ConvexObstacle& ob, int ci, size_t obstacle_k, Exact& last,
+                     const std::string& label, size_t slot, double d_s_ob,
+                     const ControllerParams& params, bool obstacle_rows);
+  size_t selectDeferred(const ControllerParams& params);
   int dropped_ = 0;
   int queries_ = 0;
   double min_self_ = std::numeric_limits<double>::infinity();
