@@ -25,3 +25,20 @@ def test_bench_reports_figures():
 def test_bench_rejects_bad_options():
     proc = _bench("--obstacles", "-1")
     assert proc.returncode == 2 and "obstacles" in proc.stderr
+
+
+def test_bench_times_pink_with_its_collision_barrier():
+    proc = _bench("--obstacles", "0", "2", "--steps", "20", "--pink-steps", "10")
+    assert proc.returncode == 0, proc.stderr
+    out = json.loads(proc.stdout)
+    if "skipped" in out.get("pink", {}):
+        return  # pink is not installed: the bridge rows above still ran
+    rows = out["pink_barriers"]
+    assert [r.get("obstacles") for r in rows] == [0, 2], rows
+    for r, bridge in zip(rows, out["bridge"]):
+        assert r["collision"] is True and r["steps"] == 10 and r["dofs"] == 15
+        assert r["self_pairs"] == bridge["self_pairs"]
+        assert r["obstacle_pairs"] == 29 * r["obstacles"]
+        assert r["barrier_rows"] == 40 and r["d_min_m"] == 0.03
+        assert 0 < r["step_p50_us"] <= r["step_with_update_p50_us"]
+        assert r["over_bridge_p50"] > 0 and r["cpu_over_bridge_cpu_p50"] > 0

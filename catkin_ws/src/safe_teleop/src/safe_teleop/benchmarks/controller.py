@@ -7,13 +7,18 @@ distances, level-1 and level-2 QPs, total wall clock, and the thread's CPU time,
 preemption on a loaded machine), p50/p99 in microseconds. The same two-arm
 task (two frame tasks + posture, no collision) is timed with pink (pin-pink, Python, QP by osqp
 through qpsolvers, and by a dense solver, daqp or quadprog, side by side in the same run) on the
-torso+arms model for comparison, when pink is installed.
+torso+arms model for comparison, when pink is installed. pink with its collision barrier
+(``pink.barriers.SelfCollisionBarrier``, pinocchio + coal distances) runs the same task per K
+over the bridge's capsules, the same self pairs and the same K obstacles (each a fixed convex
+geometry paired with every capsule), keeping the max_pairs closest pairs as rows with
+d_min = d_safety_m and gain = epsilon / command_horizon_s; unlike the bridge it evaluates every
+pair exactly each step and has no hierarchy (posture is a weighted task, as in the rows above).
 """
 
 import argparse
 import time
 import warnings
-from typing import Any, Dict, List
+from typing import Any, Dict, List, Optional
 
 import numpy as np
 
@@ -35,6 +40,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-pink", action="store_true", help="skip the pink comparison")
     parser.add_argument("--pink-steps", type=int, default=300,
                         help="pink IK steps timed (default 300)")
+    parser.add_argument("--no-pink-barriers", action="store_true",
+                        help="skip pink with its SelfCollisionBarrier (one row per K)")
     parser.add_argument("--baseline", nargs=2, metavar=("CAPSULES", "PAIRS"), default=None,
                         help="also time the bridge with these capsules.yaml and "
                         "collision_pairs.yaml, side by side in the same run ('bridge_baseline')")
@@ -50,7 +57,9 @@ def _references(T0, t: float, sign: float):
     return T, twist
 
 
-def _add_obstacles(ctl, q, k: int, rng) -> int:
+def _add_obstacles(ctl, q, k: int, rng, meshes: Optional[List[Any]] = None) -> int:
+    """Place k random convex obstacles near the hands (world frame, m); each placed one's
+    (vertices, triangles) is appended to ``meshes`` when given."""
     from scipy.spatial import ConvexHull
 
     hands = [ctl.link_pose(q, link)[:3, 3] for link in EE]
@@ -72,6 +81,8 @@ def _add_obstacles(ctl, q, k: int, rng) -> int:
             ctl.remove_obstacle(name)
             continue
         added += 1
+        if meshes is not None:
+            meshes.append((points[used], triangles))
     return added
 
 
@@ -121,15 +132,12 @@ def _time_bridge(k: int, steps: int, capsules_path: Any = None,
     return out
 
 
-def _time_pink(steps: int, solver: str = "osqp") -> Dict[str, Any]:
-    try:
-        import pink
-        import pinocchio as pin
-        from pink.tasks import FrameTask, PostureTask
-    except ImportError as exc:
-        return {"skipped": "pink not installed (%s)" % exc}
+def _pink_model(ctl):
+    """The torso+arms pinocchio model (the bridge's QP variables with base and head off, the
+    other joints locked at the nominal posture) and its q at the nominal posture."""
+    import pinocchio as pin
+
     full = pin.buildModelFromXML(robot_model.urdf_text(uri_style="package"))
-    ctl = C.make_controller()
     names = ctl.joint_names()
     keep = set(names[3:18])  # torso + both arms: the bridge's QP variables with base and head off
     lock = [jid for jid in range(1, full.njoints) if full.names[jid] not in keep]
@@ -142,29 +150,125 @@ def _time_pink(steps: int, solver: str = "osqp") -> Dict[str, Any]:
     q = pin.neutral(model)
     for i, name in enumerate(names[3:18], start=3):
         q[model.joints[model.getJointId(name)].idx_q] = q_nom[i]
+    return model, q
+
+
+def _pink_collision_model(model, capsules, self_pairs, meshes):
+    """pinocchio GeometryModel (coal) of the bridge's capsules on the reduced model, its self
+    pairs, and the obstacles as fixed convex geometries paired with every capsule.
+
+    Returns (geometry model, number of self pairs, number of obstacle pairs)."""
+    import coal
+    import pinocchio as pin
+
+    geom = pin.GeometryModel()
+    index = {}
+    for cap in capsules:
+        frame = model.frames[model.getFrameId(cap.link)]
+        p0, p1 = np.asarray(cap.p0, float), np.asarray(cap.p1, float)
+        axis = p1 - p0
+        length = float(np.linalg.norm(axis))
+        z = axis / length if length > 1e-12 else np.array([0.0, 0.0, 1.0])
+        rot = pin.Quaternion.FromTwoVectors(np.array([0.0, 0.0, 1.0]), z).matrix()
+        local = pin.SE3(rot, 0.5 * (p0 + p1))  # capsule frame in the link frame (z = axis)
+        obj = pin.GeometryObject(cap.name, frame.parentJoint, frame.placement * local,
+                                 coal.Capsule(float(cap.radius), length))
+        index[cap.name] = geom.addGeometryObject(obj)
+    for a, b in self_pairs:
+        geom.addCollisionPair(pin.CollisionPair(index[a], index[b]))
+    n_self = len(geom.collisionPairs)
+    for k, (vertices, triangles) in enumerate(meshes):
+        bvh = coal.BVHModelOBBRSS()
+        bvh.beginModel(len(triangles), len(vertices))
+        bvh.addVertices(np.asarray(vertices, float))
+        bvh.addTriangles(np.asarray(triangles))
+        bvh.endModel()
+        bvh.buildConvexRepresentation(False)
+        ob = geom.addGeometryObject(pin.GeometryObject("obstacle_%d" % k, 0, pin.SE3.Identity(),
+                                                       bvh.convex))
+        for cap in capsules:
+            geom.addCollisionPair(pin.CollisionPair(index[cap.name], ob))
+    return geom, n_self, len(geom.collisionPairs) - n_self
+
+
+def _time_pink(steps: int, solver: str = "osqp", barrier_obstacles: Optional[int] = None
+               ) -> Dict[str, Any]:
+    """pink on the same two-arm task; with barrier_obstacles = K, also its SelfCollisionBarrier
+    over the bridge's capsules, self pairs and the same K obstacles (bench scene, seed K)."""
+    try:
+        import pink
+        import pinocchio as pin
+        from pink.tasks import FrameTask, PostureTask
+    except ImportError as exc:
+        return {"skipped": "pink not installed (%s)" % exc}
+    ctl = C.make_controller()
+    model, q = _pink_model(ctl)
     data = model.createData()
-    configuration = pink.Configuration(model, data, q)
+    extra: Dict[str, Any] = {"collision": False}
+    barriers: List[Any] = []
+    collision: Dict[str, Any] = {}
+    if barrier_obstacles is not None:
+        try:
+            from pink.barriers import SelfCollisionBarrier
+        except ImportError as exc:
+            return {"skipped": "pink has no SelfCollisionBarrier (%s)" % exc}
+        meshes: List[Any] = []
+        placed = _add_obstacles(ctl, C.nominal_q(ctl), barrier_obstacles,
+                                np.random.default_rng(barrier_obstacles), meshes)
+        params = ctl.params
+        geom, n_self, n_obstacle = _pink_collision_model(model, C.load_capsules(),
+                                                         ctl.self_pairs(), meshes)
+        collision = {"collision_model": geom, "collision_data": pin.GeometryData(geom)}
+        d_s = float(params.d_safety_m)
+        gain = float(params.epsilon) / float(params.command_horizon_s)
+        n_rows = min(int(params.max_pairs), n_self + n_obstacle)
+        barriers.append(SelfCollisionBarrier(n_collision_pairs=n_rows, gain=gain,
+                                             safe_displacement_gain=0.0, d_min=d_s))
+        extra = {"collision": True, "obstacles": placed, "self_pairs": n_self,
+                 "obstacle_pairs": n_obstacle, "barrier_rows": n_rows, "barrier_gain": gain,
+                 "d_min_m": d_s, "min_distance_m": None}
+    configuration = pink.Configuration(model, data, q, **collision)
     tasks = [FrameTask(link, position_cost=1.0, orientation_cost=0.5) for link in EE]
     posture = PostureTask(cost=1e-2)
     posture.set_target(q.copy())
     T0 = [configuration.get_transform_frame_to_world(link).homogeneous for link in EE]
-    times = []
+    times: List[float] = []
+    with_update: List[float] = []
+    cpu: List[float] = []  # solve_ik + update, thread CPU time
     for i in range(steps + 20):
         t = i * DT
         for task, T, sign in zip(tasks, T0, (1.0, -1.0)):
             pose, _ = _references(T, t, sign)
             task.set_target(pin.SE3(pose[:3, :3], pose[:3, 3]))
         start = time.perf_counter()
+        cpu_start = time.thread_time()
         with warnings.catch_warnings():  # qpsolvers warns about dense -> sparse each call
             warnings.simplefilter("ignore")
             velocity = pink.solve_ik(configuration, tasks + [posture], DT, solver=solver,
-                                     damping=1e-3)
-        configuration.integrate_inplace(velocity, DT)
+                                     damping=1e-3, barriers=barriers or None)
+        solved = time.perf_counter()
+        configuration.integrate_inplace(velocity, DT)  # FK, Jacobians (and pair distances)
         if i >= 20:
-            times.append((time.perf_counter() - start) * 1e6)
+            times.append((solved - start) * 1e6)
+            with_update.append((time.perf_counter() - start) * 1e6)
+            cpu.append((time.thread_time() - cpu_start) * 1e6)
+        if barriers and i >= 20:
+            d = min(r.min_distance for r in configuration.collision_data.distanceResults)
+            extra["min_distance_m"] = d if extra["min_distance_m"] is None else min(
+                extra["min_distance_m"], d)
     stats = percentiles(times, "us")
-    return {"dofs": model.nv, "steps": steps, "solver": solver, "collision": False,
-            "step_p50_us": stats["p50_us"], "step_p99_us": stats["p99_us"]}
+    full = percentiles(with_update, "us")
+    cpu_stats = percentiles(cpu, "us")
+    # step_*: solve_ik alone (the figure reported so far); step_with_update_*: solve_ik plus
+    # the configuration update it needs (FK, Jacobians and, with barriers, every pair's
+    # distance), which the bridge's step time includes.
+    out = {"dofs": model.nv, "steps": steps, "solver": solver,
+           "step_p50_us": stats["p50_us"], "step_p99_us": stats["p99_us"],
+           "step_with_update_p50_us": full["p50_us"], "step_with_update_p99_us": full["p99_us"],
+           "step_with_update_cpu_p50_us": cpu_stats["p50_us"],
+           "step_with_update_cpu_p99_us": cpu_stats["p99_us"]}
+    out.update(extra)
+    return out
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
@@ -207,4 +311,26 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
                                                            / zero[0]["step_time_p50_us"])
                 out["pink_dense_over_bridge_p99_at_k0"] = (dense_result["step_p99_us"]
                                                            / zero[0]["step_time_p99_us"])
+        if not args.no_pink_barriers:
+            out["pink_barriers"] = _pink_barrier_rows(args, results, dense or "osqp")
     return out
+
+
+def _pink_barrier_rows(args: argparse.Namespace, results: List[Dict[str, Any]],
+                       solver: str) -> List[Dict[str, Any]]:
+    """pink with its SelfCollisionBarrier at each K, beside the bridge row of the same K.
+
+    Ratios use pink's step with its configuration update (which computes the distances the
+    barrier needs) over the bridge's step, wall clock and thread CPU time, p50 and p99."""
+    rows = []
+    for k, bridge in zip(args.obstacles, results):
+        row = _time_pink(args.pink_steps, solver, barrier_obstacles=k)
+        if "step_with_update_p50_us" in row:
+            row["over_bridge_p50"] = row["step_with_update_p50_us"] / bridge["step_time_p50_us"]
+            row["over_bridge_p99"] = row["step_with_update_p99_us"] / bridge["step_time_p99_us"]
+            row["cpu_over_bridge_cpu_p50"] = (row["step_with_update_cpu_p50_us"]
+                                              / bridge["step_cpu_p50_us"])
+            row["cpu_over_bridge_cpu_p99"] = (row["step_with_update_cpu_p99_us"]
+                                              / bridge["step_cpu_p99_us"])
+        rows.append(row)
+    return rows
