@@ -58,10 +58,13 @@ void ControlLoop::stop() {
     // stderr, not rosconsole: this runs after ros::shutdown (SIGINT)
     std::fprintf(stderr, "safe_teleop_bridge: control loop stopped after %zu cycles; the inbox "
                  "was busy (input taken a cycle later) in %llu; longest cycle %.0f us, %llu "
-                 "cycles longer than the period; the cycle during shutdown %.0f us\n",
+                 "cycles longer than the period; the cycle during shutdown %.0f us; wake-ups "
+                 "later than one period: %llu given late by the scheduler (longest %.0f us), %llu "
+                 "catching up (the cycle before ended after their slot)\n",
                  period_error_count_.load(), static_cast<unsigned long long>(inbox_busy_),
                  max_cycle_us_, static_cast<unsigned long long>(overruns_),
-                 shutdown_cycle_us_);
+                 shutdown_cycle_us_, static_cast<unsigned long long>(late_wakeups_),
+                 max_wakeup_delay_us_, static_cast<unsigned long long>(late_catchups_));
   }
 }
 
@@ -88,6 +91,7 @@ void ControlLoop::lateness(double& p50, double& p99, double& max) const {
 
 // Absolute-time sleeps on CLOCK_MONOTONIC (the period does not drift); optional SCHED_FIFO.
 void ControlLoop::run() {
+  pthread_setname_np(pthread_self(), "bridge_loop");  // named in top -H, perf, /proc/*/task
   if (params_.realtime_priority > 0) {
     sched_param sp;
     sp.sched_priority = params_.realtime_priority;
@@ -97,8 +101,9 @@ void ControlLoop::run() {
     }
   }
   const long period_ns = static_cast<long>(std::llround(1e9 / params_.rate_hz));
-  timespec next;
+  timespec next, prev_done;
   clock_gettime(CLOCK_MONOTONIC, &next);
+  prev_done = next;
   while (running_ && ros::ok()) {
     next.tv_nsec += period_ns;
     while (next.tv_nsec >= 1000000000L) {
@@ -110,6 +115,20 @@ void ControlLoop::run() {
     clock_gettime(CLOCK_MONOTONIC, &woke);
     const double late_us =
         (woke.tv_sec - next.tv_sec) * 1e6 + (woke.tv_nsec - next.tv_nsec) * 1e-3;
+    // A late sample is either a wake-up the scheduler gave late (the previous cycle had ended
+    // before this deadline) or a catch-up cycle (it had not: clock_nanosleep returned at once,
+    // after a long cycle or after a late wake-up: one 30 ms late wake-up makes ~15 late
+    // samples, as the loop keeps its absolute slots).
+    const double done_late_us =
+        (prev_done.tv_sec - next.tv_sec) * 1e6 + (prev_done.tv_nsec - next.tv_nsec) * 1e-3;
+    if (late_us > 1e6 / params_.rate_hz) {
+      if (done_late_us > 0.0) {
+        ++late_catchups_;
+      } else {
+        ++late_wakeups_;
+        max_wakeup_delay_us_ = std::max(max_wakeup_delay_us_, late_us);
+      }
+    }
     const size_t k = period_error_count_.load(std::memory_order_relaxed);
     period_error_us_[k % kWindow].store(late_us, std::memory_order_relaxed);
     period_error_count_.store(k + 1, std::memory_order_release);
@@ -122,9 +141,13 @@ void ControlLoop::run() {
     publishSnapshot();
     timespec done;
     clock_gettime(CLOCK_MONOTONIC, &done);
+    prev_done = done;
     const double cycle_us =
         (done.tv_sec - woke.tv_sec) * 1e6 + (done.tv_nsec - woke.tv_nsec) * 1e-3;
-    if (!running_ || !ros::ok()) {  // the node is shutting down: publishing may block
+    // The node is shutting down: a publish blocks while ros::shutdown holds roscpp's locks
+    // (48 and 146 ms seen at bridge_faults' kill, the loop's only long cycles in those runs);
+    // isShuttingDown is set when ros::shutdown starts, ros::ok only turns false at its end.
+    if (!running_ || !ros::ok() || ros::isShuttingDown()) {
       shutdown_cycle_us_ = cycle_us;
       break;
     }

@@ -130,6 +130,10 @@ class ControlLoop {
   double max_cycle_us_ = 0.0;  // longest cycle (wake-up to snapshot) so far (us)
   uint64_t overruns_ = 0;      // cycles longer than the period
   double shutdown_cycle_us_ = 0.0;  // the cycle that saw the shutdown (not counted above)
+  // samples later than one period: wake-ups given late by the scheduler (the previous cycle
+  // had ended before the deadline), or catch-up cycles (after a long cycle or a late wake-up)
+  uint64_t late_wakeups_ = 0, late_catchups_ = 0;
+  double max_wakeup_delay_us_ = 0.0;  // the latest of the scheduler's late wake-ups (us)
   bool recovered_ = false;  // nothing moves before the obstacle set is recovered (restart)
   bool recovery_seen_ = false;  // the recovery is done; recovered_ once its ops are applied
 
