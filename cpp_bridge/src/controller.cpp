@@ -124,6 +124,7 @@ Controller::Controller(const std::string& urdf_xml, const ControllerParams& para
   const StackSetup setup{model_, params_};
   stack_.reset(new Stack(setup, params_.stack_levels, params_.stack_constraints,
                          params_.qp_backend));
+  position_limits_ = stack_->constraint("joint_position_limits");  // looked up once, not per step
   setUseBase(params_.use_base);
   q_ = Eigen::VectorXd::Zero(n);
   qdot_prev_ = Eigen::VectorXd::Zero(n);
@@ -387,10 +388,11 @@ StepResult Controller::stepImpl(const Eigen::VectorXd& q, double dt) {
     }
   }
   for (int j = 0; j < na; ++j) res.qdot[active_[j]] = x[j];
-  if (const Constraint* limits = stack_->constraint("joint_position_limits")) {
+  if (position_limits_ != nullptr) {
     std::vector<std::string> dof_names;  // filled on the first dof at its limit (rarely)
     for (int j = 0; j < na; ++j) {
-      if (x[j] >= limits->upper()[j] - 1e-6 || x[j] <= limits->lower()[j] + 1e-6) {
+      if (x[j] >= position_limits_->upper()[j] - 1e-6 ||
+          x[j] <= position_limits_->lower()[j] + 1e-6) {
         if (dof_names.empty()) dof_names = model_.dofNames();
         res.limiting_joints.push_back(dof_names[active_[j]]);
       }

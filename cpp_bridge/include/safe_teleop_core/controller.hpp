@@ -156,6 +156,7 @@ class Controller {
   ControllerParams params_;
   CollisionModel collision_;
   std::unique_ptr<Stack> stack_;
+  const Constraint* position_limits_ = nullptr;  // stack_'s joint_position_limits, if any
   CommandCertifier certifier_;
   ArmReference ref_[2];
   bool latched_[2] = {false, false};
