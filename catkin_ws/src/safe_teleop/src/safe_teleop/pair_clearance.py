@@ -60,7 +60,6 @@ def moving_path(tree: Dict[str, Tuple[str, str, str]], a: str,
 def _hull(vertices: np.ndarray):
     """coal convex hull of an element's vertices (link frame): what the twin (pybullet)
     collides, and it contains the mesh, so a clearance of the hulls holds for the meshes."""
-    import coal
     from scipy.spatial import ConvexHull
 
     hull = ConvexHull(np.asarray(vertices, float))
@@ -69,11 +68,7 @@ def _hull(vertices: np.ndarray):
     keep = np.asarray(hull.vertices)
     index = np.full(len(vertices), -1)
     index[keep] = np.arange(len(keep))
-    model = coal.BVHModelOBBRSS()
-    model.beginModel(len(hull.simplices), len(keep))
-    model.addVertices(np.asarray(vertices, float)[keep])
-    model.addTriangles(index[np.asarray(hull.simplices, int)])
-    model.endModel()
+    model = mesh_bvh(np.asarray(vertices, float)[keep], index[np.asarray(hull.simplices, int)])
     model.buildConvexRepresentation(False)
     return model.convex
 

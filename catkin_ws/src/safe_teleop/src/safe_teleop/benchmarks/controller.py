@@ -161,6 +161,8 @@ def _pink_collision_model(model, capsules, self_pairs, meshes):
     import coal
     import pinocchio as pin
 
+    from safe_teleop.pair_clearance import mesh_bvh
+
     geom = pin.GeometryModel()
     index = {}
     for cap in capsules:
@@ -178,11 +180,7 @@ def _pink_collision_model(model, capsules, self_pairs, meshes):
         geom.addCollisionPair(pin.CollisionPair(index[a], index[b]))
     n_self = len(geom.collisionPairs)
     for k, (vertices, triangles) in enumerate(meshes):
-        bvh = coal.BVHModelOBBRSS()
-        bvh.beginModel(len(triangles), len(vertices))
-        bvh.addVertices(np.asarray(vertices, float))
-        bvh.addTriangles(np.asarray(triangles))
-        bvh.endModel()
+        bvh = mesh_bvh(vertices, triangles)
         bvh.buildConvexRepresentation(False)
         ob = geom.addGeometryObject(pin.GeometryObject("obstacle_%d" % k, 0, pin.SE3.Identity(),
                                                        bvh.convex))
