@@ -117,7 +117,7 @@ class VrBridgeTest(unittest.TestCase):
                 joints["msg"] = msg
 
         rospy.Subscriber("/joint_states", JointState, on_joints)
-        # (receive time s, limited by a self pair only) per arm
+        # (receive time s, limited by a self pair only) per arm, over the last LATENCY_S
         limited_at = {arm: [] for arm in ARMS}
         limiting_joints = {arm: {} for arm in ARMS}  # joint -> statuses it limited
         far_from_limit = []  # "joint at q" the bridge said was held at a limit, and was not
@@ -140,6 +140,8 @@ class VrBridgeTest(unittest.TestCase):
                     if joints_ or msg.command_scale < 1.0 or by_pair:
                         limited_at[arm].append(
                             (now, by_pair and not joints_ and msg.command_scale >= 1.0))
+                    while limited_at[arm] and limited_at[arm][0][0] < now - LATENCY_S:
+                        limited_at[arm].pop(0)
 
         rospy.Subscriber("/safe_teleop/controller_status", ControllerStatus, on_status)
         buf = tf2_ros.Buffer()
@@ -200,7 +202,7 @@ class VrBridgeTest(unittest.TestCase):
             med = float(np.median(errors[arm]))
             travel = float(np.max(np.linalg.norm(np.array(positions[arm]) - positions[arm][0],
                                                  axis=1)))
-            rospy.loginfo("%s: %d free-space samples (%d limited by a tight row), median "
+            rospy.loginfo("%s: %d free-space samples (%d limited), median "
                           "error %.4f m, max %.4f m, travel %.3f m, closest self pair "
                           "min/median %.4f/%.4f m; limiting joints (statuses) %s", arm,
                           len(errors[arm]), held[arm], med, max(errors[arm]), travel,
