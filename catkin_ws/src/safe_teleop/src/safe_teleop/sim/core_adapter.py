@@ -76,6 +76,22 @@ def constraint_counts(pairs: Any) -> Dict[str, int]:
     return out
 
 
+def own_d_safety(table: Dict[str, float], key: str) -> Optional[float]:
+    """The own safety distance (m) of obstacle id ``key`` in ``table`` (object id -> m, as
+    bridge.yaml ``node.obstacle_d_safety_m``), None for the controller's default d_s.
+
+    A further grounded candidate ``name#k`` (k >= 2, ``Detection.key``) is a segment grounded
+    for the same name: it gets ``name``'s own d_s unless the key itself is in the table."""
+    if key in table:
+        return table[key]
+    from safe_teleop.grounding.types import CANDIDATE_SEP
+
+    base, sep, k = key.rpartition(CANDIDATE_SEP)
+    if sep and base and k.isdigit():
+        return table.get(base)
+    return None
+
+
 class CoreAdapter:
     """Replay adapter around ``safe_teleop.controller.make_controller()``."""
 
@@ -122,10 +138,13 @@ class CoreAdapter:
         for name in remove:
             self.controller.remove_obstacle(name)
         for name, (vertices, triangles) in add.items():
-            self.controller.set_obstacle(name, vertices, triangles,
-                                         self.obstacle_d_safety.get(name))
+            self.controller.set_obstacle(name, vertices, triangles, self.d_safety_of(name))
         report["obstacles"] = list(self.controller.obstacle_ids())
         return report
+
+    def d_safety_of(self, key: str) -> Optional[float]:
+        """The own safety distance (m) of obstacle ``key`` (``own_d_safety``)."""
+        return own_d_safety(self.obstacle_d_safety, key)
 
     def step(self, references: Dict[str, Optional[Reference]], dt: float) -> Dict[str, float]:
         for side, ref in references.items():
