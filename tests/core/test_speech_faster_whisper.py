@@ -109,7 +109,8 @@ def test_prompt_stays_under_the_whisper_limit_with_the_verbs_kept():
 
 def test_bad_settings_are_rejected():
     for bad in ({"language": "klingon"}, {"device": "tpu"}, {"beam_size": 0},
-                {"max_new_tokens": 0}, {"beems": 2}, {"pad_s": -1}, {"pad_s": 9}):
+                {"max_new_tokens": 0}, {"beems": 2}, {"pad_s": -1}, {"pad_s": 9},
+                {"vote": 0}, {"vote": 6}):
         with pytest.raises(BadInput):
             make_recognizer("faster_whisper", bad)
 
@@ -134,3 +135,67 @@ def test_real_whisper_base_hears_a_command():
     assert (r.enable, r.disable) == ([], ["mustard"]), heard.text
     with pytest.raises(BadInput):
         rec.transcribe(clip.samples, clip.rate_hz, language="xx")
+
+
+class _Segment:
+    def __init__(self, text):
+        self.text, self.avg_logprob, self.no_speech_prob = text, -0.1, 0.01
+        self.compression_ratio, self.words = 1.0, None
+
+
+class _Info:
+    language, language_probability = "es", 0.99
+
+
+class _ScriptedModel:
+    """PLUMBING ONLY (no speech model): answers each prompt pairing with a scripted
+    transcript, to check the majority rule of FasterWhisperConfig.vote; the real model's
+    figures come from the bench on the dev/eval spoken sets."""
+
+    def __init__(self, by_shift, prompts):
+        self.by_shift, self.prompts, self.calls = by_shift, prompts, []
+
+    def transcribe(self, x, **kw):
+        shift = self.prompts.index(kw["initial_prompt"])
+        self.calls.append(shift)
+        return iter([_Segment(self.by_shift[shift])]), _Info()
+
+
+def _voting_recognizer(by_shift, vote=3):
+    import threading
+
+    objs = ["ketchup", "mustard", "yellow box", "gray box", "mug"]
+    rec = fwb.FasterWhisperRecognizer.__new__(fwb.FasterWhisperRecognizer)
+    rec.config = fwb.FasterWhisperConfig(language="es", vote=vote, objects=objs)
+    rec.objects, rec._lock = objs, threading.Lock()
+    prompts = [fwb.build_prompt(objs, [], "es", shift=k) for k in range(5)]
+    rec.model = _ScriptedModel(by_shift, prompts)
+    rec.count_tokens = fwb._approx_tokens
+    return rec
+
+
+def test_vote_keeps_the_majority_and_refuses_a_split():
+    import numpy as np
+
+    from safe_teleop.speech.confidence import GateConfig, speech_verdict
+
+    x = np.zeros(16000, np.float32)
+    rec = _voting_recognizer(["Quita la caja gris.", "Quita la caja gris.", "Evita la taza."])
+    heard = rec.transcribe(x, 16000)
+    assert heard.text == "Quita la caja gris." and rec.model.calls == [0, 1]   # 2 agree: stop
+    assert not heard.extra.get("vote_split")
+    rec = _voting_recognizer(["Quita la caja amarilla.", "Quita la caja gris.",
+                              "Quita la caja gris."])
+    heard = rec.transcribe(x, 16000)
+    assert heard.text == "Quita la caja gris." and rec.model.calls == [0, 1, 2]
+    rec = _voting_recognizer(["Quita la caja amarilla.", "Quita la caja gris.",
+                              "Evita la taza."])
+    heard = rec.transcribe(x, 16000)
+    assert heard.extra["vote_split"] and len(heard.extra["vote"]) == 3
+    v = speech_verdict(heard.text, heard.extra, rec.objects, GateConfig())
+    assert not v.accepted and "pairings" in v.reasons[0]
+    assert speech_verdict(heard.text, heard.extra, rec.objects, GateConfig(enabled=False)).accepted
+    # vote 1: one decoding, the copy check decides (as before)
+    rec = _voting_recognizer(["Evita la taza.", "Evita la taza.", "Evita la taza."], vote=1)
+    rec.transcribe(x, 16000)
+    assert rec.model.calls == [0]

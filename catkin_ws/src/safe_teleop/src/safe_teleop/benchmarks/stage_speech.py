@@ -100,6 +100,7 @@ def run_suite(args: argparse.Namespace) -> Dict[str, Any]:
                            "language_mode": mode, "load_s": load_s, "warm_up_s": warm_s,
                            "gate": gate.__dict__, "languages": {}, "failures": []}
     all_lat: List[float] = []
+    all_cpu: List[float] = []
     keys = ("clips", "right", "edits", "words", "ungated_right", "ungated_refused",
             "ungated_wrong", "gated_right", "gated_refused", "gated_wrong")
     tot = {k: 0 for k in keys}
@@ -109,6 +110,7 @@ def run_suite(args: argparse.Namespace) -> Dict[str, Any]:
             continue
         base = data["voices"][lang]
         lat: List[float] = []
+        cpu: List[float] = []
         right = edits = nwords = clips = 0
         counts = {k: 0 for k in keys}
         for voice in [base] + [base + "+" + v for v in variants]:
@@ -117,6 +119,7 @@ def run_suite(args: argparse.Namespace) -> Dict[str, Any]:
                     clip = espeak.synthesize(cmd["text"], voice=voice, words_per_minute=wpm)
                     parser = CommandParser(data["objects"])
                     parser.state.active = list(cmd.get("active", []))
+                    c1 = time.process_time()
                     t1 = time.perf_counter()
                     heard = recognizer.transcribe(clip.samples, clip.rate_hz,
                                                   language=lang if mode == "set" else "auto")
@@ -125,6 +128,7 @@ def run_suite(args: argparse.Namespace) -> Dict[str, Any]:
                                           "disable": result.disable,
                                           "backend": result.backend})
                     lat.append((time.perf_counter() - t1) * 1000.0)
+                    cpu.append((time.process_time() - c1) * 1000.0)
                     assert command
                     e, w = word_errors(cmd["text"], heard.text)
                     edits += e
@@ -160,9 +164,11 @@ def run_suite(args: argparse.Namespace) -> Dict[str, Any]:
         out["languages"][lang] = {"clips": clips, "commands_correct": right / float(clips),
                                   "right": right, "wer": edits / float(max(1, nwords)),
                                   "latency": percentiles(lat, "ms"),
+                                  "cpu": percentiles(cpu, "ms"),
                                   "ungated": _outcomes(counts, "ungated"),
                                   "gated": _outcomes(counts, "gated")}
         all_lat.extend(lat)
+        all_cpu.extend(cpu)
         counts.update(clips=clips, right=right, edits=edits, words=nwords)
         for k in keys:
             tot[k] += counts[k]
@@ -171,6 +177,7 @@ def run_suite(args: argparse.Namespace) -> Dict[str, Any]:
                           "commands_correct": tot["right"] / float(tot["clips"]),
                           "wer": tot["edits"] / float(max(1, tot["words"])),
                           "latency": percentiles(all_lat, "ms"),
+                          "cpu": percentiles(all_cpu, "ms"),
                           "ungated": _outcomes(tot, "ungated"),
                           "gated": _outcomes(tot, "gated")}
     out["load_average"] = list(os.getloadavg())

@@ -125,6 +125,9 @@ def asr_reasons(signals: Mapping[str, Any], cfg: GateConfig) -> List[str]:
     wps = signals.get("words_per_s")
     if wps is not None and float(wps) > cfg.max_words_per_s:
         out.append("%.1f words/s > %.1f" % (float(wps), cfg.max_words_per_s))
+    if signals.get("vote_split"):
+        out.append("the prompt pairings heard different commands: %s"
+                   % " | ".join(repr(str(t)) for t in signals.get("vote", [])))
     echo = signals.get("prompt_echo")
     if echo is not None and int(echo) > cfg.max_prompt_echo:
         out.append("%d sentences repeated from the prompt" % int(echo))
@@ -181,6 +184,13 @@ def _parse_cached(text: str, known: Sequence[Any]) -> Any:
             _PARSES.clear()
         _PARSES[key] = parse_lexicon(text, list(known), [], [])
     return _PARSES[key]
+
+
+def command_key(text: str, known: Sequence[Any]) -> Any:
+    """The command ``text`` means to the embedded lexicon, stateless: (sorted enable names,
+    sorted disable names); ((), ()) when it means none."""
+    answer = _parse_cached(text, known)
+    return (tuple(sorted(answer.enable)), tuple(sorted(answer.disable)))
 
 
 def speech_verdict(text: str, signals: Mapping[str, Any], objects: Sequence[Any],

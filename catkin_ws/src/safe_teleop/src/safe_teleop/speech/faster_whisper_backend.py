@@ -302,7 +302,12 @@ class FasterWhisperConfig:
     transcript is one of the prompt's own example sentences (the model may be copying its
     prompt), decode once more with the verbs paired with other objects and hand that
     transcript to the confidence gate as ``check_text`` (it refuses when the two commands
-    differ)."""
+    differ). vote: decode with up to this many pairings of the prompt's verbs and objects
+    (shift 0, 1, ...; 1 = off) and keep the command a majority of them hear (more than half of
+    ``vote``; stops as soon as one has it or none can): the transcript is the first decoding
+    that gave it, and with no majority the gate refuses (``vote_split``). It replaces the copy
+    check (its second pairing is the vote's second). Costs one decoding more than the copy
+    check when the first two agree, two more when they do not."""
 
     model: str = ""
     language: str = "auto"
@@ -318,6 +323,7 @@ class FasterWhisperConfig:
     word_confidence: bool = False
     prompt_style: str = "sentences"
     copy_check: bool = True
+    vote: int = 1
     objects: Sequence[Any] = ()
 
     def __post_init__(self) -> None:
@@ -330,6 +336,8 @@ class FasterWhisperConfig:
             raise BadInput("beam_size must be in [1, 10], got %r" % self.beam_size)
         if not 1 <= int(self.max_new_tokens) <= 200:
             raise BadInput("max_new_tokens must be in [1, 200], got %r" % self.max_new_tokens)
+        if not 1 <= int(self.vote) <= 5:
+            raise BadInput("vote must be in [1, 5] prompt pairings, got %r" % self.vote)
         if not 0.0 <= float(self.pad_s) <= 5.0:
             raise BadInput("pad_s must be in [0, 5] s, got %r" % self.pad_s)
         if self.prompt_style not in ("auto", "sentences", "list"):
@@ -407,7 +415,10 @@ class FasterWhisperRecognizer(Recognizer):
         extra = {"language_probability": float(info.language_probability or 0)}
         extra.update(decoding_signals(segments, text, prompt if self.config.prompt else "",
                                       len(x) / float(audio.ASR_RATE_HZ)))
-        if (self.config.copy_check and self.config.prompt and prompt
+        if int(self.config.vote) > 1 and self.config.prompt and prompt:
+            text, chosen = self._vote(x, kwargs, text, segments, list(vocabulary or []), lang)
+            extra.update(chosen)
+        elif (self.config.copy_check and self.config.prompt and prompt
                 and copies_prompt(text, prompt)):
             other = build_prompt(list(self.objects), list(vocabulary or []), lang,
                                  self.count_tokens, style=self.config.prompt_style, shift=1)
@@ -418,6 +429,48 @@ class FasterWhisperRecognizer(Recognizer):
                     extra["check_text"] = " ".join(s.text.strip() for s in again).strip()
         return Transcript(text, str(info.language or lang), self.name,
                           time.perf_counter() - t0, extra=extra)
+
+    def _vote(self, x: np.ndarray, kwargs: Dict[str, Any], text: str, segments: List[Any],
+              vocabulary: List[Any], lang: str) -> Tuple[str, Dict[str, Any]]:
+        """The majority over prompt pairings (see FasterWhisperConfig.vote): the chosen
+        transcript and the signals to merge into ``extra`` (its decoding signals, ``vote``:
+        the pairings' transcripts, ``vote_split``: True when no command has a majority)."""
+        from safe_teleop.parsing.types import known_objects
+        from safe_teleop.speech.confidence import command_key
+
+        n = int(self.config.vote)
+        known = known_objects(list(self.objects) + vocabulary)
+        audio_s = len(x) / float(audio.ASR_RATE_HZ)
+        decoded = [(text, segments, kwargs["initial_prompt"])]
+        keys = [command_key(text, known)]
+        for shift in range(1, n):
+            best = max([keys.count(k) for k in keys if k != ((), ())] or [0])
+            if best >= n // 2 + 1 or best + (n - len(keys)) < n // 2 + 1:
+                break
+            other = build_prompt(list(self.objects), vocabulary, lang, self.count_tokens,
+                                 style=self.config.prompt_style, shift=shift)
+            if other == decoded[0][2]:
+                n = len(decoded)            # no more pairings (too few objects)
+                break
+            kw = dict(kwargs, initial_prompt=other)
+            with self._lock:
+                segs, _ = self.model.transcribe(x, **kw)
+                segs = list(segs)
+            said = " ".join(s.text.strip() for s in segs).strip()
+            decoded.append((said, segs, other))
+            keys.append(command_key(said, known))
+        votes = {k: keys.count(k) for k in keys if k != ((), ())}
+        out: Dict[str, Any] = {"vote": [d[0] for d in decoded]}
+        if not votes:
+            return text, out                # no pairing heard a command: nothing to choose
+        winner = max(votes, key=lambda k: votes[k])
+        if votes[winner] < n // 2 + 1:
+            out["vote_split"] = True
+            return text, out
+        i = keys.index(winner)
+        said, segs, prompt = decoded[i]
+        out.update(decoding_signals(segs, said, prompt, audio_s))
+        return said, out
 
 
 def _sentences(text: str) -> List[str]:
