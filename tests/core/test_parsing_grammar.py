@@ -145,3 +145,28 @@ def test_misheard_verb_opening_a_clause():
     for text in ("grab the mug", "pick up the banana", "hold the mug"):
         r = parse(text, objs)
         assert (r.enable, r.disable) == ([], []), text
+
+
+#: Frames that close with a preposition, and the forms it takes fused with the article
+#: (written from es/fr/it grammar: à + le = au, à + les = aux, a + il = al, da + la = dalla, ...;
+#: session 4: "attention au seau", "non avvicinarti alla tastiera" were not read).
+FUSED: List[Tuple[str, str, List[str], str]] = [
+    ("es", "no te acerques {p} ketchup", ["al"], "+"),
+    ("es", "aléjate {p} ketchup", ["del"], "+"),
+    ("fr", "attention {p} ketchup", ["au", "aux"], "+"),
+    ("fr", "fais attention {p} ketchup", ["au", "aux"], "+"),
+    ("fr", "ne t'approche pas {p} ketchup", ["du", "des"], "+"),
+    ("it", "attenzione {p} ketchup", ["al", "alla", "ai", "alle", "all'"], "+"),
+    ("it", "non avvicinarti {p} ketchup", ["al", "alla", "ai", "agli"], "+"),
+    ("it", "stai lontano {p} ketchup", ["dal", "dalla", "dai", "dagli"], "+"),
+    ("it", "puoi avvicinarti {p} ketchup", ["al", "alla"], "-"),
+]
+
+
+@pytest.mark.parametrize("lang,frame,fused,polarity", FUSED)
+def test_a_closing_preposition_fused_with_the_article(lang, frame, fused, polarity):
+    for p in fused:
+        text = frame.format(p=p).replace("' ", "'")
+        r = parse(text, OBJECTS, ["ketchup"] if polarity == "-" else [])
+        want = ([], ["ketchup"]) if polarity == "-" else (["ketchup"], [])
+        assert (r.enable, r.disable) == want, (lang, text, r.enable, r.disable)

@@ -42,18 +42,28 @@ def _phrases(words: Sequence[str]) -> List[Tuple[str, ...]]:
     return [tuple(fold(w).replace("'", " ").split()) for w in words]
 
 
+def contracted(phrase: Tuple[str, ...], lang: str) -> List[Tuple[str, ...]]:
+    """``phrase`` and its forms with the closing preposition fused with an article
+    (L.CONTRACTIONS: "attention à" -> "attention au", "attention aux"; "avvicinarti a" ->
+    "avvicinarti alla", ...), the grammar's rule rather than one entry per form."""
+    table = {fold(k): v for k, v in L.CONTRACTIONS.get(lang, {}).items()}
+    fused = table.get(phrase[-1]) if len(phrase) > 1 else None
+    return [phrase] + [phrase[:-1] + (fold(f),) for f in fused or []]
+
+
 def _build_table() -> Dict[Tuple[str, ...], Dict[str, str]]:
     """Phrase (folded tokens) -> {kind: value}; a phrase may have several kinds."""
     table: Dict[Tuple[str, ...], Dict[str, str]] = {}
 
-    def put(words: Sequence[str], kind: str, value: str = "") -> None:
+    def put(words: Sequence[str], kind: str, value: str = "", lang: str = "") -> None:
         for phrase in _phrases(words):
-            if phrase:
-                table.setdefault(phrase, {})[kind] = value
+            for form in (contracted(phrase, lang) if phrase and lang else [phrase]):
+                if form:
+                    table.setdefault(form, {})[kind] = value
 
     for intent, by_lang in L.VERBS.items():
-        for words in by_lang.values():
-            put(words, VERB, intent)
+        for lang, words in by_lang.items():
+            put(words, VERB, intent, lang)
     put(L.NEGATION_BEFORE, NEG)
     put(L.NEGATION_AFTER, NEG_AFTER)
     put(L.EXCLUSION, EXCL)
@@ -64,8 +74,9 @@ def _build_table() -> Dict[Tuple[str, ...], Dict[str, str]]:
     put(L.FUNCTION_WORDS, FUNC)
     put(L.GENERIC, GENERIC)
     # the verb frames of the grammar (frames.py): dropped frame words are function words
-    for phrase, kind, value in F.build():
-        put([phrase], FUNC if kind == F.FRAME else kind, value)
+    for lang in F.LANGUAGES:
+        for phrase, kind, value in F.rows(lang):
+            put([phrase], FUNC if kind == F.FRAME else kind, value, lang)
     return table
 
 

@@ -22,8 +22,9 @@ VERBS: Dict[str, Dict[str, List[str]]] = {
                "aléjate de", "no toques"],
         "fr": ["évite", "éviter", "évitez", "évites", "ajoute", "ajouter", "ajoutez", "inclus",
                "fais attention à", "faites attention à", "attention à", "contourne",
-               "contourner", "ne touche pas"],
-        "it": ["evita", "evitare", "evitate", "schiva", "aggiungi", "aggiungere", "includi",
+               "contourner", "ne touche pas", "esquive", "esquiver", "esquivez"],
+        "it": ["evita", "evitare", "evitate", "schiva", "schivare", "aggira", "aggirare",
+               "aggiungi", "aggiungere", "includi",
                "fai attenzione a", "attenzione a", "stai lontano da", "non toccare"],
         "ar": ["تجنب", "تجنبي", "تتجنب", "تفادى", "تفاد", "أضف", "اضف", "أضيفي", "احذر من",
                "انتبه إلى", "انتبه ل", "ابتعد عن", "لا تلمس"],
@@ -52,6 +53,17 @@ VERBS: Dict[str, Dict[str, List[str]]] = {
         "it": ["smetti", "smetti di", "smettila di", "basta", "ferma", "fermati", "stop"],
         "ar": ["توقف", "توقف عن", "قف", "كفى"],
     },
+}
+
+#: A closing preposition of a verb phrase fused with the article that follows (es/fr/it), so
+#: "attention à" also reads "attention au ...", "avvicinarti a" "avvicinarti alla ...".
+CONTRACTIONS: Dict[str, Dict[str, List[str]]] = {
+    "es": {"a": ["al"], "de": ["del"]},
+    "fr": {"à": ["au", "aux"], "de": ["du", "des"]},
+    "it": {"a": ["al", "allo", "alla", "ai", "agli", "alle", "all"],
+           "da": ["dal", "dallo", "dalla", "dai", "dagli", "dalle", "dall"],
+           "di": ["del", "dello", "della", "dei", "degli", "delle", "dell"],
+           "con": ["col"], "su": ["sul", "sullo", "sulla", "sui", "sugli", "sulle", "sull"]},
 }
 
 #: Negation before a verb ("don't avoid", "ne ... pas", "non evitare", "لا تتجنب").
