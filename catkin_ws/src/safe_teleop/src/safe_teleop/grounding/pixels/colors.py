@@ -70,13 +70,27 @@ def rgb_to_lab_fast(rgb: np.ndarray) -> np.ndarray:
     """``rgb_to_lab`` through a table of 64 levels per channel (built on first use, 3 MB):
     at most about 1 Lab unit off, several times faster on many pixels (N, 3) uint8."""
     key = _lut_key(rgb)
-    return _LUT[key]  # type: ignore[index]
+    return np.take(_LUT, key, axis=0)  # type: ignore[call-overload]
 
 
 def rgb_to_lab_chroma_fast(rgb: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
     """``rgb_to_lab_fast(rgb)`` and its ``chromaticity`` (tabled too: the same values)."""
-    key = _lut_key(rgb)
-    return _LUT[key], _CHROMA_LUT[key]  # type: ignore[index]
+    return lab_chroma_of_keys(_lut_key(rgb))
+
+
+def lab_chroma_of_keys(key: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """Lab (..., 3) and chromaticity (..., 2) of table rows ``key`` (``lut_keys``): the values
+    of ``rgb_to_lab_chroma_fast`` (``np.take``: the same rows as indexing, several times
+    faster on many pixels)."""
+    _lut_key(np.zeros((1, 3), dtype=np.uint8))       # the tables, built on first use
+    return (np.take(_LUT, key, axis=0),  # type: ignore[call-overload]
+            np.take(_CHROMA_LUT, key, axis=0))  # type: ignore[call-overload]
+
+
+def lut_keys(rgb: np.ndarray) -> np.ndarray:
+    """The colour-table row (int32) of every colour of ``rgb`` (..., 3) uint8, for
+    ``lab_chroma_of_keys``: an image's keys once, then those of any of its pixels by index."""
+    return _lut_key(rgb)
 
 
 def _lut_key(rgb: np.ndarray) -> np.ndarray:

@@ -13,13 +13,13 @@ out the robot's own arms above the table and furniture (shelf boards and panels)
 """
 
 from dataclasses import dataclass
-from typing import List, Tuple
+from typing import List, Optional, Tuple
 
 import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from safe_teleop.grounding.pixels.colors import rgb_to_lab_chroma_fast
+from safe_teleop.grounding.pixels.colors import lab_chroma_of_keys, lut_keys
 from safe_teleop.grounding.pixels.plane import Plane
 from safe_teleop.grounding.pixels.vec import cross_rows, norm_rows
 
@@ -91,13 +91,14 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
     n_nodes = len(idx)
     flat_cloud = cloud.reshape(-1, 3)
     z = flat_cloud[idx, 2]
-    lab, ch = rgb_to_lab_chroma_fast(rgb.reshape(-1, 3)[idx])
+    keys = lut_keys(rgb)            # (H, W) colour-table rows: Lab / chromaticity by lookup
+    lab, ch = lab_chroma_of_keys(keys.ravel()[idx])
     node = np.full(H * W, -1, dtype=np.int64)
     node[idx] = np.arange(n_nodes)
     above_flat = above.ravel()
     v, u = np.divmod(idx, W)          # pixel row, column of every node
     s = max(1, int(params.graph_stride)) if H * W > params.full_graph_max_pixels else 1
-    if s > 1 and not np.any(v % s == 0):
+    if s > 1 and not above[::s].any():
         s = 1     # nothing on the coarse grid (a few thin rows): the full graph is small anyway
     if s == 1:
         label = _components(idx, z, ch, lab[:, 0],
@@ -105,21 +106,24 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
                             flat_cloud[idx], node, H, W, params, params.min_pixels)
     else:
         # components on every s-th pixel, then each pixel takes its grid parent's label when
-        # their depths agree (the rest is given back by the silhouette passes below)
+        # their depths agree (the rest is given back by the silhouette passes below). The grid
+        # graph is built on strided views of the image (``_grid_components``): the same edges
+        # and the same arithmetic as ``_components`` on the grid nodes, without gathers.
         Hs, Ws = (H + s - 1) // s, (W + s - 1) // s
-        on_grid = (v % s == 0) & (u % s == 0)
-        g_nodes = np.flatnonzero(on_grid)
-        if not len(g_nodes):
-            g_nodes = np.zeros(0, dtype=np.int64)
-        g_idx = (v[g_nodes] // s) * Ws + u[g_nodes] // s
+        g_above = above[::s, ::s]
+        g_idx = np.flatnonzero(g_above.ravel())     # grid flat index of every grid node
         g_node = np.full(Hs * Ws, -1, dtype=np.int64)
-        g_node[g_idx] = np.arange(len(g_nodes))
-        g_pix = idx[g_nodes]     # normals only where the coarse graph needs them
-        g_label = _components(g_idx, z[g_nodes], ch[g_nodes], lab[g_nodes, 0],
-                              _node_normals(flat_cloud, g_pix, above_flat, H, W, params),
-                              flat_cloud[g_pix],
-                              g_node, Hs, Ws, params,
-                              max(1, params.min_pixels // (s * s)))
+        g_node[g_idx] = np.arange(len(g_idx))
+        g_nodes = node[(g_idx // Ws) * (s * W) + (g_idx % Ws) * s]   # their node numbers
+        g_min = max(1, params.min_pixels // (s * s))
+        if int(params.normal_step_px) % s == 0:
+            g_label = _grid_components(keys, cloud, g_above, g_node.reshape(Hs, Ws), s,
+                                       params, g_min)
+        else:       # the normals' neighbours are not grid pixels: gathered arrays
+            g_pix = idx[g_nodes]
+            g_label = _components(g_idx, z[g_nodes], ch[g_nodes], lab[g_nodes, 0],
+                                  _node_normals(flat_cloud, g_pix, above_flat, H, W, params),
+                                  flat_cloud[g_pix], g_node, Hs, Ws, params, g_min)
         parent = g_node[(v // s) * Ws + u // s]
         label = np.full(n_nodes, -1, dtype=np.int64)
         has = parent >= 0
@@ -170,7 +174,7 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
         if len(nodes) < params.min_pixels:
             continue
         pix = idx[nodes]
-        pts = flat_cloud[pix].astype(np.float64)
+        pts = np.take(flat_cloud, pix, axis=0).astype(np.float64)   # take: = [pix], faster
         hts = flat_h[pix].astype(np.float64)
         base_hidden = False
         if float(np.min(hts)) > params.max_base_height_m:
@@ -186,17 +190,17 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
                          % (len(pix), np.max(hts)))
             continue
         flat = pts - np.outer(hts, plane.normal)
-        span = flat.max(axis=0) - flat.min(axis=0)
+        span = np.array([flat[:, j].max() - flat[:, j].min() for j in range(3)])  # m
         if float(np.max(span)) > params.max_extent_m:
             notes.append("left out a segment of %d px spanning %.2f m (furniture)"
                          % (len(pix), float(np.max(span))))
             continue
-        if _is_panel(flat, plane, params):
+        if _is_panel(flat, plane, params, span):
             notes.append("left out a thin panel of %d px (furniture)" % len(pix))
             continue
         vis = _visibility(pix, z_full, label_full, int(label_of[k]), valid, H, W, params)
         segments.append(Segment(index=len(segments), pixels=pix, points=pts, heights=hts,
-                                lab=lab[nodes], shape_hw=(H, W),
+                                lab=np.take(lab, nodes, axis=0), shape_hw=(H, W),
                                 truncated=base_hidden or vis[0], border=vis[1],
                                 occluded_fraction=vis[2], top_hidden=vis[3],
                                 base_hidden=base_hidden))
@@ -209,18 +213,19 @@ def _base_hidden(pix: np.ndarray, z: np.ndarray, valid: np.ndarray, H: int, W: i
     least ``base_hidden_fraction`` of its columns, one of the next 3 pixels is valid and nearer
     by ``occluder_gap_m`` (an object behind another, only its top in view)."""
     v, u = np.divmod(pix, W)
-    order = np.lexsort((-v, u))
-    first = np.r_[True, u[order][1:] != u[order][:-1]]
-    bottom = order[first]                  # the lowest pixel of each column
-    vb, ub, zb = v[bottom], u[bottom], z[pix[bottom]]
-    hidden = np.zeros(len(bottom), dtype=bool)
+    lowest = np.full(W, -1, dtype=np.int64)
+    np.maximum.at(lowest, u, v)            # the lowest pixel's row in each column
+    ub = np.flatnonzero(lowest >= 0)
+    vb = lowest[ub]
+    zb = z[vb * W + ub]
+    hidden = np.zeros(len(ub), dtype=bool)
     vflat = valid.ravel()
     for dv in (1, 2, 3):
         inside = vb + dv < H
         q = (vb + dv) * W + ub
         q = np.where(inside, q, 0)
         hidden |= inside & vflat[q] & (z[q] < zb - params.occluder_gap_m)
-    return bool(len(bottom)) and float(np.mean(hidden)) >= params.base_hidden_fraction
+    return bool(len(ub)) and float(np.mean(hidden)) >= params.base_hidden_fraction
 
 
 def _merge_slivers(label: np.ndarray, idx: np.ndarray, z: np.ndarray, ch: np.ndarray,
@@ -236,11 +241,11 @@ def _merge_slivers(label: np.ndarray, idx: np.ndarray, z: np.ndarray, ch: np.nda
         return label
     n_lab = int(label.max()) + 1
     count = np.bincount(label[ok], minlength=n_lab).astype(np.float64)
-    occ_rows = np.zeros((n_lab, H), dtype=bool)
-    occ_rows[label[ok], v[ok]] = True
-    occ_cols = np.zeros((n_lab, W), dtype=bool)
-    occ_cols[label[ok], u[ok]] = True
-    rows, cols = occ_rows.sum(axis=1), occ_cols.sum(axis=1)
+    occ_rows = np.zeros(n_lab * H, dtype=bool)     # (label, row) pairs, flat
+    occ_rows[label[ok] * H + v[ok]] = True
+    occ_cols = np.zeros(n_lab * W, dtype=bool)
+    occ_cols[label[ok] * W + u[ok]] = True
+    rows, cols = occ_rows.reshape(n_lab, H).sum(axis=1), occ_cols.reshape(n_lab, W).sum(axis=1)
     thin = (count / np.maximum(rows, 1) <= params.sliver_px) | \
         (count / np.maximum(cols, 1) <= params.sliver_px)
     thin &= count > 0
@@ -282,8 +287,15 @@ def _merge_slivers(label: np.ndarray, idx: np.ndarray, z: np.ndarray, ch: np.nda
     return out
 
 
-def _is_panel(flat: np.ndarray, plane: Plane, params: SegmentParams) -> bool:
-    """Thin and long on the plane: a board or a panel, not an object."""
+def _is_panel(flat: np.ndarray, plane: Plane, params: SegmentParams,
+              span: Optional[np.ndarray] = None) -> bool:
+    """Thin and long on the plane: a board or a panel, not an object. span: the points'
+    bounding-box extents (m), when known: no extent along any direction exceeds its diagonal,
+    so a segment whose diagonal is shorter than ``panel_length_m`` is no panel (decided
+    without the principal axes)."""
+    if span is not None and float(np.sqrt(np.sum(np.square(span)))) < \
+            params.panel_length_m - 1e-6:
+        return False
     basis = plane.basis()
     if len(flat) > 2000:
         flat = flat[np.linspace(0, len(flat) - 1, 2000).astype(np.int64)]
@@ -355,6 +367,90 @@ def _node_normals(flat_cloud: np.ndarray, idx: np.ndarray, above: np.ndarray, H:
     n[flip] *= -1.0
     out[k[good]] = n
     return out
+
+
+def _grid_normals(gx: np.ndarray, gy: np.ndarray, gz: np.ndarray, g_above: np.ndarray, k: int,
+                  params: SegmentParams) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``_node_normals`` of every grid node when the normals' step is ``k`` grid steps (the
+    neighbours +-normal_step_px of a grid pixel are grid pixels): the x, y, z planes (Hs, Ws)
+    float32 of the unit normals, NaN where there is none. gx, gy, gz: the points of the grid
+    pixels (m, camera frame, float32 planes); g_above: which of them are above the plane.
+    Every value comes from the same float32 operations as ``_node_normals`` (``cross_rows``,
+    ``norm_rows``, the orientation's dot product summed in the same order), element-wise on
+    views instead of on gathered rows, so the normals are the same bit for bit."""
+    Hs, Ws = g_above.shape
+    out = [np.full((Hs, Ws), np.nan, dtype=np.float32) for _ in range(3)]
+    if Hs <= 2 * k or Ws <= 2 * k:
+        return out[0], out[1], out[2]
+    r0, c0 = slice(k, Hs - k), slice(k, Ws - k)
+    rp, rm, cp, cm = slice(2 * k, None), slice(0, Hs - 2 * k), slice(2 * k, None), \
+        slice(0, Ws - 2 * k)
+    ok = g_above[r0, c0] & g_above[r0, cp] & g_above[r0, cm] & g_above[rp, c0] & \
+        g_above[rm, c0]
+    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+        a0, a1, a2 = (g[r0, cp] - g[r0, cm] for g in (gx, gy, gz))     # along the row
+        b0, b1, b2 = (g[rp, c0] - g[rm, c0] for g in (gx, gy, gz))     # down the column
+        ok &= (np.abs(a2) < params.reattach_m) & (np.abs(b2) < params.reattach_m)
+        n0, n1, n2 = a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
+        norm = np.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
+        ok &= norm > 1e-12
+        n0, n1, n2 = n0 / norm, n1 / norm, n2 / norm
+        flip = n0 * gx[r0, c0] + n1 * gy[r0, c0] + n2 * gz[r0, c0] > 0
+    for o, n in zip(out, (n0, n1, n2)):
+        o[r0, c0] = np.where(ok, np.where(flip, -n, n), np.float32(np.nan))
+    return out[0], out[1], out[2]
+
+
+def _grid_components(keys: np.ndarray, cloud: np.ndarray, g_above: np.ndarray,
+                     g_node: np.ndarray, s: int, params: SegmentParams, min_pixels: int
+                     ) -> np.ndarray:
+    """``_components`` of the graph of every ``s``-th pixel (the grid nodes: ``g_above``,
+    (Hs, Ws) bool; ``g_node``: node number of each grid pixel, -1 for none, raster order;
+    ``keys``: the image's colour-table rows, ``colors.lut_keys``), with the node normals of
+    ``_node_normals``. Computed element-wise on strided views of the image: every edge test
+    is the same float32 arithmetic on the same values (the dot products summed in
+    ``np.einsum``'s order for float32 rows), and the edges come in the same order
+    (horizontal, then vertical, by their first node), so the labels are the same as
+    ``_components`` gives on gathered arrays. Needs ``normal_step_px`` to be a whole number
+    of grid steps."""
+    n_nodes = int(np.count_nonzero(g_above))
+    if n_nodes == 0:
+        return np.zeros(0, dtype=np.int64)
+    Hs, Ws = g_above.shape
+    gx, gy, gz = (np.ascontiguousarray(cloud[::s, ::s, j]) for j in range(3))
+    lab_g, ch_g = lab_chroma_of_keys(keys[::s, ::s].ravel())
+    lum = lab_g[:, 0].reshape(Hs, Ws)
+    c0, c1 = ch_g[:, 0].reshape(Hs, Ws), ch_g[:, 1].reshape(Hs, Ws)
+    nx, ny, nz = _grid_normals(gx, gy, gz, g_above, int(params.normal_step_px) // s, params)
+    cos_crease = float(np.cos(np.radians(params.concave_deg)))
+    src, dst = [], []
+    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+        rn = np.maximum(np.sqrt(gx * gx + gy * gy + gz * gz), 1e-9)      # ``norm_rows``
+        rim = ~(np.abs(nx * (gx / rn) + ny * (gy / rn) + nz * (gz / rn))
+                >= params.silhouette_facing)
+        for a, b in (((slice(None), slice(0, Ws - 1)), (slice(None), slice(1, Ws))),
+                     ((slice(0, Hs - 1), slice(None)), (slice(1, Hs), slice(None)))):
+            za, zb = gz[a], gz[b]
+            tau = params.depth_jump_m + params.depth_jump_per_m * np.minimum(za, zb)
+            d0, d1 = c0[a] - c0[b], c1[a] - c1[b]
+            ok = g_above[a] & g_above[b] & (np.abs(za - zb) < tau) & \
+                ((d0 ** 2 + d1 ** 2) < params.chroma_jump ** 2)
+            if params.concave_deg < 180:
+                crease = nx[a] * nx[b] + ny[a] * ny[b] + nz[a] * nz[b] < cos_crease
+                # the edges that fold: inwards (a cut) or outwards (a box's edge)?
+                crease &= (nx[b] - nx[a]) * (gx[b] - gx[a]) + (ny[b] - ny[a]) * (gy[b] - gy[a]) \
+                    + (nz[b] - nz[a]) * (gz[b] - gz[a]) < 0
+                ok &= ~crease      # NaN normals compare False: no cut without normals
+            if params.silhouette_lum_jump > 0:
+                ok &= ~((np.abs(lum[a] - lum[b]) > params.silhouette_lum_jump)
+                        & (rim[a] | rim[b]))
+            src.append(g_node[a][ok])
+            dst.append(g_node[b][ok])
+    s_, d_ = np.concatenate(src), np.concatenate(dst)
+    graph = coo_matrix((np.ones(len(s_), dtype=np.int8), (s_, d_)), shape=(n_nodes, n_nodes))
+    n_comp, comp = connected_components(graph, directed=False)
+    sizes = np.bincount(comp, minlength=n_comp)
+    return np.where(sizes[comp] >= min_pixels, comp, -1)
 
 
 def _components(idx: np.ndarray, z: np.ndarray, ch: np.ndarray, lum: np.ndarray,
