@@ -84,6 +84,49 @@ def test_offset_and_scale_grow_the_hull():
     assert hull.contains(V3, V).all()
 
 
+def _same_hull(V_a, T_a, V_b, T_b):
+    """Two hulls with the same vertex set (as sets of rows) and the same volume."""
+    assert len(V_a) == len(V_b)
+    np.testing.assert_array_equal(np.unique(V_a, axis=0), np.unique(V_b, axis=0))
+    assert abs(mesh_volume(V_a, T_a) - mesh_volume(V_b, T_b)) <= 1e-12 * mesh_volume(V_a, T_a)
+
+
+@pytest.mark.parametrize("shape", ["box", "sphere", "cylinder", "lshape", "cube"])
+def test_offset_with_the_hull_triangles_is_the_same_hull(shape):
+    # offset_outward(V, m, T) hands Qhull only the cube corners that can be vertices of the
+    # Minkowski sum: the same hull as from all 8 V moved copies, from fewer points
+    if shape == "cube":  # axis-aligned faces: many normal components exactly 0
+        p = np.array([[x, y, z] for x in (0.0, 0.1) for y in (0.0, 0.2) for z in (0.0, 0.05)])
+    else:
+        p = synthetic.render(shape, n_points=20000, seed=5).points_camera
+    V, T = hull.convex_hull(p)
+    V_all, T_all = hull.offset_outward(V, 0.007)
+    V_few, T_few = hull.offset_outward(V, 0.007, T)
+    _same_hull(V_all, T_all, V_few, T_few)
+    if shape != "cube":  # (the cube's zero normal components rule no corner out: all kept)
+        assert hull._minkowski_corners(V, T).sum() < 0.5 * 8 * len(V)
+
+
+@pytest.mark.parametrize("shape", ["box", "sphere", "cylinder", "lshape"])
+def test_extension_with_the_hull_triangles_is_the_same_hull(shape):
+    from safe_teleop.meshing.filters import SupportPlane
+    from safe_teleop.meshing.obstacle import extend_to_support
+    from safe_teleop.meshing.params import MesherParams
+
+    cloud = synthetic.render(shape, n_points=20000, seed=6)
+    p = cloud.points_camera
+    V, T = hull.convex_hull(p)
+    # a tilted plane just under the lowest point, the object resting on it
+    n = np.array([0.05, -0.03, 1.0])
+    n /= np.linalg.norm(n)
+    support = SupportPlane(normal=n, offset=-float((V @ n).min()) + 0.002, floor_m=-0.001)
+    params = MesherParams()
+    E_all, ext_all = extend_to_support(V, support, params)
+    E_few, ext_few = extend_to_support(V, support, params, T)
+    assert ext_all and ext_few and len(E_few) < len(E_all)
+    _same_hull(*hull.convex_hull(E_all), *hull.convex_hull(E_few))
+
+
 def test_limit_triangles_contains_and_fits_the_budget():
     p = np.random.default_rng(3).normal(size=(5000, 3))
     p /= np.linalg.norm(p, axis=1, keepdims=True)  # on a sphere: thousands of facets

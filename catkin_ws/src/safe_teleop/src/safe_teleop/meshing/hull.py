@@ -67,15 +67,58 @@ def _intersect(halfspaces: np.ndarray, interior: np.ndarray) -> Tuple[np.ndarray
     return convex_hull(hs.intersections)
 
 
-def offset_outward(vertices: np.ndarray, margin_m: float) -> Tuple[np.ndarray, np.ndarray]:
+_CORNERS = np.array([[x, y, z] for x in (-1.0, 1.0) for y in (-1.0, 1.0)
+                     for z in (-1.0, 1.0)])
+
+
+def offset_outward(vertices: np.ndarray, margin_m: float,
+                   triangles: Optional[np.ndarray] = None) -> Tuple[np.ndarray, np.ndarray]:
     """A convex mesh containing every point within margin_m of the hull of ``vertices``:
     the hull of the vertices moved to the 8 corners of a cube of half-edge margin_m (the
     Minkowski sum with that cube, which contains the ball). Faces move out by between 1 and
-    sqrt(3) times margin_m; one Qhull call on 8 V points."""
-    corners = np.array([[x, y, z] for x in (-1.0, 1.0) for y in (-1.0, 1.0)
-                        for z in (-1.0, 1.0)])
-    grown = (vertices[:, None, :] + margin_m * corners[None, :, :]).reshape(-1, 3)
+    sqrt(3) times margin_m; one Qhull call on at most 8 V points.
+
+    ``triangles`` (T, 3), when given, must be the outward triangles of the hull whose
+    vertices are ``vertices`` (``convex_hull``'s output): then only the moved copies that
+    can be vertices of the sum go to Qhull (``_minkowski_corners``), the same hull from
+    fewer points."""
+    if triangles is None or len(triangles) < 4:
+        keep = np.ones((len(vertices), 8), dtype=bool)
+    else:
+        keep = _minkowski_corners(vertices, triangles)
+    grown = (vertices[:, None, :] + margin_m * _CORNERS[None, :, :])[keep]
     return convex_hull(grown)
+
+
+def _minkowski_corners(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """(V, 8) bool: the corners c of the cube (``_CORNERS``) for which v + m c may be a
+    vertex of (hull of V) + (cube of half-edge m), for every vertex v.
+
+    v + m c is a vertex only for a direction d that v maximizes over V and c over the cube:
+    d lies in the cone spanned by the outward normals of v's triangles and has the signs
+    of c. Along an axis k where c_k = +1 this needs some normal with n_k > 0 (a sum of
+    normals whose k-th components are all <= 0 has d_k <= 0: a tie with the other corner,
+    no vertex), and alike for -1. A corner is kept unless such an axis rules it out, with
+    a slack of 1e-6 on the unit normals' components (a kept corner that is no vertex only
+    costs Qhull a point)."""
+    a, b, c = (vertices[triangles[:, i]] for i in range(3))
+    n = np.cross(b - a, c - a)
+    norm = np.linalg.norm(n, axis=1)
+    flat = norm <= 1e-9 * norm.max()  # a (near) degenerate triangle rules nothing out
+    n = n / np.where(flat, 1.0, norm)[:, None]
+    n[flat] = 0.0
+    hi = np.full((len(vertices), 3), -np.inf)
+    lo = np.full((len(vertices), 3), np.inf)
+    for i in range(3):
+        np.maximum.at(hi, triangles[:, i], n)
+        np.minimum.at(lo, triangles[:, i], n)
+    plus = hi > -1e-6  # (V, 3): the axis may be +1 in a direction of v's cone
+    minus = lo < 1e-6
+    lone = ~np.isfinite(hi[:, 0])  # on no triangle: nothing known, keep every corner
+    plus[lone] = True
+    minus[lone] = True
+    allowed = np.where(_CORNERS[None, :, :] > 0, plus[:, None, :], minus[:, None, :])
+    return allowed.all(axis=2)
 
 
 def _fibonacci_directions(k: int) -> np.ndarray:
@@ -137,8 +180,11 @@ def vertex_candidates(points: np.ndarray, cell_of_point: Optional[np.ndarray] = 
     if n < 2000:
         return np.ones(n, dtype=bool)
     ref = points[0].copy()
-    # (3, N) layout: every product and reduction below runs along the long axis
-    local_t = np.ascontiguousarray((points - ref).T, dtype=np.float32)
+    # (3, N) layout: every product and reduction below runs along the long axis; one
+    # column at a time, straight into float32 (the same values as casting the difference)
+    local_t = np.empty((3, n), dtype=np.float32)
+    for k in range(3):
+        np.subtract(points[:, k], ref[k], out=local_t[k], casting="same_kind")
     proj = _DIRS_13 @ local_t
     extremes = np.unique(np.concatenate([proj.argmax(axis=1), proj.argmin(axis=1)]))
     try:
@@ -184,12 +230,12 @@ def _refine(local_t: np.ndarray) -> np.ndarray:
         eq = ConvexHull(local_t[:, extremes].T.astype(np.float64)).equations.astype(np.float32)
     except QhullError:
         return np.ones(m, dtype=bool)
-    normals_t = np.ascontiguousarray(eq[:, :3].T)
-    threshold = -eq[:, 3] - 1e-5  # outside when n . x > -d - 10 um
-    points = np.ascontiguousarray(local_t.T)
+    normals, offsets = np.ascontiguousarray(eq[:, :3]), eq[:, 3:4]
     out = np.zeros(m, dtype=bool)
-    for start in range(0, m, 4096):
-        out[start:start + 4096] = (points[start:start + 4096] @ normals_t > threshold).any(axis=1)
+    for start in range(0, m, 2048):  # (F, chunk) blocks that stay in cache
+        signed = normals @ local_t[:, start:start + 2048]
+        signed += offsets
+        out[start:start + 2048] = signed.max(axis=0) > -1e-5  # outside or within 10 um
     out[extremes] = True
     return out
 

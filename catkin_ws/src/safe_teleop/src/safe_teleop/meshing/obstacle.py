@@ -15,19 +15,56 @@ from safe_teleop.meshing.params import MesherParams
 
 
 def extend_to_support(vertices: np.ndarray, support: Optional[SupportPlane],
-                      params: MesherParams) -> Tuple[np.ndarray, bool]:
+                      params: MesherParams, triangles: Optional[np.ndarray] = None
+                      ) -> Tuple[np.ndarray, bool]:
     """Add the projections of ``vertices`` onto the support plane when the object rests on
     it (its lowest point within 4 band widths), at the plane's floor less
     support_extend_below_m: nothing fits between an object and its table, and the band
-    removal took the object's bottom with it."""
+    removal took the object's bottom with it.
+
+    ``triangles``: when given, the outward triangles of the hull whose vertices are
+    ``vertices``; then only the points that can be vertices of the extended hull are
+    returned (``_extension_vertices``): the same hull from fewer points."""
     if support is None or not params.support_extend or len(vertices) == 0:
         return vertices, False
     dist = support.signed_distance(vertices)
     if dist.min() > 4.0 * params.support_band_m:
         return vertices, False
-    below = support.project(vertices) + (support.floor_m - params.support_extend_below_m) \
-        * support.normal
+    floor = support.floor_m - params.support_extend_below_m
+    below = support.project(vertices) + floor * support.normal
+    if triangles is not None and len(triangles) >= 4 and dist.min() > floor:
+        keep_top, keep_below = _extension_vertices(vertices, triangles, support.normal,
+                                                   dist - floor)
+        return np.vstack([vertices[keep_top], below[keep_below]]), True
     return np.vstack([vertices, below]), True
+
+
+def _extension_vertices(vertices: np.ndarray, triangles: np.ndarray, up: np.ndarray,
+                        height: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """Which vertices v and which of their floor copies b_v = v - height_v up can be
+    vertices of the hull of both (every height > 0: the hull lies above the floor).
+
+    With s_f = n_f . up over the outward normals of v's triangles: v is no vertex when
+    every s_f < 0 (for any d in its normal cone d . up < 0, so b_v gets d . b_v > d . v);
+    b_v lies in the floor plane, a face of the extended hull, and is a vertex only when
+    v's shadow is a corner of the shadow of the hull, i.e. some horizontal d lies in v's
+    cone, which needs an s_f >= 0 and an s_f <= 0. Slack 1e-6 on the unit normals (a kept
+    point that is no vertex only costs Qhull a point)."""
+    a, b, c = (vertices[triangles[:, i]] for i in range(3))
+    n = np.cross(b - a, c - a)
+    norm = np.linalg.norm(n, axis=1)
+    flat = norm <= 1e-9 * norm.max()  # a (near) degenerate triangle rules nothing out
+    s = (n @ up) / np.where(flat, 1.0, norm)
+    s[flat] = 0.0
+    hi = np.full(len(vertices), -np.inf)
+    lo = np.full(len(vertices), np.inf)
+    for i in range(3):
+        np.maximum.at(hi, triangles[:, i], s)
+        np.minimum.at(lo, triangles[:, i], s)
+    lone = ~np.isfinite(hi)  # on no triangle: nothing known, keep both
+    keep_top = (hi > -1e-6) | lone
+    keep_below = ((hi > -1e-6) & (lo < 1e-6)) | lone
+    return keep_top, keep_below
 
 
 def box_fallback(points: np.ndarray, params: MesherParams, reason: str,
@@ -57,7 +94,7 @@ def conservative_hull(points: np.ndarray, params: MesherParams,
         return box_fallback(fallback_points, params, "only %d points" % len(points), info)
     try:
         V, T = hull.convex_hull(points)
-        V, extended = extend_to_support(V, support, params)
+        V, extended = extend_to_support(V, support, params, T)
         info["extended_to_support"] = extended
         if extended:
             V, T = hull.convex_hull(V)
@@ -75,7 +112,7 @@ def conservative_hull(points: np.ndarray, params: MesherParams,
     margin = params.margin_m + params.rim_margin_px * params.pixel_angle_rad * range_m
     info["margin_m"] = margin
     if margin > 0.0:
-        V, T = hull.offset_outward(V, margin)
+        V, T = hull.offset_outward(V, margin, T)
     V, T = hull.limit_triangles(V, T, params.max_triangles)
     return V, T
 

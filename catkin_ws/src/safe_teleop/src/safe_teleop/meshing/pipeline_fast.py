@@ -34,8 +34,9 @@ def filtered_candidates(points_world: np.ndarray, params: MesherParams, stats: D
     counts.update(filt.counts)
     clock.lap("filters")
     require_object(filt, params)
-    kept = points_world[filt.keep]
-    candidates = kept[hull.vertex_candidates(kept)]
+    # np.compress: the rows of a boolean mask, several times faster than indexing with it
+    kept = np.compress(filt.keep, points_world, axis=0)
+    candidates = np.compress(hull.vertex_candidates(kept), kept, axis=0)
     counts["hull_candidates"] = int(len(candidates))
     clock.lap("hull_candidates")
     return filt, kept, candidates

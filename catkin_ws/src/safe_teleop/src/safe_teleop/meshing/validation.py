@@ -64,4 +64,6 @@ def finite_points(points_camera: np.ndarray, max_points: int) -> Tuple[np.ndarra
 
 def to_world(points_camera: np.ndarray, T_world_camera: np.ndarray) -> np.ndarray:
     """(N, 3) camera-frame points -> world frame."""
-    return points_camera @ T_world_camera[:3, :3].T + T_world_camera[:3, 3]
+    out = points_camera @ T_world_camera[:3, :3].T
+    out += T_world_camera[:3, 3]  # in place: the same sums, one (N, 3) array fewer
+    return out
