@@ -167,3 +167,39 @@ def test_stage_module_imports_no_torch():
             "print('torch' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_bench_ground_side_by_side(capsys, tmp_path):
+    """``--backend pixels --ground-baseline-src``: both packages time every command of the set
+    in their own worker process, in turn; a copy of this very package must answer every
+    command the same, and a folder without a package is refused."""
+    import shutil
+    from pathlib import Path
+
+    from safe_teleop.benchmarks import stage_ground
+    pkg = Path(stage_ground.__file__).resolve().parents[1]     # the safe_teleop package
+    shutil.copytree(str(pkg), str(tmp_path / "old" / "safe_teleop"),
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    code, out, err = run_cli(capsys, ["bench", "pipeline", "--stage", "ground", "--backend",
+                                      "pixels", "--ground-baseline-src", str(tmp_path / "old"),
+                                      "--ground-time-set", "dev", "--ground-scenes", "1",
+                                      "--ground-sets", "none", "--ground-no-tiny",
+                                      "--ground-repeats", "1", "--json"])
+    assert code == 0, err
+    sbs = json.loads(out)["stages"]["ground"]["side_by_side"]
+    n = sbs["commands"]
+    assert n > 5 and sbs["set"] == "dev" and sbs["image"] == [640, 480]
+    assert sbs["baseline"]["package"].startswith(str(tmp_path / "old"))
+    assert sbs["current"]["package"].startswith(str(pkg))
+    for name in ("current", "baseline"):
+        assert sbs[name]["cpu_per_command"]["count"] == n
+        assert sbs[name]["per_command"]["count"] == n
+        cpu = sbs[name]["cpu_per_command"]
+        assert 0 < cpu["p50_ms"] <= cpu["p99_ms"]
+    assert set(sbs["current"]["stages_cpu"]) == {"plane", "segments", "describe", "match"}
+    assert sbs["answers_identical"] == {"same": n, "of": n}
+    code, out, err = run_cli(capsys, ["bench", "pipeline", "--stage", "ground", "--backend",
+                                      "pixels", "--ground-baseline-src", str(tmp_path),
+                                      "--ground-sets", "none", "--ground-no-tiny",
+                                      "--ground-repeats", "1", "--json"])
+    assert code == 2 and "no safe_teleop package" in err

@@ -51,6 +51,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="ground: backends scored on the sets (default pixels,oracle)")
     parser.add_argument("--ground-report", default=None,
                         help="ground: write every case's outcome to this JSON file")
+    parser.add_argument("--backend", "--ground-backend", dest="ground_backend", default=None,
+                        choices=("pixels",),
+                        help="ground: time this backend per command (CPU and wall p50 / p99, "
+                             "per-stage CPU) on every case of --ground-time-set, side by side "
+                             "with --ground-baseline-src when given")
+    parser.add_argument("--ground-baseline-src", default=None,
+                        help="ground: a directory holding an older safe_teleop package (e.g. "
+                             "catkin_ws/src/safe_teleop/src of a `git archive` export): timed "
+                             "in the same run, each command alternately on both")
+    parser.add_argument("--ground-time-set", default="eval",
+                        help="ground: the set whose frames and phrases --backend times "
+                             "(eval, dev, dev2, dev3; default eval: time only, not scored)")
 
 
 def _time_backend(backend: Any, frame: Any, repeats: int) -> Dict[str, Any]:
@@ -126,6 +138,123 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
                    note="real models on a rendered (synthetic) scene")
         out["transformers"] = res
     out.update(_score_sets(args))
+    if getattr(args, "ground_backend", None):
+        out["side_by_side"] = side_by_side(args)
+    return out
+
+
+def _worker(backend: str, package_dir: str) -> Any:
+    """A timing worker process (``ground_timing_worker``) importing safe_teleop from
+    ``package_dir`` (the folder holding the ``safe_teleop`` package)."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([package_dir] + [
+        p for p in env.get("PYTHONPATH", "").split(os.pathsep) if p])
+    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "ground_timing_worker.py")
+    proc = subprocess.Popen([sys.executable, script, backend], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, env=env, universal_newlines=True)
+    hello = json.loads(proc.stdout.readline() or "{}")
+    if not hello.get("ready"):
+        proc.kill()
+        raise BadInput("the grounding timing worker for %s did not start" % package_dir)
+    return proc, hello["package"]
+
+
+def side_by_side(args: argparse.Namespace) -> Dict[str, Any]:
+    """Time one backend per command on every case of a set (one phrase = one command, the
+    set's 640x480 frames), in worker processes: the current package and, with
+    ``--ground-baseline-src``, the older one, each command on both in turn (which goes first
+    alternates), so both see the same machine load. Reports CPU and wall time per command
+    (p50 / p99), the current code's per-stage CPU time, and whether both answered the same
+    (detections with their masks and points, phrases not found, notes): a speed-up must not
+    change an answer. Times only: no answer is scored against the truth here."""
+    import json
+    import os
+    import shutil
+
+    import numpy as np
+
+    from safe_teleop.benchmarks import ground_cases
+    from safe_teleop.benchmarks.ground_eval import _known
+
+    backend = args.ground_backend
+    split = str(getattr(args, "ground_time_set", "eval"))
+    data = ground_cases.load_set(split)
+    scenes = int(getattr(args, "ground_scenes", 0) or 0)
+    entries = data["scenes"][:scenes] if scenes else data["scenes"]
+    here = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    versions = [("current", here)]
+    base = getattr(args, "ground_baseline_src", None)
+    if base:
+        if not os.path.isdir(os.path.join(base, "safe_teleop")):
+            raise BadInput("--ground-baseline-src %s holds no safe_teleop package" % base)
+        versions.append(("baseline", os.path.abspath(base)))
+    workers = {name: _worker(backend, path) for name, path in versions}
+    cpu: Dict[str, List[float]] = {name: [] for name, _ in versions}
+    wall: Dict[str, List[float]] = {name: [] for name, _ in versions}
+    stages: Dict[str, List[float]] = {}
+    same, n = 0, 0
+    load = [os.getloadavg()]
+    tmp = tempfile.mkdtemp(prefix="ground_time_")
+    t_start = time.time()
+    try:
+        by_scene: Dict[str, List[Dict[str, Any]]] = {}
+        for case in data["cases"]:
+            by_scene.setdefault(case["scene"], []).append(case)
+        for entry in entries:
+            frame = ground_cases.render_entry(entry)
+            path = os.path.join(tmp, "frame.npz")
+            np.savez(path, rgb=frame["rgb"], cloud=frame["cloud"])
+            for case in by_scene.get(entry["name"], []):
+                req = json.dumps({"frame": path, "phrase": case["phrase"],
+                                  "objects": _known(entry) if case["kind"] == "name"
+                                  else None}) + "\n"
+                order = [name for name, _ in versions]
+                if n % 2:
+                    order.reverse()
+                answers = {}
+                for name in order:
+                    proc = workers[name][0]
+                    proc.stdin.write(req)
+                    proc.stdin.flush()
+                    rep = json.loads(proc.stdout.readline())
+                    cpu[name].append(rep["cpu_ms"])
+                    wall[name].append(rep["wall_ms"])
+                    answers[name] = rep["answer"]
+                    if name == "current":
+                        for key, value in rep["stages_cpu_ms"].items():
+                            stages.setdefault(key, []).append(value)
+                n += 1
+                same += int(len(versions) == 1 or answers["current"] == answers["baseline"])
+            load.append(os.getloadavg())
+    finally:
+        for proc, _ in workers.values():
+            try:
+                proc.stdin.write("\n")
+                proc.stdin.close()
+                proc.wait(timeout=30)
+            except Exception:  # a worker that will not stop is killed, never left behind
+                proc.kill()
+        shutil.rmtree(tmp, ignore_errors=True)
+    out: Dict[str, Any] = {
+        "backend": backend, "set": split, "commands": n, "phrases_per_command": 1,
+        "image": [ground_cases.WIDTH, ground_cases.HEIGHT],
+        "order": "each command on every version in turn, the first alternating",
+        "seconds": round(time.time() - t_start, 1),
+        "load_average_1min": {"start": round(load[0][0], 2), "end": round(load[-1][0], 2),
+                              "max": round(max(x[0] for x in load), 2)},
+        "note": "timed only: answers are compared between versions, never scored"}
+    for name, _ in versions:
+        out[name] = {"package": workers[name][1],
+                     "cpu_per_command": percentiles(cpu[name], "ms"),
+                     "per_command": percentiles(wall[name], "ms")}
+    out["current"]["stages_cpu"] = {k: percentiles(v, "ms") for k, v in stages.items()}
+    if len(versions) > 1:
+        out["answers_identical"] = {"same": same, "of": n}
     return out
 
 

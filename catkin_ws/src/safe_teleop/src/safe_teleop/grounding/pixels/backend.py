@@ -43,7 +43,8 @@ class SceneView:
     segments: List[Segment] = field(default_factory=list)
     descriptions: List[Description] = field(default_factory=list)
     notes: List[str] = field(default_factory=list)
-    timings: Dict[str, float] = field(default_factory=dict)
+    timings: Dict[str, float] = field(default_factory=dict)        # wall time per stage, s
+    timings_cpu: Dict[str, float] = field(default_factory=dict)    # process CPU time, s
 
 
 def _box_of(mask: np.ndarray) -> Tuple[float, float, float, float]:
@@ -94,16 +95,16 @@ class PixelsBackend:
 
     def view(self, rgb: np.ndarray, cloud: np.ndarray) -> SceneView:
         """Plane, segments and descriptions of one frame."""
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         valid = valid_mask(cloud)
         plane = fit_plane(cloud, valid)
-        t1 = time.perf_counter()
+        t1, c1 = time.perf_counter(), time.process_time()
         out = SceneView(plane=plane, valid=valid)
         if plane is None:
             out.notes.append("no support plane (table top) found in the cloud")
             return out
         out.segments, out.notes = segment_objects(rgb, cloud, valid, plane, self.segment_params)
-        t2 = time.perf_counter()
+        t2, c2 = time.perf_counter(), time.process_time()
         descriptions = [describe(s, cloud, plane) for s in out.segments]
         back = _back_edge(cloud, valid, plane)
         keep = []
@@ -121,8 +122,9 @@ class PixelsBackend:
             seg.index = desc.index = k
         out.segments = [s for s, _ in keep]
         out.descriptions = [d for _, d in keep]
-        t3 = time.perf_counter()
+        t3, c3 = time.perf_counter(), time.process_time()
         out.timings = {"plane": t1 - t0, "segments": t2 - t1, "describe": t3 - t2}
+        out.timings_cpu = {"plane": c1 - c0, "segments": c2 - c1, "describe": c3 - c2}
         return out
 
     def detect(self, rgb: np.ndarray, phrases: Sequence[str], cloud: Optional[np.ndarray] = None,
@@ -141,7 +143,7 @@ class PixelsBackend:
         self.last_view = view
         found: List[Detection2D] = []
         notes: List[str] = []
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         for phrase in phrases:
             if view.plane is None:
                 notes.append("%r: not grounded: no support plane in view" % phrase)
@@ -168,4 +170,5 @@ class PixelsBackend:
                                                   " candidate %d/%d" % (k + 1, len(picked))
                                                   if rank else "")))
         view.timings["match"] = time.perf_counter() - t0
+        view.timings_cpu["match"] = time.process_time() - c0
         return found, notes
