@@ -87,3 +87,10 @@ def test_bench_mesh_case_set_reports_whole_and_visible(capsys):
     assert fast["volume_ratio"] > 0.0 and "paper" not in row
     assert out["goal"]["fast"]["cases"] == 1
     assert out["summary"]["fast"]["box"]["cases"] == 1
+    # the time goal read twice: on the wall p50 (the original field) and on the CPU p50
+    g = out["goal"]["complete"]
+    assert g["max_p50_ms"] == row["complete"]["p50_ms"]
+    assert g["max_cpu_p50_ms"] == row["complete"]["cpu_p50_ms"]
+    assert g["time_met_40ms_per_100k"] == (row["complete"]["p50_ms"] <= 40.0)
+    assert g["time_met_40ms_per_100k_cpu"] == (row["complete"]["cpu_p50_ms"] <= 40.0)
+    assert row["complete"]["cpu_p99_ms"] >= row["complete"]["cpu_p50_ms"] > 0.0

@@ -160,7 +160,9 @@ def _score(result, visible, whole, true_volume: float, times_ms, cpu_ms) -> Dict
                                                            whole).mean()), 5),
             "volume_ratio": round(float(result.volume_m3 / true_volume), 3),
             "p50_ms": round(float(percentiles(times_ms)["p50_ms"]), 2),
+            "p99_ms": round(float(percentiles(times_ms)["p99_ms"]), 2),
             "cpu_p50_ms": round(float(percentiles(cpu_ms)["p50_ms"]), 2),
+            "cpu_p99_ms": round(float(percentiles(cpu_ms)["p99_ms"]), 2),
             "fallback": bool(result.fallback), "triangles": int(len(result.triangles)),
             "cpu_stages_ms": _cpu_stages_ms(result)}
 
@@ -289,7 +291,8 @@ def summarize(rows: Dict[str, Any]) -> Dict[str, Any]:
 def goals(rows: Dict[str, Any], multi: bool) -> Dict[str, Any]:
     """Issue 16's goals, per pipeline: single view: whole containment >= 0.95 at volume
     ratio <= 3 for every case, p50 <= 40 ms per 100k-point object (the time goal is read on
-    the cases' own point counts); several views: >= 0.99 at <= 2."""
+    the cases' own point counts; ``time_met_40ms_per_100k`` on the wall p50,
+    ``time_met_40ms_per_100k_cpu`` on the CPU p50); several views: >= 0.99 at <= 2."""
     need_c, need_v = (0.99, 2.0) if multi else (0.95, 3.0)
     out: Dict[str, Any] = {"whole_containment_min": need_c, "volume_ratio_max": need_v}
     names = sorted({n for r in rows.values() for n, v in r.items() if isinstance(v, dict)})
@@ -306,5 +309,13 @@ def goals(rows: Dict[str, Any], multi: bool) -> Dict[str, Any]:
                                if name in rr), default=None)
         g["time_met_40ms_per_100k"] = not slow
         g["slow_cases"] = slow
+        # the same check on the process CPU time (beside the wall reading above, which on
+        # a shared, loaded machine counts the other processes' turns too)
+        slow_cpu = [c for c, rr in rows.items() if name in rr and "cpu_p50_ms" in rr[name]
+                    and rr[name]["cpu_p50_ms"] > 40.0 * max(1.0, sum(rr["points"]) / 100000.0)]
+        g["max_cpu_p50_ms"] = max((rr[name].get("cpu_p50_ms", float("inf"))
+                                   for rr in rows.values() if name in rr), default=None)
+        g["time_met_40ms_per_100k_cpu"] = not slow_cpu
+        g["slow_cases_cpu"] = slow_cpu
         out[name] = g
     return out
