@@ -441,3 +441,44 @@ def test_disabling_a_name_removes_its_candidates_in_the_mesher():
     assert reg.ids() == ["mug", "thermos_lid"]
     removed = [m.id for m in sent if hasattr(m, "id")]
     assert removed == ["thermos", "thermos#2"]
+
+
+@pytest.mark.parametrize("scene", ["clutter_8011", "clutter_8036"])
+def test_coarse_graph_on_views_equals_the_gathered_one(dev2_frames, scene):
+    """The coarse graph built on strided views (``_grid_components``, taken for frames whose
+    grid is mostly nodes) gives the very labels and normals of the gathered one
+    (``_components`` / ``_node_normals``): the choice between them is speed only."""
+    from safe_teleop.grounding.pixels import segments as S
+    from safe_teleop.grounding.pixels.colors import lab_chroma_of_keys, lut_keys
+    from safe_teleop.grounding.projection import valid_mask
+
+    f = dev2_frames[scene]
+    cloud = f["cloud"].astype(np.float32)
+    valid = valid_mask(cloud)
+    plane = fit_plane(cloud, valid)
+    params = SegmentParams()
+    s = params.graph_stride
+    n32 = plane.normal.astype(np.float32)
+    heights = np.where(valid, cloud @ n32 + np.float32(plane.d), -np.inf)
+    H, W = valid.shape
+    Hs, Ws = (H + s - 1) // s, (W + s - 1) // s
+    g_above = (heights > params.min_height_m)[::s, ::s]
+    g_idx = np.flatnonzero(g_above.ravel())
+    g_node = np.full(Hs * Ws, -1, dtype=np.int64)
+    g_node[g_idx] = np.arange(len(g_idx))
+    g_pix = (g_idx // Ws) * (s * W) + (g_idx % Ws) * s
+    keys = lut_keys(f["rgb"])
+    lab, ch = lab_chroma_of_keys(keys.ravel()[g_pix])
+    flat = cloud.reshape(-1, 3)
+    above = (heights > params.min_height_m).ravel()
+    nrm = S._node_normals(flat, g_pix, above, H, W, params)
+    gx, gy, gz = (np.ascontiguousarray(cloud[::s, ::s, j]) for j in range(3))
+    views = np.stack(S._grid_normals(gx, gy, gz, g_above, params.normal_step_px // s, params),
+                     axis=-1).reshape(-1, 3)[g_idx]
+    assert np.isfinite(nrm).any(axis=1).sum() > 1000
+    assert np.array_equal(views, nrm, equal_nan=True)
+    gathered = S._components(g_idx, flat[g_pix, 2], ch, lab[:, 0], nrm, flat[g_pix], g_node,
+                             Hs, Ws, params, 15)
+    on_views = S._grid_components(keys, cloud, g_above, g_node.reshape(Hs, Ws), s, params, 15)
+    assert len(np.unique(gathered[gathered >= 0])) >= 3
+    assert np.array_equal(gathered, on_views)

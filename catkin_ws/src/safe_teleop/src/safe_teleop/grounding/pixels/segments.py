@@ -23,6 +23,11 @@ from safe_teleop.grounding.pixels.colors import lab_chroma_of_keys, lut_keys
 from safe_teleop.grounding.pixels.plane import Plane
 from safe_teleop.grounding.pixels.vec import cross_rows, norm_rows
 
+# the coarse graph is built on strided views of the whole grid (``_grid_components``) when more
+# than this share of the grid pixels are nodes, else on the nodes' gathered arrays
+# (``_components``): both give the same labels; views cost per grid pixel, gathers per node
+GRID_VIEWS_FRACTION = 0.3
+
 
 @dataclass
 class SegmentParams:
@@ -116,10 +121,10 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
         g_node[g_idx] = np.arange(len(g_idx))
         g_nodes = node[(g_idx // Ws) * (s * W) + (g_idx % Ws) * s]   # their node numbers
         g_min = max(1, params.min_pixels // (s * s))
-        if int(params.normal_step_px) % s == 0:
+        if int(params.normal_step_px) % s == 0 and len(g_idx) > GRID_VIEWS_FRACTION * Hs * Ws:
             g_label = _grid_components(keys, cloud, g_above, g_node.reshape(Hs, Ws), s,
                                        params, g_min)
-        else:       # the normals' neighbours are not grid pixels: gathered arrays
+        else:       # few grid nodes (or normals off the grid): on gathered arrays
             g_pix = idx[g_nodes]
             g_label = _components(g_idx, z[g_nodes], ch[g_nodes], lab[g_nodes, 0],
                                   _node_normals(flat_cloud, g_pix, above_flat, H, W, params),
@@ -355,15 +360,15 @@ def _node_normals(flat_cloud: np.ndarray, idx: np.ndarray, above: np.ndarray, H:
     p = idx[k]
     ok = above[p - s] & above[p + s] & above[p - s * W] & above[p + s * W]
     k, p = k[ok], p[ok]
-    du = flat_cloud[p + s] - flat_cloud[p - s]
-    dv = flat_cloud[p + s * W] - flat_cloud[p - s * W]
+    du = np.take(flat_cloud, p + s, axis=0) - np.take(flat_cloud, p - s, axis=0)
+    dv = np.take(flat_cloud, p + s * W, axis=0) - np.take(flat_cloud, p - s * W, axis=0)
     near = (np.abs(du[:, 2]) < params.reattach_m) & (np.abs(dv[:, 2]) < params.reattach_m)
     k, p, du, dv = k[near], p[near], du[near], dv[near]
     n = cross_rows(du, dv)
     norm = norm_rows(n)
     good = norm > 1e-12
     n = n[good] / norm[good, None]
-    flip = np.einsum("ij,ij->i", n, flat_cloud[p[good]]) > 0
+    flip = np.einsum("ij,ij->i", n, np.take(flat_cloud, p[good], axis=0)) > 0
     n[flip] *= -1.0
     out[k[good]] = n
     return out
@@ -480,15 +485,16 @@ def _components(idx: np.ndarray, z: np.ndarray, ch: np.ndarray, lum: np.ndarray,
         keep = nb >= 0
         a_, b_ = cand[keep], nb[keep]
         tau = params.depth_jump_m + params.depth_jump_per_m * np.minimum(z[a_], z[b_])
-        dch = ch[a_] - ch[b_]
+        dch = np.take(ch, a_, axis=0) - np.take(ch, b_, axis=0)
         ok = (np.abs(z[a_] - z[b_]) < tau) & \
             ((dch[:, 0] ** 2 + dch[:, 1] ** 2) < params.chroma_jump ** 2)
         if params.concave_deg < 180:
-            na, nb_ = nrm[a_], nrm[b_]
+            na, nb_ = np.take(nrm, a_, axis=0), np.take(nrm, b_, axis=0)
             crease = np.einsum("ij,ij->i", na, nb_) < cos_crease
             e = np.flatnonzero(crease)     # the few edges that fold: inwards or outwards?
             ea, eb = a_[e], b_[e]
-            crease[e] = np.einsum("ij,ij->i", nb_[e] - na[e], pts[eb] - pts[ea]) < 0
+            crease[e] = np.einsum("ij,ij->i", nb_[e] - na[e],
+                                  np.take(pts, eb, axis=0) - np.take(pts, ea, axis=0)) < 0
             ok &= ~crease            # NaN normals compare False: no cut without normals
         if params.silhouette_lum_jump > 0:
             ok &= ~((np.abs(lum[a_] - lum[b_]) > params.silhouette_lum_jump)
