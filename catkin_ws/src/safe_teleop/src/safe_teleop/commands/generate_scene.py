@@ -17,6 +17,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--name", help="scene name (default pick_place_<seed>)")
     parser.add_argument("--no-operator", action="store_true",
                         help="objects and task only, no operator block")
+    parser.add_argument("--generator-version", type=int, choices=(1, 2), default=1,
+                        help="1: the frozen evaluation set's generator (seeds 0-31, default); "
+                        "2: the checked layouts of docs/sim.md 'Generator version 2' (seeds "
+                        "32-63)")
     parser.add_argument("--reactive", action="store_true",
                         help="run the reactive operator on the twin with avoidance (needs the C++ "
                         "core) and write its recorded commands as the operator block")
@@ -28,13 +32,15 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
 
     if args.seed < 0:
         raise BadInput("--seed must be >= 0, got %d" % args.seed)
+    version = int(getattr(args, "generator_version", 1) or 1)
     if args.no_operator:
         try:
-            scene = generator.generate_scene(args.seed, name=args.name)
+            scene = generator.generate_scene(args.seed, name=args.name, version=version)
         except generator.SynthesisError as exc:
-            scene = operator.failed_scene(args.seed, str(exc))
+            scene = operator.failed_scene(args.seed, str(exc), version)
     else:
-        scene = operator.generate_with_operator(args.seed, reactive=args.reactive)
+        scene = operator.generate_with_operator(args.seed, reactive=args.reactive,
+                                                version=version)
         if args.name:
             scene.name = args.name
     path = save_scene(scene, args.out)

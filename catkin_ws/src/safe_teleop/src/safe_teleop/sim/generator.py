@@ -25,7 +25,7 @@ origin. Metres, radians. The same seed always gives the same scene (numpy defaul
 
 import math
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -104,6 +104,35 @@ class GeneratorParams:
     # (xy, m): room for the hand there with avoidance on (the controller's hand capsule radius
     # 0.112 m + d_s 0.03 m); closer, the task is impossible by design
     hand_clear_m: float = 0.14
+    # the y range of a pick on its arm's side (|y|, m)
+    pick_y_m: Tuple[float, float] = (0.36, 0.44)
+    # version 2: a named object's footprint radius is grown by the hull's sideways growth
+    # (HULL_GROWTH_SIDE_M of its shape) where hand_clear_m is checked
+    hull_growth: bool = False
+
+
+# version 2 (docs/sim.md "Generator version 2"): what the `complete` meshes add around an object
+# seen from the head camera, measured on development seeds 100-107 (v1 layouts, 9 hulls):
+# sideways (y) up to 0.047 m (cylinders 0.020-0.022, boxes 0.013-0.047), on top <= 0.007 m,
+# in front <= 0.003 m, behind (along the line of sight) 0.07-0.14 m past the footprint
+HULL_GROWTH_SIDE_M = {"cylinder": 0.025, "sphere": 0.025, "box": 0.05}
+HULL_GROWTH_TOP_M = 0.01
+HULL_GROWTH_BACK_M = 0.15
+HAND_CAPSULE_RADIUS_M = 0.112  # config/capsules.yaml hand_<side>_safety_box, m
+D_SAFETY_M = 0.03  # config/bridge.yaml controller.d_safety_m, m
+GENERATOR_VERSIONS = (1, 2)
+
+
+def default_params(version: int = 1) -> GeneratorParams:
+    """The generator's ranges of ``version``: version 2 counts the hull's sideways growth
+    where ``hand_clear_m`` (capsule radius + d_s) is checked and draws the picks further out,
+    so that a named object still fits on a carry line."""
+    if version == 1:
+        return GeneratorParams()
+    if version == 2:
+        return GeneratorParams(hand_clear_m=HAND_CAPSULE_RADIUS_M + D_SAFETY_M,
+                               hull_growth=True, pick_y_m=(0.40, 0.48))
+    raise BadInput("generator version must be one of %s, got %r" % (GENERATOR_VERSIONS, version))
 
 
 def scene_kind(seed: int) -> str:
@@ -180,15 +209,24 @@ HOME_X_M, HOME_Y_M, HOME_DZ_M = 0.50, 0.30, 0.26
 
 
 def generate_scene(seed: int, params: Optional[GeneratorParams] = None,
-                   name: Optional[str] = None) -> Scene:
+                   name: Optional[str] = None, version: int = 1, attempt: int = 0) -> Scene:
     """The scene of ``seed`` (no operator yet: see operator.py).
+
+    ``version`` 1 is the generator of the frozen evaluation set (seeds 0-31), unchanged;
+    version 2 draws layout ``attempt`` of the seed (``numpy default_rng([seed, 2, attempt])``),
+    records ``meta.generator_version`` and ``meta.attempt``, and rejects a layout without a
+    passage for the hand over, in front of or behind each named object (``carry_passages``;
+    the checks that need the robot are operator.generate_with_operator's).
 
     Raises SynthesisError (a BadInput) naming the reason when the seed cannot be built.
     """
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise BadInput("seed must be a non-negative integer, got %r" % (seed,))
-    prm = params or GeneratorParams()
-    rng = np.random.default_rng(seed)
+    if version not in GENERATOR_VERSIONS:
+        raise BadInput("generator version must be one of %s, got %r" % (GENERATOR_VERSIONS,
+                                                                         version))
+    prm = params or default_params(version)
+    rng = np.random.default_rng(seed if version == 1 else [seed, 2, int(attempt)])
     kind, language = scene_kind(seed), scene_language(seed)
     top_z = round(float(rng.uniform(*prm.table_height_m)), 3)
     furniture, depth, width = _furniture(rng, kind == "shelf", top_z)
@@ -226,10 +264,10 @@ def generate_scene(seed: int, params: Optional[GeneratorParams] = None,
         # middle (the fingers-forward hand reaches ~0.05 m across, docs/sim.md)
         x_line = round(float(lines[i] if kind != "both_arms" else (x_lo, x_hi)[i]), 3)
         if kind == "both_arms":
-            y_pick, y_place = sign * float(rng.uniform(0.36, 0.44)), sign * float(
+            y_pick, y_place = sign * float(rng.uniform(*prm.pick_y_m)), sign * float(
                 rng.uniform(0.0, 0.04))
         else:
-            y_pick, y_place = sign * float(rng.uniform(0.36, 0.44)), -sign * float(
+            y_pick, y_place = sign * float(rng.uniform(*prm.pick_y_m)), -sign * float(
                 rng.uniform(-0.02, 0.04))
         pick = make(CATALOG_BY_NAME[pick_name], x_line, y_pick)
         pick_r = _footprint_radius(pick.shape, pick.size)
@@ -251,8 +289,9 @@ def generate_scene(seed: int, params: Optional[GeneratorParams] = None,
                 x = x_line + float(rng.uniform(-prm.on_path_m, prm.on_path_m))
                 obj = make(CATALOG_BY_NAME[bname], x, y)
                 r = _footprint_radius(obj.shape, obj.size)
-                if (free(x, y, r) and abs(y - y_place) > max(r + place_r, r + prm.hand_clear_m)
-                        and abs(y - y_pick) > r + prm.hand_clear_m):
+                rg = r + (HULL_GROWTH_SIDE_M[obj.shape] if prm.hull_growth else 0.0)
+                if (free(x, y, r) and abs(y - y_place) > max(r + place_r, rg + prm.hand_clear_m)
+                        and abs(y - y_pick) > rg + prm.hand_clear_m):
                     objects.append(obj)
                     placed.append((x, y, r))
                     named.append(bname)
@@ -329,9 +368,74 @@ def generate_scene(seed: int, params: Optional[GeneratorParams] = None,
             "distractors_near": near, "distractors_far": far}
     if crossing_point is not None:
         meta["crossing_point"] = crossing_point
-    return Scene(robot=robot, objects=furniture + objects, speech=speech,
-                 operator=OperatorSpec(), task=task, name=name or "pick_place_%03d" % seed,
-                 meta=meta)
+    if version != 1:
+        meta["generator_version"] = int(version)
+        meta["attempt"] = int(attempt)
+    scene = Scene(robot=robot, objects=furniture + objects, speech=speech,
+                  operator=OperatorSpec(), task=task, name=name or "pick_place_%03d" % seed,
+                  meta=meta)
+    if version != 1:
+        blocked = [p for p in carry_passages(scene) if not p["open"]]
+        if blocked:
+            raise LayoutRejected("seed %d attempt %d: no passage for the hand past %s"
+                                 % (seed, attempt, ", ".join(
+                                     "%s (%s)" % (p["object"], p["why"]) for p in blocked)))
+    return scene
+
+
+class LayoutRejected(SynthesisError):
+    """Version 2: this layout of the seed violates a check (the next attempt is drawn)."""
+
+
+# the reactive operator's bounds (sim/reactive.py ReactiveParams / REACH_X_M), here so that the
+# passage check reads the same numbers without importing the operator
+DETOUR_TOP_M = 0.45  # detours stay this far above the table top at most, m
+CEILING_MARGIN_M = 0.12  # ... this far under a shelf board, m
+BACK_MARGIN_M = 0.15  # ... this far in front of a shelf's back panel, m
+REACH_X_MIN_M = 0.45  # ... and this far ahead of the base at least (x), m
+
+
+def carry_passages(scene: Scene) -> List[Dict[str, Any]]:
+    """Version 2 check (c): for each named object on a carry line, is there a way for the hand
+    capsule (radius r = 0.112 m, kept d_s = 0.03 m off the object's hull, the hull grown by its
+    measured growth) past it within the operator's bounds? Over it, in front of it (towards the
+    robot) or behind it. World frame, m. One dict per named object: ``object``, ``open``, and
+    per way the room it leaves (m, >= 0: open) and ``why`` when none is open.
+
+    * over: the grasp frame (the capsule's axis) must rise to top + growth_top + r + d_s, under
+      ceiling = min(top of the table + 0.45, board underside - max(0.12, r + d_s));
+    * in front: centre x - footprint radius - r - d_s >= 0.45 (the nearest x the hands reach;
+      the hull grows <= 3 mm in front);
+    * behind: centre x + footprint radius + growth_back + r + d_s <= back panel - 0.15 (no
+      shelf: the table's far edge - 0.10, where the picks end).
+    """
+    top = next(o.pose[2] + o.size[2] / 2 for o in scene.objects if o.name in ("table",
+                                                                               "shelf"))
+    table = next(o for o in scene.objects if o.name in ("table", "shelf"))
+    clear = HAND_CAPSULE_RADIUS_M + D_SAFETY_M
+    ceiling = top + DETOUR_TOP_M
+    x_max = table.pose[0] + table.size[0] / 2 - 0.10
+    for obj in scene.objects:
+        if obj.name == "shelf_top":
+            ceiling = min(ceiling, obj.pose[2] - obj.size[2] / 2 - max(CEILING_MARGIN_M,
+                                                                       clear))
+        if obj.name == "shelf_back":
+            x_max = obj.pose[0] - obj.size[0] / 2 - BACK_MARGIN_M
+    out = []
+    for name in scene.meta.get("named", []):
+        obj = scene.object(name)
+        r = _footprint_radius(obj.shape, obj.size)
+        obj_top = obj.pose[2] + _height(obj.shape, obj.size) / 2
+        ways = {"over_m": round(ceiling - (obj_top + HULL_GROWTH_TOP_M + clear), 4),
+                "front_m": round(obj.pose[0] - r - clear - REACH_X_MIN_M, 4),
+                "behind_m": round(x_max - (obj.pose[0] + r + HULL_GROWTH_BACK_M + clear), 4)}
+        entry: Dict[str, Any] = {"object": name, "open": max(ways.values()) >= 0.0}
+        entry.update(ways)
+        if not entry["open"]:
+            entry["why"] = "over %.3f, front %.3f, behind %.3f m short" % (
+                -ways["over_m"], -ways["front_m"], -ways["behind_m"])
+        out.append(entry)
+    return out
 
 
 def blockers(scene: Scene) -> List[str]:

@@ -17,7 +17,7 @@ hands already are.
 import copy
 import math
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -276,7 +276,7 @@ def operator_style(scene: Scene, seed: int, params: Optional[OperatorParams] = N
     return "careless" if task_style(scene, rng, prm) else "careful"
 
 
-def failed_scene(seed: int, reason: str) -> Scene:
+def failed_scene(seed: int, reason: str, version: int = 1) -> Scene:
     """A stub scene that records why ``seed`` could not be synthesized (counted as failed)."""
     from safe_teleop.sim.scene import ObjectSpec, RobotSpec
 
@@ -284,23 +284,61 @@ def failed_scene(seed: int, reason: str) -> Scene:
                                                         (0.65, 0.0, 0.36, 0, 0, 0, 1),
                                                         (0.5, 1.0, 0.72))],
                  name="pick_place_%03d" % seed, failed=reason,
-                 meta={"seed": seed, "kind": generator.scene_kind(seed),
-                       "language": generator.scene_language(seed)})
+                 meta=dict({"seed": seed, "kind": generator.scene_kind(seed),
+                            "language": generator.scene_language(seed)},
+                           **({"generator_version": version} if version != 1 else {})))
 
 
-def generate_with_operator(seed: int, reactive: bool = False) -> Scene:
+V2_ATTEMPTS = 48  # version 2: layouts drawn per seed before the seed counts as failed
+
+
+def generate_v2(seed: int, attempts: int = V2_ATTEMPTS, checks: Optional[Any] = None) -> Scene:
+    """Generator version 2 + scripted operator for ``seed``: layouts ``attempt`` = 0, 1, ...
+    are drawn until one passes every check (the generator's passages (c) and hull growth (d),
+    then sim/layout.py's start posture (a) and careless sweep (b)). The scene records the
+    attempt taken and why each earlier one was rejected (``meta.rejected``).
+
+    Raises SynthesisError with every attempt's reason when none passes."""
+    from safe_teleop.sim import layout
+
+    rejected: List[str] = []
+    for attempt in range(attempts):
+        try:
+            scene = synthesize_operator(generator.generate_scene(seed, version=2,
+                                                                 attempt=attempt), seed=seed)
+        except BadInput as exc:  # no room, no passage, a home pose out of reach
+            rejected.append("attempt %d: %s" % (attempt, exc))
+            continue
+        found = layout.violations(scene, checks)
+        if found:
+            rejected.append("attempt %d: %s" % (attempt, "; ".join(found)))
+            continue
+        scene.meta["rejected"] = rejected
+        return scene
+    raise generator.SynthesisError("seed %d: no version-2 layout passes in %d attempts: %s"
+                                   % (seed, attempts, " | ".join(rejected)))
+
+
+def generate_with_operator(seed: int, reactive: bool = False, version: int = 1) -> Scene:
     """Generator + scripted operator for ``seed`` (the ``generate-scene`` command); with
     ``reactive`` the reactive operator's recorded commands become the operator block.
+    ``version`` 1: the frozen evaluation set's generator (seeds 0-31); 2: ``generate_v2``.
 
     A seed that cannot be synthesized gives a stub scene with ``failed`` set (the reason)."""
+    if version not in generator.GENERATOR_VERSIONS:
+        raise BadInput("generator version must be one of %s, got %r"
+                       % (generator.GENERATOR_VERSIONS, version))
     try:
-        scene = synthesize_operator(generator.generate_scene(seed), seed=seed)
+        if version == 2:
+            scene = generate_v2(seed)
+        else:
+            scene = synthesize_operator(generator.generate_scene(seed), seed=seed)
         if reactive:
             from safe_teleop.sim.reactive import record_reactive
 
             scene = record_reactive(scene, seed=seed)
     except BadInput as exc:
-        return failed_scene(seed, str(exc))
+        return failed_scene(seed, str(exc), version)
     return scene
 
 
