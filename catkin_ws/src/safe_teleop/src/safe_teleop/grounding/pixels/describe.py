@@ -156,15 +156,25 @@ def _normals(cloud: np.ndarray, seg: Segment) -> Tuple[np.ndarray, np.ndarray]:
     ok = mask[p - s] & mask[p + s] & mask[p - s * W] & mask[p + s * W]
     idx, p = idx[ok], p[ok]
     flat = cloud.reshape(-1, 3)
-    du = flat[p + s].astype(np.float64) - flat[p - s]
-    dv = flat[p + s * W].astype(np.float64) - flat[p - s * W]
+    du = np.take(flat, p + s, axis=0).astype(np.float64) - np.take(flat, p - s, axis=0)
+    dv = np.take(flat, p + s * W, axis=0).astype(np.float64) - np.take(flat, p - s * W, axis=0)
     n = cross_rows(du, dv)
     norm = norm_rows(n)
     good = np.isfinite(norm) & (norm > 1e-12)
     n, idx = n[good] / norm[good, None], idx[good]
-    flip = np.einsum("ij,ij->i", n, flat[p[good]].astype(np.float64)) > 0
+    flip = np.einsum("ij,ij->i", n, np.take(flat, p[good], axis=0).astype(np.float64)) > 0
     n[flip] *= -1.0
     return n, idx
+
+
+def _col_min(a: np.ndarray) -> np.ndarray:
+    """``a.min(axis=0)`` of an (N, k) array, column by column (exact; faster for small k)."""
+    return np.array([a[:, j].min() for j in range(a.shape[1])])
+
+
+def _col_max(a: np.ndarray) -> np.ndarray:
+    """``a.max(axis=0)`` of an (N, k) array, column by column (exact; faster for small k)."""
+    return np.array([a[:, j].max() for j in range(a.shape[1])])
 
 
 def _fit_round(p: np.ndarray) -> Tuple[np.ndarray, float, float]:
@@ -290,14 +300,14 @@ def describe(seg: Segment, cloud: np.ndarray, plane: Plane) -> Description:
     if shape == "box":
         c, s = math.cos(theta0), math.sin(theta0)
         rot = uv_all @ np.array([[c, -s], [s, c]])
-        lo, hi = rot.min(axis=0), rot.max(axis=0)
+        lo, hi = _col_min(rot), _col_max(rot)
         ext = hi - lo
         mid = 0.5 * (lo + hi)
         centre = (float(mid[0] * c - mid[1] * s), float(mid[0] * s + mid[1] * c))
         length, width = float(max(ext)), float(min(ext))
         volume = length * width * height
     elif shape == "cylinder":
-        span = uv_all.max(axis=0) - uv_all.min(axis=0)
+        span = _col_max(uv_all) - _col_min(uv_all)
         r = radius_c if 0.0 < radius_c < 0.6 * float(max(span)) + 0.01 else 0.5 * float(max(span))
         centre = (float(centre_c[0]), float(centre_c[1]))
         length = width = 2 * r

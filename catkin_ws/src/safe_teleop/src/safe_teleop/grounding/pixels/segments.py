@@ -166,8 +166,14 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
     label = _merge_slivers(label, idx, z, ch, node, H, W, params, v, u)
     segments: List[Segment] = []
     keep = np.flatnonzero(label >= 0)
-    order = keep[np.argsort(label[keep], kind="stable")]
-    ids, starts = np.unique(label[order], return_index=True)
+    kept = label[keep]
+    if len(kept) and int(kept.max()) < 1 << 16:
+        kept = kept.astype(np.uint16)   # a stable sort of 16-bit keys is a radix sort: faster
+    order = keep[np.argsort(kept, kind="stable")]
+    sorted_labels = label[order]
+    starts = np.flatnonzero(np.r_[True, sorted_labels[1:] != sorted_labels[:-1]]) \
+        if len(order) else np.zeros(0, dtype=np.int64)
+    ids = sorted_labels[starts]        # = np.unique(sorted_labels, return_index=True)
     ends = np.append(starts[1:], len(order))
     flat_h = heights.ravel()
     z_full = cloud[:, :, 2].ravel()
@@ -179,7 +185,6 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
         if len(nodes) < params.min_pixels:
             continue
         pix = idx[nodes]
-        pts = np.take(flat_cloud, pix, axis=0).astype(np.float64)   # take: = [pix], faster
         hts = flat_h[pix].astype(np.float64)
         base_hidden = False
         if float(np.min(hts)) > params.max_base_height_m:
@@ -194,6 +199,7 @@ def segment_objects(rgb: np.ndarray, cloud: np.ndarray, valid: np.ndarray, plane
             notes.append("left out a segment of %d px reaching %.2f m above the plane"
                          % (len(pix), np.max(hts)))
             continue
+        pts = np.take(flat_cloud, pix, axis=0).astype(np.float64)   # take: = [pix], faster
         flat = pts - np.outer(hts, plane.normal)
         span = np.array([flat[:, j].max() - flat[:, j].min() for j in range(3)])  # m
         if float(np.max(span)) > params.max_extent_m:
