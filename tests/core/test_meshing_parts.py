@@ -127,6 +127,19 @@ def test_extension_with_the_hull_triangles_is_the_same_hull(shape):
     _same_hull(*hull.convex_hull(E_all), *hull.convex_hull(E_few))
 
 
+@pytest.mark.parametrize("size", [0.005, 0.0123, 0.04])
+def test_voxel_keys_in_float_are_the_integer_keys(size):
+    # VoxelGrid packs the cell keys column by column in float64: the same keys as packing
+    # the integer cell coordinates
+    rng = np.random.default_rng(7)
+    for scale in (0.002, 0.1, 0.6):
+        p = rng.normal(size=(30000, 3)) * scale + rng.uniform(-2, 2, 3)
+        g = VoxelGrid(p, size)
+        ijk = np.floor((p - g.origin) * (1.0 / g.size_m)).astype(np.int64) + 1
+        np.testing.assert_array_equal(g._float_keys(p, 1.0 / g.size_m), g._pack(ijk))
+        np.testing.assert_array_equal(g.keys[g.inverse], g._pack(ijk))
+
+
 def test_limit_triangles_contains_and_fits_the_budget():
     p = np.random.default_rng(3).normal(size=(5000, 3))
     p /= np.linalg.norm(p, axis=1, keepdims=True)  # on a sphere: thousands of facets

@@ -51,10 +51,13 @@ class VoxelGrid:
         self.dims = np.floor((top - self.origin) * inv).astype(np.int64) + 3
         if float(self.dims[0]) * float(self.dims[1]) * float(self.dims[2]) > 2.0 ** 62:
             raise ValueError("voxel grid too large: %s cells of %.4f m" % (self.dims, size_m))
-        ijk = np.floor((points - self.origin) * inv).astype(np.int64)
-        ijk += 1
-        key = self._pack(ijk)
         n_cells = int(self.dims[0] * self.dims[1] * self.dims[2])
+        if n_cells < 2 ** 52 and points.dtype == np.float64:  # keys exact in float64
+            key = self._float_keys(points, inv)
+        else:
+            ijk = np.floor((points - self.origin) * inv).astype(np.int64)
+            ijk += 1
+            key = self._pack(ijk)
         self._lut: Optional[np.ndarray] = None
         if n_cells <= _DENSE_CELLS:
             # a bool occupancy and an int32 look-up table (a fifth of the memory of an
@@ -89,6 +92,24 @@ class VoxelGrid:
 
     def __len__(self) -> int:
         return len(self.keys)
+
+    def _float_keys(self, points: np.ndarray, inv: float) -> np.ndarray:
+        """The packed key of every point, ``_pack(floor((p - origin) * inv) + 1)``, one
+        column at a time in float64 (every value an integer below 2^52: exact), converted
+        once: the same keys without the (N, 3) temporaries."""
+        key = None
+        for k, factor in enumerate((float(self.dims[1] * self.dims[2]), float(self.dims[2]), 1.0)):
+            col = points[:, k] - self.origin[k]
+            col *= inv
+            np.floor(col, out=col)
+            col += 1.0
+            if factor != 1.0:
+                col *= factor
+            if key is None:
+                key = col
+            else:
+                key += col
+        return key.astype(np.int64)
 
     def _pack(self, ijk: np.ndarray) -> np.ndarray:
         return (ijk[:, 0] * self.dims[1] + ijk[:, 1]) * self.dims[2] + ijk[:, 2]
