@@ -7,7 +7,7 @@ operator is to avoid), the test sends the object's canonical name (read through 
 objects sim_node sets on /safe_teleop/objects) and its description, and checks that at least
 95 % of the returned points project onto that object in the twin's true segmentation of a
 frame of the same scene. A phrase that fits nothing and an ambiguous one come back not found,
-with the reason on ~status; no object is published for them.
+with the reason on ~status and a warning on /rosout (the log); no object is published for them.
 """
 
 import json
@@ -18,6 +18,7 @@ import unittest
 import numpy as np
 import rospy
 import rostest
+from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import String
 
@@ -31,7 +32,7 @@ class PixelsOnTheTwin(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.cond = threading.Condition()
-        cls.results, cls.status = [], []
+        cls.results, cls.status, cls.log = [], [], []
         cls.seg = cls.info = None
         cls.objects = None
         cls.result_sub = rospy.Subscriber("/safe_teleop/segmented_objects",
@@ -40,6 +41,7 @@ class PixelsOnTheTwin(unittest.TestCase):
         rospy.Subscriber("/sim/segmentation", Image, cls._on_seg)
         rospy.Subscriber("/xtion/rgb/camera_info", CameraInfo, cls._on_info)
         rospy.Subscriber("/sim/objects", String, cls._on_objects)
+        rospy.Subscriber("/rosout", Log, cls._on_log)    # every node logs there
         cls.pub = rospy.Publisher("/safe_teleop/obstacle_command", ObstacleCommand,
                                   queue_size=5)
 
@@ -54,6 +56,13 @@ class PixelsOnTheTwin(unittest.TestCase):
         with cls.cond:
             cls.status.append(json.loads(msg.data))
             cls.cond.notify_all()
+
+    @classmethod
+    def _on_log(cls, msg):
+        if msg.level >= Log.WARN and "segmentation_node" in msg.name:
+            with cls.cond:
+                cls.log.append(msg.msg)
+                cls.cond.notify_all()
 
     @classmethod
     def _on_seg(cls, msg):
@@ -131,6 +140,13 @@ class PixelsOnTheTwin(unittest.TestCase):
         self.assertEqual(sorted(res.not_found), ["the object", "the purple elephant"])
         self.assertEqual(sorted(status["reasons"]), ["the object", "the purple elephant"])
         self.assertIn("ambiguous", status["reasons"]["the object"])
+        # and the operator's log says so, one warning per phrase not grounded
+        for phrase in ("the purple elephant", "the object"):
+            def warned(p=phrase):
+                return any("NOT grounded" in m and repr(p) in m for m in self.log)
+            with self.cond:
+                told = self.cond.wait_for(warned, timeout=10.0)
+            self.assertTrue(told, "no warning in /rosout for %r: %s" % (phrase, self.log))
 
 
 if __name__ == "__main__":

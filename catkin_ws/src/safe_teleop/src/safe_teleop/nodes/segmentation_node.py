@@ -294,6 +294,15 @@ class SegmentationNode:
             for why in reasons.values():
                 rospy.logwarn("segmentation_node [%s]: NOT grounded, no obstacle made: %s",
                               result.backend, why)
+            # an ambiguous phrase of an enable grounds every candidate (pixels): the operator
+            # is told that several obstacles stand for one phrase, and why
+            ambiguous = {p: n for p in phrases for n in result.notes
+                         if n.startswith(repr(p) + ": ambiguous, so every one")}
+            if ambiguous:
+                status["ambiguous"] = ambiguous
+            for why in ambiguous.values():
+                rospy.logwarn("segmentation_node [%s]: AMBIGUOUS, every candidate is an "
+                              "obstacle: %s", result.backend, why)
         status["seconds"] = time.perf_counter() - t0
         self.pub.publish(out)
         self._status(status)
