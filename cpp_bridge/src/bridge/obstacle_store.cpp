@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "ros_convert.hpp"
+#include "safety_distance.hpp"
 
 namespace st = safe_teleop;
 
@@ -34,8 +35,7 @@ ObstacleOp ObstacleStore::place(const std::string& id, const Held& obj, MeshMap&
   ObstacleOp op;
   op.kind = ObstacleOp::kSet;
   op.id = id;
-  auto own = d_safety_.find(id);
-  if (own != d_safety_.end()) op.d_safety_m = own->second;
+  op.d_safety_m = ownSafetyDistance(d_safety_, id);  // NaN: the controller's default
   for (size_t k = 0; k < obj.shapes.size(); ++k) {
     std::vector<Eigen::Vector3d> world;
     world.reserve(obj.shapes[k].vertices.size());
