@@ -10,6 +10,7 @@
 
 #include "safety_distance.hpp"
 
+using safe_teleop_bridge::isPartOf;
 using safe_teleop_bridge::ownSafetyDistance;
 
 namespace {
@@ -48,6 +49,19 @@ TEST(BridgeSafetyDistance, AnExactEntryWinsOverTheObjects) {
   const std::map<std::string, double> own{{"thermos", 0.02}, {"thermos#2", 0.04}};
   EXPECT_DOUBLE_EQ(ownSafetyDistance(own, "thermos#2"), 0.04);
   EXPECT_DOUBLE_EQ(ownSafetyDistance(own, "thermos#3"), 0.02);
+}
+
+// Replacing or removing "thermos" drops its parts' markers, not those of its candidate
+// "thermos#2" (held as "thermos#2#0", ...).
+TEST(BridgeObjectParts, PartsOfAnObjectOnly) {
+  EXPECT_TRUE(isPartOf("thermos#0", "thermos"));
+  EXPECT_TRUE(isPartOf("thermos#12", "thermos"));
+  EXPECT_TRUE(isPartOf("thermos#2#0", "thermos#2"));
+  EXPECT_FALSE(isPartOf("thermos#2#0", "thermos"));
+  EXPECT_FALSE(isPartOf("thermos#", "thermos"));
+  EXPECT_FALSE(isPartOf("thermos", "thermos"));
+  EXPECT_FALSE(isPartOf("thermos2#0", "thermos"));
+  EXPECT_FALSE(isPartOf("big_thermos#0", "thermos"));
 }
 
 }  // namespace

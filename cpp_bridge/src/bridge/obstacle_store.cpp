@@ -49,7 +49,7 @@ ObstacleOp ObstacleStore::place(const std::string& id, const Held& obj, MeshMap&
 
 void ObstacleStore::commitMeshes(const std::string& id, MeshMap&& meshes) {
   for (auto it = meshes_.begin(); it != meshes_.end();) {
-    it = it->first.compare(0, id.size() + 1, id + "#") == 0 ? meshes_.erase(it) : std::next(it);
+    it = isPartOf(it->first, id) ? meshes_.erase(it) : std::next(it);
   }
   for (auto& kv : meshes) meshes_[kv.first] = std::move(kv.second);
 }
