@@ -48,6 +48,7 @@
 #include <vector>
 
 #include "bridge/control_loop.hpp"
+#include "bridge/host_steal.hpp"
 #include "bridge/markers.hpp"
 #include "bridge/obstacle_store.hpp"
 #include "bridge/params.hpp"
@@ -367,12 +368,15 @@ class BridgeNode {
 
   // --- status (main spinner) ---------------------------------------------------------------
   void onStatus(const ros::TimerEvent&) {
+    // the host's steal over the loop's lateness window (kWindow cycles), outside the locks
+    steal_.setWindow(ControlLoop::kWindow / loop_->rateHz());
+    steal_.add(ros::SteadyTime::now().toSec(), readStealMs());
     safe_teleop_msgs::ControllerStatus s;
     {
       std::lock_guard<std::mutex> rlock(rejected_mutex_);
       Snapshot& snap = loop_->snapshot();
       std::lock_guard<std::mutex> lock(snap.mutex);
-      s = buildStatus(snap, *loop_, rejected_, ros::Time::now());
+      s = buildStatus(snap, *loop_, rejected_, ros::Time::now(), steal_.stealMs());
     }
     status_pub_.publish(s);
   }
@@ -390,6 +394,7 @@ class BridgeNode {
   ros::Subscriber joint_sub_, ref_subs_[2], object_sub_;
   ros::ServiceServer avoidance_srv_, clear_srv_;
   ros::Timer status_timer_, marker_timer_, recover_timer_;
+  StealWindow steal_{5.0};  // main spinner (status) only
   // main spinner only: the measurement being assembled
   Eigen::VectorXd q_meas_;
   std::set<std::string> seen_;

@@ -48,4 +48,13 @@ def test_our_messages_import_with_fields():
     assert SegmentedObject.__slots__ == ["header", "id", "phrase", "score", "cloud"]
     assert "objects" in SegmentedObjectArray.__slots__
     assert ControllerStatus.HALT_QP_FAILURE != ControllerStatus.RUNNING
+    # the loop's overrun accounting (docs/controller.md, "Real time"), at the message's end
+    timing = dict(zip(ControllerStatus.__slots__, ControllerStatus._slot_types))
+    assert ControllerStatus.__slots__[-12:-9] == [
+        "loop_period_error_p50_us", "loop_period_error_p99_us", "loop_period_error_max_us"]
+    assert ControllerStatus.__slots__[-9:] == [
+        "loop_cycles", "loop_overruns", "loop_preempted_cycles", "loop_late_wakeups",
+        "loop_catchup_cycles", "loop_cycle_cpu_p99_us", "loop_cycle_cpu_max_us",
+        "loop_cycle_wall_max_us", "host_steal_ms"]
+    assert [timing[k] for k in ControllerStatus.__slots__[-9:]] == ["uint64"] * 5 + ["float64"] * 4
     assert GetCollisionObjects._response_class.__slots__ == ["objects"]

@@ -123,20 +123,34 @@ class BridgeTest(unittest.TestCase):
         self.assertLess(self.status.min_obstacle_distance_m, 0.5)
 
         # 3. References: the node runs and commands every controller group, at ~rate_hz.
-        count0, t0 = self.joint_command_count, time.time()
+        count0, t0, s0 = self.joint_command_count, time.time(), self.status
         self._stream(1.5, offset=(0.03, 0.0, 0.0))
         rate_hz = (self.joint_command_count - count0) / (time.time() - t0)
-        # The bridge's own loop timing says whether it runs at rate_hz (500 Hz): each cycle
-        # starts within 2 ms of its slot. What this process receives is a weaker figure: it
-        # also decodes /safe_teleop/joint_command and publishes the references, and on 2 cores
-        # it fell behind (171-208 Hz received in 3 of 12 runs here, while the bridge's
-        # lateness stayed p99 <= 1.6 ms, max <= 9 ms): roscpp drops what a slow subscriber
-        # does not take, so only "the commands keep arriving" is asserted on it.
+        s1 = self.status
+        # The bridge's own loop timing says whether it runs at rate_hz (500 Hz): no cycle of
+        # its own overran the period (more CPU time than the period, or blocked) while it
+        # streamed, and its CPU time per cycle is p99 < half the period. Until session 3 the
+        # wall-clock lateness p99 < 2 ms was asserted here; it also counts the host pausing
+        # this VM (docs/controller.md, "Real time"), so it is printed, not asserted. What this
+        # process receives is a weaker figure: it also decodes /safe_teleop/joint_command and
+        # publishes the references, and on 2 cores it fell behind (171-208 Hz received in 3 of
+        # 12 runs here, while the bridge's lateness stayed p99 <= 1.6 ms, max <= 9 ms): roscpp
+        # drops what a slow subscriber does not take, so only "the commands keep arriving" is
+        # asserted on it.
         print("joint_command rate received: %.0f Hz; bridge loop lateness p50/p99/max: "
-              "%.0f/%.0f/%.0f us" % (rate_hz, self.status.loop_period_error_p50_us,
-                                     self.status.loop_period_error_p99_us,
-                                     self.status.loop_period_error_max_us))
-        self.assertLess(self.status.loop_period_error_p99_us, 2000.0)
+              "%.0f/%.0f/%.0f us; while streaming: %d cycles, %d the node's own overruns, %d "
+              "preempted or paused, %d late wake-ups, %d catching up; CPU per cycle p99/max "
+              "%.0f/%.0f us; host steal %.0f ms over the last 5 s"
+              % (rate_hz, s1.loop_period_error_p50_us, s1.loop_period_error_p99_us,
+                 s1.loop_period_error_max_us, s1.loop_cycles - s0.loop_cycles,
+                 s1.loop_overruns - s0.loop_overruns,
+                 s1.loop_preempted_cycles - s0.loop_preempted_cycles,
+                 s1.loop_late_wakeups - s0.loop_late_wakeups,
+                 s1.loop_catchup_cycles - s0.loop_catchup_cycles, s1.loop_cycle_cpu_p99_us,
+                 s1.loop_cycle_cpu_max_us, s1.host_steal_ms))
+        self.assertEqual(s1.loop_overruns - s0.loop_overruns, 0, s1)
+        self.assertLess(s1.loop_cycle_cpu_p99_us, 1000.0)
+        self.assertGreater(s1.loop_cycles - s0.loop_cycles, 0.5 * 1.5 * 500)
         self.assertGreater(rate_hz, 100.0)
         self.assertEqual(self.status.state, ControllerStatus.RUNNING, self.status.message)
         commands = {g: JointTrajectory().deserialize(m._buff)

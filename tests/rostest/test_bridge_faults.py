@@ -254,6 +254,7 @@ class BridgeFaultsTest(unittest.TestCase):
         # 7. a burst of 50 obstacles (away from the robot): the loop keeps running at rate
         with self.lock:
             n0 = self.command_count
+        s0 = self._last()  # the loop's counters before the burst
         t = time.time()
         for k in range(50):
             o = CollisionObject(id="burst_%d" % k, operation=CollisionObject.ADD)
@@ -279,11 +280,7 @@ class BridgeFaultsTest(unittest.TestCase):
             rate = (self.command_count - n0) / (time.time() - t)
         self.reactions["burst_command_rate_hz"] = rate  # as received by this (Python) test
         s = self._last()  # the control thread's own wake-up lateness, last 5 s (the burst)
-        self.reactions["burst_loop_period_error_p99_us"] = s.loop_period_error_p99_us
-        self.reactions["burst_loop_period_error_max_us"] = s.loop_period_error_max_us
-        # no missed period at p99 (2 ms at 500 Hz); on the loaded CI machine the p99 ranged 80-980
-        # us (the spinner thread holding the shared mutex while preempted: priority inversion)
-        self.assertLess(s.loop_period_error_p99_us, 2000.0)
+        self._burst_timing(s0, s, time.time() - t)
 
         # 8. an obstacle placed on the hand, deeper than max_recovery_depth_m: the bridge keeps
         #    running and allows only motions that do not approach (it used to freeze)
@@ -319,6 +316,39 @@ class BridgeFaultsTest(unittest.TestCase):
         self.reactions["loop_period_error_p99_us"] = s.loop_period_error_p99_us
         self.reactions["loop_period_error_max_us"] = s.loop_period_error_max_us
         print("REACTIONS " + json.dumps({k: round(v, 3) for k, v in self.reactions.items()}))
+
+    def _burst_timing(self, s0, s, elapsed_s):
+        """The loop under the burst: what the node did, apart from what the host did.
+
+        Asserted (since session 4): the node's own overruns during the burst are 0 (cycles
+        longer than the period that used more CPU time than the period or blocked), the
+        control thread's CPU time per cycle is p99 < half the period over the last 2500 cycles,
+        and the loop ran (at least half its cycles). Printed beside it, not asserted: the
+        wall-clock wake-up lateness p99/max (asserted < 2 ms until session 3; it also counts
+        the host pausing this VM: 20-40 ms pauses, each followed by ~15 catch-up cycles),
+        the late wake-ups, catch-up cycles and preempted cycles, and the host's steal time.
+        docs/controller.md, "Real time", states the rule.
+        """
+        period_us = DT * 1e6
+        burst = {
+            "loop_period_error_p99_us": s.loop_period_error_p99_us,  # the old figure
+            "loop_period_error_max_us": s.loop_period_error_max_us,
+            "node_overruns": s.loop_overruns - s0.loop_overruns,
+            "preempted_cycles": s.loop_preempted_cycles - s0.loop_preempted_cycles,
+            "late_wakeups": s.loop_late_wakeups - s0.loop_late_wakeups,
+            "catchup_cycles": s.loop_catchup_cycles - s0.loop_catchup_cycles,
+            "cycles": s.loop_cycles - s0.loop_cycles,
+            "cycle_cpu_p99_us": s.loop_cycle_cpu_p99_us,
+            "cycle_cpu_max_us": s.loop_cycle_cpu_max_us,
+            "host_steal_ms": s.host_steal_ms,  # over the last 2500 cycles' time (5 s)
+        }
+        for key, value in burst.items():
+            self.reactions["burst_" + key] = value
+        print("BURST TIMING " + json.dumps({k: round(v, 3) for k, v in burst.items()}))
+        self.assertEqual(burst["node_overruns"], 0,
+                         "the node's own cycles overran the period under the burst: %s" % burst)
+        self.assertLess(s.loop_cycle_cpu_p99_us, 0.5 * period_us, burst)
+        self.assertGreater(burst["cycles"], 0.5 * elapsed_s / DT, burst)
 
     def _publish(self, obj):
         """Publishes a CollisionObject and keeps the set a mesher would hold."""

@@ -6,6 +6,7 @@
 #include <trajectory_msgs/JointTrajectory.h>
 
 #include <pthread.h>
+#include <sys/resource.h>
 #include <time.h>
 
 #include <algorithm>
@@ -25,8 +26,9 @@ ControlLoop::ControlLoop(const NodeParams& params, std::unique_ptr<st::Controlle
       controller_(std::move(controller)),
       groups_(std::move(groups)),
       joint_names_(controller_->jointNames()),
-      period_error_us_(new std::atomic<double>[kWindow]) {
-  for (size_t i = 0; i < kWindow; ++i) period_error_us_[i] = 0.0;
+      period_error_us_(new std::atomic<double>[kWindow]),
+      cycle_cpu_us_(new std::atomic<double>[kWindow]) {
+  for (size_t i = 0; i < kWindow; ++i) period_error_us_[i] = cycle_cpu_us_[i] = 0.0;
   const int n = controller_->dof();
   q_ = qdot_ = q_cmd_ = q_meas_ = q_hold_ = q_open_ = q_meas_in_ = Eigen::VectorXd::Zero(n);
   inbox_.q_measured = Eigen::VectorXd::Zero(n);
@@ -56,15 +58,23 @@ void ControlLoop::stop() {
   if (thread_.joinable()) {
     thread_.join();
     // stderr, not rosconsole: this runs after ros::shutdown (SIGINT)
-    std::fprintf(stderr, "safe_teleop_bridge: control loop stopped after %zu cycles; the inbox "
-                 "was busy (input taken a cycle later) in %llu; longest cycle %.0f us, %llu "
-                 "cycles longer than the period; the cycle during shutdown %.0f us; wake-ups "
-                 "later than one period: %llu given late by the scheduler (longest %.0f us), %llu "
-                 "catching up (the cycle before ended after their slot)\n",
-                 period_error_count_.load(), static_cast<unsigned long long>(inbox_busy_),
-                 max_cycle_us_, static_cast<unsigned long long>(overruns_),
-                 shutdown_cycle_us_, static_cast<unsigned long long>(late_wakeups_),
-                 max_wakeup_delay_us_, static_cast<unsigned long long>(late_catchups_));
+    const Timing t = timing();
+    std::fprintf(stderr, "safe_teleop_bridge: control loop stopped after %llu cycles; the inbox "
+                 "was busy (input taken a cycle later) in %llu; longest cycle %.0f us; cycles "
+                 "longer than the period: %llu the node's own (%llu of them blocked; CPU time of "
+                 "the longest %.0f us), %llu preempted or paused (within the period's CPU time, "
+                 "not blocked); CPU time per cycle p99/max %.0f/%.0f us (last %zu cycles); the "
+                 "cycle during shutdown %.0f us; wake-ups later than one period: %llu given late "
+                 "by the scheduler or the host (longest %.0f us), %llu catching up (the cycle "
+                 "before ended after their slot)\n",
+                 static_cast<unsigned long long>(t.cycles),
+                 static_cast<unsigned long long>(inbox_busy_), t.cycle_wall_max_us,
+                 static_cast<unsigned long long>(t.overruns),
+                 static_cast<unsigned long long>(blocked_overruns_), max_overrun_cpu_us_,
+                 static_cast<unsigned long long>(t.preempted), t.cycle_cpu_p99_us,
+                 t.cycle_cpu_max_us, kWindow, shutdown_cycle_us_,
+                 static_cast<unsigned long long>(t.late_wakeups), max_wakeup_delay_us_,
+                 static_cast<unsigned long long>(t.catchups));
   }
 }
 
@@ -88,6 +98,41 @@ void ControlLoop::lateness(double& p50, double& p99, double& max) const {
   p99 = e[std::min(e.size() - 1, (e.size() * 99) / 100)];
   max = e.back();
 }
+
+ControlLoop::Timing ControlLoop::timing() const {
+  Timing t;
+  t.cycles = period_error_count_.load();
+  t.overruns = overruns_.load(std::memory_order_relaxed);
+  t.preempted = preempted_.load(std::memory_order_relaxed);
+  t.late_wakeups = late_wakeups_.load(std::memory_order_relaxed);
+  t.catchups = late_catchups_.load(std::memory_order_relaxed);
+  t.cycle_wall_max_us = max_cycle_us_.load(std::memory_order_relaxed);
+  // the ring's slot k is written at the end of cycle k: the newest one may still be 0
+  const size_t n = std::min(static_cast<size_t>(t.cycles), kWindow);
+  std::vector<double> c(n);
+  for (size_t i = 0; i < n; ++i) c[i] = cycle_cpu_us_[i].load(std::memory_order_relaxed);
+  if (!c.empty()) {
+    std::sort(c.begin(), c.end());
+    t.cycle_cpu_p99_us = c[std::min(c.size() - 1, (c.size() * 99) / 100)];
+    t.cycle_cpu_max_us = c.back();
+  }
+  return t;
+}
+
+namespace {
+
+double cpuNowUs() {  // CPU time of the calling thread (us); steal is not counted in it
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
+}
+
+long voluntarySwitches() {  // times the calling thread blocked (waited) so far
+  rusage ru;
+  return getrusage(RUSAGE_THREAD, &ru) == 0 ? ru.ru_nvcsw : 0;
+}
+
+}  // namespace
 
 // Absolute-time sleeps on CLOCK_MONOTONIC (the period does not drift); optional SCHED_FIFO.
 void ControlLoop::run() {
@@ -123,12 +168,16 @@ void ControlLoop::run() {
         (prev_done.tv_sec - next.tv_sec) * 1e6 + (prev_done.tv_nsec - next.tv_nsec) * 1e-3;
     if (late_us > 1e6 / params_.rate_hz) {
       if (done_late_us > 0.0) {
-        ++late_catchups_;
+        late_catchups_.fetch_add(1, std::memory_order_relaxed);
       } else {
-        ++late_wakeups_;
+        late_wakeups_.fetch_add(1, std::memory_order_relaxed);
         max_wakeup_delay_us_ = std::max(max_wakeup_delay_us_, late_us);
       }
     }
+    // what this cycle's own work costs: the thread's CPU time (without the time it was
+    // preempted, or the host's: paravirtual steal accounting), and whether it blocked
+    const double cpu_start_us = cpuNowUs();
+    const long blocked_before = voluntarySwitches();
     const size_t k = period_error_count_.load(std::memory_order_relaxed);
     period_error_us_[k % kWindow].store(late_us, std::memory_order_relaxed);
     period_error_count_.store(k + 1, std::memory_order_release);
@@ -141,6 +190,8 @@ void ControlLoop::run() {
     publishSnapshot();
     timespec done;
     clock_gettime(CLOCK_MONOTONIC, &done);
+    const double cycle_cpu_us = cpuNowUs() - cpu_start_us;
+    cycle_cpu_us_[k % kWindow].store(cycle_cpu_us, std::memory_order_relaxed);
     prev_done = done;
     const double cycle_us =
         (done.tv_sec - woke.tv_sec) * 1e6 + (done.tv_nsec - woke.tv_nsec) * 1e-3;
@@ -151,12 +202,26 @@ void ControlLoop::run() {
       shutdown_cycle_us_ = cycle_us;
       break;
     }
-    max_cycle_us_ = std::max(max_cycle_us_, cycle_us);
-    if (cycle_us > 1e6 / params_.rate_hz) {  // this cycle's own work overran the period
-      ++overruns_;
-      ROS_WARN_THROTTLE(5.0, "safe_teleop_bridge: a control cycle took %.0f us (period %.0f us; "
-                        "%llu so far)", cycle_us, 1e6 / params_.rate_hz,
-                        static_cast<unsigned long long>(overruns_));
+    if (cycle_us > max_cycle_us_.load(std::memory_order_relaxed)) {
+      max_cycle_us_.store(cycle_us, std::memory_order_relaxed);
+    }
+    const double period_us = 1e6 / params_.rate_hz;
+    if (cycle_us > period_us) {
+      // Over the period (wall). The node's own doing when the cycle used more CPU time than
+      // the period or blocked (a lock, I/O: the loop never should); else it was runnable and
+      // not run: preempted, or the VM paused by its host.
+      const bool blocked = voluntarySwitches() > blocked_before;
+      if (cycle_cpu_us > period_us || blocked) {
+        const uint64_t n = overruns_.fetch_add(1, std::memory_order_relaxed) + 1;
+        if (blocked) ++blocked_overruns_;
+        max_overrun_cpu_us_ = std::max(max_overrun_cpu_us_, cycle_cpu_us);
+        ROS_WARN_THROTTLE(5.0, "safe_teleop_bridge: a control cycle took %.0f us, %.0f us of "
+                          "CPU time%s (period %.0f us; %llu so far)", cycle_us, cycle_cpu_us,
+                          blocked ? ", blocked" : "", period_us,
+                          static_cast<unsigned long long>(n));
+      } else {
+        preempted_.fetch_add(1, std::memory_order_relaxed);
+      }
     }
     if (late_us > 50 * 1e6 / params_.rate_hz) {  // fell far behind (suspended): do not catch up
       clock_gettime(CLOCK_MONOTONIC, &next);

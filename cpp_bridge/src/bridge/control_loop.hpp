@@ -82,6 +82,19 @@ class ControlLoop {
   bool waitApplied(uint64_t request, double timeout_s) const;
   // The control thread's wake-up lateness over the last kWindow cycles (us).
   void lateness(double& p50, double& p99, double& max) const;
+  // Who made the loop late (docs/controller.md, "Real time"): counts since the start, the
+  // control thread's CPU time per cycle over the last kWindow cycles (us).
+  struct Timing {
+    uint64_t cycles = 0;
+    uint64_t overruns = 0;         // the node's own: over the period by CPU time, or blocked
+    uint64_t preempted = 0;        // over the period (wall) without either: preempted / paused
+    uint64_t late_wakeups = 0;     // > 1 period late, the cycle before had ended in time
+    uint64_t catchups = 0;         // > 1 period late, the cycle before ended after the slot
+    double cycle_cpu_p99_us = 0.0, cycle_cpu_max_us = 0.0;
+    double cycle_wall_max_us = 0.0;  // since start, the shutdown cycle excluded
+  };
+  Timing timing() const;
+  double rateHz() const { return params_.rate_hz; }
   const std::vector<std::string>& jointNames() const { return joint_names_; }
   static constexpr size_t kWindow = 2500;  // 5 s at 500 Hz
 
@@ -112,6 +125,12 @@ class ControlLoop {
   std::atomic<uint64_t> applied_{0};
   std::unique_ptr<std::atomic<double>[]> period_error_us_;
   std::atomic<size_t> period_error_count_{0};
+  std::unique_ptr<std::atomic<double>[]> cycle_cpu_us_;  // CPU time per cycle (us), same ring
+  // written by the loop thread only, read by the status thread (relaxed: counters)
+  std::atomic<uint64_t> overruns_{0};   // the node's own: CPU time over the period, or blocked
+  std::atomic<uint64_t> preempted_{0};  // over the period (wall), neither: preempted or paused
+  std::atomic<uint64_t> late_wakeups_{0}, late_catchups_{0};
+  std::atomic<double> max_cycle_us_{0.0};  // longest cycle (wake-up to snapshot) so far (us)
   std::thread thread_;
   std::atomic<bool> running_{false};
 
@@ -127,13 +146,12 @@ class ControlLoop {
   ros::Time meas_time_in_, meas_stamp_in_;
   std::string waiting_message_ = "waiting for /joint_states with every controlled joint";
   uint64_t inbox_busy_ = 0;
-  double max_cycle_us_ = 0.0;  // longest cycle (wake-up to snapshot) so far (us)
-  uint64_t overruns_ = 0;      // cycles longer than the period
-  double shutdown_cycle_us_ = 0.0;  // the cycle that saw the shutdown (not counted above)
+  double shutdown_cycle_us_ = 0.0;  // the cycle that saw the shutdown (not counted)
   // samples later than one period: wake-ups given late by the scheduler (the previous cycle
   // had ended before the deadline), or catch-up cycles (after a long cycle or a late wake-up)
-  uint64_t late_wakeups_ = 0, late_catchups_ = 0;
   double max_wakeup_delay_us_ = 0.0;  // the latest of the scheduler's late wake-ups (us)
+  double max_overrun_cpu_us_ = 0.0;   // CPU time of the node's longest own overrun (us)
+  uint64_t blocked_overruns_ = 0;     // of overruns_: the cycle blocked (lock, I/O)
   bool recovered_ = false;  // nothing moves before the obstacle set is recovered (restart)
   bool recovery_seen_ = false;  // the recovery is done; recovered_ once its ops are applied
 

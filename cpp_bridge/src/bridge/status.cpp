@@ -8,7 +8,8 @@
 namespace safe_teleop_bridge {
 
 safe_teleop_msgs::ControllerStatus buildStatus(const Snapshot& snap, const ControlLoop& loop,
-                                               RejectedMap& rejected, const ros::Time& now) {
+                                               RejectedMap& rejected, const ros::Time& now,
+                                               double host_steal_ms) {
   safe_teleop_msgs::ControllerStatus s;
   const auto& last = snap.last;
   s.header.stamp = now;
@@ -35,6 +36,16 @@ safe_teleop_msgs::ControllerStatus buildStatus(const Snapshot& snap, const Contr
   s.dropped_pairs = static_cast<uint32_t>(std::max(0, last.dropped_pairs));
   loop.lateness(s.loop_period_error_p50_us, s.loop_period_error_p99_us,
                 s.loop_period_error_max_us);
+  const ControlLoop::Timing t = loop.timing();
+  s.loop_cycles = t.cycles;
+  s.loop_overruns = t.overruns;
+  s.loop_preempted_cycles = t.preempted;
+  s.loop_late_wakeups = t.late_wakeups;
+  s.loop_catchup_cycles = t.catchups;
+  s.loop_cycle_cpu_p99_us = t.cycle_cpu_p99_us;
+  s.loop_cycle_cpu_max_us = t.cycle_cpu_max_us;
+  s.loop_cycle_wall_max_us = t.cycle_wall_max_us;
+  s.host_steal_ms = host_steal_ms;
   for (auto it = rejected.begin(); it != rejected.end();) {
     if ((now - it->second.first).toSec() > 10.0) {
       it = rejected.erase(it);

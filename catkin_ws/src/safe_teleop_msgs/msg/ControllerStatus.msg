@@ -44,3 +44,20 @@ string[] rejected_obstacles      # "<id>: why" of the collision objects dropped 
 float64 loop_period_error_p50_us
 float64 loop_period_error_p99_us
 float64 loop_period_error_max_us
+
+# Real time: who made the loop late (docs/controller.md, "Real time"). Counts since the loop
+# started (a test compares two statuses); a cycle is its wake-up to its hand-over (wall time).
+uint64 loop_cycles               # control cycles run
+uint64 loop_overruns             # the node's own: cycles longer than the period that used more
+                                 # CPU time than the period, or that blocked (waited: a lock, I/O)
+uint64 loop_preempted_cycles     # cycles longer than the period that neither used the period's
+                                 # CPU time nor blocked: preempted, or the VM paused (not the node)
+uint64 loop_late_wakeups         # wake-ups more than one period late although the cycle before
+                                 # had ended in time (the scheduler or the host)
+uint64 loop_catchup_cycles       # samples more than one period late because the cycle before
+                                 # ended after their slot (after a late wake-up or a long cycle)
+float64 loop_cycle_cpu_p99_us    # CPU time of the control thread per cycle, last 2500 cycles
+float64 loop_cycle_cpu_max_us
+float64 loop_cycle_wall_max_us   # longest cycle (wall) since start, the shutdown cycle excluded
+float64 host_steal_ms            # CPU time the host took from this VM (all CPUs, /proc/stat
+                                 # steal) over the last 2500 cycles' time; NaN where not known

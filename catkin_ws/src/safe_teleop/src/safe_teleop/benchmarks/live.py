@@ -6,7 +6,10 @@ bridge.launch description:=true``), a kinematic robot (/joint_states at 100 Hz e
 CollisionObjects, each a convex mesh of ``--triangles`` triangles (a sphere's hull), with
 set_avoidance / clear_obstacles service calls in between. The figures are the bridge's own
 wake-up lateness of its control thread over its last 2500 cycles (ControllerStatus
-loop_period_error_p50/p99/max_us), read 1 s after the burst. Needs a built catkin workspace.
+loop_period_error_p50/p99/max_us), read 1 s after the burst, and beside them who made it late
+over the burst (the node's own overruns, preempted cycles, late wake-ups, catch-up cycles, CPU
+time per cycle, the host's steal: docs/controller.md, "Real time"). Needs a built catkin
+workspace.
 
 ``--baseline-binary PATH`` (e.g. a copy of an older build's safe_teleop_bridge_node) runs the
 same sequence with that binary before this build's, per rate, in the same run (same roscore,
@@ -25,6 +28,21 @@ import numpy as np
 
 NAME = "live"
 HELP = "control-loop period error of the live bridge at 500 Hz / 1 kHz under an obstacle burst"
+
+
+def _timing(before: Any, after: Any) -> Dict[str, Any]:
+    """The loop's overrun counts between two ControllerStatus messages (a binary built before
+    they existed publishes another message type and is not heard at all), its CPU time per
+    cycle and the host's steal time over the last 2500 cycles (us, ms)."""
+    counts = ("loop_overruns", "loop_preempted_cycles", "loop_late_wakeups",
+              "loop_catchup_cycles", "loop_cycles")
+    out: Dict[str, Any] = {k[len("loop_"):]: int(getattr(after, k) - getattr(before, k))
+                           for k in counts}
+    out["node_overruns"] = out.pop("overruns")
+    out["cycle_cpu_p99_us"] = after.loop_cycle_cpu_p99_us
+    out["cycle_cpu_max_us"] = after.loop_cycle_cpu_max_us
+    out["host_steal_ms"] = after.host_steal_ms
+    return out
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -183,6 +201,8 @@ def _measure(args: argparse.Namespace) -> Dict[str, Any]:
                 "period_error_p99_us": after.loop_period_error_p99_us,
                 "period_error_max_us": after.loop_period_error_max_us,
                 "goal_p99_us": 200.0,
+                # who made the loop late over the burst (docs/controller.md, "Real time")
+                **_timing(before, after),
             })
         finally:
             launch.terminate()
