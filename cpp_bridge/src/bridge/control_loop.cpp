@@ -6,8 +6,10 @@
 #include <trajectory_msgs/JointTrajectory.h>
 
 #include <pthread.h>
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -61,9 +63,9 @@ void ControlLoop::stop() {
     const Timing t = timing();
     std::fprintf(stderr, "safe_teleop_bridge: control loop stopped after %llu cycles; the inbox "
                  "was busy (input taken a cycle later) in %llu; longest cycle %.0f us; cycles "
-                 "longer than the period: %llu the node's own (%llu of them blocked; CPU time of "
-                 "the longest %.0f us), %llu preempted or paused (within the period's CPU time, "
-                 "not blocked); CPU time per cycle p99/max %.0f/%.0f us (last %zu cycles); the "
+                 "longer than the period: %llu the node's own (CPU time + time blocked over the "
+                 "period; %llu of them blocked; CPU time of the longest %.0f us), %llu preempted "
+                 "or paused (%llu of them blocked briefly, then waited for a CPU); CPU time per cycle p99/max %.0f/%.0f us (last %zu cycles); the "
                  "cycle during shutdown %.0f us; wake-ups later than one period: %llu given late "
                  "by the scheduler or the host (longest %.0f us), %llu catching up (the cycle "
                  "before ended after their slot)\n",
@@ -71,7 +73,8 @@ void ControlLoop::stop() {
                  static_cast<unsigned long long>(inbox_busy_), t.cycle_wall_max_us,
                  static_cast<unsigned long long>(t.overruns),
                  static_cast<unsigned long long>(blocked_overruns_), max_overrun_cpu_us_,
-                 static_cast<unsigned long long>(t.preempted), t.cycle_cpu_p99_us,
+                 static_cast<unsigned long long>(t.preempted),
+                 static_cast<unsigned long long>(blocked_short_), t.cycle_cpu_p99_us,
                  t.cycle_cpu_max_us, kWindow, shutdown_cycle_us_,
                  static_cast<unsigned long long>(t.late_wakeups), max_wakeup_delay_us_,
                  static_cast<unsigned long long>(t.catchups));
@@ -132,6 +135,19 @@ long voluntarySwitches() {  // times the calling thread blocked (waited) so far
   return getrusage(RUSAGE_THREAD, &ru) == 0 ? ru.ru_nvcsw : 0;
 }
 
+// Time the calling thread has waited on the guest's run queue so far (us): the second field of
+// /proc/thread-self/schedstat (ns); fd opened by the thread itself, -1: unknown (0 returned).
+double runQueueWaitUs(int fd) {
+  if (fd < 0) return 0.0;
+  char buf[96];
+  const ssize_t n = pread(fd, buf, sizeof(buf) - 1, 0);
+  if (n <= 0) return 0.0;
+  buf[n] = '\0';
+  unsigned long long run_ns = 0, wait_ns = 0;
+  if (std::sscanf(buf, "%llu %llu", &run_ns, &wait_ns) != 2) return 0.0;
+  return wait_ns * 1e-3;
+}
+
 }  // namespace
 
 // Absolute-time sleeps on CLOCK_MONOTONIC (the period does not drift); optional SCHED_FIFO.
@@ -145,6 +161,7 @@ void ControlLoop::run() {
                params_.realtime_priority);
     }
   }
+  const int schedstat_fd = open("/proc/thread-self/schedstat", O_RDONLY | O_CLOEXEC);
   const long period_ns = static_cast<long>(std::llround(1e9 / params_.rate_hz));
   timespec next, prev_done;
   clock_gettime(CLOCK_MONOTONIC, &next);
@@ -175,9 +192,11 @@ void ControlLoop::run() {
       }
     }
     // what this cycle's own work costs: the thread's CPU time (without the time it was
-    // preempted, or the host's: paravirtual steal accounting), and whether it blocked
+    // preempted, or the host's: paravirtual steal accounting), whether it blocked, and how
+    // long it waited for a CPU
     const double cpu_start_us = cpuNowUs();
     const long blocked_before = voluntarySwitches();
+    const double queued_before_us = runQueueWaitUs(schedstat_fd);
     const size_t k = period_error_count_.load(std::memory_order_relaxed);
     period_error_us_[k % kWindow].store(late_us, std::memory_order_relaxed);
     period_error_count_.store(k + 1, std::memory_order_release);
@@ -207,26 +226,34 @@ void ControlLoop::run() {
     }
     const double period_us = 1e6 / params_.rate_hz;
     if (cycle_us > period_us) {
-      // Over the period (wall). The node's own doing when the cycle used more CPU time than
-      // the period or blocked (a lock, I/O: the loop never should); else it was runnable and
-      // not run: preempted, or the VM paused by its host.
+      // Over the period (wall) = CPU time + waiting for a CPU (the guest's run queue) + time
+      // blocked (a lock, I/O) + time the host did not run the vCPU. The node's own time is its
+      // CPU time plus, when it blocked, what is left after the run-queue wait (that rest
+      // includes any host pause during the cycle too: attributed to the node, the strict
+      // side); without a block the rest is the host's. Own time over the period: the node's
+      // overrun; else it was runnable and not run: preempted, or the VM paused.
       const bool blocked = voluntarySwitches() > blocked_before;
-      if (cycle_cpu_us > period_us || blocked) {
+      const double queued_us = runQueueWaitUs(schedstat_fd) - queued_before_us;
+      const double own_us =
+          cycle_cpu_us + (blocked ? std::max(0.0, cycle_us - cycle_cpu_us - queued_us) : 0.0);
+      if (own_us > period_us) {
         const uint64_t n = overruns_.fetch_add(1, std::memory_order_relaxed) + 1;
         if (blocked) ++blocked_overruns_;
         max_overrun_cpu_us_ = std::max(max_overrun_cpu_us_, cycle_cpu_us);
-        ROS_WARN_THROTTLE(5.0, "safe_teleop_bridge: a control cycle took %.0f us, %.0f us of "
-                          "CPU time%s (period %.0f us; %llu so far)", cycle_us, cycle_cpu_us,
-                          blocked ? ", blocked" : "", period_us,
-                          static_cast<unsigned long long>(n));
+        ROS_WARN_THROTTLE(5.0, "safe_teleop_bridge: a control cycle took %.0f us: %.0f us of "
+                          "CPU time, %.0f us blocked, %.0f us waiting for a CPU (period %.0f us; "
+                          "%llu so far)", cycle_us, cycle_cpu_us, own_us - cycle_cpu_us,
+                          queued_us, period_us, static_cast<unsigned long long>(n));
       } else {
         preempted_.fetch_add(1, std::memory_order_relaxed);
+        if (blocked) ++blocked_short_;
       }
     }
     if (late_us > 50 * 1e6 / params_.rate_hz) {  // fell far behind (suspended): do not catch up
       clock_gettime(CLOCK_MONOTONIC, &next);
     }
   }
+  if (schedstat_fd >= 0) close(schedstat_fd);
 }
 
 void ControlLoop::drainInbox() {

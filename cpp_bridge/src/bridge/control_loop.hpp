@@ -86,8 +86,8 @@ class ControlLoop {
   // control thread's CPU time per cycle over the last kWindow cycles (us).
   struct Timing {
     uint64_t cycles = 0;
-    uint64_t overruns = 0;         // the node's own: over the period by CPU time, or blocked
-    uint64_t preempted = 0;        // over the period (wall) without either: preempted / paused
+    uint64_t overruns = 0;         // the node's own: CPU time + time blocked over the period
+    uint64_t preempted = 0;        // over the period (wall), own time within: preempted/paused
     uint64_t late_wakeups = 0;     // > 1 period late, the cycle before had ended in time
     uint64_t catchups = 0;         // > 1 period late, the cycle before ended after the slot
     double cycle_cpu_p99_us = 0.0, cycle_cpu_max_us = 0.0;
@@ -127,8 +127,8 @@ class ControlLoop {
   std::atomic<size_t> period_error_count_{0};
   std::unique_ptr<std::atomic<double>[]> cycle_cpu_us_;  // CPU time per cycle (us), same ring
   // written by the loop thread only, read by the status thread (relaxed: counters)
-  std::atomic<uint64_t> overruns_{0};   // the node's own: CPU time over the period, or blocked
-  std::atomic<uint64_t> preempted_{0};  // over the period (wall), neither: preempted or paused
+  std::atomic<uint64_t> overruns_{0};   // the node's own: CPU time + time blocked > period
+  std::atomic<uint64_t> preempted_{0};  // over the period (wall), own time not: preempted/paused
   std::atomic<uint64_t> late_wakeups_{0}, late_catchups_{0};
   std::atomic<double> max_cycle_us_{0.0};  // longest cycle (wake-up to snapshot) so far (us)
   std::thread thread_;
@@ -152,6 +152,7 @@ class ControlLoop {
   double max_wakeup_delay_us_ = 0.0;  // the latest of the scheduler's late wake-ups (us)
   double max_overrun_cpu_us_ = 0.0;   // CPU time of the node's longest own overrun (us)
   uint64_t blocked_overruns_ = 0;     // of overruns_: the cycle blocked (lock, I/O)
+  uint64_t blocked_short_ = 0;        // of preempted_: blocked, but own time within the period
   bool recovered_ = false;  // nothing moves before the obstacle set is recovered (restart)
   bool recovery_seen_ = false;  // the recovery is done; recovered_ once its ops are applied
 

@@ -48,10 +48,10 @@ float64 loop_period_error_max_us
 # Real time: who made the loop late (docs/controller.md, "Real time"). Counts since the loop
 # started (a test compares two statuses); a cycle is its wake-up to its hand-over (wall time).
 uint64 loop_cycles               # control cycles run
-uint64 loop_overruns             # the node's own: cycles longer than the period that used more
-                                 # CPU time than the period, or that blocked (waited: a lock, I/O)
-uint64 loop_preempted_cycles     # cycles longer than the period that neither used the period's
-                                 # CPU time nor blocked: preempted, or the VM paused (not the node)
+uint64 loop_overruns             # the node's own: cycles whose own time (CPU time, plus the time
+                                 # blocked on a lock or I/O) exceeded the period
+uint64 loop_preempted_cycles     # cycles longer than the period whose own time did not: they
+                                 # waited for a CPU or the host paused the VM (not the node)
 uint64 loop_late_wakeups         # wake-ups more than one period late although the cycle before
                                  # had ended in time (the scheduler or the host)
 uint64 loop_catchup_cycles       # samples more than one period late because the cycle before
