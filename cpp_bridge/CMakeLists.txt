@@ -89,7 +89,13 @@ else()
   find_package(GTest REQUIRED)
   add_executable(test_core test/test_urdf_joints.cpp test/test_controller.cpp test/test_shapes.cpp)
   target_link_libraries(test_core safe_teleop_core GTest::gtest_main)
+  # the live node's ROS-free parts (src/bridge/*.hpp without ROS headers)
+  add_executable(test_bridge_parts test/test_bridge_safety_distance.cpp
+    test/test_bridge_host_steal.cpp)
+  target_include_directories(test_bridge_parts PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/bridge)
+  target_link_libraries(test_bridge_parts GTest::gtest_main)
   include(GoogleTest)
+  gtest_discover_tests(test_bridge_parts)
   set(SAFE_TELEOP_TIAGO_URDF "" CACHE FILEPATH "tiago_dual.urdf for the tests that load it")
   gtest_discover_tests(test_core
     PROPERTIES ENVIRONMENT "SAFE_TELEOP_TIAGO_URDF=${SAFE_TELEOP_TIAGO_URDF}")
