@@ -22,6 +22,11 @@ FURNITURE = ("table", "shelf", "shelf_top", "shelf_back")
 DECLARED_KINDS = ("reach", "shelf", "crossing", "both_arms", "reach", "careful", "shelf",
                   "crossing")
 DECLARED_LANGUAGES = {4: "es", 9: "fr", 14: "it", 19: "es", 24: "fr", 29: "it"}
+# evaluation set v2 (docs/sim.md "Evaluation set v2"), written out again
+V2_DIR = SCENES_DIR / "v2"
+V2_SEEDS = list(range(32, 64))
+V2_LANGUAGES = {34: "es", 39: "fr", 44: "it", 49: "es", 54: "fr", 59: "it"}
+V2_FILES = sorted(V2_DIR.glob("*.yaml"))
 
 
 def test_committed_scenes_are_exactly_the_declared_range():
@@ -45,7 +50,45 @@ def _on_line(scene, name):
                for t in scene.task.all())
 
 
-@pytest.mark.parametrize("path", SCENE_FILES, ids=[p.stem for p in SCENE_FILES])
+def test_evaluation_set_v2_is_exactly_seeds_32_to_63_of_generator_version_2():
+    from safe_teleop.benchmarks.pilot import DEVELOPMENT_SEEDS_V2, EVALUATION_SETS
+
+    seeds, folder, version = EVALUATION_SETS["v2"]
+    assert list(seeds) == V2_SEEDS and folder == V2_DIR and version == 2
+    assert EVALUATION_SETS["v1"][0] == SEED_RANGE and EVALUATION_SETS["v1"][2] == 1
+    assert not set(DEVELOPMENT_SEEDS_V2) & (set(V2_SEEDS) | set(SEED_RANGE))
+    assert [p.name for p in V2_FILES] == ["pick_place_%03d.yaml" % s for s in V2_SEEDS]
+    kinds = [generator.scene_kind(s) for s in V2_SEEDS]
+    assert {k: kinds.count(k) for k in set(kinds)} == {"reach": 8, "shelf": 8, "crossing": 8,
+                                                        "both_arms": 4, "careful": 4}
+    assert {s: generator.scene_language(s) for s in V2_SEEDS
+            if generator.scene_language(s) != "en"} == V2_LANGUAGES
+    for path in V2_FILES:
+        assert load_scene(path).meta["generator_version"] == 2, path.stem
+
+
+def test_bench_pilot_declares_which_set_it_runs(tmp_path):
+    import argparse
+
+    from safe_teleop.benchmarks import pilot
+
+    rows = tmp_path / "rows.jsonl"
+    rows.write_text("")
+    parser = argparse.ArgumentParser()
+    pilot.add_arguments(parser)
+    out = pilot.run(parser.parse_args(["--pilot-set", "v2", "--pilot-from-rows", str(rows),
+                                       "--pilot-controller", "core"]))["summary"]
+    assert out["set"] == "v2" and out["generator_version"] == 2
+    assert out["declared_range"] == [32, 63] and out["full_range"] and out["scenes"] == 32
+    assert len(out["failed_scenes"]) == 32  # not run: failed, never dropped
+    assert not out["goal_task_success_90pct"]
+    out = pilot.run(parser.parse_args(["--pilot-from-rows", str(rows),
+                                       "--pilot-controller", "core"]))["summary"]
+    assert out["set"] == "v1" and out["declared_range"] == [0, 31]
+
+
+@pytest.mark.parametrize("path", SCENE_FILES + V2_FILES,
+                         ids=[p.parent.name + "/" + p.stem for p in SCENE_FILES + V2_FILES])
 def test_committed_scene_is_built_by_design(path):
     scene = load_scene(path)
     seed = int(path.stem.split("_")[-1])
@@ -54,7 +97,7 @@ def test_committed_scene_is_built_by_design(path):
         return
     meta = scene.meta
     assert meta["seed"] == seed and meta["kind"] == DECLARED_KINDS[seed % 8]
-    assert meta["language"] == DECLARED_LANGUAGES.get(seed, "en")
+    assert meta["language"] == {**DECLARED_LANGUAGES, **V2_LANGUAGES}.get(seed, "en")
     things = [o for o in scene.objects if o.name not in FURNITURE]
     assert 4 <= len(things) <= 12  # a pick, a named object, a near and a far distractor at least
     assert len({o.shape for o in things}) >= 2 and len({o.color for o in things}) >= 3
@@ -139,6 +182,16 @@ def test_committed_scene_regenerates_from_its_seed(seed, tmp_path):
     assert scene_to_dict(fresh)["task"] == scene_to_dict(committed)["task"]
     assert scene_to_dict(fresh)["scripted_operator"] == \
         scene_to_dict(committed)["scripted_operator"]
+
+
+def test_committed_v2_scene_regenerates_from_its_seed(tmp_path):
+    seed = 33  # shelf
+    committed = load_scene(V2_DIR / ("pick_place_%03d.yaml" % seed))
+    fresh = load_scene(save_scene(operator.generate_with_operator(seed, version=2),
+                                  tmp_path / "s.yaml"))
+    for key in ("objects", "task", "scripted_operator", "meta", "robot"):
+        assert scene_to_dict(fresh).get(key) == scene_to_dict(committed).get(key), key
+    assert [s.text for s in fresh.speech] == [s.text for s in committed.speech]
 
 
 def test_minimum_jerk_profile():

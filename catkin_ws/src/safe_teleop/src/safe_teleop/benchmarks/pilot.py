@@ -1,8 +1,10 @@
 """``safe-teleop bench pilot``: the pilot study on every seed of the declared range, the paper's
 protocol.
 
-For each scene of ``SEED_RANGE`` (the committed ``scenes/pick_place_<seed>.yaml``; a missing
-file or one the generator marked ``failed`` counts as a failed scene on every goal):
+For each scene of the declared evaluation set (``--pilot-set``: ``v1`` = ``SEED_RANGE`` 0-31,
+the committed ``scenes/pick_place_<seed>.yaml``, frozen; ``v2`` = seeds 32-63 of generator
+version 2, ``scenes/v2/``; a missing file or one the generator marked ``failed`` counts as a
+failed scene on every goal):
 
 1. **reactive, with avoidance**: the reactive operator (sim/reactive.py) drives the twin in
    closed loop with the C++ controller at 500 Hz, the speech through the real pipeline and the
@@ -36,7 +38,16 @@ SCENES_DIR = resources.scenes_dir()  # source tree or install space
 # The evaluation set and goals, declared before the code that measures them (docs/sim.md, "The
 # pilot study's evaluation set and goals"): every seed of this range, none dropped; a seed the
 # generator cannot synthesize counts as a failed scene on every goal.
-SEED_RANGE = range(0, 32)
+SEED_RANGE = range(0, 32)  # set "v1": the FROZEN set of sessions 1-3 (generator version 1)
+# The evaluation sets: name -> (seeds, folder of the committed scenes, generator version).
+# "v1" (the default, frozen: never edited, its figures stay reported) and "v2" (generator
+# version 2, declared and committed in session 4 before any pilot run on it).
+EVALUATION_SETS = {
+    "v1": (SEED_RANGE, SCENES_DIR, 1),
+    "v2": (range(32, 64), SCENES_DIR / "v2", 2),
+}
+# version 2's development seeds (tuning the checks): NOT an evaluation set, reported apart
+DEVELOPMENT_SEEDS_V2 = range(100, 132)
 CONTROL_RATE_HZ = 500.0  # the bridge's rate: every replay and reactive run steps at this
 GOALS = {
     "no_collision_with_avoidance": "0 collisions with avoidance (self-contacts and the table "
@@ -55,12 +66,17 @@ TASK_SUCCESS_M = 0.03  # a picked object within this of its place (m)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--scenes", type=Path, default=SCENES_DIR,
+    parser.add_argument("--pilot-set", choices=sorted(EVALUATION_SETS), default="v1",
+                        help="the declared evaluation set: v1 = seeds 0-31 (generator v1, "
+                        "frozen; default), v2 = seeds 32-63 (generator v2, scenes/v2)")
+    parser.add_argument("--scenes", type=Path, default=None,
                         help="folder of the scene files pick_place_<seed>.yaml (default: the "
-                        "repo's)")
+                        "repo's folder of the set)")
     parser.add_argument("--pilot-seeds", default=None,
-                        help="comma-separated seeds or a range A-B (default: the declared "
-                        "range %d-%d)" % (SEED_RANGE[0], SEED_RANGE[-1]))
+                        help="comma-separated seeds or a range A-B (default: the set's "
+                        "declared range, v1 %d-%d, v2 %d-%d)" % (
+                            SEED_RANGE[0], SEED_RANGE[-1], EVALUATION_SETS["v2"][0][0],
+                            EVALUATION_SETS["v2"][0][-1]))
     parser.add_argument("--pilot-limit", type=int, default=0,
                         help="only the first N seeds (0: all; a smoke test, not the study)")
     parser.add_argument("--pilot-controller", choices=("auto", "core"), default="auto",
@@ -80,10 +96,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         "commands as its operator block into this folder")
 
 
-def parse_seeds(text: Optional[str]) -> List[int]:
-    """"3", "0,4,7" or "0-31" -> seeds (BadInput for anything else)."""
+def parse_seeds(text: Optional[str], declared: Optional[range] = None) -> List[int]:
+    """"3", "0,4,7" or "0-31" -> seeds (BadInput for anything else); None: ``declared``
+    (default the v1 set's range)."""
     if text is None:
-        return list(SEED_RANGE)
+        return list(SEED_RANGE if declared is None else declared)
     seeds: List[int] = []
     try:
         for part in text.split(","):
@@ -116,8 +133,10 @@ def _run_keys(result: Dict[str, Any], prefix: str) -> Dict[str, Any]:
 
 def run_scene(path: Path, seed: int, controller: str,
               write_dir: Optional[Path] = None,
-              record_every: Optional[int] = None) -> Dict[str, Any]:
-    """The four runs of one scene and its row (a failed row when the scene cannot run)."""
+              record_every: Optional[int] = None,
+              version: Optional[int] = None) -> Dict[str, Any]:
+    """The four runs of one scene and its row (a failed row when the scene cannot run, or
+    when ``version`` is given and the scene is not of that generator version)."""
     from safe_teleop import controller as ctl
     from safe_teleop.replay import run_replay
     from safe_teleop.sim.config import load_sim_config
@@ -131,8 +150,12 @@ def run_scene(path: Path, seed: int, controller: str,
         scene = load_scene(path)
         row.update({"kind": scene.meta.get("kind"), "language": scene.meta.get("language"),
                     "named": scene.meta.get("named")})
+        row["generator_version"] = int(scene.meta.get("generator_version", 1))
         if scene.failed:
             raise BadInput("the generator could not synthesize it: %s" % scene.failed)
+        if version is not None and row["generator_version"] != version:
+            raise BadInput("a generator version %d scene in a version %d set"
+                           % (row["generator_version"], version))
         params = load_sim_config().replay
         params.controller = controller
         params.rate_hz = CONTROL_RATE_HZ
@@ -208,12 +231,13 @@ def run_scene(path: Path, seed: int, controller: str,
     return row
 
 
-def _scene_job(job: Tuple[str, int, str, Optional[str], Optional[int]]) -> Dict[str, Any]:
-    path, seed, controller, write_dir, record_every = job
+def _scene_job(job: Tuple[str, int, str, Optional[str], Optional[int], Optional[int]]
+               ) -> Dict[str, Any]:
+    path, seed, controller, write_dir, record_every, version = job
     started = time.perf_counter()
     try:
         row = run_scene(Path(path), seed, controller, Path(write_dir) if write_dir else None,
-                        record_every)
+                        record_every, version)
     except Exception as exc:  # a crash of one scene is that scene's failure, not the bench's
         row = {"name": "pick_place_%03d" % seed, "seed": seed,
                "failed": "crashed: %s: %s" % (type(exc).__name__, exc)}
@@ -265,7 +289,12 @@ def by_kind(rows: List[Dict[str, Any]]) -> Dict[str, Dict[str, Any]]:
 def run(args: argparse.Namespace) -> Dict[str, Any]:
     from safe_teleop.replay import core_available
 
-    seeds = parse_seeds(getattr(args, "pilot_seeds", None))
+    set_name = getattr(args, "pilot_set", None) or "v1"
+    if set_name not in EVALUATION_SETS:
+        raise BadInput("--pilot-set must be one of %s, got %r" % (sorted(EVALUATION_SETS),
+                                                                  set_name))
+    declared, set_folder, version = EVALUATION_SETS[set_name]
+    seeds = parse_seeds(getattr(args, "pilot_seeds", None), declared)
     if args.pilot_limit and args.pilot_limit > 0:
         seeds = seeds[:args.pilot_limit]
     controller = args.pilot_controller
@@ -274,11 +303,11 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
     if controller is None:
         raise BadInput("bench pilot needs the C++ controller (safe_teleop_core): run "
                        "scripts/setup.sh")
-    folder = Path(args.scenes)
+    folder = Path(args.scenes) if getattr(args, "scenes", None) is not None else set_folder
     write_dir = getattr(args, "pilot_write_scenes", None)
     record_every = getattr(args, "pilot_record_every", None)
     jobs = [(str(folder / ("pick_place_%03d.yaml" % s)), s, controller,
-             str(write_dir) if write_dir else None, record_every) for s in seeds]
+             str(write_dir) if write_dir else None, record_every, version) for s in seeds]
     started = time.perf_counter()
     from_rows = getattr(args, "pilot_from_rows", None)
     rows_file = getattr(args, "pilot_rows", None)
@@ -324,8 +353,9 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
     success = sum(1 for r in ok if r["task_success"])
     summary: Dict[str, Any] = {
         "scenes": n, "seeds": [seeds[0], seeds[-1]] if seeds else None,
-        "declared_range": [SEED_RANGE[0], SEED_RANGE[-1]],
-        "full_range": seeds == list(SEED_RANGE),
+        "set": set_name, "generator_version": version, "scenes_folder": str(folder),
+        "declared_range": [declared[0], declared[-1]],
+        "full_range": seeds == list(declared),
         "failed_scenes": [{"name": r["name"], "reason": r["failed"]} for r in rows
                           if r["failed"]],
         "other_files_in_folder": extra,
