@@ -182,18 +182,20 @@ def test_bench_ground_side_by_side(capsys, tmp_path):
                     ignore=shutil.ignore_patterns("__pycache__"))
     code, out, err = run_cli(capsys, ["bench", "pipeline", "--stage", "ground", "--backend",
                                       "pixels", "--ground-baseline-src", str(tmp_path / "old"),
-                                      "--ground-time-set", "dev", "--ground-scenes", "1",
+                                      "--ground-time-set", "dev", "--ground-scenes", "2",
                                       "--ground-sets", "none", "--ground-no-tiny",
                                       "--ground-repeats", "1", "--json"])
     assert code == 0, err
     sbs = json.loads(out)["stages"]["ground"]["side_by_side"]
     n = sbs["commands"]
     assert n > 5 and sbs["set"] == "dev" and sbs["image"] == [640, 480]
+    assert sbs["scenes"] == 2
     assert sbs["baseline"]["package"].startswith(str(tmp_path / "old"))
     assert sbs["current"]["package"].startswith(str(pkg))
     for name in ("current", "baseline"):
         assert sbs[name]["cpu_per_command"]["count"] == n
         assert sbs[name]["per_command"]["count"] == n
+        assert sbs[name]["frames_loaded"] == 2       # each scene's own frame
         cpu = sbs[name]["cpu_per_command"]
         assert 0 < cpu["p50_ms"] <= cpu["p99_ms"]
     assert set(sbs["current"]["stages_cpu"]) == {"plane", "segments", "describe", "match"}

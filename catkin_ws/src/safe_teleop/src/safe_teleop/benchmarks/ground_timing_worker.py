@@ -6,12 +6,13 @@ Run as a script (``python ground_timing_worker.py BACKEND``) with ``PYTHONPATH``
 ``make_backend``, ``GroundingParams``), so the same worker times old and new code alike.
 
 Protocol, one JSON object per line: the parent writes ``{"frame": path.npz, "phrase": str,
-"objects": list or null}``; the worker grounds that one phrase (one command) in that frame and
-answers ``{"cpu_ms", "wall_ms", "answer", "stages_cpu_ms"}``: the process CPU time and the wall
-time of the ``ground`` call (ms), what it answered (per detection: phrase, label, score and a
-digest of its mask and points; the phrases not found; the notes) to compare versions with, and the
-backend's per-stage CPU times when it reports them (``last_view.timings_cpu``, s -> ms). An
-empty line or end of input stops it.
+"objects": list or null}`` (a new frame always comes under a new file name); the worker grounds
+that one phrase (one command) in that frame and answers ``{"cpu_ms", "wall_ms", "answer",
+"stages_cpu_ms", "frames_loaded"}``: the process CPU time and the wall time of the ``ground``
+call (ms), what it answered (per detection: phrase, label, score and a digest of its mask and
+points; the phrases not found; the notes) to compare versions with, the backend's per-stage
+CPU times when it reports them (``last_view.timings_cpu``, s -> ms), and how many frames it
+has loaded so far. An empty line or end of input stops it.
 """
 
 import hashlib
@@ -34,13 +35,15 @@ def main() -> int:
     sys.stdout.write(json.dumps({"ready": True, "package": safe_teleop.__file__}) + "\n")
     sys.stdout.flush()
     loaded = ("", None, None)
+    frames = 0
     for line in sys.stdin:
         if not line.strip():
             break
         req = json.loads(line)
-        if req["frame"] != loaded[0]:
+        if req["frame"] != loaded[0]:      # a new frame comes under a new file name
             with np.load(req["frame"]) as data:
                 loaded = (req["frame"], data["rgb"], data["cloud"])
+            frames += 1
         kwargs = {"objects": req["objects"]} if req.get("objects") is not None else {}
         t0, c0 = time.perf_counter(), time.process_time()
         result = ground(loaded[1], loaded[2], [req["phrase"]], backend, min_points=10, **kwargs)
@@ -53,6 +56,7 @@ def main() -> int:
         view = getattr(backend, "last_view", None)
         stages = {k: v * 1e3 for k, v in (getattr(view, "timings_cpu", None) or {}).items()}
         sys.stdout.write(json.dumps({"cpu_ms": cpu, "wall_ms": wall, "stages_cpu_ms": stages,
+                                     "frames_loaded": frames,
                                      "answer": [answer, result.not_found, result.notes]})
                          + "\n")
         sys.stdout.flush()

@@ -197,17 +197,19 @@ def side_by_side(args: argparse.Namespace) -> Dict[str, Any]:
     cpu: Dict[str, List[float]] = {name: [] for name, _ in versions}
     wall: Dict[str, List[float]] = {name: [] for name, _ in versions}
     stages: Dict[str, List[float]] = {}
+    loaded = {name: 0 for name, _ in versions}
     same, n = 0, 0
     load = [os.getloadavg()]
     tmp = tempfile.mkdtemp(prefix="ground_time_")
+    scene_names: List[str] = []
     t_start = time.time()
     try:
         by_scene: Dict[str, List[Dict[str, Any]]] = {}
         for case in data["cases"]:
             by_scene.setdefault(case["scene"], []).append(case)
-        for entry in entries:
+        for k, entry in enumerate(entries):
             frame = ground_cases.render_entry(entry)
-            path = os.path.join(tmp, "frame.npz")
+            path = os.path.join(tmp, "frame_%04d.npz" % k)   # a new name: workers reload
             np.savez(path, rgb=frame["rgb"], cloud=frame["cloud"])
             for case in by_scene.get(entry["name"], []):
                 req = json.dumps({"frame": path, "phrase": case["phrase"],
@@ -225,12 +227,15 @@ def side_by_side(args: argparse.Namespace) -> Dict[str, Any]:
                     cpu[name].append(rep["cpu_ms"])
                     wall[name].append(rep["wall_ms"])
                     answers[name] = rep["answer"]
+                    loaded[name] = rep["frames_loaded"]
                     if name == "current":
                         for key, value in rep["stages_cpu_ms"].items():
                             stages.setdefault(key, []).append(value)
                 n += 1
                 same += int(len(versions) == 1 or answers["current"] == answers["baseline"])
             load.append(os.getloadavg())
+            os.remove(path)
+            scene_names.append(entry["name"])
     finally:
         for proc, _ in workers.values():
             try:
@@ -242,6 +247,7 @@ def side_by_side(args: argparse.Namespace) -> Dict[str, Any]:
         shutil.rmtree(tmp, ignore_errors=True)
     out: Dict[str, Any] = {
         "backend": backend, "set": split, "commands": n, "phrases_per_command": 1,
+        "scenes": len(scene_names),
         "image": [ground_cases.WIDTH, ground_cases.HEIGHT],
         "order": "each command on every version in turn, the first alternating",
         "seconds": round(time.time() - t_start, 1),
@@ -249,7 +255,7 @@ def side_by_side(args: argparse.Namespace) -> Dict[str, Any]:
                               "max": round(max(x[0] for x in load), 2)},
         "note": "timed only: answers are compared between versions, never scored"}
     for name, _ in versions:
-        out[name] = {"package": workers[name][1],
+        out[name] = {"package": workers[name][1], "frames_loaded": loaded[name],
                      "cpu_per_command": percentiles(cpu[name], "ms"),
                      "per_command": percentiles(wall[name], "ms")}
     out["current"]["stages_cpu"] = {k: percentiles(v, "ms") for k, v in stages.items()}
