@@ -19,7 +19,8 @@
 //             URDF from ~robot_description_param (default /robot_description). All read and
 //             validated once at start (bridge/params.hpp); bridge.launch loads the files.
 //
-// Threads: the control loop (bridge/control_loop.hpp) on its own thread at ~node/rate_hz; the
+// Threads: the control loop (bridge/control_loop.hpp) on its own thread at ~node/rate_hz, which
+// hands its commands to a publisher thread (roscpp's publish lock is node-wide); the
 // main spinner (joint states, references, status) and an obstacle spinner (collision objects,
 // services, markers, the obstacle recovery) hand data over through the loop's inbox, which the
 // loop only try-locks; tf lookups and obstacle building happen on the spinners, outside it.

@@ -45,20 +45,77 @@ ControlLoop::ControlLoop(const NodeParams& params, std::unique_ptr<st::Controlle
   cmd_vel_pub_ = nh.advertise<geometry_msgs::Twist>(params_.base_command_topic, 1);
   joint_command_pub_ = nh.advertise<sensor_msgs::JointState>("/safe_teleop/joint_command", 1);
   snapshot_.avoidance = controller_->avoidance();
+  sem_init(&outbox_ready_, 0, 0);
 }
 
-ControlLoop::~ControlLoop() { stop(); }
+ControlLoop::~ControlLoop() {
+  stop();
+  sem_destroy(&outbox_ready_);
+}
 
 void ControlLoop::start() {
   start_time_ = ros::Time::now();
   running_ = true;
+  if (params_.realtime_priority > 0) {  // see Outbox (control_loop.hpp)
+    publishing_ = true;
+    publisher_ = std::thread(&ControlLoop::runPublisher, this);
+  }
   thread_ = std::thread(&ControlLoop::run, this);
+}
+
+// The command publisher thread, only with a real-time loop (~node/realtime_priority > 0): one
+// priority below the loop (SCHED_FIFO realtime_priority - 1, or normal where that is 0), so it
+// runs as soon as the loop sleeps; it may block in roscpp, the loop does not. Publishes the
+// newest handover; one it did not get to is replaced.
+void ControlLoop::runPublisher() {
+  pthread_setname_np(pthread_self(), "bridge_pub");
+  if (params_.realtime_priority > 1) {
+    sched_param sp;
+    sp.sched_priority = params_.realtime_priority - 1;
+    pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);  // else normal priority
+  }
+  std::vector<trajectory_msgs::JointTrajectory> trajectories;
+  geometry_msgs::Twist twist;
+  sensor_msgs::JointState joint_command;
+  while (publishing_) {
+    timespec until;
+    clock_gettime(CLOCK_REALTIME, &until);
+    until.tv_nsec += 100000000L;  // 0.1 s: check publishing_
+    if (until.tv_nsec >= 1000000000L) {
+      until.tv_nsec -= 1000000000L;
+      ++until.tv_sec;
+    }
+    if (sem_timedwait(&outbox_ready_, &until) != 0) continue;
+    bool has_twist = false;
+    {
+      std::lock_guard<std::mutex> lock(outbox_.mutex);
+      if (!outbox_.pending) continue;
+      trajectories.swap(outbox_.trajectories);
+      has_twist = outbox_.has_twist;
+      twist = outbox_.twist;
+      joint_command.name.swap(outbox_.joint_command.name);
+      joint_command.position.swap(outbox_.joint_command.position);
+      joint_command.velocity.swap(outbox_.joint_command.velocity);
+      joint_command.header = outbox_.joint_command.header;
+      outbox_.pending = false;
+    }
+    if (!publishing_ || ros::isShuttingDown()) break;
+    for (size_t g = 0; g < trajectories.size() && g < trajectory_pubs_.size(); ++g) {
+      trajectory_pubs_[g].publish(trajectories[g]);
+    }
+    if (has_twist) cmd_vel_pub_.publish(twist);
+    joint_command_pub_.publish(joint_command);
+  }
 }
 
 void ControlLoop::stop() {
   running_ = false;
-  if (thread_.joinable()) {
-    thread_.join();
+  const bool was_running = thread_.joinable();
+  if (was_running) thread_.join();
+  publishing_ = false;
+  sem_post(&outbox_ready_);
+  if (publisher_.joinable()) publisher_.join();
+  if (was_running) {
     // stderr, not rosconsole: this runs after ros::shutdown (SIGINT)
     const Timing t = timing();
     std::fprintf(stderr, "safe_teleop_bridge: control loop stopped after %llu cycles; the inbox "
@@ -68,7 +125,8 @@ void ControlLoop::stop() {
                  "or paused (%llu of them blocked briefly, then waited for a CPU); CPU time per cycle p99/max %.0f/%.0f us (last %zu cycles); the "
                  "cycle during shutdown %.0f us; wake-ups later than one period: %llu given late "
                  "by the scheduler or the host (longest %.0f us), %llu catching up (the cycle "
-                 "before ended after their slot)\n",
+                 "before ended after their slot); command handovers skipped (publisher busy): "
+                 "%llu\n",
                  static_cast<unsigned long long>(t.cycles),
                  static_cast<unsigned long long>(inbox_busy_), t.cycle_wall_max_us,
                  static_cast<unsigned long long>(t.overruns),
@@ -77,7 +135,8 @@ void ControlLoop::stop() {
                  static_cast<unsigned long long>(blocked_short_), t.cycle_cpu_p99_us,
                  t.cycle_cpu_max_us, kWindow, shutdown_cycle_us_,
                  static_cast<unsigned long long>(t.late_wakeups), max_wakeup_delay_us_,
-                 static_cast<unsigned long long>(t.catchups));
+                 static_cast<unsigned long long>(t.catchups),
+                 static_cast<unsigned long long>(outbox_busy_.load()));
   }
 }
 
@@ -578,34 +637,56 @@ bool ControlLoop::closedLoop(const ros::Time& now) {
   return true;
 }
 
+// Builds this cycle's messages and hands them to the publisher thread (Outbox): a try-lock and
+// a semaphore post, so the loop never waits for roscpp's node-wide publish lock.
 void ControlLoop::publishCommands(const ros::Time& now) {
+  out_trajectories_.resize(groups_.size());
   for (size_t g = 0; g < groups_.size(); ++g) {
-    trajectory_msgs::JointTrajectory traj;
+    trajectory_msgs::JointTrajectory& traj = out_trajectories_[g];
     traj.header.stamp = now;
     traj.joint_names = groups_[g].joints;
-    trajectory_msgs::JointTrajectoryPoint pt;
+    traj.points.resize(1);
+    trajectory_msgs::JointTrajectoryPoint& pt = traj.points[0];
+    pt.positions.clear();
+    pt.velocities.clear();
     for (int i : group_index_[g]) {
       pt.positions.push_back(q_cmd_[i]);
       pt.velocities.push_back(qdot_[i]);
     }
     pt.time_from_start = ros::Duration(params_.trajectory_lead_s);
-    traj.points.push_back(pt);
-    trajectory_pubs_[g].publish(traj);
   }
   if (params_.controller.use_base) {
-    geometry_msgs::Twist tw;
     const double c = std::cos(q_[2]), s = std::sin(q_[2]);
-    tw.linear.x = c * qdot_[0] + s * qdot_[1];
-    tw.linear.y = -s * qdot_[0] + c * qdot_[1];
-    tw.angular.z = qdot_[2];
-    cmd_vel_pub_.publish(tw);
+    out_twist_ = geometry_msgs::Twist();
+    out_twist_.linear.x = c * qdot_[0] + s * qdot_[1];
+    out_twist_.linear.y = -s * qdot_[0] + c * qdot_[1];
+    out_twist_.angular.z = qdot_[2];
   }
-  sensor_msgs::JointState js;
-  js.header.stamp = now;
-  js.name = joint_names_;
-  js.position.assign(q_.data(), q_.data() + q_.size());
-  js.velocity.assign(qdot_.data(), qdot_.data() + qdot_.size());
-  joint_command_pub_.publish(js);
+  out_joint_command_.header.stamp = now;
+  out_joint_command_.name = joint_names_;
+  out_joint_command_.position.assign(q_.data(), q_.data() + q_.size());
+  out_joint_command_.velocity.assign(qdot_.data(), qdot_.data() + qdot_.size());
+  if (!publishing_) {  // normal priority: the loop publishes itself
+    for (size_t g = 0; g < groups_.size(); ++g) trajectory_pubs_[g].publish(out_trajectories_[g]);
+    if (params_.controller.use_base) cmd_vel_pub_.publish(out_twist_);
+    joint_command_pub_.publish(out_joint_command_);
+    return;
+  }
+  std::unique_lock<std::mutex> lock(outbox_.mutex, std::try_to_lock);
+  if (!lock.owns_lock()) {  // the publisher is taking the last one: this cycle's is skipped
+    outbox_busy_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  outbox_.trajectories.swap(out_trajectories_);
+  outbox_.has_twist = params_.controller.use_base;
+  outbox_.twist = out_twist_;
+  outbox_.joint_command.header = out_joint_command_.header;
+  outbox_.joint_command.name.swap(out_joint_command_.name);
+  outbox_.joint_command.position.swap(out_joint_command_.position);
+  outbox_.joint_command.velocity.swap(out_joint_command_.velocity);
+  outbox_.pending = true;
+  lock.unlock();
+  sem_post(&outbox_ready_);
 }
 
 void ControlLoop::publishSnapshot() {

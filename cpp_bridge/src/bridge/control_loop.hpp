@@ -1,12 +1,18 @@
 // The control loop of the live node: its own thread at ~node/rate_hz, the only thread that
-// touches the controller. Inputs arrive through an Inbox and results leave through a Snapshot;
-// the loop only ever try-locks either (a busy mutex means: this cycle uses what it already has,
-// the input waits one cycle), so no spinner thread (tf lookups, obstacle conversion, services,
-// status, markers) can delay or block it. Safety policy: docs/controller.md.
+// touches the controller. Inputs arrive through an Inbox, results leave through a Snapshot and
+// the commands through an Outbox to its publisher thread; the loop only ever try-locks them (a
+// busy mutex means: this cycle uses what it already has, the input waits one cycle), so no
+// spinner thread (tf lookups, obstacle conversion, services, status, markers) nor roscpp's
+// node-wide publish lock can delay or block it. Safety policy: docs/controller.md.
 #pragma once
 
+#include <geometry_msgs/Twist.h>
 #include <ros/ros.h>
 #include <safe_teleop_msgs/ControllerStatus.h>
+#include <sensor_msgs/JointState.h>
+#include <trajectory_msgs/JointTrajectory.h>
+
+#include <semaphore.h>
 
 #include <array>
 #include <atomic>
@@ -65,6 +71,22 @@ struct Snapshot {
   uint64_t inbox_busy = 0;      // cycles whose inbox try-lock failed
 };
 
+// Loop -> the command publisher thread: one cycle's messages (the newest wins). roscpp's
+// Publisher::publish takes a node-wide lock (TopicManager) and serializes under it, so a status
+// or marker publish on a spinner thread that gets preempted holding it would block the loop:
+// with a real-time loop (~node/realtime_priority > 0: a normal thread holding the lock is
+// priority inversion) the loop only try-locks this and posts a semaphore, and the publisher
+// thread publishes. At normal priority the loop publishes itself (as all its threads share
+// the CPU alike, a hand-over only adds a scheduling hop: docs/controller.md, "Real time").
+struct Outbox {
+  std::mutex mutex;
+  bool pending = false;
+  std::vector<trajectory_msgs::JointTrajectory> trajectories;
+  bool has_twist = false;
+  geometry_msgs::Twist twist;
+  sensor_msgs::JointState joint_command;
+};
+
 class ControlLoop {
  public:
   ControlLoop(const NodeParams& params, std::unique_ptr<safe_teleop::Controller> controller,
@@ -110,6 +132,7 @@ class ControlLoop {
   void badInput(const std::string& what, const ros::Time& now);
   void publishCommands(const ros::Time& now);
   void publishSnapshot();
+  void runPublisher();
 
   const NodeParams params_;
   std::unique_ptr<safe_teleop::Controller> controller_;
@@ -133,6 +156,15 @@ class ControlLoop {
   std::atomic<double> max_cycle_us_{0.0};  // longest cycle (wake-up to snapshot) so far (us)
   std::thread thread_;
   std::atomic<bool> running_{false};
+  Outbox outbox_;
+  sem_t outbox_ready_;           // posted by the loop after each handover
+  std::thread publisher_;        // publishes what the loop handed over (bridge_pub)
+  std::atomic<bool> publishing_{false};
+  std::atomic<uint64_t> outbox_busy_{0};  // handovers skipped: the publisher held the outbox
+  // the loop's messages of this cycle (swapped into the outbox: the buffers keep capacity)
+  std::vector<trajectory_msgs::JointTrajectory> out_trajectories_;
+  geometry_msgs::Twist out_twist_;
+  sensor_msgs::JointState out_joint_command_;
 
   // --- loop-thread state (nothing else reads or writes it) ---
   // taken from the inbox each cycle (swapped, so the buffers keep their capacity)
