@@ -118,6 +118,7 @@ def test_ros_codec_round_trips():
     from std_msgs.msg import Header
 
     from safe_teleop.grounding import ros_codec
+    from safe_teleop.ros_codecs.pointcloud2 import xyz_to_cloud
 
     rng = np.random.default_rng(1)
     rgb = rng.integers(0, 255, size=(4, 5, 3), dtype=np.uint8)
@@ -136,11 +137,11 @@ def test_ros_codec_round_trips():
     msg.data, msg.step, msg.is_bigendian = padded.tobytes(), 24, 1
     np.testing.assert_array_equal(ros_codec.image_to_array(msg), seg)
     cloud = synthetic_cloud()
-    back = ros_codec.cloud_to_organized(ros_codec.organized_to_cloud(cloud, Header()))
+    back = ros_codec.cloud_to_organized(xyz_to_cloud(cloud, Header()))
     np.testing.assert_array_equal(back, cloud)
-    pts = ros_codec.points_to_cloud(cloud[0], Header())
+    pts = xyz_to_cloud(cloud[0], Header())
     assert (pts.height, pts.width, pts.point_step) == (1, 8, 12)
-    for bad in (ros_codec.points_to_cloud(cloud[0], Header()),):   # not organized
+    for bad in (pts,):   # not organized
         with pytest.raises(BadInput, match="not organized"):
             ros_codec.cloud_to_organized(bad)
     short = ros_codec.array_to_image(rgb, Header(), "rgb8")

@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 from safe_teleop.cli import main as cli_main
-from safe_teleop.errors import BadInput
 from safe_teleop.meshing import MeshResult, hull, synthetic
 from safe_teleop.meshing.fallback import oriented_box
 from safe_teleop.meshing.registry import Registry
@@ -214,32 +213,11 @@ def test_registry_is_thread_safe_and_keeps_marker_ids():
         reg.put("", mesh)
 
 
-def test_pointcloud2_and_collision_object_round_trip():
+def test_collision_object_round_trip():
+    """(The PointCloud2 codec is tested in test_pointcloud2_codec.py.)"""
     from moveit_msgs.msg import CollisionObject
-    from sensor_msgs.msg import PointCloud2, PointField
 
     from safe_teleop.nodes import mesher_node as node
-
-    pts = np.random.default_rng(0).normal(size=(100, 3))
-    pts[5] = np.nan
-    msg = node.xyz_to_pointcloud2(pts, "cam")
-    back = node.pointcloud2_to_xyz(msg)
-    np.testing.assert_allclose(back, pts.astype(np.float32), equal_nan=True)
-    # a padded layout (x y z + rgb, 16 bytes) in float64 is read too
-    rec = np.zeros(3, dtype=[("x", "<f8"), ("y", "<f8"), ("z", "<f8"), ("rgb", "<f4"),
-                             ("pad", "<f4")])
-    rec["x"], rec["y"], rec["z"] = [1, 2, 3], [4, 5, 6], [7, 8, 9]
-    padded = PointCloud2(height=1, width=3, point_step=32, row_step=96, is_bigendian=False,
-                         data=rec.tobytes(), fields=[
-                             PointField(name=c, offset=8 * i, datatype=PointField.FLOAT64,
-                                        count=1) for i, c in enumerate("xyz")])
-    np.testing.assert_allclose(node.pointcloud2_to_xyz(padded), [[1, 4, 7], [2, 5, 8], [3, 6, 9]])
-    with pytest.raises(BadInput, match="x, y, z"):
-        node.pointcloud2_to_xyz(PointCloud2(height=1, width=1, point_step=4, data=b"\0" * 4))
-    short = node.xyz_to_pointcloud2(pts, "cam")
-    short.data = short.data[:100]
-    with pytest.raises(BadInput, match="too few"):
-        node.pointcloud2_to_xyz(short)
 
     V, T = oriented_box(_cube(50), 0.0, 0.0)
     co = node.mesh_to_collision_object("ketchup", MeshResult(V, T, {}), "world")

@@ -82,7 +82,7 @@ PUB_CLOUD = r'''
 import sys, time
 import numpy as np
 import rospy
-from safe_teleop.nodes.mesher_node import xyz_to_pointcloud2
+from safe_teleop.ros_codecs.pointcloud2 import xyz_to_cloud
 from safe_teleop_msgs.msg import SegmentedObject, SegmentedObjectArray
 oid, cx, cy, cz, edge = sys.argv[1], *map(float, sys.argv[2:6])
 g = np.linspace(-edge / 2, edge / 2, 21)
@@ -104,7 +104,7 @@ msg = SegmentedObjectArray()
 msg.header.frame_id = "world"
 msg.header.stamp = rospy.Time.now()
 msg.objects = [SegmentedObject(header=msg.header, id=oid, phrase=oid, score=1.0,
-                               cloud=xyz_to_pointcloud2(pts, "world", msg.header.stamp))]
+                               cloud=xyz_to_cloud(pts, msg.header))]
 pub.publish(msg)
 time.sleep(1.5)
 print("published", oid, len(pts), "points", pub.get_num_connections(), "subscribers")

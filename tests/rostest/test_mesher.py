@@ -13,11 +13,12 @@ import rostest
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
 from moveit_msgs.msg import CollisionObject
-from std_msgs.msg import String
+from std_msgs.msg import Header, String
 from visualization_msgs.msg import MarkerArray
 
 from safe_teleop.meshing import hull, synthetic
-from safe_teleop.nodes.mesher_node import collision_object_to_mesh, xyz_to_pointcloud2
+from safe_teleop.nodes.mesher_node import collision_object_to_mesh
+from safe_teleop.ros_codecs.pointcloud2 import xyz_to_cloud
 from safe_teleop_msgs.msg import ObstacleCommand, SegmentedObject, SegmentedObjectArray
 from safe_teleop_msgs.srv import GetCollisionObjects
 
@@ -95,7 +96,7 @@ class MesherTest(unittest.TestCase):
     def _send(self, object_id, points, frame=CAMERA):
         obj = SegmentedObject(id=object_id, phrase=object_id, score=0.9)
         obj.header.frame_id = frame
-        obj.cloud = xyz_to_pointcloud2(points, frame, rospy.Time.now())
+        obj.cloud = xyz_to_cloud(points, Header(frame_id=frame, stamp=rospy.Time.now()))
         msg = SegmentedObjectArray(objects=[obj])
         msg.header.frame_id = frame
         msg.header.stamp = rospy.Time.now()

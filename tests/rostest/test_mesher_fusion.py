@@ -13,10 +13,11 @@ import rospy
 import rostest
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
-from std_msgs.msg import String
+from std_msgs.msg import Header, String
 
 from safe_teleop.meshing import hull, mesh_object, synthetic
-from safe_teleop.nodes.mesher_node import collision_object_to_mesh, xyz_to_pointcloud2
+from safe_teleop.nodes.mesher_node import collision_object_to_mesh
+from safe_teleop.ros_codecs.pointcloud2 import xyz_to_cloud
 from safe_teleop_msgs.msg import SegmentedObject, SegmentedObjectArray
 from safe_teleop_msgs.srv import GetCollisionObjects
 
@@ -73,7 +74,8 @@ class MesherFusionTest(unittest.TestCase):
         with self.lock:
             n = len(self.status)
         obj = SegmentedObject(id="ball", phrase="ball", score=1.0)
-        obj.cloud = xyz_to_pointcloud2(self.views[frame].points_camera, frame, rospy.Time.now())
+        obj.cloud = xyz_to_cloud(self.views[frame].points_camera,
+                                 Header(frame_id=frame, stamp=rospy.Time.now()))
         arr = SegmentedObjectArray(objects=[obj])
         arr.header.frame_id = frame
         self.pub.publish(arr)

@@ -28,9 +28,8 @@ from safe_teleop.nodes.mesher_node import (
     BEFORE_NS,
     MARKER_NS,
     collision_object_to_mesh,
-    pointcloud2_to_xyz,
-    xyz_to_pointcloud2,
 )
+from safe_teleop.ros_codecs.pointcloud2 import cloud_to_xyz, xyz_to_cloud
 from safe_teleop.sim.scene import load_scene
 from safe_teleop_msgs.msg import SegmentedObject, SegmentedObjectArray
 from safe_teleop_msgs.srv import GetCollisionObjects, LookAgain
@@ -136,13 +135,13 @@ class LookAgainTest(unittest.TestCase):
                         "body %s" % (kinds[-4:], self.body))
         pair = self._pair()
         cloud, seg = pair["cloud"], pair["seg"]
-        pts = pointcloud2_to_xyz(cloud)
+        pts = cloud_to_xyz(cloud)
         ids = np.frombuffer(bytes(seg.data), dtype=np.int32).reshape(-1)
         self.assertEqual(len(ids), len(pts))
         mask = (ids == self.body) & np.isfinite(pts).all(axis=1)
         self.assertGreater(mask.sum(), 300, "the %s is not in view" % OBJECT)
         obj = SegmentedObject(id=OBJECT, phrase=OBJECT, score=1.0)
-        obj.cloud = xyz_to_pointcloud2(pts[mask], cloud.header.frame_id, cloud.header.stamp)
+        obj.cloud = xyz_to_cloud(pts[mask], cloud.header)
         arr = SegmentedObjectArray(objects=[obj])
         arr.header = cloud.header
         self.pub.publish(arr)

@@ -19,7 +19,7 @@ import rospy
 import rostest
 from std_msgs.msg import String
 
-from safe_teleop.nodes.mesher_node import xyz_to_pointcloud2
+from safe_teleop.ros_codecs.pointcloud2 import xyz_to_cloud
 from safe_teleop_msgs.msg import ObstacleCommand, SegmentedObject, SegmentedObjectArray
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
@@ -103,7 +103,7 @@ class RvizHullTest(unittest.TestCase):
         msg = SegmentedObjectArray()
         msg.header.frame_id = "world"
         msg.header.stamp = rospy.Time.now()
-        cloud = xyz_to_pointcloud2(box_cloud(CENTRE_M, EDGE_M), "world", msg.header.stamp)
+        cloud = xyz_to_cloud(box_cloud(CENTRE_M, EDGE_M), msg.header)
         msg.objects = [SegmentedObject(header=msg.header, id="crate", phrase="crate",
                                        score=1.0, cloud=cloud)]
         self.pub.publish(msg)

@@ -20,6 +20,7 @@ from std_msgs.msg import Header, String
 
 from safe_teleop.grounding import ros_codec
 from safe_teleop.grounding.synthetic_scene import render_scene
+from safe_teleop.ros_codecs.pointcloud2 import xyz_to_cloud
 from safe_teleop_msgs.msg import ObstacleCommand, SegmentedObjectArray
 
 FRAME = "xtion_rgb_optical_frame"
@@ -86,7 +87,7 @@ class CameraHarness(unittest.TestCase):
             cls.pubs["seg"].publish(ros_codec.array_to_image(f.segmentation, header, "32SC1"))
             garbage = cls.garbage
             if cls.mode == "cloud":
-                cloud = ros_codec.organized_to_cloud(f.cloud, header)
+                cloud = xyz_to_cloud(f.cloud, header)
                 if garbage:     # an unorganized cloud: cannot be registered to the image
                     cloud.height, cloud.width = 1, cloud.height * cloud.width
                     cloud.row_step = cloud.width * cloud.point_step

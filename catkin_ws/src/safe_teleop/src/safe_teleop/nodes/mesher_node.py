@@ -24,7 +24,8 @@ Callbacks only queue messages; one worker thread meshes them, in arrival order. 
 (NaN cloud, noise, unknown frame) is logged and reported on the status topic; the obstacle
 set is left as it was. Private parameters: config/mesher.yaml. Guide: docs/meshing.md.
 
-The conversion helpers (pointcloud2_to_xyz, mesh_to_collision_object, ...) import no rospy.
+The conversion helpers (mesh_to_collision_object, ...) import no rospy; clouds are decoded
+with safe_teleop.ros_codecs.pointcloud2.
 """
 
 import json
@@ -40,68 +41,13 @@ from safe_teleop.meshing import MesherParams, MeshResult, mesh_object
 from safe_teleop.meshing.params import PIPELINES
 from safe_teleop.meshing.registry import Entry, Registry, entries_to_plain, meshes_from_plain
 from safe_teleop.meshing.support_surface import SUPPORT_NAMES
+from safe_teleop.ros_codecs.pointcloud2 import cloud_to_xyz
 
 MARKER_NS = "safe_teleop_obstacles"
 BEFORE_NS = "safe_teleop_hull_before"
-_PC2_FLOAT = {7: np.float32, 8: np.float64}  # sensor_msgs/PointField FLOAT32, FLOAT64
 
 
 # --- message conversions (no rospy) ------------------------------------------------------
-
-def pointcloud2_to_xyz(cloud) -> np.ndarray:
-    """(N, 3) float64 x, y, z of a sensor_msgs/PointCloud2 (any point layout, NaNs kept)."""
-    fields = {f.name: f for f in cloud.fields}
-    if not {"x", "y", "z"} <= set(fields):
-        raise BadInput("PointCloud2 has no x, y, z fields (has: %s)"
-                       % ", ".join(sorted(fields)) or "none")
-    formats = []
-    for name in "xyz":
-        f = fields[name]
-        if f.datatype not in _PC2_FLOAT or f.count not in (0, 1):
-            raise BadInput("PointCloud2 field %s has datatype %d; need FLOAT32 or FLOAT64"
-                           % (name, f.datatype))
-        formats.append(np.dtype(_PC2_FLOAT[f.datatype]).newbyteorder(
-            ">" if cloud.is_bigendian else "<"))
-    n = int(cloud.width) * int(cloud.height)
-    step = int(cloud.point_step)
-    if n == 0:
-        return np.zeros((0, 3))
-    if step <= 0 or max(fields[c].offset + formats[i].itemsize
-                        for i, c in enumerate("xyz")) > step:
-        raise BadInput("PointCloud2 point_step %d is smaller than its x, y, z fields" % step)
-    data = bytes(cloud.data) if not isinstance(cloud.data, (bytes, bytearray)) else cloud.data
-    row = int(cloud.row_step) if cloud.row_step else step * int(cloud.width)
-    if len(data) < row * (int(cloud.height) - 1) + step * int(cloud.width):
-        raise BadInput("PointCloud2 data has %d bytes, too few for %d x %d points"
-                       % (len(data), cloud.width, cloud.height))
-    dtype = np.dtype({"names": ["x", "y", "z"], "formats": formats,
-                      "offsets": [fields[c].offset for c in "xyz"], "itemsize": step})
-    if row == step * int(cloud.width):
-        arr = np.frombuffer(data, dtype=dtype, count=n)
-    else:  # padded rows
-        arr = np.concatenate([np.frombuffer(data, dtype=dtype, count=int(cloud.width),
-                                            offset=r * row) for r in range(int(cloud.height))])
-    return np.stack([arr["x"], arr["y"], arr["z"]], axis=1).astype(np.float64)
-
-
-def xyz_to_pointcloud2(points: np.ndarray, frame_id: str, stamp=None):
-    """sensor_msgs/PointCloud2 (FLOAT32 x, y, z, dense unless NaNs) of (N, 3) points."""
-    from sensor_msgs.msg import PointCloud2, PointField
-
-    pts = np.ascontiguousarray(points, dtype=np.float32).reshape(-1, 3)
-    msg = PointCloud2()
-    msg.header.frame_id = frame_id
-    if stamp is not None:
-        msg.header.stamp = stamp
-    msg.height, msg.width = 1, len(pts)
-    msg.fields = [PointField(name=c, offset=4 * i, datatype=PointField.FLOAT32, count=1)
-                  for i, c in enumerate("xyz")]
-    msg.is_bigendian = False
-    msg.point_step, msg.row_step = 12, 12 * len(pts)
-    msg.is_dense = bool(np.isfinite(pts).all())
-    msg.data = pts.tobytes()
-    return msg
-
 
 def transform_to_matrix(transform) -> np.ndarray:
     """(4, 4) of a geometry_msgs/Transform (translation + unit quaternion)."""
@@ -408,7 +354,7 @@ class MesherNode:
             try:
                 if not object_id:
                     raise BadInput("segmented object has neither id nor phrase")
-                points = pointcloud2_to_xyz(obj.cloud)
+                points = cloud_to_xyz(obj.cloud)
                 frame = obj.cloud.header.frame_id or obj.header.frame_id or msg.header.frame_id
                 T = self._lookup(frame, obj.cloud.header.stamp)
                 pipeline = self.pipeline
@@ -641,7 +587,7 @@ class MesherNode:
                                            timeout=self.look_timeout_s)
             if cloud.header.stamp > settled:
                 T = self._lookup(cloud.header.frame_id, cloud.header.stamp)
-                return pointcloud2_to_xyz(cloud), T
+                return cloud_to_xyz(cloud), T
         raise BadInput("no camera cloud after the head settled")
 
     def _publish_add(self, entry: Entry) -> None:

@@ -55,6 +55,7 @@ from safe_teleop.grounding import (
 from safe_teleop.grounding import phrases as phrase_utils
 from safe_teleop.grounding.projection import CameraIntrinsics, cloud_from_depth
 from safe_teleop.grounding.types import obstacle_key
+from safe_teleop.ros_codecs.pointcloud2 import xyz_to_cloud
 from safe_teleop_msgs.msg import ObstacleCommand, SegmentedObject, SegmentedObjectArray
 
 DEFAULTS: Dict[str, Any] = {
@@ -278,7 +279,7 @@ class SegmentationNode:
                 obj.id = obstacle_key(object_id(det.phrase), det.candidate)
                 obj.phrase = det.phrase
                 obj.score = float(det.score)
-                obj.cloud = ros_codec.points_to_cloud(det.points, out.header)
+                obj.cloud = xyz_to_cloud(det.points, out.header)
                 out.objects.append(obj)
             out.not_found = list(result.not_found)
             reasons = {p: next((n for n in result.notes if n.startswith(repr(p) + ":")),

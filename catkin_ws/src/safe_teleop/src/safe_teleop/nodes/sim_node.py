@@ -51,6 +51,8 @@ import numpy as np
 
 from safe_teleop.errors import BadInput
 from safe_teleop.frames import world_frame
+from safe_teleop.grounding.ros_codec import array_to_image
+from safe_teleop.ros_codecs.pointcloud2 import xyz_to_cloud
 
 CONTROLLERS = ("arm_left_controller", "arm_right_controller", "torso_controller",
                "head_controller")
@@ -59,41 +61,6 @@ CONTROLLERS = ("arm_left_controller", "arm_right_controller", "torso_controller"
 
 # s: while /safe_teleop/joint_command arrived this recently, trajectory commands are not applied
 JOINT_COMMAND_FRESH_S = 0.2
-
-def pointcloud2_xyzrgb(cloud: np.ndarray, rgb: np.ndarray, header: Any) -> Any:
-    """Organized PointCloud2 (x, y, z float32 + rgb packed float32) from HxWx3 arrays."""
-    from sensor_msgs.msg import PointCloud2, PointField
-
-    h, w, _ = cloud.shape
-    packed = np.zeros((h, w), dtype=[("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("rgb", "<u4")])
-    packed["x"], packed["y"], packed["z"] = cloud[..., 0], cloud[..., 1], cloud[..., 2]
-    c = rgb.astype(np.uint32)
-    packed["rgb"] = (c[..., 0] << 16) | (c[..., 1] << 8) | c[..., 2]
-    msg = PointCloud2()
-    msg.header = header
-    msg.height, msg.width = h, w
-    msg.fields = [PointField(name, 4 * i, PointField.FLOAT32, 1)
-                  for i, name in enumerate(("x", "y", "z", "rgb"))]
-    msg.is_bigendian = False
-    msg.point_step = 16
-    msg.row_step = 16 * w
-    msg.is_dense = False
-    msg.data = packed.tobytes()
-    return msg
-
-
-def image_msg(array: np.ndarray, encoding: str, header: Any) -> Any:
-    """sensor_msgs/Image from a HxW or HxWxC array."""
-    from sensor_msgs.msg import Image
-
-    msg = Image()
-    msg.header = header
-    msg.height, msg.width = array.shape[:2]
-    msg.encoding = encoding
-    msg.is_bigendian = 0
-    msg.step = int(array.strides[0])
-    msg.data = np.ascontiguousarray(array).tobytes()
-    return msg
 
 
 def trajectory_positions(msg: Any) -> Dict[str, float]:
@@ -265,7 +232,7 @@ class SimNode:
         with self.lock:
             frame = self.camera.render()
         header = Header(stamp=stamp, frame_id=self.camera.params.frame)
-        self.pub_rgb.publish(image_msg(frame.rgb, "rgb8", header))
+        self.pub_rgb.publish(array_to_image(frame.rgb, header, "rgb8"))
         info = self.CameraInfo()
         info.header = header
         info.height, info.width = frame.rgb.shape[:2]
@@ -276,9 +243,10 @@ class SimNode:
         info.P = [frame.K[0, 0], 0.0, frame.K[0, 2], 0.0, 0.0, frame.K[1, 1], frame.K[1, 2], 0.0,
                   0.0, 0.0, 1.0, 0.0]
         self.pub_info.publish(info)
-        self.pub_points.publish(pointcloud2_xyzrgb(frame.cloud, frame.rgb, header))
-        self.pub_depth.publish(image_msg(frame.depth_m.astype(np.float32), "32FC1", header))
-        self.pub_seg.publish(image_msg(frame.segmentation.astype(np.int32), "32SC1", header))
+        self.pub_points.publish(xyz_to_cloud(frame.cloud, header, rgb=frame.rgb))
+        self.pub_depth.publish(array_to_image(frame.depth_m.astype(np.float32), header, "32FC1"))
+        self.pub_seg.publish(array_to_image(frame.segmentation.astype(np.int32), header,
+                                          "32SC1"))
 
     def publish_contacts(self, stamp: Any) -> None:
         with self.lock:

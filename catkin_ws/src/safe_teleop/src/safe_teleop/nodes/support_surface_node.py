@@ -159,10 +159,11 @@ class SupportSurfaceNode:
             if self.mesh is not None and (self.redetect_s <= 0 or self.last_detect is not None
                                           and now - self.last_detect < self.redetect_s):
                 return
-        from safe_teleop.nodes.mesher_node import pointcloud2_to_xyz, transform_to_matrix
+        from safe_teleop.nodes.mesher_node import transform_to_matrix
+        from safe_teleop.ros_codecs.pointcloud2 import cloud_to_xyz
 
         try:
-            points = pointcloud2_to_xyz(msg)
+            points = cloud_to_xyz(msg, remove_nans=True)
             try:
                 t = self.tf_buffer.lookup_transform(self.world_frame, msg.header.frame_id,
                                                     msg.header.stamp,
@@ -171,7 +172,7 @@ class SupportSurfaceNode:
                 raise BadInput("no transform %s -> %s: %s" % (msg.header.frame_id,
                                                                self.world_frame, exc)) from None
             T = transform_to_matrix(t.transform)
-            world = points[np.all(np.isfinite(points), axis=1)] @ T[:3, :3].T + T[:3, 3]
+            world = points @ T[:3, :3].T + T[:3, 3]
             base = self._base_xy_yaw()
             surface = detect_support(world, self.params, base)
             if surface is None:
