@@ -1,5 +1,5 @@
-"""The meshing building blocks: hull, fallback box, voxel grid, registry, message helpers,
-the ``safe-teleop mesh`` command and ``bench mesh``."""
+"""The meshing building blocks: hull, fallback box, voxel grid, registry, the ``safe-teleop
+mesh`` command and ``bench mesh`` (the message helpers: test_meshing_ros_codec.py)."""
 
 import json
 import threading
@@ -211,37 +211,6 @@ def test_registry_is_thread_safe_and_keeps_marker_ids():
     assert reg.put("obj3", mesh).marker_id == marker
     with pytest.raises(ValueError):
         reg.put("", mesh)
-
-
-def test_collision_object_round_trip():
-    """(The PointCloud2 codec is tested in test_pointcloud2_codec.py.)"""
-    from moveit_msgs.msg import CollisionObject
-
-    from safe_teleop.nodes import mesher_node as node
-
-    V, T = oriented_box(_cube(50), 0.0, 0.0)
-    co = node.mesh_to_collision_object("ketchup", MeshResult(V, T, {}), "world")
-    assert co.operation == CollisionObject.ADD and co.id == "ketchup"
-    assert co.header.frame_id == "world" and len(co.meshes[0].triangles) == 12
-    mesh = node.collision_object_to_mesh(co)
-    np.testing.assert_allclose(mesh.vertices_world, V)
-    np.testing.assert_array_equal(mesh.triangles, T)
-    rm = node.remove_collision_object("ketchup", "world")
-    assert rm.operation == CollisionObject.REMOVE and rm.id == "ketchup"
-
-
-def test_markers_for_an_entry():
-    from visualization_msgs.msg import Marker
-
-    from safe_teleop.nodes import mesher_node as node
-
-    reg = Registry()
-    V, T = oriented_box(_cube(50), 0.0, 0.0)
-    entry = reg.put("mug", MeshResult(V, T, {}))
-    hull_marker, text = node.markers_for(entry, "world")
-    assert hull_marker.type == Marker.TRIANGLE_LIST and len(hull_marker.points) == 36
-    assert text.type == Marker.TEXT_VIEW_FACING and text.text == "mug"
-    assert {m.action for m in node.delete_markers(entry, "world")} == {Marker.DELETE}
 
 
 def test_mesh_command(tmp_path, capsys):

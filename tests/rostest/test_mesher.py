@@ -17,7 +17,7 @@ from std_msgs.msg import Header, String
 from visualization_msgs.msg import MarkerArray
 
 from safe_teleop.meshing import hull, synthetic
-from safe_teleop.nodes.mesher_node import collision_object_to_mesh
+from safe_teleop.meshing.ros_codec import collision_object_to_mesh
 from safe_teleop.ros_codecs.pointcloud2 import xyz_to_cloud
 from safe_teleop_msgs.msg import ObstacleCommand, SegmentedObject, SegmentedObjectArray
 from safe_teleop_msgs.srv import GetCollisionObjects

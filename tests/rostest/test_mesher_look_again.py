@@ -24,7 +24,7 @@ from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
 from safe_teleop.meshing import hull
-from safe_teleop.nodes.mesher_node import (
+from safe_teleop.meshing.ros_codec import (
     BEFORE_NS,
     MARKER_NS,
     collision_object_to_mesh,

@@ -159,7 +159,7 @@ class SupportSurfaceNode:
             if self.mesh is not None and (self.redetect_s <= 0 or self.last_detect is not None
                                           and now - self.last_detect < self.redetect_s):
                 return
-        from safe_teleop.nodes.mesher_node import transform_to_matrix
+        from safe_teleop.meshing.ros_codec import transform_to_matrix
         from safe_teleop.ros_codecs.pointcloud2 import cloud_to_xyz
 
         try:
@@ -211,7 +211,7 @@ class SupportSurfaceNode:
 
     def _publish(self) -> None:
         from safe_teleop.meshing.result import MeshResult
-        from safe_teleop.nodes.mesher_node import (
+        from safe_teleop.meshing.ros_codec import (
             mesh_to_collision_object,
             remove_collision_object,
         )
