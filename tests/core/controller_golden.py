@@ -34,8 +34,8 @@ import yaml
 
 from safe_teleop import controller as C
 from safe_teleop import robot_model
+from safe_teleop.rotations import to_matrix as quat_to_matrix
 from safe_teleop.sim.scene import load_scene, reference_at
-from safe_teleop.sim.transforms import quat_to_matrix
 
 DT = 0.002  # s: 500 Hz
 ROOT = Path(__file__).resolve().parents[2]

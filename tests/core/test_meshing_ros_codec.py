@@ -63,7 +63,7 @@ def test_transform_to_matrix_known_rotations():
     # a non-unit quaternion is normalized: 2 x (180 deg about y)
     M = codec.transform_to_matrix(Transform(rotation=Quaternion(x=0.0, y=2.0, z=0.0, w=0.0)))
     np.testing.assert_allclose(M[:3, :3], np.diag([-1.0, 1.0, -1.0]), atol=1e-12)
-    with pytest.raises(BadInput, match="zero quaternion"):
+    with pytest.raises(BadInput, match="no direction"):
         codec.transform_to_matrix(Transform())
 
 

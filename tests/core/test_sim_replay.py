@@ -196,8 +196,9 @@ def test_bench_pilot_smoke_two_scenes():
 @needs_core
 def test_operator_poses_of_another_rigid_frame_are_converted():
     from safe_teleop.errors import BadInput
+    from safe_teleop.rotations import from_matrix as matrix_to_quat
+    from safe_teleop.rotations import pose_matrix
     from safe_teleop.sim.core_adapter import rigid_offset
-    from safe_teleop.sim.transforms import matrix_to_quat, pose_matrix
 
     offsets = {s: rigid_offset("arm_%s_tool_link" % s, "hand_%s_grasping_frame" % s, "t")
                for s in ("left", "right")}

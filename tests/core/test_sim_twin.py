@@ -7,10 +7,11 @@ import numpy as np
 import pytest
 
 from safe_teleop.errors import BadInput
+from safe_teleop.rotations import pose_matrix
+from safe_teleop.rotations import to_matrix as quat_to_matrix
 from safe_teleop.sim.camera import Camera, CameraParams, depth_to_cloud
 from safe_teleop.sim.ik_baseline import DLSBaseline, PinocchioKinematics, base_matrix
 from safe_teleop.sim.scene import Reference, load_scene, parse_scene, reference_at, save_scene
-from safe_teleop.sim.transforms import pose_matrix, quat_to_matrix
 from safe_teleop.sim.twin import Twin
 
 SCENES = Path(__file__).resolve().parents[2] / "catkin_ws/src/safe_teleop/scenes"

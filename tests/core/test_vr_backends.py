@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from safe_teleop import rotations
 from safe_teleop.errors import BadInput
-from safe_teleop.vr import rotations
 from safe_teleop.vr.backends import make_backend
 from safe_teleop.vr.backends.openvr_backend import (
     OpenVrBackend,

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 import yaml
 
+from safe_teleop import rotations
 from safe_teleop.errors import BadInput
-from safe_teleop.vr import rotations
 from safe_teleop.vr.buttons import (
     ArmButtons,
     ClutchSwitch,

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from safe_teleop.vr import rotations
+from safe_teleop import rotations
 from safe_teleop.vr.buttons import load_mapping
 from safe_teleop.vr.clutch import Clutch
 from safe_teleop.vr.core import VrCore

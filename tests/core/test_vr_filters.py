@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
+from safe_teleop import rotations
 from safe_teleop.errors import BadInput
-from safe_teleop.vr import rotations
 from safe_teleop.vr.filters import OrientationFilter, PositionFilter
 from safe_teleop.vr.params import OneEuroParams, VrParams
 

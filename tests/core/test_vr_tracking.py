@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from safe_teleop.vr import rotations
+from safe_teleop import rotations
 from safe_teleop.vr.backends.scripted_backend import ScriptedOperator
 from safe_teleop.vr.buttons import load_mapping
 from safe_teleop.vr.core import VrCore

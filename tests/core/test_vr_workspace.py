@@ -5,8 +5,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from safe_teleop import rotations
 from safe_teleop.errors import BadInput
-from safe_teleop.vr import rotations
 from safe_teleop.vr.buttons import load_mapping
 from safe_teleop.vr.calibration import Calibrator
 from safe_teleop.vr.core import VrCore

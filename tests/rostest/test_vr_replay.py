@@ -16,7 +16,7 @@ import tf2_ros
 from geometry_msgs.msg import TransformStamped
 from std_msgs.msg import Bool
 
-from safe_teleop.vr import rotations
+from safe_teleop import rotations
 from safe_teleop.vr.backends.replay_backend import read_csv
 from safe_teleop.vr.buttons import load_mapping
 from safe_teleop.vr.core import VrCore

@@ -83,12 +83,12 @@ def _measure(args: argparse.Namespace) -> Dict[str, Any]:
     import tf2_ros
     from geometry_msgs.msg import Point, Pose, TransformStamped
     from moveit_msgs.msg import CollisionObject
-    from scipy.spatial.transform import Rotation
     from sensor_msgs.msg import JointState
     from shape_msgs.msg import Mesh, MeshTriangle
     from std_srvs.srv import SetBool, Trigger
 
     from safe_teleop import controller as C
+    from safe_teleop import rotations
     from safe_teleop_msgs.msg import CartesianReference, ControllerStatus
 
     rospy.init_node("bench_live", disable_signals=True)
@@ -116,7 +116,7 @@ def _measure(args: argparse.Namespace) -> Dict[str, Any]:
         p = Pose()
         p.position.x, p.position.y, p.position.z = T[:3, 3]
         (p.orientation.x, p.orientation.y, p.orientation.z,
-         p.orientation.w) = Rotation.from_matrix(T[:3, :3]).as_quat()
+         p.orientation.w) = rotations.from_matrix(T[:3, :3])
         poses[arm] = p
 
     def feed():

@@ -11,6 +11,7 @@ from typing import Any, Dict
 import numpy as np
 
 from safe_teleop.errors import BadInput
+from safe_teleop.rotations import pose_matrix
 
 NAME = "mesh"
 HELP = "mesh one object's point cloud into a conservative convex obstacle (docs/meshing.md)"
@@ -37,20 +38,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def pose_to_matrix(pose) -> np.ndarray:
     """[x, y, z, qx, qy, qz, qw] -> (4, 4); BadInput for a non-finite pose or zero quaternion."""
-    x, y, z, qx, qy, qz, qw = (float(v) for v in pose)
-    q = np.array([qx, qy, qz, qw])
-    if not all(math.isfinite(v) for v in (x, y, z)) or not np.isfinite(q).all():
-        raise BadInput("camera pose must be finite")
-    n = float(np.linalg.norm(q))
-    if n < 1e-9:
-        raise BadInput("camera pose quaternion is zero")
-    qx, qy, qz, qw = q / n
-    T = np.eye(4)
-    T[:3, :3] = [[1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw)],
-                 [2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)],
-                 [2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)]]
-    T[:3, 3] = [x, y, z]
-    return T
+    values = [float(v) for v in pose]
+    if len(values) != 7 or not all(math.isfinite(v) for v in values):
+        raise BadInput("camera pose must be 7 finite numbers (x y z qx qy qz qw), got %r" % pose)
+    return pose_matrix(values[:3], values[3:])
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:

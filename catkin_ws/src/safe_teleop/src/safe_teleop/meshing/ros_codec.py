@@ -4,7 +4,8 @@ Message classes are imported only when a message is built; decoding reads fields
 everything here is unit-tested without a ROS master. Point clouds are decoded with the
 package's one PointCloud2 codec, ``safe_teleop.ros_codecs.pointcloud2``.
 
-* ``transform_to_matrix(transform)``: geometry_msgs/Transform -> (4, 4).
+* ``transform_to_matrix(transform)`` / ``pose_to_matrix(pose)``: geometry_msgs/Transform or
+  Pose -> (4, 4), through ``safe_teleop.rotations`` (scipy's Rotation).
 * ``mesh_to_collision_object`` / ``remove_collision_object``: moveit_msgs/CollisionObject
   ADD (one shape_msgs/Mesh, world-frame vertices) / REMOVE.
 * ``collision_object_to_mesh(co)``: a CollisionObject's meshes (poses applied) -> MeshResult.
@@ -20,25 +21,24 @@ import numpy as np
 from safe_teleop.errors import BadInput
 from safe_teleop.meshing.registry import Entry
 from safe_teleop.meshing.result import MeshResult
+from safe_teleop.rotations import IDENTITY, pose_matrix
 
 MARKER_NS = "safe_teleop_obstacles"
 BEFORE_NS = "safe_teleop_hull_before"
 
 
 def transform_to_matrix(transform) -> np.ndarray:
-    """(4, 4) of a geometry_msgs/Transform (translation + unit quaternion)."""
+    """(4, 4) of a geometry_msgs/Transform (translation m + quaternion, normalized here);
+    BadInput for a zero or non-finite quaternion."""
     t, q = transform.translation, transform.rotation
-    x, y, z, w = q.x, q.y, q.z, q.w
-    n = (x * x + y * y + z * z + w * w) ** 0.5
-    if not n > 1e-9:
-        raise BadInput("transform has a zero quaternion")
-    x, y, z, w = x / n, y / n, z / n, w / n
-    T = np.eye(4)
-    T[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
-    T[:3, 3] = [t.x, t.y, t.z]
-    return T
+    return pose_matrix((t.x, t.y, t.z), (q.x, q.y, q.z, q.w))
+
+
+def pose_to_matrix(pose) -> np.ndarray:
+    """(4, 4) of a geometry_msgs/Pose; an unset pose (all-zero quaternion) is the identity."""
+    p, q = pose.position, pose.orientation
+    quat = (q.x, q.y, q.z, q.w)
+    return pose_matrix((p.x, p.y, p.z), IDENTITY if quat == (0.0, 0.0, 0.0, 0.0) else quat)
 
 
 def mesh_to_collision_object(object_id: str, mesh: MeshResult, frame_id: str, stamp=None):
@@ -71,12 +71,12 @@ def collision_object_to_mesh(co) -> MeshResult:
     """MeshResult of a CollisionObject's meshes (object pose and mesh poses applied)."""
     if not co.meshes:
         raise BadInput("CollisionObject %r has no mesh" % co.id)
-    T_obj = transform_to_matrix(_pose_as_transform(co.pose))
+    T_obj = pose_to_matrix(co.pose)
     vertices, triangles = [], []
     offset = 0
     for i, shape in enumerate(co.meshes):
         pose = co.mesh_poses[i] if i < len(co.mesh_poses) else None
-        T = T_obj @ (transform_to_matrix(_pose_as_transform(pose)) if pose else np.eye(4))
+        T = T_obj @ (pose_to_matrix(pose) if pose else np.eye(4))
         V = np.array([[p.x, p.y, p.z] for p in shape.vertices], dtype=float).reshape(-1, 3)
         vertices.append(V @ T[:3, :3].T + T[:3, 3])
         triangles.append(np.array([t.vertex_indices for t in shape.triangles],
@@ -84,18 +84,6 @@ def collision_object_to_mesh(co) -> MeshResult:
         offset += len(V)
     return MeshResult(vertices_world=np.vstack(vertices), triangles=np.vstack(triangles),
                       stats={"source": "CollisionObject", "id": co.id})
-
-
-def _pose_as_transform(pose):
-    class _T:  # geometry_msgs/Transform look-alike
-        pass
-    t = _T()
-    t.translation, t.rotation = pose.position, pose.orientation
-    if (pose.orientation.x, pose.orientation.y, pose.orientation.z,
-            pose.orientation.w) == (0.0, 0.0, 0.0, 0.0):
-        from geometry_msgs.msg import Quaternion
-        t.rotation = Quaternion(w=1.0)  # an unset pose means identity
-    return t
 
 
 def remove_collision_object(object_id: str, frame_id: str, stamp=None):

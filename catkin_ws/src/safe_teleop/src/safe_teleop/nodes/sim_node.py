@@ -53,6 +53,7 @@ from safe_teleop.errors import BadInput
 from safe_teleop.frames import world_frame
 from safe_teleop.grounding.ros_codec import array_to_image
 from safe_teleop.ros_codecs.pointcloud2 import xyz_to_cloud
+from safe_teleop.rotations import from_yaw
 
 CONTROLLERS = ("arm_left_controller", "arm_right_controller", "torso_controller",
                "head_controller")
@@ -223,7 +224,8 @@ class SimNode:
         t.header.frame_id = self.world_frame
         t.child_frame_id = "base_footprint"
         t.transform.translation.x, t.transform.translation.y = x, y
-        t.transform.rotation.z, t.transform.rotation.w = np.sin(yaw / 2), np.cos(yaw / 2)
+        (t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z,
+         t.transform.rotation.w) = (float(v) for v in from_yaw(yaw))
         self.tf.sendTransform(t)
 
     def publish_camera(self, stamp: Any) -> None:

@@ -42,6 +42,7 @@ from safe_teleop.meshing.support_surface import (
     detect_support,
     support_mesh,
 )
+from safe_teleop.rotations import yaw_of
 
 MARKER_NS = "safe_teleop_support"
 
@@ -206,7 +207,7 @@ class SupportSurfaceNode:
         except Exception:
             return (0.0, 0.0, 0.0)
         q = t.transform.rotation
-        yaw = float(np.arctan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z)))
+        yaw = yaw_of((q.x, q.y, q.z, q.w))
         return (t.transform.translation.x, t.transform.translation.y, yaw)
 
     def _publish(self) -> None:

@@ -26,7 +26,7 @@ from typing import Dict, List, Optional, Tuple
 import numpy as np
 
 from safe_teleop.errors import BadInput
-from safe_teleop.sim.transforms import quat_to_matrix
+from safe_teleop.rotations import to_matrix as quat_to_matrix
 from safe_teleop.sim.twin import Twin
 
 OPTICAL_FRAME = "xtion_rgb_optical_frame"

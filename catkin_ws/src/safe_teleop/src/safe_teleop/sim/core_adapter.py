@@ -14,9 +14,9 @@ from typing import Any, Dict, Optional
 import numpy as np
 
 from safe_teleop.errors import BadInput
+from safe_teleop.rotations import to_matrix as quat_to_matrix
 from safe_teleop.sim.pipeline import ObstaclePipeline
 from safe_teleop.sim.scene import Reference, Scene, SpeechEntry
-from safe_teleop.sim.transforms import quat_to_matrix
 from safe_teleop.sim.twin import Twin
 
 BASE_DOFS = 3

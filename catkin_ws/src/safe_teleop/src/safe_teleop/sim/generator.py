@@ -30,6 +30,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from safe_teleop.errors import BadInput
+from safe_teleop.rotations import from_yaw
 from safe_teleop.sim.scene import ObjectSpec, OperatorSpec, RobotSpec, Scene, SpeechEntry, TaskSpec
 
 # name, shape, description, rgba, size ranges (box: sx sy sz; cylinder: r h; sphere: r)
@@ -169,7 +170,8 @@ def _height(shape: str, size: Tuple[float, ...]) -> float:
 
 
 def _quat_yaw(yaw: float) -> Tuple[float, float, float, float]:
-    return (0.0, 0.0, round(math.sin(yaw / 2), 5), round(math.cos(yaw / 2), 5))
+    x, y, z, w = (round(float(v), 5) for v in from_yaw(yaw))
+    return (x, y, z, w)
 
 
 def segment_distance(p: Sequence[float], a: Sequence[float], b: Sequence[float]) -> float:

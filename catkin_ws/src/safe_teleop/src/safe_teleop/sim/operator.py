@@ -22,6 +22,8 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from safe_teleop.errors import BadInput
+from safe_teleop.rotations import from_matrix as matrix_to_quat
+from safe_teleop.rotations import to_matrix as quat_to_matrix
 from safe_teleop.sim import generator
 from safe_teleop.sim.ik_baseline import PinocchioKinematics, base_matrix, solve_ik
 from safe_teleop.sim.scene import (
@@ -32,7 +34,6 @@ from safe_teleop.sim.scene import (
     Waypoint,
     copy_scene,
 )
-from safe_teleop.sim.transforms import matrix_to_quat, quat_to_matrix
 
 GRASP_FRAMES = {"left": "hand_left_grasping_frame", "right": "hand_right_grasping_frame"}
 # a posture the arm starts its IK from (elbow out and down): arm joints 1..7, rad

@@ -39,6 +39,7 @@ from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 
+from safe_teleop.rotations import from_matrix as matrix_to_quat
 from safe_teleop.sim.operator import (
     GRASP_FRAMES,
     HAND_ORIENTATION,
@@ -50,7 +51,6 @@ from safe_teleop.sim.operator import (
     task_style,
 )
 from safe_teleop.sim.scene import OperatorSpec, Reference, Scene, TaskSpec, Waypoint, reference_at
-from safe_teleop.sim.transforms import matrix_to_quat
 
 SIDES = ("left", "right")
 REACH_X_M = (0.45, 0.85)  # detour points stay this far ahead of the base (x, m)

@@ -29,6 +29,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from safe_teleop.errors import BadInput
+from safe_teleop.rotations import slerp
 
 SHAPES = ("box", "cylinder", "sphere", "mesh")
 SIDES = ("left", "right")
@@ -475,20 +476,6 @@ def save_scene(scene: Scene, path: Any) -> Path:
 
 
 # -------------------------------------------------------------------------------- interpolation
-def quat_slerp(q0: np.ndarray, q1: np.ndarray, s: float) -> np.ndarray:
-    """Spherical interpolation of unit quaternions (x y z w) at fraction ``s`` in [0, 1]."""
-    q0 = np.asarray(q0, dtype=float)
-    q1 = np.asarray(q1, dtype=float)
-    dot = float(np.dot(q0, q1))
-    if dot < 0.0:
-        q1, dot = -q1, -dot
-    if dot > 0.9995:
-        q = q0 + s * (q1 - q0)
-        return q / np.linalg.norm(q)
-    theta = math.acos(min(1.0, dot))
-    return (math.sin((1 - s) * theta) * q0 + math.sin(s * theta) * q1) / math.sin(theta)
-
-
 @dataclass
 class Reference:
     """The operator's reference of one arm at one instant (world frame)."""
@@ -524,7 +511,7 @@ def reference_at(track: List[Waypoint], t: float,
     a, b = track[k], track[k + 1]
     s = (t - a.t) / (b.t - a.t)
     pa, pb = np.array(a.pose[:3]), np.array(b.pose[:3])
-    return Reference(pa + s * (pb - pa), quat_slerp(np.array(a.pose[3:]), np.array(b.pose[3:]), s),
+    return Reference(pa + s * (pb - pa), slerp(a.pose[3:], b.pose[3:], s),
                      a.engaged, a.gripper, (pb - pa) / (b.t - a.t))
 
 

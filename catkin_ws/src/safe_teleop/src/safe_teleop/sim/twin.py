@@ -24,8 +24,10 @@ import numpy as np
 from safe_teleop import robot_model
 from safe_teleop.errors import BadInput
 from safe_teleop.native_output import import_quietly, stdout_silenced
+from safe_teleop.rotations import from_matrix as matrix_to_quat
+from safe_teleop.rotations import from_yaw
+from safe_teleop.rotations import to_matrix as quat_to_matrix
 from safe_teleop.sim.scene import ObjectSpec, Scene
-from safe_teleop.sim.transforms import matrix_to_quat, quat_to_matrix
 
 # Hey5 hand joints driven by the gripper command (fraction closed in [0, 1] times their upper
 # limit). The hand has no <mimic> tags, so the twin moves the finger flex joints itself.
@@ -89,11 +91,6 @@ def _urdf_file(model: str) -> str:
         out.write(robot_model.urdf_text(model, uri_style="path"))
     _URDF_CACHE[model] = path
     return path
-
-
-def quat_from_yaw(yaw: float) -> Tuple[float, float, float, float]:
-    """Quaternion (x y z w) of a rotation by ``yaw`` (rad) about world z."""
-    return (0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
 
 
 @dataclass
@@ -264,7 +261,7 @@ class Twin:
         if not all(math.isfinite(v) for v in (x, y, yaw)):
             raise BadInput("base pose must be finite, got %r" % (list(base),))
         self.base = np.array([x, y, yaw])
-        self.p.resetBasePositionAndOrientation(self.robot, [x, y, 0.0], quat_from_yaw(yaw),
+        self.p.resetBasePositionAndOrientation(self.robot, [x, y, 0.0], from_yaw(yaw),
                                                physicsClientId=self.client)
 
     def set_joint_positions(self, positions: Dict[str, float], limit_velocity: bool = False,

@@ -15,7 +15,7 @@ from typing import Optional, Tuple
 
 import numpy as np
 
-from safe_teleop.vr import rotations
+from safe_teleop import rotations
 
 
 class Clutch:

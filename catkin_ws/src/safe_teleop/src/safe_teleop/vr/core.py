@@ -15,8 +15,8 @@ from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 
+from safe_teleop import rotations
 from safe_teleop.errors import BadInput
-from safe_teleop.vr import rotations
 from safe_teleop.vr.buttons import ArmButtons, ButtonMapping
 from safe_teleop.vr.clutch import Clutch
 from safe_teleop.vr.data import ControllerSample, Event, HapticPulse, Reference

@@ -11,8 +11,8 @@ from typing import Optional
 
 import numpy as np
 
+from safe_teleop import rotations
 from safe_teleop.errors import BadInput
-from safe_teleop.vr import rotations
 from safe_teleop.vr.params import OneEuroParams
 
 

@@ -12,7 +12,7 @@ from typing import Optional
 
 import numpy as np
 
-from safe_teleop.vr import rotations
+from safe_teleop import rotations
 from safe_teleop.vr.data import ControllerSample
 from safe_teleop.vr.params import TrackingParams
 

@@ -14,7 +14,7 @@ from typing import Dict, List, Optional
 
 import numpy as np
 
-from safe_teleop.vr import rotations
+from safe_teleop import rotations
 from safe_teleop.vr.buttons import ButtonMapping
 from safe_teleop.vr.data import ControllerSample, HapticPulse
 from safe_teleop.vr.params import ARMS

@@ -21,8 +21,8 @@ from typing import List, Optional
 
 import numpy as np
 
+from safe_teleop import rotations
 from safe_teleop.errors import BadInput
-from safe_teleop.vr import rotations
 from safe_teleop.vr.buttons import ButtonMapping
 from safe_teleop.vr.data import ControllerSample, HapticPulse
 from safe_teleop.vr.params import ARMS, ScriptedParams
