@@ -1,9 +1,11 @@
-"""Read point clouds from files: .npy ((N, 3) or (N, >=3) array), .ply and .pcd (Open3D)."""
+"""Read point clouds from files: .npy ((N, 3) or (N, >=3) array), .ply and .pcd (Open3D,
+through ``safe_teleop.cloud_files``)."""
 
 import os
 
 import numpy as np
 
+from safe_teleop.cloud_files import read_points
 from safe_teleop.errors import BadInput
 
 SUFFIXES = (".npy", ".ply", ".pcd")
@@ -27,12 +29,5 @@ def read_cloud(path: str) -> np.ndarray:
             raise BadInput("%s: expected an (N, 3) array, got shape %s" % (path, data.shape))
         return np.asarray(data[:, :3], dtype=np.float64)
     if suffix in (".ply", ".pcd"):
-        import open3d as o3d
-
-        with o3d.utility.VerbosityContextManager(o3d.utility.VerbosityLevel.Error):
-            pcd = o3d.io.read_point_cloud(path)
-        points = np.asarray(pcd.points, dtype=np.float64)
-        if len(points) == 0:
-            raise BadInput("%s: no points read (empty or not a point cloud)" % path)
-        return points
+        return read_points(path).astype(np.float64)
     raise BadInput("%s: unsupported cloud format %r (use %s)" % (path, suffix, ", ".join(SUFFIXES)))
