@@ -350,6 +350,7 @@ class SimNode:
         from std_msgs.msg import Int16MultiArray
 
         from safe_teleop.sim.scene import reference_at
+        from safe_teleop.vr.ros_codec import cartesian_reference
         from safe_teleop_msgs.msg import CartesianReference
 
         rospy = self.rospy
@@ -407,18 +408,9 @@ class SimNode:
                 ref = reference_at(op.track(side), t)
                 if ref is None:
                     continue
-                msg = CartesianReference()
-                msg.header.stamp = rospy.Time.now()
-                msg.header.frame_id = self.world_frame
-                msg.arm = side
-                (msg.pose.position.x, msg.pose.position.y,
-                 msg.pose.position.z) = (float(v) for v in ref.position)
-                (msg.pose.orientation.x, msg.pose.orientation.y, msg.pose.orientation.z,
-                 msg.pose.orientation.w) = (float(v) for v in ref.quaternion)
-                (msg.feedforward.linear.x, msg.feedforward.linear.y,
-                 msg.feedforward.linear.z) = (float(v) for v in ref.linear_velocity)
-                msg.engaged = bool(ref.engaged)
-                pubs[side].publish(msg)
+                pubs[side].publish(cartesian_reference(
+                    side, ref.position, ref.quaternion, ref.engaged, self.world_frame,
+                    rospy.Time.now(), linear=ref.linear_velocity))
                 if ref.gripper != last_gripper[side]:
                     grippers[side].publish(self.Bool(data=ref.gripper == "closed"))
                     last_gripper[side] = ref.gripper

@@ -16,8 +16,6 @@ from typing import Dict, Optional
 import numpy as np
 import rospy
 import tf2_ros
-from geometry_msgs.msg import Pose as PoseMsg
-from geometry_msgs.msg import Twist
 from std_msgs.msg import Bool, String
 
 from safe_teleop.errors import BadInput
@@ -28,6 +26,7 @@ from safe_teleop.vr.buttons import load_mapping
 from safe_teleop.vr.core import Pose, StepOutput, VrCore, outgoing_reference
 from safe_teleop.vr.data import Reference
 from safe_teleop.vr.params import ARMS, VrParams
+from safe_teleop.vr.ros_codec import cartesian_reference
 from safe_teleop.vr.workspace import load_box
 from safe_teleop_msgs.msg import CartesianReference
 
@@ -72,21 +71,9 @@ class ToolPoses:
 
 
 def reference_msg(ref: Reference, frame: str, stamp) -> CartesianReference:
-    msg = CartesianReference()
-    msg.header.stamp = stamp
-    msg.header.frame_id = frame
-    msg.arm = ref.arm
-    pose = PoseMsg()
-    pose.position.x, pose.position.y, pose.position.z = (float(v) for v in ref.position)
-    (pose.orientation.x, pose.orientation.y, pose.orientation.z,
-     pose.orientation.w) = (float(v) for v in ref.orientation)
-    msg.pose = pose
-    tw = Twist()
-    tw.linear.x, tw.linear.y, tw.linear.z = (float(v) for v in ref.linear)
-    tw.angular.x, tw.angular.y, tw.angular.z = (float(v) for v in ref.angular)
-    msg.feedforward = tw
-    msg.engaged = bool(ref.engaged)
-    return msg
+    """The core's Reference of one arm as a CartesianReference in ``frame``."""
+    return cartesian_reference(ref.arm, ref.position, ref.orientation, ref.engaged, frame,
+                               stamp, linear=ref.linear, angular=ref.angular)
 
 
 class VrNode:
