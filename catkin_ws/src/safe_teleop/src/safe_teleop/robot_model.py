@@ -24,15 +24,14 @@ import hashlib
 import os
 import re
 import site
-import socket
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
-import xmlrpc.client
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Dict, List, Optional, Tuple
 
+from safe_teleop import ros_master
 from safe_teleop.errors import BadInput
 
 PACKAGE_URI_PREFIX = "package://example-robot-data/"
@@ -98,15 +97,11 @@ def param_from_master(name: str = ROBOT_DESCRIPTION_PARAM, timeout_s: float = 1.
     key = uri + " " + name
     if cached and key in _MASTER_CACHE:
         return _MASTER_CACHE[key]
-    old_timeout = socket.getdefaulttimeout()
-    socket.setdefaulttimeout(timeout_s)
-    try:
-        code, _msg, value = xmlrpc.client.ServerProxy(uri).getParam("/safe_teleop_model", name)
-        result = value if code == 1 and isinstance(value, str) and value.strip() else None
-    except (OSError, xmlrpc.client.Error, ValueError):
-        result = None
-    finally:
-        socket.setdefaulttimeout(old_timeout)
+    try:  # unlike robot_profile.master_param, no master is not an error here: None
+        found, value = ros_master.get_param(name, "/safe_teleop_model", timeout_s)
+    except ValueError:  # BadInput (no master, no answer) or a malformed ROS_MASTER_URI
+        found, value = False, None
+    result = value if found and isinstance(value, str) and value.strip() else None
     _MASTER_CACHE[key] = result
     return result
 

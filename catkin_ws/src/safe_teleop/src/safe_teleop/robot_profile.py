@@ -7,18 +7,16 @@ each missing link and joint, so a Hey5 profile on a PAL-gripper robot (or the re
 before anything is fitted, generated or commanded.
 
 ``master_param`` reads any parameter (dicts too) from the ROS master at ``ROS_MASTER_URI``
-over XML-RPC, as ``robot_model.param_from_master`` does for strings.
+(``safe_teleop.ros_master``) and raises when there is no master; ``robot_model.param_from_master``
+reads strings through the same call but answers None then, and caches.
 """
 
-import os
-import socket
-import xmlrpc.client
 from pathlib import Path
 from typing import Any, Dict, List, Optional
 
 import yaml
 
-from safe_teleop import frames, resources
+from safe_teleop import frames, resources, ros_master
 from safe_teleop.errors import BadInput
 
 CONFIG = resources.config_dir()
@@ -29,19 +27,11 @@ PROFILE_FILES = {"hey5": "robot.yaml", "pal-gripper": "robot_pal_gripper.yaml"}
 def master_param(name: str, timeout_s: float = 2.0) -> Optional[Any]:
     """Parameter ``name`` from the master at ROS_MASTER_URI; None when unset.
 
-    Raises BadInput when ROS_MASTER_URI is unset or the master does not answer."""
-    uri = os.environ.get("ROS_MASTER_URI", "")
-    if not uri:
-        raise BadInput("ROS_MASTER_URI is not set")
-    old = socket.getdefaulttimeout()
-    socket.setdefaulttimeout(timeout_s)
-    try:
-        code, _msg, value = xmlrpc.client.ServerProxy(uri).getParam("/safe_teleop_profile", name)
-    except (OSError, xmlrpc.client.Error) as exc:
-        raise BadInput("no ROS master at %s: %s" % (uri, exc)) from None
-    finally:
-        socket.setdefaulttimeout(old)
-    return value if code == 1 else None
+    Raises BadInput when ROS_MASTER_URI is unset or the master does not answer (the
+    commands that need the master's profile say so; see ``robot_model.param_from_master`` for
+    the lenient, cached reader)."""
+    found, value = ros_master.get_param(name, "/safe_teleop_profile", timeout_s)
+    return value if found else None
 
 
 def profile_file(end_effector: str) -> Path:

@@ -14,12 +14,10 @@ fraction of each link's collision-mesh vertices inside its capsules.
 """
 
 import argparse
-import os
-import xmlrpc.client
 from pathlib import Path
 from typing import Any, Dict
 
-from safe_teleop import capsules, robot_model
+from safe_teleop import capsules, robot_model, ros_master
 from safe_teleop.errors import BadInput
 
 NAME = "fit-capsules"
@@ -50,16 +48,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def set_master_param(name: str, value: Any) -> None:
     """Set one parameter on the ROS master at ROS_MASTER_URI (BadInput when unreachable)."""
-    uri = os.environ.get("ROS_MASTER_URI", "")
-    if not uri:
-        raise BadInput("--set-param needs ROS_MASTER_URI")
-    try:
-        code, msg, _ = xmlrpc.client.ServerProxy(uri).setParam("/safe_teleop_fit_capsules",
-                                                                name, value)
-    except OSError as exc:
-        raise BadInput("no ROS master at %s: %s" % (uri, exc)) from None
-    if code != 1:
-        raise BadInput("setting %s failed: %s" % (name, msg))
+    ros_master.set_param(name, value, "/safe_teleop_fit_capsules")
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
