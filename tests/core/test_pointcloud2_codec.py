@@ -1,10 +1,9 @@
 """safe_teleop.ros_codecs.pointcloud2 with real sensor_msgs/PointCloud2 messages (serialized
 and deserialized through genpy, as they travel on a topic)."""
 
-import io
-
 import numpy as np
 import pytest
+from ros_wire import wire
 from sensor_msgs.msg import PointCloud2, PointField
 from std_msgs.msg import Header
 
@@ -12,19 +11,10 @@ from safe_teleop.errors import BadInput
 from safe_teleop.ros_codecs import pointcloud2 as pc2
 
 
-def _wire(msg: PointCloud2) -> PointCloud2:
-    """msg as a subscriber receives it: serialized, then deserialized."""
-    buf = io.BytesIO()
-    msg.serialize(buf)
-    out = PointCloud2()
-    out.deserialize(buf.getvalue())
-    return out
-
-
 def test_unorganized_round_trip_keeps_nans_and_sets_layout():
     pts = np.random.default_rng(0).normal(size=(50, 3))
     pts[7] = [np.nan, 1.0, 2.0]
-    msg = _wire(pc2.xyz_to_cloud(pts, Header(frame_id="cam")))
+    msg = wire(pc2.xyz_to_cloud(pts, Header(frame_id="cam")))
     assert (msg.height, msg.width, msg.point_step, msg.row_step) == (1, 50, 12, 600)
     assert [(f.name, f.offset, f.datatype, f.count) for f in msg.fields] == [
         ("x", 0, PointField.FLOAT32, 1), ("y", 4, PointField.FLOAT32, 1),
@@ -52,7 +42,7 @@ def test_organized_xyzrgb_stays_organized():
     grid = np.stack([c, r, np.ones_like(r)], axis=-1).astype(float)
     grid[0, 0] = np.nan
     rgb = np.stack([10 * r, 20 * c, np.full_like(r, 7)], axis=-1).astype(np.uint8)
-    msg = _wire(pc2.xyz_to_cloud(grid, Header(frame_id="xtion_rgb_optical_frame"), rgb=rgb))
+    msg = wire(pc2.xyz_to_cloud(grid, Header(frame_id="xtion_rgb_optical_frame"), rgb=rgb))
     assert (msg.height, msg.width, msg.point_step, msg.row_step) == (H, W, 16, 16 * W)
     assert [f.name for f in msg.fields] == ["x", "y", "z", "rgb"]
     assert msg.fields[3].datatype == PointField.FLOAT32 and not msg.is_dense
@@ -85,7 +75,7 @@ def test_padded_points_and_rows_float64():
     fields = [PointField(name=n, offset=8 * k, datatype=PointField.FLOAT64, count=1)
               for k, n in enumerate("xyz")]
     fields.append(PointField(name="rgb", offset=24, datatype=PointField.UINT32, count=1))
-    msg = _wire(PointCloud2(height=H, width=W, fields=fields, is_bigendian=False,
+    msg = wire(PointCloud2(height=H, width=W, fields=fields, is_bigendian=False,
                             point_step=32, row_step=row_step, data=bytes(data), is_dense=True))
     np.testing.assert_array_equal(pc2.cloud_to_xyz(msg, organized=True), expect)
     np.testing.assert_array_equal(pc2.cloud_to_xyz(msg), expect.reshape(-1, 3))
@@ -100,7 +90,7 @@ def test_big_endian_message_is_decoded():
     rec = np.zeros(2, dtype=[("x", ">f4"), ("y", ">f4"), ("z", ">f4"), ("label", ">u2"),
                              ("pad", ">u2")])
     rec["x"], rec["y"], rec["z"], rec["label"] = vals[:, 0], vals[:, 1], vals[:, 2], [258, 7]
-    msg = _wire(PointCloud2(height=1, width=2, fields=fields, is_bigendian=True,
+    msg = wire(PointCloud2(height=1, width=2, fields=fields, is_bigendian=True,
                             point_step=16, row_step=32, data=rec.tobytes()))
     np.testing.assert_array_equal(pc2.cloud_to_xyz(msg), vals)
     out = pc2.cloud_to_structured(msg)
@@ -113,7 +103,7 @@ def test_structured_round_trip_with_a_multi_count_field():
     rec["x"] = [1, 2, 3]
     rec["normal"] = [[0, 0, 1], [0, 1, 0], [1, 0, 0]]
     rec["ring"] = [5, 6, 7]
-    msg = _wire(pc2.structured_to_cloud(rec, Header()))
+    msg = wire(pc2.structured_to_cloud(rec, Header()))
     assert [(f.name, f.offset, f.datatype, f.count) for f in msg.fields][3:] == [
         ("normal", 12, PointField.FLOAT32, 3), ("ring", 24, PointField.UINT16, 1)]
     back = pc2.cloud_to_structured(msg)
@@ -123,7 +113,7 @@ def test_structured_round_trip_with_a_multi_count_field():
 
 
 def test_empty_cloud():
-    msg = _wire(pc2.xyz_to_cloud(np.zeros((0, 3)), Header()))
+    msg = wire(pc2.xyz_to_cloud(np.zeros((0, 3)), Header()))
     assert pc2.cloud_to_xyz(msg).shape == (0, 3)
 
 
@@ -152,7 +142,7 @@ def _xyz_fields(datatype=PointField.FLOAT32):
 ])
 def test_bad_layouts_raise_clear_errors(msg, match):
     with pytest.raises(BadInput, match=match):
-        pc2.cloud_to_xyz(_wire(msg))
+        pc2.cloud_to_xyz(wire(msg))
 
 
 def test_bad_encoder_input():

@@ -1,26 +1,16 @@
 """safe_teleop.vr.ros_codec.cartesian_reference: the one CartesianReference builder (vr_node
 and sim_node), checked field by field on a real, serialized message."""
 
-import io
-
 import numpy as np
 import rospy
+from ros_wire import wire
 
 from safe_teleop.vr.data import Reference
 from safe_teleop.vr.ros_codec import cartesian_reference
-from safe_teleop_msgs.msg import CartesianReference
-
-
-def _wire(msg):
-    buf = io.BytesIO()
-    msg.serialize(buf)
-    out = CartesianReference()
-    out.deserialize(buf.getvalue())
-    return out
 
 
 def test_fields_and_default_twist():
-    msg = _wire(cartesian_reference("left", np.array([0.5, 0.2, 0.9]), (0.0, 0.0, 0.6, 0.8),
+    msg = wire(cartesian_reference("left", np.array([0.5, 0.2, 0.9]), (0.0, 0.0, 0.6, 0.8),
                                     True, "world", rospy.Time(12, 5),
                                     linear=[0.1, -0.2, 0.3]))
     assert msg.arm == "left" and msg.engaged and msg.header.frame_id == "world"
@@ -41,7 +31,7 @@ def test_vr_node_publishes_the_cores_reference_unchanged():
                     orientation=np.array([0.0, 0.0, 0.0, 1.0]),
                     linear=np.array([0.0, 0.05, 0.0]), angular=np.array([0.0, 0.0, 0.2]),
                     engaged=True)
-    msg = _wire(reference_msg(ref, "world", rospy.Time(3)))
+    msg = wire(reference_msg(ref, "world", rospy.Time(3)))
     assert msg.arm == "right" and msg.engaged and msg.header.frame_id == "world"
     assert msg.pose.position.y == -0.3 and msg.pose.orientation.w == 1.0
     assert msg.feedforward.linear.y == 0.05 and msg.feedforward.angular.z == 0.2

@@ -48,12 +48,7 @@ def mesh_to_collision_object(object_id: str, mesh: MeshResult, frame_id: str, st
     from moveit_msgs.msg import CollisionObject
     from shape_msgs.msg import Mesh, MeshTriangle
 
-    co = CollisionObject()
-    co.header.frame_id = frame_id
-    if stamp is not None:
-        co.header.stamp = stamp
-    co.id = object_id
-    co.pose.orientation.w = 1.0
+    co = _collision_object(object_id, frame_id, stamp, CollisionObject.ADD)
     shape = Mesh()
     shape.vertices = [Point(x=float(v[0]), y=float(v[1]), z=float(v[2]))
                       for v in mesh.vertices_world]
@@ -63,7 +58,20 @@ def mesh_to_collision_object(object_id: str, mesh: MeshResult, frame_id: str, st
     pose.orientation.w = 1.0
     co.meshes = [shape]
     co.mesh_poses = [pose]
-    co.operation = CollisionObject.ADD
+    return co
+
+
+def _collision_object(object_id: str, frame_id: str, stamp, operation: int):
+    """A CollisionObject with its header, id, identity object pose and ``operation``."""
+    from moveit_msgs.msg import CollisionObject
+
+    co = CollisionObject()
+    co.header.frame_id = frame_id
+    if stamp is not None:
+        co.header.stamp = stamp
+    co.id = object_id
+    co.pose.orientation.w = 1.0
+    co.operation = operation
     return co
 
 
@@ -90,14 +98,7 @@ def remove_collision_object(object_id: str, frame_id: str, stamp=None):
     """moveit_msgs/CollisionObject REMOVE for ``object_id``."""
     from moveit_msgs.msg import CollisionObject
 
-    co = CollisionObject()
-    co.header.frame_id = frame_id
-    if stamp is not None:
-        co.header.stamp = stamp
-    co.id = object_id
-    co.pose.orientation.w = 1.0
-    co.operation = CollisionObject.REMOVE
-    return co
+    return _collision_object(object_id, frame_id, stamp, CollisionObject.REMOVE)
 
 
 def markers_for(entry: Entry, frame_id: str, stamp=None, alpha: float = 0.4) -> List[Any]:
