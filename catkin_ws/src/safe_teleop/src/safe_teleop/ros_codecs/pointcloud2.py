@@ -190,9 +190,13 @@ def structured_to_cloud(array: np.ndarray, header: Any) -> Any:
         fields.append(PointField(name=name, offset=offset, datatype=_BY_TYPE[le], count=count))
         formats.append((name, le, shape) if shape else (name, le))
         offset += base.itemsize * count
-    packed = np.empty(arr.shape, dtype=np.dtype(formats))
-    for name in arr.dtype.names:
-        packed[name] = arr[name]
+    packed_dtype = np.dtype(formats)
+    if arr.dtype == packed_dtype:  # already packed little-endian: no copy field by field
+        packed = np.ascontiguousarray(arr)
+    else:
+        packed = np.empty(arr.shape, dtype=packed_dtype)
+        for name in arr.dtype.names:
+            packed[name] = arr[name]
     msg = PointCloud2()
     msg.header = header
     msg.height, msg.width = int(arr.shape[0]), int(arr.shape[1])
@@ -200,8 +204,8 @@ def structured_to_cloud(array: np.ndarray, header: Any) -> Any:
     msg.is_bigendian = False
     msg.point_step = packed.dtype.itemsize
     msg.row_step = packed.dtype.itemsize * int(arr.shape[1])
-    xyz = [arr[n] for n in ("x", "y", "z") if n in arr.dtype.names]
-    msg.is_dense = bool(all(np.all(np.isfinite(c)) for c in xyz))
+    xyz = [packed[n] for n in ("x", "y", "z") if n in arr.dtype.names]
+    msg.is_dense = bool(all(np.isfinite(c).all() for c in xyz))
     msg.data = packed.tobytes()
     return msg
 
@@ -211,7 +215,7 @@ def xyz_to_cloud(points: np.ndarray, header: Any, rgb: Optional[np.ndarray] = No
 
     (H, W, 3) gives an organized cloud (NaN points kept, ``is_dense`` false if any).
     """
-    pts = np.asarray(points, dtype=np.float64)
+    pts = np.asarray(points)
     if pts.ndim not in (2, 3) or pts.shape[-1] != 3:
         raise BadInput("points must have shape (N, 3) or (H, W, 3), got %s" % (pts.shape,))
     if pts.ndim == 2:
