@@ -95,3 +95,29 @@ def test_pose_matrix_and_bad_input():
         rot.pose_matrix([math.inf, 0, 0], rot.IDENTITY)
     with pytest.raises(BadInput, match="3x3"):
         rot.from_matrix(np.eye(4))
+
+
+def test_closed_forms_agree_with_scipy():
+    """The numpy closed forms against scipy's Rotation (the maintained implementation) on 200
+    random rotations (seeded), signs compared as rotations."""
+    from scipy.spatial.transform import Rotation, Slerp
+
+    rng = np.random.default_rng(7)
+    A, B = Rotation.random(200, random_state=rng), Rotation.random(200, random_state=rng)
+    for ra, rb, t in zip(A, B, rng.uniform(0, 1, 200)):
+        a, b = ra.as_quat(), rb.as_quat()
+        np.testing.assert_allclose(rot.to_matrix(a), ra.as_matrix(), atol=1e-14)
+        np.testing.assert_allclose(rot.to_matrix(rot.multiply(a, b)), (ra * rb).as_matrix(),
+                                   atol=1e-14)
+        np.testing.assert_allclose(rot.to_matrix(rot.conjugate(a)), ra.inv().as_matrix(),
+                                   atol=1e-14)
+        np.testing.assert_allclose(rot.to_rotvec(a), ra.as_rotvec(), atol=1e-12)
+        v = ra.as_rotvec()
+        np.testing.assert_allclose(rot.to_matrix(rot.from_rotvec(v)),
+                                   Rotation.from_rotvec(v).as_matrix(), atol=1e-14)
+        assert rot.angle_between(a, b) == pytest.approx((rb * ra.inv()).magnitude(), abs=1e-12)
+        want = Slerp([0.0, 1.0], Rotation.concatenate([ra, rb]))([t])[0]
+        np.testing.assert_allclose(rot.to_matrix(rot.slerp(a, b, t)), want.as_matrix(),
+                                   atol=1e-12)
+        np.testing.assert_allclose(rot.to_matrix(rot.from_matrix(ra.as_matrix())),
+                                   ra.as_matrix(), atol=1e-14)

@@ -1,9 +1,16 @@
-"""Rotations and rigid transforms of the package, through scipy's ``Rotation``.
+"""Rotations and rigid transforms of the package: the one module every caller uses.
 
 Quaternions are (x, y, z, w), the order of geometry_msgs, pybullet, OpenVR-to-ROS code and
 scipy's default (scalar last). Rotations are active (q * v * q^-1); a 4x4 ``T_a_b`` maps
 points of frame b into frame a (m). Every function takes array-likes and returns numpy
 arrays; a zero or non-finite quaternion raises ``BadInput``.
+
+scipy's ``Rotation`` does the conversions that need care (``from_matrix``, ``from_yaw``,
+``yaw_of``; ``rotation(q)`` hands a caller a Rotation). The per-sample algebra (product,
+inverse, matrix, rotation vector, slerp) is closed-form numpy: vr_node runs it at 100 Hz per
+arm and replays at 500 Hz, where scipy's 8-80 us per call (scipy 1.17) made the VR
+orientation path 9x slower (47 -> 415 us a tick) and vr_node miss its rate under load.
+tests/core/test_rotations.py checks every closed form against scipy's Rotation.
 """
 
 import math
@@ -32,22 +39,30 @@ def rotation(q) -> Rotation:
 
 
 def multiply(a, b) -> np.ndarray:
-    """Quaternion of the composition a * b (apply b first, then a)."""
-    return (rotation(a) * rotation(b)).as_quat()
+    """Hamilton product a * b: the rotation b first, then a (scipy: ``R(a) * R(b)``)."""
+    ax, ay, az, aw = (float(v) for v in a)
+    bx, by, bz, bw = (float(v) for v in b)
+    return np.array([aw * bx + ax * bw + ay * bz - az * by,
+                     aw * by - ax * bz + ay * bw + az * bx,
+                     aw * bz + ax * by - ay * bx + az * bw,
+                     aw * bw - ax * bx - ay * by - az * bz])
 
 
 def conjugate(q) -> np.ndarray:
     """Inverse of a unit quaternion (the vector part negated)."""
-    return rotation(q).inv().as_quat()
+    return np.array([-float(q[0]), -float(q[1]), -float(q[2]), float(q[3])])
 
 
 def to_matrix(q) -> np.ndarray:
-    """3x3 rotation matrix of a quaternion (x y z w)."""
-    return rotation(q).as_matrix()
+    """3x3 rotation matrix of a quaternion (x y z w; normalized here)."""
+    x, y, z, w = normalize(q)
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
 
 
 def from_matrix(m) -> np.ndarray:
-    """Unit quaternion (x y z w) of a 3x3 rotation matrix."""
+    """Unit quaternion (x y z w) of a 3x3 rotation matrix (scipy)."""
     m = np.asarray(m, dtype=float)
     if m.shape != (3, 3) or not np.isfinite(m).all():
         raise BadInput("rotation matrix must be a finite 3x3, got shape %s" % (m.shape,))
@@ -56,12 +71,23 @@ def from_matrix(m) -> np.ndarray:
 
 def to_rotvec(q) -> np.ndarray:
     """Rotation vector (axis * angle, rad) of a quaternion, angle in [0, pi]."""
-    return rotation(q).as_rotvec()
+    q = normalize(q)
+    if q[3] < 0.0:
+        q = -q
+    s = float(np.linalg.norm(q[:3]))
+    if s < 1e-12:
+        return 2.0 * q[:3]
+    return q[:3] / s * (2.0 * math.atan2(s, q[3]))
 
 
 def from_rotvec(v) -> np.ndarray:
     """Unit quaternion of a rotation vector (axis * angle, rad)."""
-    return Rotation.from_rotvec(np.asarray(v, dtype=float).reshape(3)).as_quat()
+    v = np.asarray(v, dtype=float).reshape(3)
+    angle = float(np.linalg.norm(v))
+    if angle < 1e-12:
+        return normalize(np.array([0.5 * v[0], 0.5 * v[1], 0.5 * v[2], 1.0]))
+    s = math.sin(0.5 * angle) / angle
+    return np.array([v[0] * s, v[1] * s, v[2] * s, math.cos(0.5 * angle)])
 
 
 def from_yaw(yaw: float) -> np.ndarray:
@@ -77,14 +103,16 @@ def yaw_of(q) -> float:
 
 def angle_between(a, b) -> float:
     """Angle (rad, in [0, pi]) of the rotation taking quaternion a to b."""
-    return float((rotation(b) * rotation(a).inv()).magnitude())
+    d = multiply(normalize(b), conjugate(normalize(a)))
+    return 2.0 * math.atan2(float(np.linalg.norm(d[:3])), abs(float(d[3])))
 
 
 def slerp(a, b, t: float) -> np.ndarray:
-    """Spherical interpolation from a (t=0) to b (t=1), along the shorter arc."""
-    ra = rotation(a)
-    delta = (rotation(b) * ra.inv()).as_rotvec()   # angle <= pi: the shorter arc
-    return (Rotation.from_rotvec(float(t) * delta) * ra).as_quat()
+    """Spherical interpolation from a (t=0) to b (t=1), along the shorter arc (exact: the
+    rotation vector of b a^-1, scaled by t; no linear shortcut for close quaternions)."""
+    a = normalize(a)
+    delta = multiply(normalize(b), conjugate(a))
+    return normalize(multiply(from_rotvec(float(t) * to_rotvec(delta)), a))
 
 
 def same_hemisphere(q, reference) -> np.ndarray:
