@@ -14,10 +14,9 @@ tests/core/test_rotations.py checks every closed form against scipy's Rotation.
 """
 
 import math
-from typing import Sequence
+from typing import Any, Sequence
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from safe_teleop.errors import BadInput
 
@@ -33,9 +32,16 @@ def normalize(q) -> np.ndarray:
     return q / n
 
 
-def rotation(q) -> Rotation:
+def _scipy_rotation():
+    # imported on first use: the per-sample functions (vr_node at 100 Hz) need no scipy
+    from scipy.spatial.transform import Rotation
+
+    return Rotation
+
+
+def rotation(q) -> Any:
     """scipy Rotation of a quaternion (x y z w, normalized here)."""
-    return Rotation.from_quat(normalize(q))
+    return _scipy_rotation().from_quat(normalize(q))
 
 
 def multiply(a, b) -> np.ndarray:
@@ -66,7 +72,7 @@ def from_matrix(m) -> np.ndarray:
     m = np.asarray(m, dtype=float)
     if m.shape != (3, 3) or not np.isfinite(m).all():
         raise BadInput("rotation matrix must be a finite 3x3, got shape %s" % (m.shape,))
-    return Rotation.from_matrix(m).as_quat()
+    return _scipy_rotation().from_matrix(m).as_quat()
 
 
 def to_rotvec(q) -> np.ndarray:
@@ -92,7 +98,7 @@ def from_rotvec(v) -> np.ndarray:
 
 def from_yaw(yaw: float) -> np.ndarray:
     """Quaternion of a rotation by ``yaw`` (rad) about z: (0, 0, sin(yaw/2), cos(yaw/2))."""
-    return Rotation.from_euler("z", float(yaw)).as_quat()
+    return _scipy_rotation().from_euler("z", float(yaw)).as_quat()
 
 
 def yaw_of(q) -> float:
