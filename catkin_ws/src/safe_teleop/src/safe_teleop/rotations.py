@@ -5,12 +5,12 @@ scipy's default (scalar last). Rotations are active (q * v * q^-1); a 4x4 ``T_a_
 points of frame b into frame a (m). Every function takes array-likes and returns numpy
 arrays; a zero or non-finite quaternion raises ``BadInput``.
 
-scipy's ``Rotation`` does the conversions that need care (``from_matrix``, ``from_yaw``,
-``yaw_of``; ``rotation(q)`` hands a caller a Rotation). The per-sample algebra (product,
-inverse, matrix, rotation vector, slerp) is closed-form numpy: vr_node runs it at 100 Hz per
-arm and replays at 500 Hz, where scipy's 8-80 us per call (scipy 1.17) made the VR
-orientation path 9x slower (47 -> 415 us a tick) and vr_node miss its rate under load.
-tests/core/test_rotations.py checks every closed form against scipy's Rotation.
+scipy's ``Rotation`` is the reference: ``from_yaw`` and ``yaw_of`` use it, ``rotation(q)``
+hands a caller one, and tests/core/test_rotations.py checks every closed form here against
+it. The per-sample functions (product, inverse, matrix <-> quaternion, rotation vector,
+slerp) are closed-form numpy: vr_node runs them at 100 Hz per arm and replays at 500 Hz, where
+scipy's 8-80 us a call (scipy 1.17) made the VR orientation path 9x slower (47 -> 415 us a
+tick), vr_node miss its rate under load and a replay's CPU grow by about a quarter.
 """
 
 import math
@@ -33,7 +33,7 @@ def normalize(q) -> np.ndarray:
 
 
 def _scipy_rotation():
-    # imported on first use: the per-sample functions (vr_node at 100 Hz) need no scipy
+    # imported on first use: the per-sample functions need no scipy
     from scipy.spatial.transform import Rotation
 
     return Rotation
@@ -68,11 +68,25 @@ def to_matrix(q) -> np.ndarray:
 
 
 def from_matrix(m) -> np.ndarray:
-    """Unit quaternion (x y z w) of a 3x3 rotation matrix (scipy)."""
+    """Unit quaternion (x y z w) of a 3x3 rotation matrix (Shepperd's method: the largest of
+    w, x, y, z first, so no division by a small number)."""
     m = np.asarray(m, dtype=float)
     if m.shape != (3, 3) or not np.isfinite(m).all():
         raise BadInput("rotation matrix must be a finite 3x3, got shape %s" % (m.shape,))
-    return _scipy_rotation().from_matrix(m).as_quat()
+    tr = m[0, 0] + m[1, 1] + m[2, 2]
+    if tr > 0.0:
+        s = 2.0 * math.sqrt(tr + 1.0)
+        q = [(m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, 0.25 * s]
+    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
+        s = 2.0 * math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
+        q = [0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s, (m[2, 1] - m[1, 2]) / s]
+    elif m[1, 1] > m[2, 2]:
+        s = 2.0 * math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
+        q = [(m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s, (m[0, 2] - m[2, 0]) / s]
+    else:
+        s = 2.0 * math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
+        q = [(m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s, (m[1, 0] - m[0, 1]) / s]
+    return normalize(np.array(q))
 
 
 def to_rotvec(q) -> np.ndarray:
