@@ -1,5 +1,5 @@
-"""The meshing building blocks: hull, fallback box, voxel grid, registry, message helpers,
-the ``safe-teleop mesh`` command and ``bench mesh``."""
+"""The meshing building blocks: hull, fallback box, voxel grid, registry, the ``safe-teleop
+mesh`` command and ``bench mesh`` (the message helpers: test_meshing_ros_codec.py)."""
 
 import json
 import threading
@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 from safe_teleop.cli import main as cli_main
-from safe_teleop.errors import BadInput
 from safe_teleop.meshing import MeshResult, hull, synthetic
 from safe_teleop.meshing.fallback import oriented_box
 from safe_teleop.meshing.registry import Registry
@@ -212,58 +211,6 @@ def test_registry_is_thread_safe_and_keeps_marker_ids():
     assert reg.put("obj3", mesh).marker_id == marker
     with pytest.raises(ValueError):
         reg.put("", mesh)
-
-
-def test_pointcloud2_and_collision_object_round_trip():
-    from moveit_msgs.msg import CollisionObject
-    from sensor_msgs.msg import PointCloud2, PointField
-
-    from safe_teleop.nodes import mesher_node as node
-
-    pts = np.random.default_rng(0).normal(size=(100, 3))
-    pts[5] = np.nan
-    msg = node.xyz_to_pointcloud2(pts, "cam")
-    back = node.pointcloud2_to_xyz(msg)
-    np.testing.assert_allclose(back, pts.astype(np.float32), equal_nan=True)
-    # a padded layout (x y z + rgb, 16 bytes) in float64 is read too
-    rec = np.zeros(3, dtype=[("x", "<f8"), ("y", "<f8"), ("z", "<f8"), ("rgb", "<f4"),
-                             ("pad", "<f4")])
-    rec["x"], rec["y"], rec["z"] = [1, 2, 3], [4, 5, 6], [7, 8, 9]
-    padded = PointCloud2(height=1, width=3, point_step=32, row_step=96, is_bigendian=False,
-                         data=rec.tobytes(), fields=[
-                             PointField(name=c, offset=8 * i, datatype=PointField.FLOAT64,
-                                        count=1) for i, c in enumerate("xyz")])
-    np.testing.assert_allclose(node.pointcloud2_to_xyz(padded), [[1, 4, 7], [2, 5, 8], [3, 6, 9]])
-    with pytest.raises(BadInput, match="x, y, z"):
-        node.pointcloud2_to_xyz(PointCloud2(height=1, width=1, point_step=4, data=b"\0" * 4))
-    short = node.xyz_to_pointcloud2(pts, "cam")
-    short.data = short.data[:100]
-    with pytest.raises(BadInput, match="too few"):
-        node.pointcloud2_to_xyz(short)
-
-    V, T = oriented_box(_cube(50), 0.0, 0.0)
-    co = node.mesh_to_collision_object("ketchup", MeshResult(V, T, {}), "world")
-    assert co.operation == CollisionObject.ADD and co.id == "ketchup"
-    assert co.header.frame_id == "world" and len(co.meshes[0].triangles) == 12
-    mesh = node.collision_object_to_mesh(co)
-    np.testing.assert_allclose(mesh.vertices_world, V)
-    np.testing.assert_array_equal(mesh.triangles, T)
-    rm = node.remove_collision_object("ketchup", "world")
-    assert rm.operation == CollisionObject.REMOVE and rm.id == "ketchup"
-
-
-def test_markers_for_an_entry():
-    from visualization_msgs.msg import Marker
-
-    from safe_teleop.nodes import mesher_node as node
-
-    reg = Registry()
-    V, T = oriented_box(_cube(50), 0.0, 0.0)
-    entry = reg.put("mug", MeshResult(V, T, {}))
-    hull_marker, text = node.markers_for(entry, "world")
-    assert hull_marker.type == Marker.TRIANGLE_LIST and len(hull_marker.points) == 36
-    assert text.type == Marker.TEXT_VIEW_FACING and text.text == "mug"
-    assert {m.action for m in node.delete_markers(entry, "world")} == {Marker.DELETE}
 
 
 def test_mesh_command(tmp_path, capsys):

@@ -24,7 +24,8 @@ Callbacks only queue messages; one worker thread meshes them, in arrival order. 
 (NaN cloud, noise, unknown frame) is logged and reported on the status topic; the obstacle
 set is left as it was. Private parameters: config/mesher.yaml. Guide: docs/meshing.md.
 
-The conversion helpers (pointcloud2_to_xyz, mesh_to_collision_object, ...) import no rospy.
+The node only wires topics, parameters, tf and its worker thread: the message conversions are
+in safe_teleop.meshing.ros_codec, the cloud decoding in safe_teleop.ros_codecs.pointcloud2.
 """
 
 import json
@@ -39,213 +40,16 @@ from safe_teleop.errors import BadInput
 from safe_teleop.meshing import MesherParams, MeshResult, mesh_object
 from safe_teleop.meshing.params import PIPELINES
 from safe_teleop.meshing.registry import Entry, Registry, entries_to_plain, meshes_from_plain
+from safe_teleop.meshing.ros_codec import (
+    before_markers,
+    delete_markers,
+    markers_for,
+    mesh_to_collision_object,
+    remove_collision_object,
+    transform_to_matrix,
+)
 from safe_teleop.meshing.support_surface import SUPPORT_NAMES
-
-MARKER_NS = "safe_teleop_obstacles"
-BEFORE_NS = "safe_teleop_hull_before"
-_PC2_FLOAT = {7: np.float32, 8: np.float64}  # sensor_msgs/PointField FLOAT32, FLOAT64
-
-
-# --- message conversions (no rospy) ------------------------------------------------------
-
-def pointcloud2_to_xyz(cloud) -> np.ndarray:
-    """(N, 3) float64 x, y, z of a sensor_msgs/PointCloud2 (any point layout, NaNs kept)."""
-    fields = {f.name: f for f in cloud.fields}
-    if not {"x", "y", "z"} <= set(fields):
-        raise BadInput("PointCloud2 has no x, y, z fields (has: %s)"
-                       % ", ".join(sorted(fields)) or "none")
-    formats = []
-    for name in "xyz":
-        f = fields[name]
-        if f.datatype not in _PC2_FLOAT or f.count not in (0, 1):
-            raise BadInput("PointCloud2 field %s has datatype %d; need FLOAT32 or FLOAT64"
-                           % (name, f.datatype))
-        formats.append(np.dtype(_PC2_FLOAT[f.datatype]).newbyteorder(
-            ">" if cloud.is_bigendian else "<"))
-    n = int(cloud.width) * int(cloud.height)
-    step = int(cloud.point_step)
-    if n == 0:
-        return np.zeros((0, 3))
-    if step <= 0 or max(fields[c].offset + formats[i].itemsize
-                        for i, c in enumerate("xyz")) > step:
-        raise BadInput("PointCloud2 point_step %d is smaller than its x, y, z fields" % step)
-    data = bytes(cloud.data) if not isinstance(cloud.data, (bytes, bytearray)) else cloud.data
-    row = int(cloud.row_step) if cloud.row_step else step * int(cloud.width)
-    if len(data) < row * (int(cloud.height) - 1) + step * int(cloud.width):
-        raise BadInput("PointCloud2 data has %d bytes, too few for %d x %d points"
-                       % (len(data), cloud.width, cloud.height))
-    dtype = np.dtype({"names": ["x", "y", "z"], "formats": formats,
-                      "offsets": [fields[c].offset for c in "xyz"], "itemsize": step})
-    if row == step * int(cloud.width):
-        arr = np.frombuffer(data, dtype=dtype, count=n)
-    else:  # padded rows
-        arr = np.concatenate([np.frombuffer(data, dtype=dtype, count=int(cloud.width),
-                                            offset=r * row) for r in range(int(cloud.height))])
-    return np.stack([arr["x"], arr["y"], arr["z"]], axis=1).astype(np.float64)
-
-
-def xyz_to_pointcloud2(points: np.ndarray, frame_id: str, stamp=None):
-    """sensor_msgs/PointCloud2 (FLOAT32 x, y, z, dense unless NaNs) of (N, 3) points."""
-    from sensor_msgs.msg import PointCloud2, PointField
-
-    pts = np.ascontiguousarray(points, dtype=np.float32).reshape(-1, 3)
-    msg = PointCloud2()
-    msg.header.frame_id = frame_id
-    if stamp is not None:
-        msg.header.stamp = stamp
-    msg.height, msg.width = 1, len(pts)
-    msg.fields = [PointField(name=c, offset=4 * i, datatype=PointField.FLOAT32, count=1)
-                  for i, c in enumerate("xyz")]
-    msg.is_bigendian = False
-    msg.point_step, msg.row_step = 12, 12 * len(pts)
-    msg.is_dense = bool(np.isfinite(pts).all())
-    msg.data = pts.tobytes()
-    return msg
-
-
-def transform_to_matrix(transform) -> np.ndarray:
-    """(4, 4) of a geometry_msgs/Transform (translation + unit quaternion)."""
-    t, q = transform.translation, transform.rotation
-    x, y, z, w = q.x, q.y, q.z, q.w
-    n = (x * x + y * y + z * z + w * w) ** 0.5
-    if not n > 1e-9:
-        raise BadInput("transform has a zero quaternion")
-    x, y, z, w = x / n, y / n, z / n, w / n
-    T = np.eye(4)
-    T[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
-    T[:3, 3] = [t.x, t.y, t.z]
-    return T
-
-
-def mesh_to_collision_object(object_id: str, mesh: MeshResult, frame_id: str, stamp=None):
-    """moveit_msgs/CollisionObject ADD: one shape_msgs/Mesh (world-frame vertices, identity
-    object and mesh poses), id = object_id."""
-    from geometry_msgs.msg import Point, Pose
-    from moveit_msgs.msg import CollisionObject
-    from shape_msgs.msg import Mesh, MeshTriangle
-
-    co = CollisionObject()
-    co.header.frame_id = frame_id
-    if stamp is not None:
-        co.header.stamp = stamp
-    co.id = object_id
-    co.pose.orientation.w = 1.0
-    shape = Mesh()
-    shape.vertices = [Point(x=float(v[0]), y=float(v[1]), z=float(v[2]))
-                      for v in mesh.vertices_world]
-    shape.triangles = [MeshTriangle(vertex_indices=[int(a), int(b), int(c)])
-                       for a, b, c in mesh.triangles]
-    pose = Pose()
-    pose.orientation.w = 1.0
-    co.meshes = [shape]
-    co.mesh_poses = [pose]
-    co.operation = CollisionObject.ADD
-    return co
-
-
-def collision_object_to_mesh(co) -> MeshResult:
-    """MeshResult of a CollisionObject's meshes (object pose and mesh poses applied)."""
-    if not co.meshes:
-        raise BadInput("CollisionObject %r has no mesh" % co.id)
-    T_obj = transform_to_matrix(_pose_as_transform(co.pose))
-    vertices, triangles = [], []
-    offset = 0
-    for i, shape in enumerate(co.meshes):
-        pose = co.mesh_poses[i] if i < len(co.mesh_poses) else None
-        T = T_obj @ (transform_to_matrix(_pose_as_transform(pose)) if pose else np.eye(4))
-        V = np.array([[p.x, p.y, p.z] for p in shape.vertices], dtype=float).reshape(-1, 3)
-        vertices.append(V @ T[:3, :3].T + T[:3, 3])
-        triangles.append(np.array([t.vertex_indices for t in shape.triangles],
-                                  dtype=np.int32).reshape(-1, 3) + offset)
-        offset += len(V)
-    return MeshResult(vertices_world=np.vstack(vertices), triangles=np.vstack(triangles),
-                      stats={"source": "CollisionObject", "id": co.id})
-
-
-def _pose_as_transform(pose):
-    class _T:  # geometry_msgs/Transform look-alike
-        pass
-    t = _T()
-    t.translation, t.rotation = pose.position, pose.orientation
-    if (pose.orientation.x, pose.orientation.y, pose.orientation.z,
-            pose.orientation.w) == (0.0, 0.0, 0.0, 0.0):
-        from geometry_msgs.msg import Quaternion
-        t.rotation = Quaternion(w=1.0)  # an unset pose means identity
-    return t
-
-
-def remove_collision_object(object_id: str, frame_id: str, stamp=None):
-    """moveit_msgs/CollisionObject REMOVE for ``object_id``."""
-    from moveit_msgs.msg import CollisionObject
-
-    co = CollisionObject()
-    co.header.frame_id = frame_id
-    if stamp is not None:
-        co.header.stamp = stamp
-    co.id = object_id
-    co.pose.orientation.w = 1.0
-    co.operation = CollisionObject.REMOVE
-    return co
-
-
-def markers_for(entry: Entry, frame_id: str, stamp=None, alpha: float = 0.4) -> List[Any]:
-    """rviz markers of one held obstacle: the hull (TRIANGLE_LIST) and its id (TEXT)."""
-    from geometry_msgs.msg import Point
-    from std_msgs.msg import ColorRGBA
-    from visualization_msgs.msg import Marker
-
-    V, T = entry.mesh.vertices_world, entry.mesh.triangles
-    hull = Marker()
-    hull.header.frame_id = frame_id
-    if stamp is not None:
-        hull.header.stamp = stamp
-    hull.ns, hull.id, hull.type, hull.action = MARKER_NS, 2 * entry.marker_id, \
-        Marker.TRIANGLE_LIST, Marker.ADD
-    hull.pose.orientation.w = 1.0
-    hull.scale.x = hull.scale.y = hull.scale.z = 1.0
-    hull.color = ColorRGBA(r=1.0, g=0.45, b=0.1, a=float(alpha))
-    hull.points = [Point(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in V[T.reshape(-1)]]
-    text = Marker()
-    text.header = hull.header
-    text.ns, text.id, text.type, text.action = MARKER_NS, 2 * entry.marker_id + 1, \
-        Marker.TEXT_VIEW_FACING, Marker.ADD
-    top = V.mean(axis=0)
-    text.pose.position.x, text.pose.position.y = float(top[0]), float(top[1])
-    text.pose.position.z = float(V[:, 2].max() + 0.05)
-    text.pose.orientation.w = 1.0
-    text.scale.z = 0.05
-    text.color = ColorRGBA(r=1.0, g=1.0, b=1.0, a=1.0)
-    text.text = entry.object_id + (" (box)" if entry.mesh.fallback else "")
-    return [hull, text]
-
-
-def before_markers(entry: Entry, frame_id: str, stamp=None) -> List[Any]:
-    """The hull an obstacle had before a look again (ns safe_teleop_hull_before, blue, the
-    same marker ids as its live hull), for rviz's before / after."""
-    from std_msgs.msg import ColorRGBA
-
-    hull, text = markers_for(entry, frame_id, stamp, alpha=0.25)
-    for m in (hull, text):
-        m.ns = BEFORE_NS
-    hull.color = ColorRGBA(r=0.2, g=0.4, b=1.0, a=0.25)
-    text.text = entry.object_id + " (before)"
-    return [hull, text]
-
-
-def delete_markers(entry: Entry, frame_id: str) -> List[Any]:
-    """DELETE markers for both markers of ``entry``."""
-    from visualization_msgs.msg import Marker
-
-    out = []
-    for k in (0, 1):
-        m = Marker()
-        m.header.frame_id = frame_id
-        m.ns, m.id, m.action = MARKER_NS, 2 * entry.marker_id + k, Marker.DELETE
-        out.append(m)
-    return out
-
+from safe_teleop.ros_codecs.pointcloud2 import cloud_to_xyz
 
 # --- the node ----------------------------------------------------------------------------
 
@@ -408,7 +212,7 @@ class MesherNode:
             try:
                 if not object_id:
                     raise BadInput("segmented object has neither id nor phrase")
-                points = pointcloud2_to_xyz(obj.cloud)
+                points = cloud_to_xyz(obj.cloud)
                 frame = obj.cloud.header.frame_id or obj.header.frame_id or msg.header.frame_id
                 T = self._lookup(frame, obj.cloud.header.stamp)
                 pipeline = self.pipeline
@@ -641,7 +445,7 @@ class MesherNode:
                                            timeout=self.look_timeout_s)
             if cloud.header.stamp > settled:
                 T = self._lookup(cloud.header.frame_id, cloud.header.stamp)
-                return pointcloud2_to_xyz(cloud), T
+                return cloud_to_xyz(cloud), T
         raise BadInput("no camera cloud after the head settled")
 
     def _publish_add(self, entry: Entry) -> None:

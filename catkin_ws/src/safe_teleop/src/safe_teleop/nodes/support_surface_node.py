@@ -42,6 +42,7 @@ from safe_teleop.meshing.support_surface import (
     detect_support,
     support_mesh,
 )
+from safe_teleop.rotations import yaw_of
 
 MARKER_NS = "safe_teleop_support"
 
@@ -159,10 +160,11 @@ class SupportSurfaceNode:
             if self.mesh is not None and (self.redetect_s <= 0 or self.last_detect is not None
                                           and now - self.last_detect < self.redetect_s):
                 return
-        from safe_teleop.nodes.mesher_node import pointcloud2_to_xyz, transform_to_matrix
+        from safe_teleop.meshing.ros_codec import transform_to_matrix
+        from safe_teleop.ros_codecs.pointcloud2 import cloud_to_xyz
 
         try:
-            points = pointcloud2_to_xyz(msg)
+            points = cloud_to_xyz(msg, remove_nans=True)
             try:
                 t = self.tf_buffer.lookup_transform(self.world_frame, msg.header.frame_id,
                                                     msg.header.stamp,
@@ -171,7 +173,7 @@ class SupportSurfaceNode:
                 raise BadInput("no transform %s -> %s: %s" % (msg.header.frame_id,
                                                                self.world_frame, exc)) from None
             T = transform_to_matrix(t.transform)
-            world = points[np.all(np.isfinite(points), axis=1)] @ T[:3, :3].T + T[:3, 3]
+            world = points @ T[:3, :3].T + T[:3, 3]
             base = self._base_xy_yaw()
             surface = detect_support(world, self.params, base)
             if surface is None:
@@ -205,12 +207,12 @@ class SupportSurfaceNode:
         except Exception:
             return (0.0, 0.0, 0.0)
         q = t.transform.rotation
-        yaw = float(np.arctan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z)))
+        yaw = yaw_of((q.x, q.y, q.z, q.w))
         return (t.transform.translation.x, t.transform.translation.y, yaw)
 
     def _publish(self) -> None:
         from safe_teleop.meshing.result import MeshResult
-        from safe_teleop.nodes.mesher_node import (
+        from safe_teleop.meshing.ros_codec import (
             mesh_to_collision_object,
             remove_collision_object,
         )
