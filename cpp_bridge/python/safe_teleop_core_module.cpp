@@ -152,8 +152,8 @@ PYBIND11_MODULE(safe_teleop_core, m) {
       .def("validate", &ControllerParams::validate, "Raises ValueError naming the first bad value.");
 
   py::class_<PairInfo>(m, "PairInfo")
-      .def_readonly("a", &PairInfo::a)
-      .def_readonly("b", &PairInfo::b)
+      .def_property_readonly("a", [](const PairInfo& p) { return p.a.str(); })
+      .def_property_readonly("b", [](const PairInfo& p) { return p.b.str(); })
       .def_readonly("obstacle", &PairInfo::obstacle)
       .def_readonly("distance", &PairInfo::distance)
       .def_readonly("point_a", &PairInfo::point_a)

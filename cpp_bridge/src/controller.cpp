@@ -125,6 +125,8 @@ Controller::Controller(const std::string& urdf_xml, const ControllerParams& para
   stack_.reset(new Stack(setup, params_.stack_levels, params_.stack_constraints,
                          params_.qp_backend));
   position_limits_ = stack_->constraint("joint_position_limits");  // looked up once, not per step
+  self_rows_ = stack_->has("self_collision_damping");
+  obstacle_rows_ = stack_->has("obstacle_damping");
   setUseBase(params_.use_base);
   q_ = Eigen::VectorXd::Zero(n);
   qdot_prev_ = Eigen::VectorXd::Zero(n);
@@ -323,8 +325,7 @@ StepResult Controller::stepImpl(const Eigen::VectorXd& q, double dt) {
 
   // --- distances ------------------------------------------------------------------------
   t0 = Clock::now();
-  collision_.computeDistances(params_, stack_->has("self_collision_damping"),
-                              stack_->has("obstacle_damping"), params_.avoidance);
+  collision_.computeDistances(params_, self_rows_, obstacle_rows_, params_.avoidance);
   res.min_self_distance_m = collision_.minSelfDistance();
   res.min_obstacle_distance_m = collision_.minObstacleDistance();
   res.distance_queries = collision_.distanceQueries();

@@ -157,6 +157,7 @@ class Controller {
   CollisionModel collision_;
   std::unique_ptr<Stack> stack_;
   const Constraint* position_limits_ = nullptr;  // stack_'s joint_position_limits, if any
+  bool self_rows_ = false, obstacle_rows_ = false;  // the stack's damping constraints (fixed)
   CommandCertifier certifier_;
   ArmReference ref_[2];
   bool latched_[2] = {false, false};

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <set>
 #include <stdexcept>
+#include <unordered_set>
 
 namespace safe_teleop {
 
@@ -20,6 +22,17 @@ double coherent_motion(const CollisionModel::Capsule& c, const CollisionModel::E
 
 }  // namespace
 
+const std::string* internName(const std::string& name) {
+  // Never destroyed (no destruction-order hazard for a PairInfo held in a static); node-based,
+  // so the pointers stay valid as the set grows.
+  static std::mutex* mutex = new std::mutex;
+  static std::unordered_set<std::string>* names = new std::unordered_set<std::string>;
+  std::lock_guard<std::mutex> lock(*mutex);
+  return &*names->insert(name).first;
+}
+
+PairName::PairName() : s_(internName(std::string())) {}
+
 CollisionModel::CollisionModel(const KinematicModel& model,
                                const std::vector<CapsuleSpec>& capsules,
                                const std::vector<std::pair<std::string, std::string>>& self_pairs)
@@ -35,6 +48,7 @@ CollisionModel::CollisionModel(const KinematicModel& model,
     if (by_name.count(spec.name)) throw std::invalid_argument("capsule named twice: " + spec.name);
     by_name[spec.name] = static_cast<int>(caps_.size());
     caps_.push_back({spec, link, spec.p0, spec.p1});
+    cap_name_.emplace_back(internName(spec.name));
   }
   std::set<std::pair<int, int>> seen;
   for (const auto& pr : self_pairs) {
@@ -63,7 +77,7 @@ void CollisionModel::setObstacle(const std::string& id, std::unique_ptr<ConvexOb
     throw std::invalid_argument("obstacle " + id + ": d_safety_m must be in [0, d_influence_m)");
   }
   obstacles_[id] = std::move(ob);
-  obstacle_label_[id] = "obstacle:" + id;
+  obstacle_label_[id] = PairName(internName("obstacle:" + id));
   last_exact_[id].assign(caps_.size(), Exact());
   std::vector<std::string>& labels = obstacle_pair_label_[id];
   labels.clear();
@@ -160,8 +174,8 @@ void CollisionModel::computeDistances(const ControllerParams& params, bool self_
     pair_label_.push_back(&self_label_[pairs_.size()]);
     pairs_.emplace_back();
     PairInfo& info = pairs_.back();
-    info.a = ca.spec.name;
-    info.b = cb.spec.name;
+    info.a = cap_name_[pr.first];
+    info.b = cap_name_[pr.second];
     info.distance = d.distance;
     info.point_a = d.point_a;
     info.point_b = d.point_b;
@@ -175,7 +189,7 @@ void CollisionModel::computeDistances(const ControllerParams& params, bool self_
     const ConvexObstacle& ob = *kv.second;
     const auto own = obstacle_d_safety_.find(kv.first);
     const double d_s_ob = own == obstacle_d_safety_.end() ? params.d_safety_m : own->second;
-    const std::string& label = obstacle_label_.at(kv.first);
+    const PairName label = obstacle_label_.at(kv.first);
     std::vector<Exact>& exact = last_exact_[kv.first];
     const std::vector<std::string>& labels = obstacle_pair_label_[kv.first];
     for (int ci = 0; ci < static_cast<int>(caps_.size()); ++ci) {
@@ -214,7 +228,7 @@ void CollisionModel::computeDistances(const ControllerParams& params, bool self_
       // [last - motion, last + motion], all of it below d_i and at or beyond its d_s) is
       // queried only if the budget needs it (selectDeferred).
       if (defer && near && lower > 0 && lower >= d_s_ob) {
-        deferred_.push_back({lower, ci, obstacle_k, &ob, &last, &label, pairs_.size() - 1,
+        deferred_.push_back({lower, ci, obstacle_k, &ob, &last, label, pairs_.size() - 1,
                              d_s_ob});
         continue;
       }
@@ -275,7 +289,7 @@ void CollisionModel::settleFar(double d_i) {
 }
 
 void CollisionModel::exactObstacle(const ConvexObstacle& ob, int ci, size_t obstacle_k,
-                                   Exact& last, const std::string& label, size_t slot,
+                                   Exact& last, PairName label, size_t slot,
                                    double d_s_ob, const ControllerParams& params,
                                    bool obstacle_rows) {
   const Capsule& c = caps_[ci];
@@ -287,7 +301,7 @@ void CollisionModel::exactObstacle(const ConvexObstacle& ob, int ci, size_t obst
   obstacle_now_[obstacle_k][ci] = d.distance;
   min_obstacle_ = std::min(min_obstacle_, d.distance);
   PairInfo& info = pairs_[slot];
-  info.a = c.spec.name;
+  info.a = cap_name_[ci];
   info.b = label;
   info.obstacle = true;
   info.distance = d.distance;
@@ -307,22 +321,37 @@ size_t CollisionModel::selectDeferred(const ControllerParams& params) {
   std::sort(deferred_.begin(), deferred_.end(),
             [](const Deferred& x, const Deferred& y) { return x.lower < y.lower; });
   const int budget = std::max(0, params.max_pairs);
+  // The max_pairs smallest candidate distances so far as a max-heap: its top is the
+  // max_pairs-th closest candidate (the value nth_element would give), kept up to date as the
+  // queried pairs add candidates (one push and pop each instead of a selection per pair).
+  std::vector<double>& heap = tau_scratch_;
+  heap.clear();
+  const size_t cap = static_cast<size_t>(budget);
+  auto offer = [&](double d) {
+    if (heap.size() < cap) {
+      heap.push_back(d);
+      std::push_heap(heap.begin(), heap.end());
+    } else if (cap > 0 && d < heap.front()) {
+      std::pop_heap(heap.begin(), heap.end());
+      heap.back() = d;
+      std::push_heap(heap.begin(), heap.end());
+    }
+  };
+  for (const Candidate& cd : candidates_) offer(cd.distance);
   size_t next = 0;
   for (; next < deferred_.size(); ++next) {
     const Deferred& df = deferred_[next];
     double tau = std::numeric_limits<double>::infinity();
     if (budget == 0) {
       tau = -tau;
-    } else if (static_cast<int>(candidates_.size()) >= budget) {
-      tau_scratch_.resize(candidates_.size());
-      for (size_t i = 0; i < candidates_.size(); ++i) tau_scratch_[i] = candidates_[i].distance;
-      std::nth_element(tau_scratch_.begin(), tau_scratch_.begin() + (budget - 1),
-                       tau_scratch_.end());
-      tau = tau_scratch_[budget - 1];
+    } else if (heap.size() >= cap) {
+      tau = heap.front();
     }
     if (df.lower > tau && df.lower > min_obstacle_) break;
-    exactObstacle(*df.ob, df.capsule, df.obstacle_k, *df.last, *df.label, df.slot, df.d_safety,
+    const size_t before = candidates_.size();
+    exactObstacle(*df.ob, df.capsule, df.obstacle_k, *df.last, df.label, df.slot, df.d_safety,
                   params, true);
+    if (candidates_.size() > before) offer(candidates_.back().distance);
   }
   const size_t skipped = deferred_.size() - next;
   for (size_t i = next; i < deferred_.size(); ++i) {

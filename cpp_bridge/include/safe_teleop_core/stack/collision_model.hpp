@@ -32,15 +32,59 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace safe_teleop {
 
+// A name held by a PairInfo without a copy: a pointer to an interned string (internName) that
+// lives as long as the process, so a PairInfo stays valid after its obstacle is removed or its
+// Controller is destroyed. Reads as a const std::string& (conversion, str(), +, ==, <<), so
+// code written for a std::string member compiles unchanged. One interned string per distinct
+// name ever used (capsule names, "obstacle:<id>"): a few bytes per obstacle id, never freed.
+class PairName {
+ public:
+  PairName();  // the empty string
+  explicit PairName(const std::string* interned) : s_(interned) {}
+  const std::string& str() const { return *s_; }
+  operator const std::string&() const { return *s_; }  // NOLINT: implicit on purpose
+  const char* c_str() const { return s_->c_str(); }
+  size_t size() const { return s_->size(); }
+  bool empty() const { return s_->empty(); }
+
+ private:
+  const std::string* s_;
+};
+
+// The interned copy of `name` (thread-safe; the pointer is valid until the process exits).
+const std::string* internName(const std::string& name);
+
+inline std::string operator+(const PairName& x, const char* y) { return x.str() + y; }
+inline std::string operator+(const PairName& x, const std::string& y) { return x.str() + y; }
+inline std::string operator+(const PairName& x, const PairName& y) { return x.str() + y.str(); }
+inline std::string operator+(const char* x, const PairName& y) { return x + y.str(); }
+inline std::string operator+(const std::string& x, const PairName& y) { return x + y.str(); }
+inline std::string operator+(std::string&& x, const PairName& y) {
+  return std::move(x) + y.str();
+}
+inline bool operator==(const PairName& x, const PairName& y) { return x.str() == y.str(); }
+inline bool operator==(const PairName& x, const std::string& y) { return x.str() == y; }
+inline bool operator==(const std::string& x, const PairName& y) { return x == y.str(); }
+inline bool operator==(const PairName& x, const char* y) { return x.str() == y; }
+inline bool operator==(const char* x, const PairName& y) { return x == y.str(); }
+inline bool operator!=(const PairName& x, const PairName& y) { return !(x == y); }
+inline bool operator!=(const PairName& x, const std::string& y) { return !(x == y); }
+inline bool operator!=(const std::string& x, const PairName& y) { return !(x == y); }
+inline bool operator!=(const PairName& x, const char* y) { return !(x == y); }
+inline bool operator!=(const char* x, const PairName& y) { return !(x == y); }
+inline bool operator<(const PairName& x, const PairName& y) { return x.str() < y.str(); }
+inline std::ostream& operator<<(std::ostream& os, const PairName& x) { return os << x.str(); }
+
 struct PairInfo {
-  std::string a;  // capsule name
-  std::string b;  // capsule name, or "obstacle:<id>"
+  PairName a;  // capsule name
+  PairName b;  // capsule name, or "obstacle:<id>"
   bool obstacle = false;
   double distance = 0.0;  // m, signed
   Eigen::Vector3d point_a = Eigen::Vector3d::Zero();  // world (m)
@@ -120,7 +164,7 @@ class CollisionModel {
   std::vector<std::pair<int, int>> self_pairs_;
   std::map<std::string, std::unique_ptr<ConvexObstacle>> obstacles_;
   std::map<std::string, double> obstacle_d_safety_;  // own d_s of an obstacle (m), if any
-  std::map<std::string, std::string> obstacle_label_;  // "obstacle:<id>"
+  std::map<std::string, PairName> obstacle_label_;  // "obstacle:<id>" (interned)
   std::vector<PairInfo> pairs_;
   std::vector<Candidate> candidates_, kept_;
   std::vector<double> self_now_;                  // per self pair (m)
@@ -133,6 +177,7 @@ class CollisionModel {
   std::vector<Eigen::Vector3d> mid_;               // per capsule: segment midpoint (world)
   std::vector<double> reach_;                      // per capsule: half length + radius (m)
   std::vector<std::string> self_label_;            // per self pair: "a|b"
+  std::vector<PairName> cap_name_;                 // per capsule: its interned name
   std::map<std::string, std::vector<std::string>> obstacle_pair_label_;  // per capsule: "a|obstacle:id"
   std::vector<const std::string*> pair_label_;     // per entry of pairs_: its "a|b"
   std::map<std::string, std::vector<Exact>> last_exact_;
@@ -143,7 +188,7 @@ class CollisionModel {
     size_t obstacle_k;
     const ConvexObstacle* ob;
     Exact* last;
-    const std::string* label;  // "obstacle:<id>"
+    PairName label;            // "obstacle:<id>"
     size_t slot;               // its (empty) entry in pairs_
     double d_safety;           // m
   };
@@ -165,7 +210,7 @@ class CollisionModel {
                   double d_i) const;
   void settleFar(double d_i);
   void exactObstacle(const ConvexObstacle& ob, int ci, size_t obstacle_k, Exact& last,
-                     const std::string& label, size_t slot, double d_s_ob,
+                     PairName label, size_t slot, double d_s_ob,
                      const ControllerParams& params, bool obstacle_rows);
   size_t selectDeferred(const ControllerParams& params);
   int dropped_ = 0;
