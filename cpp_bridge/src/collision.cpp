@@ -85,7 +85,17 @@ DistanceResult capsuleCapsuleDistance(const Eigen::Vector3d& a0, const Eigen::Ve
 }
 
 struct ConvexObstacle::Impl {
+  using ConvexGjk = fcl::detail::GJKInitializer<double, fcl::Convexd>;
   std::shared_ptr<fcl::Convexd> convex;
+  // libccd's object for the polytope at the identity (world) placement, made once: it is what
+  // GJKSolver_libccd::shapeDistance builds (and frees) on every query, so queries reuse it.
+  void* gjk = nullptr;
+  Impl() = default;
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+  ~Impl() {
+    if (gjk != nullptr) ConvexGjk::deleteGJKObject(gjk);
+  }
   std::vector<Eigen::Vector3d> normals;  // outward unit face normals
   std::vector<double> offsets;           // n . x <= offset inside
 };
@@ -163,6 +173,7 @@ ConvexObstacle::ConvexObstacle(const std::vector<Eigen::Vector3d>& vertices_worl
   }
   impl_->convex = fcl_compat::makeConvex<double>(verts, static_cast<int>(triangles_.size()),
                                                  faces);  // FCL 0.6.1 and 0.7 (fcl_compat.hpp)
+  impl_->gjk = Impl::ConvexGjk::createGJKObject(*impl_->convex, fcl::Transform3d::Identity());
 }
 
 ConvexObstacle::~ConvexObstacle() = default;
@@ -226,13 +237,18 @@ DistanceResult ConvexObstacle::distanceToCapsule(const Eigen::Vector3d& a0,
     tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length)
                       .toRotationMatrix();
     tf.translation() = 0.5 * (a0 + a1);
-    // The libccd GJK solver directly (what fcl::distance dispatches to, without its overhead).
-    fcl::detail::GJKSolver_libccd<double> solver;
-    solver.distance_tolerance = 1e-12;
+    // libccd's GJK as GJKSolver_libccd::shapeDistance runs it (what fcl::distance dispatches
+    // to), with the polytope's object made once (Impl::gjk) instead of on every query.
+    using SegmentGjk = fcl::detail::GJKInitializer<double, fcl::Capsuled>;
+    const fcl::detail::GJKSolver_libccd<double> solver;  // its default iteration limit
     double dist = -1.0;
     fcl::Vector3d pa, pb;
-    const bool separated = solver.shapeDistance(segment, tf, *impl_->convex,
-                                                fcl::Transform3d::Identity(), &dist, &pa, &pb);
+    void* segment_gjk = SegmentGjk::createGJKObject(segment, tf);
+    const bool separated = fcl::detail::GJKDistance<double>(
+        segment_gjk, SegmentGjk::getSupportFunction(), impl_->gjk,
+        Impl::ConvexGjk::getSupportFunction(), solver.max_distance_iterations,
+        /*tolerance=*/1e-12, &dist, &pa, &pb);
+    SegmentGjk::deleteGJKObject(segment_gjk);
     if (separated && dist > 1e-7) {
       const Eigen::Vector3d n = (pb - pa) / (pb - pa).norm();
       out.distance = dist - radius;

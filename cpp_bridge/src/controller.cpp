@@ -346,6 +346,7 @@ StepResult Controller::stepImpl(const Eigen::VectorXd& q, double dt) {
   stack_->updateConstraints(ctx);
   stack_->assemble(na);
   std::vector<PairInfo>& pairs = collision_.pairs();
+  res.active_pairs.reserve(stack_->rowInfo().size());
   for (const ConstraintRow* row : stack_->rowInfo()) {
     if (row->pair_index >= 0) pairs[row->pair_index].in_qp = true;
     if (row->label) res.active_pairs.push_back(*row->label);

@@ -31,7 +31,10 @@ const std::string* internName(const std::string& name) {
   return &*names->insert(name).first;
 }
 
-PairName::PairName() : s_(internName(std::string())) {}
+PairName::PairName() {
+  static const std::string* const empty = internName(std::string());  // interned once
+  s_ = empty;
+}
 
 CollisionModel::CollisionModel(const KinematicModel& model,
                                const std::vector<CapsuleSpec>& capsules,

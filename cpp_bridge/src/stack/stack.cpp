@@ -192,9 +192,9 @@ StackSolution Stack::solve(const ControllerParams& params) {
   // --- level 1 ---------------------------------------------------------------------------
   Level& l1 = levels_[0];
   QpProblem& qp1 = problems_[0];
-  qp1.H = l1.A.transpose() * l1.A;
+  qp1.H.noalias() = l1.A.transpose() * l1.A;  // noalias: no temporary, the same product
   qp1.H.diagonal().array() += params.damping_level1;
-  qp1.g = -l1.A.transpose() * l1.b;
+  qp1.g.noalias() = -l1.A.transpose() * l1.b;
   qp1.G = G_;
   qp1.h = h_;
   QpStatus s1 = backends_[0]->solve(qp1.H, qp1.g, G_, h_, qp1.x);
@@ -285,9 +285,9 @@ StackSolution Stack::solve(const ControllerParams& params) {
     M_.noalias() = level.A.transpose() * level.A;
     M_.diagonal().array() += params.damping_level2;
     const Eigen::MatrixXd& M = M_;
-    qp.H = N.transpose() * M * N;
-    qp.g = N.transpose() * (M * out.x - level.A.transpose() * level.b);
-    qp.G = G_ * N;
+    qp.H.noalias() = N.transpose() * M * N;
+    qp.g.noalias() = N.transpose() * (M * out.x - level.A.transpose() * level.b);
+    qp.G.noalias() = G_ * N;
     qp.h = h_ - G_ * out.x;
     const QpStatus s = backends_[l]->solve(qp.H, qp.g, qp.G, qp.h, qp.x);
     qp.status = qpStatusName(s);
