@@ -143,6 +143,17 @@ void KinematicModel::update(const Eigen::VectorXd& q) {
   updated_ = true;
 }
 
+void KinematicModel::stashPoses() {
+  stashed_poses_.swap(poses_);
+  if (poses_.size() != stashed_poses_.size()) poses_.resize(stashed_poses_.size());
+  stashed_base_position_ = base_position_;
+}
+
+void KinematicModel::restorePoses() {
+  poses_.swap(stashed_poses_);
+  base_position_ = stashed_base_position_;
+}
+
 bool KinematicModel::dofMovesLink(int d, int link) const {
   if (d < kBaseDofs) return true;
   const auto& chain = links_[link].chain_dofs;

@@ -47,6 +47,11 @@ class KinematicModel {
   // Computes T_world_link for every link at q. Must be called before the queries below.
   void update(const Eigen::VectorXd& q);
   const Eigen::Isometry3d& linkPose(int link) const { return poses_[link]; }
+  // Set the poses of the last update() aside (no copy: the buffers are swapped; call update()
+  // before any query), and bring them back with restorePoses(): the same values as calling
+  // update() again at that q, without recomputing them.
+  void stashPoses();
+  void restorePoses();
 
   // 6 x dof Jacobian [linear; angular] of the point p_world rigidly attached to `link`,
   // world-aligned (d p_world/dt = J.topRows(3) qdot; omega_world = J.bottomRows(3) qdot).
@@ -72,6 +77,8 @@ class KinematicModel {
   std::vector<int> dof_link_;        // for dof >= kBaseDofs: the link whose parent joint it is
   std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> poses_;
   Eigen::Vector3d base_position_ = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> stashed_poses_;
+  Eigen::Vector3d stashed_base_position_ = Eigen::Vector3d::Zero();
   bool updated_ = false;
 };
 

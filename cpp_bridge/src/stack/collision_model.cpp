@@ -133,6 +133,13 @@ void CollisionModel::update(const KinematicModel& model) {
   }
 }
 
+void CollisionModel::restoreCapsules() {
+  for (size_t i = 0; i < caps_.size() && i < a_now_.size(); ++i) {
+    caps_[i].a = a_now_[i];
+    caps_[i].b = b_now_[i];
+  }
+}
+
 void CollisionModel::computeDistances(const ControllerParams& params, bool self_rows,
                                       bool obstacle_rows, bool budget) {
   const double d_i = params.d_influence_m;

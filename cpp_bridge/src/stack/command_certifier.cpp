@@ -11,6 +11,7 @@ CertifyResult CommandCertifier::certify(KinematicModel& model, CollisionModel& c
     model.update(q_c_);
     return collision.commandMargin(model, params);
   };
+  model.stashPoses();  // the poses at q, restored at the end
   q_c_ = q + qdot * horizon;
   model.update(q_c_);
   double margin = collision.commandMargin(model, params);
@@ -31,8 +32,8 @@ CertifyResult CommandCertifier::certify(KinematicModel& model, CollisionModel& c
     margin = collision.commandMargin(model, params);
   }
   out.margin = margin;
-  model.update(q);  // leave the model at the measured q
-  collision.update(model);
+  model.restorePoses();  // leave the model at the measured q
+  collision.restoreCapsules();
   return out;
 }
 

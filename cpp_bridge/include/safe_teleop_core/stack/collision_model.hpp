@@ -139,6 +139,9 @@ class CollisionModel {
 
   // Capsules at the model's current q.
   void update(const KinematicModel& model);
+  // Capsules back where the last computeDistances() saw them (the same values as update()
+  // at that step's q, without recomputing them).
+  void restoreCapsules();
   // Distances at the current capsules. Pairs of a kind whose rows are off (self / obstacle)
   // are evaluated but are no candidates; with budget false no candidate is kept.
   void computeDistances(const ControllerParams& params, bool self_rows, bool obstacle_rows,

@@ -24,7 +24,8 @@ struct CertifyResult {
 
 class CommandCertifier {
  public:
-  // qdot (size dof) is scaled in place. The model and the capsules are left at q.
+  // qdot (size dof) is scaled in place. Expects the model updated at q and the capsules as
+  // the last computeDistances() saw them (at q); both are left so (restored, not recomputed).
   CertifyResult certify(KinematicModel& model, CollisionModel& collision,
                         const ControllerParams& params, const Eigen::VectorXd& q,
                         Eigen::VectorXd& qdot, double horizon);
