@@ -133,8 +133,9 @@ cmake -S "$ROOT" -B "$B" -DCMAKE_BUILD_TYPE=Release "${CXX_ARGS[@]}" \
   -DPYTHON_EXECUTABLE=/usr/bin/python3 \
   -DSAFE_TELEOP_TIAGO_URDF="$TIAGO_URDF" >"$L/cmake-configure.log" 2>&1 \
   || { tail -n 30 "$L/cmake-configure.log" >&2; fail "cmake configure"; }
-say "building the core and its gtests (test_core)"
-cmake --build "$B" --target test_core -j"$(nproc)" >"$L/cmake-build.log" 2>&1 \
+# every gtest executable ctest lists: test_core, and test_bridge_parts (the node's ROS-free parts)
+say "building the core and its gtests (test_core, test_bridge_parts)"
+cmake --build "$B" --target test_core test_bridge_parts -j"$(nproc)" >"$L/cmake-build.log" 2>&1 \
   || { grep -E 'error|Error' "$L/cmake-build.log" | head -n 30 >&2; fail "cmake build"; }
 
 # ------------------------------------------------------------------ what was compiled against
