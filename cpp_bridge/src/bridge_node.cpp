@@ -91,6 +91,7 @@ class BridgeNode {
         [this](const std::string& frame, const ros::Time& stamp) { return worldFrom(frame, stamp); },
         params_.obstacle_d_safety));
     loop_.reset(new ControlLoop(params_, std::move(controller), groups, nh_));
+    steal_.setWindow(ControlLoop::kWindow / loop_->rateHz());  // the loop's lateness window
 
     // main queue: joint states, references, status
     joint_sub_ = nh_.subscribe("/joint_states", 10, &BridgeNode::onJointState, this);
@@ -370,7 +371,6 @@ class BridgeNode {
   // --- status (main spinner) ---------------------------------------------------------------
   void onStatus(const ros::TimerEvent&) {
     // the host's steal over the loop's lateness window (kWindow cycles), outside the locks
-    steal_.setWindow(ControlLoop::kWindow / loop_->rateHz());
     steal_.add(ros::SteadyTime::now().toSec(), readStealMs());
     safe_teleop_msgs::ControllerStatus s;
     {
@@ -395,7 +395,7 @@ class BridgeNode {
   ros::Subscriber joint_sub_, ref_subs_[2], object_sub_;
   ros::ServiceServer avoidance_srv_, clear_srv_;
   ros::Timer status_timer_, marker_timer_, recover_timer_;
-  StealWindow steal_{5.0};  // main spinner (status) only
+  StealWindow steal_{5.0};  // main spinner (status) only; window set with the loop
   // main spinner only: the measurement being assembled
   Eigen::VectorXd q_meas_;
   std::set<std::string> seen_;
