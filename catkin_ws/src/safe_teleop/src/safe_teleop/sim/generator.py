@@ -124,16 +124,22 @@ D_SAFETY_M = 0.03  # config/bridge.yaml controller.d_safety_m, m
 GENERATOR_VERSIONS = (1, 2)
 
 
+def check_version(version: int) -> int:
+    """``version`` if it is a generator version (GENERATOR_VERSIONS), else BadInput."""
+    if version not in GENERATOR_VERSIONS:
+        raise BadInput("generator version must be one of %s, got %r" % (GENERATOR_VERSIONS,
+                                                                         version))
+    return version
+
+
 def default_params(version: int = 1) -> GeneratorParams:
     """The generator's ranges of ``version``: version 2 counts the hull's sideways growth
     where ``hand_clear_m`` (capsule radius + d_s) is checked and draws the picks further out,
     so that a named object still fits on a carry line."""
-    if version == 1:
+    if check_version(version) == 1:
         return GeneratorParams()
-    if version == 2:
-        return GeneratorParams(hand_clear_m=HAND_CAPSULE_RADIUS_M + D_SAFETY_M,
-                               hull_growth=True, pick_y_m=(0.40, 0.48))
-    raise BadInput("generator version must be one of %s, got %r" % (GENERATOR_VERSIONS, version))
+    return GeneratorParams(hand_clear_m=HAND_CAPSULE_RADIUS_M + D_SAFETY_M,
+                           hull_growth=True, pick_y_m=(0.40, 0.48))
 
 
 def scene_kind(seed: int) -> str:
@@ -224,9 +230,7 @@ def generate_scene(seed: int, params: Optional[GeneratorParams] = None,
     """
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise BadInput("seed must be a non-negative integer, got %r" % (seed,))
-    if version not in GENERATOR_VERSIONS:
-        raise BadInput("generator version must be one of %s, got %r" % (GENERATOR_VERSIONS,
-                                                                         version))
+    check_version(version)
     prm = params or default_params(version)
     rng = np.random.default_rng(seed if version == 1 else [seed, 2, int(attempt)])
     kind, language = scene_kind(seed), scene_language(seed)
@@ -389,8 +393,8 @@ class LayoutRejected(SynthesisError):
     """Version 2: this layout of the seed violates a check (the next attempt is drawn)."""
 
 
-# the reactive operator's bounds (sim/reactive.py ReactiveParams / REACH_X_M), here so that the
-# passage check reads the same numbers without importing the operator
+# the reactive operator's bounds, defined here (sim/reactive.py's ReactiveParams defaults and
+# REACH_X_M read them) so that the passage check and the operator share one set of numbers
 DETOUR_TOP_M = 0.45  # detours stay this far above the table top at most, m
 CEILING_MARGIN_M = 0.12  # ... this far under a shelf board, m
 BACK_MARGIN_M = 0.15  # ... this far in front of a shelf's back panel, m

@@ -326,9 +326,7 @@ def generate_with_operator(seed: int, reactive: bool = False, version: int = 1) 
     ``version`` 1: the frozen evaluation set's generator (seeds 0-31); 2: ``generate_v2``.
 
     A seed that cannot be synthesized gives a stub scene with ``failed`` set (the reason)."""
-    if version not in generator.GENERATOR_VERSIONS:
-        raise BadInput("generator version must be one of %s, got %r"
-                       % (generator.GENERATOR_VERSIONS, version))
+    generator.check_version(version)
     try:
         if version == 2:
             scene = generate_v2(seed)

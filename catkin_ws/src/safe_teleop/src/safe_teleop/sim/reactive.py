@@ -40,6 +40,7 @@ from typing import Any, Dict, List, Optional, Tuple
 import numpy as np
 
 from safe_teleop.rotations import from_matrix as matrix_to_quat
+from safe_teleop.sim.generator import BACK_MARGIN_M, CEILING_MARGIN_M, DETOUR_TOP_M, REACH_X_MIN_M
 from safe_teleop.sim.operator import (
     GRASP_FRAMES,
     HAND_ORIENTATION,
@@ -53,7 +54,7 @@ from safe_teleop.sim.operator import (
 from safe_teleop.sim.scene import OperatorSpec, Reference, Scene, TaskSpec, Waypoint, reference_at
 
 SIDES = ("left", "right")
-REACH_X_M = (0.45, 0.85)  # detour points stay this far ahead of the base (x, m)
+REACH_X_M = (REACH_X_MIN_M, 0.85)  # detour points stay this far ahead of the base (x, m)
 REACH_Y_M = 0.38  # ... and within this sideways (m)
 
 
@@ -71,10 +72,10 @@ class ReactiveParams:
     reaction_s: Tuple[float, float] = (0.3, 0.6)  # time held back before reacting, s
     lift_m: Tuple[float, float] = (0.10, 0.15)  # first lift of a detour (grows per retry), m
     side_m: Tuple[float, float] = (0.08, 0.12)  # first sidestep of a detour (grows), m
-    ceiling_margin_m: float = 0.12  # keep the command this far under a shelf board, m
+    ceiling_margin_m: float = CEILING_MARGIN_M  # keep the command this far under a shelf board, m
     max_retries: int = 4  # reactions per arm, then it keeps pushing
-    detour_top_m: float = 0.45  # detour points stay this far above the table top at most, m
-    back_margin_m: float = 0.15  # ... and this far in front of a shelf's back panel, m
+    detour_top_m: float = DETOUR_TOP_M  # detour points stay this far above the table top at most, m
+    back_margin_m: float = BACK_MARGIN_M  # ... and this far in front of a shelf's back panel, m
     via_accept_m: float = 0.08  # held this close to a gripper-less waypoint: reached, m
     max_yields: int = 2  # times one hand gives way to the other (per run)
     max_wait_s: float = 15.0  # a hand that gave way waits at most this long, s
