@@ -90,6 +90,29 @@ def offset_outward(vertices: np.ndarray, margin_m: float,
     return convex_hull(grown)
 
 
+def vertex_normal_extremes(vertices: np.ndarray, triangles: np.ndarray,
+                           up: Optional[np.ndarray] = None) -> Tuple[np.ndarray, np.ndarray]:
+    """Per vertex, the largest and the smallest value over the unit outward normals of the
+    triangles it is on: their components ((V, 3) each), or with ``up`` their projections on
+    ``up`` ((V,) each). A (near) degenerate triangle counts as a zero normal (it rules
+    nothing out); a vertex on no triangle gets -inf / +inf."""
+    a, b, c = (vertices[triangles[:, i]] for i in range(3))
+    n = np.cross(b - a, c - a)
+    norm = np.linalg.norm(n, axis=1)
+    flat = norm <= 1e-9 * norm.max()
+    if up is None:
+        values = n / np.where(flat, 1.0, norm)[:, None]
+    else:
+        values = (n @ up) / np.where(flat, 1.0, norm)
+    values[flat] = 0.0
+    hi = np.full((len(vertices),) + values.shape[1:], -np.inf)
+    lo = np.full((len(vertices),) + values.shape[1:], np.inf)
+    for i in range(3):
+        np.maximum.at(hi, triangles[:, i], values)
+        np.minimum.at(lo, triangles[:, i], values)
+    return hi, lo
+
+
 def _minkowski_corners(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
     """(V, 8) bool: the corners c of the cube (``_CORNERS``) for which v + m c may be a
     vertex of (hull of V) + (cube of half-edge m), for every vertex v.
@@ -101,17 +124,7 @@ def _minkowski_corners(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarra
     no vertex), and alike for -1. A corner is kept unless such an axis rules it out, with
     a slack of 1e-6 on the unit normals' components (a kept corner that is no vertex only
     costs Qhull a point)."""
-    a, b, c = (vertices[triangles[:, i]] for i in range(3))
-    n = np.cross(b - a, c - a)
-    norm = np.linalg.norm(n, axis=1)
-    flat = norm <= 1e-9 * norm.max()  # a (near) degenerate triangle rules nothing out
-    n = n / np.where(flat, 1.0, norm)[:, None]
-    n[flat] = 0.0
-    hi = np.full((len(vertices), 3), -np.inf)
-    lo = np.full((len(vertices), 3), np.inf)
-    for i in range(3):
-        np.maximum.at(hi, triangles[:, i], n)
-        np.minimum.at(lo, triangles[:, i], n)
+    hi, lo = vertex_normal_extremes(vertices, triangles)
     plus = hi > -1e-6  # (V, 3): the axis may be +1 in a direction of v's cone
     minus = lo < 1e-6
     lone = ~np.isfinite(hi[:, 0])  # on no triangle: nothing known, keep every corner

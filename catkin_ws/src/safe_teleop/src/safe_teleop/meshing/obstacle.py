@@ -50,17 +50,7 @@ def _extension_vertices(vertices: np.ndarray, triangles: np.ndarray, up: np.ndar
     v's shadow is a corner of the shadow of the hull, i.e. some horizontal d lies in v's
     cone, which needs an s_f >= 0 and an s_f <= 0. Slack 1e-6 on the unit normals (a kept
     point that is no vertex only costs Qhull a point)."""
-    a, b, c = (vertices[triangles[:, i]] for i in range(3))
-    n = np.cross(b - a, c - a)
-    norm = np.linalg.norm(n, axis=1)
-    flat = norm <= 1e-9 * norm.max()  # a (near) degenerate triangle rules nothing out
-    s = (n @ up) / np.where(flat, 1.0, norm)
-    s[flat] = 0.0
-    hi = np.full(len(vertices), -np.inf)
-    lo = np.full(len(vertices), np.inf)
-    for i in range(3):
-        np.maximum.at(hi, triangles[:, i], s)
-        np.minimum.at(lo, triangles[:, i], s)
+    hi, lo = hull.vertex_normal_extremes(vertices, triangles, up)  # of s_f
     lone = ~np.isfinite(hi)  # on no triangle: nothing known, keep both
     keep_top = (hi > -1e-6) | lone
     keep_below = ((hi > -1e-6) & (lo < 1e-6)) | lone
