@@ -408,10 +408,7 @@ class FasterWhisperRecognizer(Recognizer):
             kwargs["hotwords"] = prompt
         if self.config.word_confidence:
             kwargs["word_timestamps"] = True
-        with self._lock:
-            segments, info = self.model.transcribe(x, **kwargs)
-            segments = list(segments)
-            text = " ".join(s.text.strip() for s in segments).strip()
+        segments, text, info = self._decode(x, kwargs)
         extra = {"language_probability": float(info.language_probability or 0)}
         extra.update(decoding_signals(segments, text, prompt if self.config.prompt else "",
                                       len(x) / float(audio.ASR_RATE_HZ)))
@@ -424,11 +421,16 @@ class FasterWhisperRecognizer(Recognizer):
                                  self.count_tokens, style=self.config.prompt_style, shift=1)
             if other != prompt:
                 kwargs["initial_prompt"] = other
-                with self._lock:
-                    again, _ = self.model.transcribe(x, **kwargs)
-                    extra["check_text"] = " ".join(s.text.strip() for s in again).strip()
+                extra["check_text"] = self._decode(x, kwargs)[1]
         return Transcript(text, str(info.language or lang), self.name,
                           time.perf_counter() - t0, extra=extra)
+
+    def _decode(self, x: np.ndarray, kwargs: Dict[str, Any]) -> Tuple[List[Any], str, Any]:
+        """One decoding of ``x`` under the model's lock: (segments, transcript, info)."""
+        with self._lock:
+            segments, info = self.model.transcribe(x, **kwargs)
+            segments = list(segments)
+        return segments, " ".join(s.text.strip() for s in segments).strip(), info
 
     def _vote(self, x: np.ndarray, kwargs: Dict[str, Any], text: str, segments: List[Any],
               vocabulary: List[Any], lang: str) -> Tuple[str, Dict[str, Any]]:
@@ -452,11 +454,7 @@ class FasterWhisperRecognizer(Recognizer):
             if other == decoded[0][2]:
                 n = len(decoded)            # no more pairings (too few objects)
                 break
-            kw = dict(kwargs, initial_prompt=other)
-            with self._lock:
-                segs, _ = self.model.transcribe(x, **kw)
-                segs = list(segs)
-            said = " ".join(s.text.strip() for s in segs).strip()
+            segs, said, _ = self._decode(x, dict(kwargs, initial_prompt=other))
             decoded.append((said, segs, other))
             keys.append(command_key(said, known))
         votes = {k: keys.count(k) for k in keys if k != ((), ())}
