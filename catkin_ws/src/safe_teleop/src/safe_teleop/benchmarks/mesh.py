@@ -10,6 +10,8 @@ the fast path on the merged world-frame points of all views (``fast_merged``) an
 single-view fast hull (``fast_best_view``, the obstacle a single-view mesher would hold);
 ``fused_points_only`` measures the carving alone (the views' kept points instead of their
 fast hulls: it may be smaller than a view's fast hull, so it is not what the node holds).
+``--set occluded|occdev``: single views of an object partly hidden behind an occluder
+(``safe_teleop.meshing.occludedset``), the same figures and goals as ``--set eval``.
 
 Clouds come from the virtual depth camera (``safe_teleop.meshing.synthetic``): one object on
 a table, single view, with sensor noise, flying pixels and a leaked band of table, at
@@ -44,9 +46,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="runs of the paper pipeline per size (it takes seconds)")
     parser.add_argument("--noise-m", type=float, default=0.003, help="depth noise sigma (m)")
     parser.add_argument("--set", dest="case_set", default="sizes",
-                        choices=("sizes", "eval", "dev", "dev2", "mv", "mvdev"),
+                        choices=("sizes", "eval", "dev", "dev2", "mv", "mvdev", "occluded",
+                                 "occdev"),
                         help="sizes: the size sweep of --shape; eval/dev/dev2: single-view "
-                             "whole-object cases; mv/mvdev: multi-view cases")
+                             "whole-object cases; mv/mvdev: multi-view cases; occluded/occdev: "
+                             "single views with an occluder (meshing.occludedset)")
     parser.add_argument("--points", type=int, default=100000,
                         help="object points per view for --set eval/dev/mv/mvdev (default 100000)")
     parser.add_argument("--pipelines", default="",
@@ -221,10 +225,11 @@ def run_cases(args: argparse.Namespace) -> Dict[str, Any]:
     angle; the goals of issue 16 checked on the pipelines that claim them."""
     import numpy as np
 
-    from safe_teleop.meshing import devcases, evalset
+    from safe_teleop.meshing import devcases, evalset, occludedset
 
     lists = {"eval": evalset.eval_cases, "dev": evalset.dev_cases, "dev2": devcases.dev2_cases,
-             "mv": evalset.multiview_cases, "mvdev": evalset.dev_multiview_cases}
+             "mv": evalset.multiview_cases, "mvdev": evalset.dev_multiview_cases,
+             "occluded": occludedset.occluded_cases, "occdev": occludedset.dev_occluded_cases}
     cases = [c for c in lists[args.case_set]() if args.cases in c.name]
     if not cases:
         raise BadInput("no case of --set %s matches --cases %r" % (args.case_set, args.cases))
@@ -233,7 +238,10 @@ def run_cases(args: argparse.Namespace) -> Dict[str, Any]:
     multi = args.case_set in ("mv", "mvdev")
     rows: Dict[str, Any] = {}
     for case in cases:
-        rc = evalset.render_case(case, n_points=args.points)
+        if isinstance(case, occludedset.OccludedCase):
+            rc = occludedset.render_occluded(case, n_points=args.points)
+        else:
+            rc = evalset.render_case(case, n_points=args.points)
         runners = _multi_runners(rc.clouds) if multi else _single_runners(rc.clouds[0])
         wanted = [p for p in args.pipelines.split(",") if p] or list(runners)
         unknown = [p for p in wanted if p not in runners]
@@ -244,6 +252,9 @@ def run_cases(args: argparse.Namespace) -> Dict[str, Any]:
         row: Dict[str, Any] = {"shape": case.shape, "angle": case.angle,
                                "views": len(rc.clouds),
                                "points": [int(len(c.points_camera)) for c in rc.clouds]}
+        if isinstance(case, occludedset.OccludedCase):
+            # a string, not a dict: the rows' dicts are the pipelines' results
+            row["occluder"] = "%s frac %.2f side %+d" % (case.occluder, case.frac, case.side)
         for name in wanted:
             reps = args.paper_repeats if name == "paper" else args.repeats
             if reps < 1:

@@ -10,7 +10,7 @@ depth gets Gaussian noise along its ray. Everything is metres; the world frame h
 
 import dataclasses
 import math
-from typing import Optional, Tuple
+from typing import Optional, Sequence, Tuple
 
 import numpy as np
 import trimesh
@@ -30,6 +30,9 @@ class SyntheticCloud:
     object_mesh_world: trimesh.Trimesh
     n_leak: int
     n_flying: int
+    # the whole rendered window as an organized cloud (H, W, 3), camera frame, m, with the
+    # same noise and flying pixels (NaN where a ray hit nothing); only with render(scene=True)
+    scene_camera: Optional[np.ndarray] = None
 
     @property
     def true_hull_volume_m3(self) -> float:
@@ -97,8 +100,17 @@ def _shift(a: np.ndarray, dy: int, dx: int, fill) -> np.ndarray:
 def render(kind: str = "box", n_points: Optional[int] = None, noise_m: float = 0.003,
            leak_px: int = 3, flying_prob: float = 0.7, distance_m: float = 0.9,
            azimuth_deg: float = 25.0, elevation_deg: float = 35.0, yaw_deg: float = 20.0,
-           seed: int = 0, mesh: Optional[trimesh.Trimesh] = None) -> SyntheticCloud:
+           seed: int = 0, mesh: Optional[trimesh.Trimesh] = None,
+           occluders: Sequence[trimesh.Trimesh] = (), scene: bool = False,
+           occluder_fn=None) -> SyntheticCloud:
     """Render one segmented object cloud; see the module docstring.
+
+    occluders: further meshes in the world frame (other objects, a shelf board) that may
+    hide part of the object; occluder_fn(obj_world, eye, T_world_camera) -> meshes builds
+    them from the placed object and the camera instead (both are added to the ray scene; the
+    object's mask is what the camera sees of it). scene: also return the whole rendered
+    window as an organized cloud (``SyntheticCloud.scene_camera``). Neither changes the
+    random draws, so a view without them is the same as before.
 
     n_points: target number of object pixels (the camera's focal length is scaled to
     get about that many, as a higher-resolution or closer camera would); None: a 640x480
@@ -129,9 +141,13 @@ def render(kind: str = "box", n_points: Optional[int] = None, noise_m: float = 0
         math.atan2(back[1], back[0]) - math.pi / 2, (0, 0, 1)))
     wall.apply_translation(center + 0.6 * back + (0, 0, 0.0))
 
-    scene = o3d.t.geometry.RaycastingScene()
-    ids = [scene.add_triangles(np.asarray(m.vertices, np.float32), np.asarray(m.faces, np.uint32))
-           for m in (obj, table, wall)]
+    extra = list(occluders)
+    if occluder_fn is not None:
+        extra += list(occluder_fn(obj, eye, T))
+    rays_scene = o3d.t.geometry.RaycastingScene()
+    ids = [rays_scene.add_triangles(np.asarray(m.vertices, np.float32),
+                                    np.asarray(m.faces, np.uint32))
+           for m in [obj, table, wall] + extra]
 
     # pixel window around the object's projection
     corners = trimesh.bounds.corners(obj.bounds)
@@ -148,7 +164,7 @@ def render(kind: str = "box", n_points: Optional[int] = None, noise_m: float = 0
         d_cam /= np.linalg.norm(d_cam, axis=-1, keepdims=True)
         d_world = d_cam @ T[:3, :3].T
         rays = np.concatenate([np.broadcast_to(T[:3, 3], d_world.shape), d_world], axis=-1)
-        ans = scene.cast_rays(o3d.core.Tensor(rays.astype(np.float32)))
+        ans = rays_scene.cast_rays(o3d.core.Tensor(rays.astype(np.float32)))
         return d_cam, ans["t_hit"].numpy().astype(np.float64), ans["geometry_ids"].numpy()
 
     f = 525.0
@@ -192,9 +208,13 @@ def render(kind: str = "box", n_points: Optional[int] = None, noise_m: float = 0
     true_cam = d_cam[obj_mask] * t_hit[obj_mask, None]
     true_world = true_cam @ T[:3, :3].T + T[:3, 3]
     order = rng.permutation(len(points_camera))
+    scene_camera = None
+    if scene:
+        scene_camera = np.where(hit[..., None], d_cam * depth[..., None], np.nan)
     return SyntheticCloud(points_camera=points_camera[order], T_world_camera=T,
                           true_points_world=true_world, object_mesh_world=obj,
-                          n_leak=int((sel & ~obj_mask).sum()), n_flying=int((sel & flying).sum()))
+                          n_leak=int((sel & ~obj_mask).sum()), n_flying=int((sel & flying).sum()),
+                          scene_camera=scene_camera)
 
 
 def shapes() -> Tuple[str, ...]:
