@@ -27,6 +27,11 @@ V2_DIR = SCENES_DIR / "v2"
 V2_SEEDS = list(range(32, 64))
 V2_LANGUAGES = {34: "es", 39: "fr", 44: "it", 49: "es", 54: "fr", 59: "it"}
 V2_FILES = sorted(V2_DIR.glob("*.yaml"))
+# evaluation set v3 (docs/sim.md "Evaluation set v3", session 5), written out again
+V3_DIR = SCENES_DIR / "v3"
+V3_SEEDS = list(range(64, 96))
+V3_LANGUAGES = {64: "es", 69: "fr", 74: "it", 79: "es", 84: "fr", 89: "it", 94: "es"}
+V3_FILES = sorted(V3_DIR.glob("*.yaml"))
 
 
 def test_committed_scenes_are_exactly_the_declared_range():
@@ -67,6 +72,22 @@ def test_evaluation_set_v2_is_exactly_seeds_32_to_63_of_generator_version_2():
         assert load_scene(path).meta["generator_version"] == 2, path.stem
 
 
+def test_evaluation_set_v3_is_exactly_seeds_64_to_95_of_generator_version_2():
+    from safe_teleop.benchmarks.pilot import DEVELOPMENT_SEEDS_V2, EVALUATION_SETS
+
+    seeds, folder, version = EVALUATION_SETS["v3"]
+    assert list(seeds) == V3_SEEDS and folder == V3_DIR and version == 2
+    assert not set(V3_SEEDS) & (set(V2_SEEDS) | set(SEED_RANGE) | set(DEVELOPMENT_SEEDS_V2))
+    assert [p.name for p in V3_FILES] == ["pick_place_%03d.yaml" % s for s in V3_SEEDS]
+    kinds = [generator.scene_kind(s) for s in V3_SEEDS]
+    assert {k: kinds.count(k) for k in set(kinds)} == {"reach": 8, "shelf": 8, "crossing": 8,
+                                                        "both_arms": 4, "careful": 4}
+    assert {s: generator.scene_language(s) for s in V3_SEEDS
+            if generator.scene_language(s) != "en"} == V3_LANGUAGES
+    for path in V3_FILES:
+        assert load_scene(path).meta["generator_version"] == 2, path.stem
+
+
 def test_bench_pilot_declares_which_set_it_runs(tmp_path):
     import argparse
 
@@ -85,10 +106,15 @@ def test_bench_pilot_declares_which_set_it_runs(tmp_path):
     out = pilot.run(parser.parse_args(["--pilot-from-rows", str(rows),
                                        "--pilot-controller", "core"]))["summary"]
     assert out["set"] == "v1" and out["declared_range"] == [0, 31]
+    out = pilot.run(parser.parse_args(["--pilot-set", "v3", "--pilot-from-rows", str(rows),
+                                       "--pilot-controller", "core"]))["summary"]
+    assert out["set"] == "v3" and out["declared_range"] == [64, 95] and out["scenes"] == 32
+    assert len(out["failed_scenes"]) == 32
 
 
-@pytest.mark.parametrize("path", SCENE_FILES + V2_FILES,
-                         ids=[p.parent.name + "/" + p.stem for p in SCENE_FILES + V2_FILES])
+@pytest.mark.parametrize("path", SCENE_FILES + V2_FILES + V3_FILES,
+                         ids=[p.parent.name + "/" + p.stem
+                              for p in SCENE_FILES + V2_FILES + V3_FILES])
 def test_committed_scene_is_built_by_design(path):
     scene = load_scene(path)
     seed = int(path.stem.split("_")[-1])
@@ -97,7 +123,8 @@ def test_committed_scene_is_built_by_design(path):
         return
     meta = scene.meta
     assert meta["seed"] == seed and meta["kind"] == DECLARED_KINDS[seed % 8]
-    assert meta["language"] == {**DECLARED_LANGUAGES, **V2_LANGUAGES}.get(seed, "en")
+    assert meta["language"] == {**DECLARED_LANGUAGES, **V2_LANGUAGES,
+                                **V3_LANGUAGES}.get(seed, "en")
     things = [o for o in scene.objects if o.name not in FURNITURE]
     assert 4 <= len(things) <= 12  # a pick, a named object, a near and a far distractor at least
     assert len({o.shape for o in things}) >= 2 and len({o.color for o in things}) >= 3
@@ -187,6 +214,16 @@ def test_committed_scene_regenerates_from_its_seed(seed, tmp_path):
 def test_committed_v2_scene_regenerates_from_its_seed(tmp_path):
     seed = 33  # shelf
     committed = load_scene(V2_DIR / ("pick_place_%03d.yaml" % seed))
+    fresh = load_scene(save_scene(operator.generate_with_operator(seed, version=2),
+                                  tmp_path / "s.yaml"))
+    for key in ("objects", "task", "scripted_operator", "meta", "robot"):
+        assert scene_to_dict(fresh).get(key) == scene_to_dict(committed).get(key), key
+    assert [s.text for s in fresh.speech] == [s.text for s in committed.speech]
+
+
+def test_committed_v3_scene_regenerates_from_its_seed(tmp_path):
+    seed = 66  # crossing
+    committed = load_scene(V3_DIR / ("pick_place_%03d.yaml" % seed))
     fresh = load_scene(save_scene(operator.generate_with_operator(seed, version=2),
                                   tmp_path / "s.yaml"))
     for key in ("objects", "task", "scripted_operator", "meta", "robot"):

@@ -3,8 +3,9 @@ protocol.
 
 For each scene of the declared evaluation set (``--pilot-set``: ``v1`` = ``SEED_RANGE`` 0-31,
 the committed ``scenes/pick_place_<seed>.yaml``, frozen; ``v2`` = seeds 32-63 of generator
-version 2, ``scenes/v2/``; a missing file or one the generator marked ``failed`` counts as a
-failed scene on every goal):
+version 2, ``scenes/v2/`` (a development set since session 5: traced); ``v3`` = seeds 64-95
+of generator version 2, ``scenes/v3/``, the evaluation set of session 5; a missing file or
+one the generator marked ``failed`` counts as a failed scene on every goal):
 
 1. **reactive, with avoidance**: the reactive operator (sim/reactive.py) drives the twin in
    closed loop with the C++ controller at 500 Hz, the speech through the real pipeline and the
@@ -45,6 +46,10 @@ SEED_RANGE = range(0, 32)  # set "v1": the FROZEN set of sessions 1-3 (generator
 EVALUATION_SETS = {
     "v1": (SEED_RANGE, SCENES_DIR, 1),
     "v2": (range(32, 64), SCENES_DIR / "v2", 2),
+    # "v3": generator version 2 again, declared and committed in session 5 before any code
+    # change of that session: v2 was traced in session 4 (059, its one collision, studied), so
+    # from session 5 on v2 is a development set (its re-score reported apart) and v3 measures.
+    "v3": (range(64, 96), SCENES_DIR / "v3", 2),
 }
 # version 2's development seeds (tuning the checks): NOT an evaluation set, reported apart
 DEVELOPMENT_SEEDS_V2 = range(100, 132)
@@ -68,15 +73,18 @@ TASK_SUCCESS_M = 0.03  # a picked object within this of its place (m)
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--pilot-set", choices=sorted(EVALUATION_SETS), default="v1",
                         help="the declared evaluation set: v1 = seeds 0-31 (generator v1, "
-                        "frozen; default), v2 = seeds 32-63 (generator v2, scenes/v2)")
+                        "frozen; default), v2 = seeds 32-63 (generator v2, scenes/v2; "
+                        "development since session 5), v3 = seeds 64-95 (generator v2, "
+                        "scenes/v3; the evaluation set of session 5)")
     parser.add_argument("--scenes", type=Path, default=None,
                         help="folder of the scene files pick_place_<seed>.yaml (default: the "
                         "repo's folder of the set)")
     parser.add_argument("--pilot-seeds", default=None,
                         help="comma-separated seeds or a range A-B (default: the set's "
-                        "declared range, v1 %d-%d, v2 %d-%d)" % (
+                        "declared range, v1 %d-%d, v2 %d-%d, v3 %d-%d)" % (
                             SEED_RANGE[0], SEED_RANGE[-1], EVALUATION_SETS["v2"][0][0],
-                            EVALUATION_SETS["v2"][0][-1]))
+                            EVALUATION_SETS["v2"][0][-1], EVALUATION_SETS["v3"][0][0],
+                            EVALUATION_SETS["v3"][0][-1]))
     parser.add_argument("--pilot-limit", type=int, default=0,
                         help="only the first N seeds (0: all; a smoke test, not the study)")
     parser.add_argument("--pilot-controller", choices=("auto", "core"), default="auto",
