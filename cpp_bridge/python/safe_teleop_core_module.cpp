@@ -251,6 +251,13 @@ PYBIND11_MODULE(safe_teleop_core, m) {
            "d_safety_m: its own safety distance (m, in [0, d_influence_m)), None = the global.")
       .def("obstacle_d_safety", &Controller::obstacleSafetyDistance, py::arg("id"),
            "The safety distance (m) used for an obstacle: its own or the global d_safety_m.")
+      .def("set_obstacle_excluded_capsules", &Controller::setObstacleExcludedCapsules,
+           py::arg("id"), py::arg("patterns"),
+           "Capsules the obstacle does not apply to: names matching these fnmatch patterns "
+           "(e.g. the gripper for an object it may touch); [] = every capsule. set_obstacle "
+           "clears it. ValueError on an unknown obstacle or a pattern matching no capsule.")
+      .def("obstacle_excluded_capsules", &Controller::obstacleExcludedCapsules, py::arg("id"),
+           "The capsule names the obstacle does not apply to ([] = it applies to all).")
       .def("remove_obstacle", &Controller::removeObstacle, py::arg("id"))
       .def("clear_obstacles", &Controller::clearObstacles)
       .def("obstacle_ids", &Controller::obstacleIds)

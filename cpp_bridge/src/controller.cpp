@@ -225,6 +225,15 @@ double Controller::obstacleSafetyDistance(const std::string& id) const {
   return collision_.obstacleSafetyDistance(id, params_.d_safety_m);
 }
 
+void Controller::setObstacleExcludedCapsules(const std::string& id,
+                                             const std::vector<std::string>& patterns) {
+  collision_.setObstacleExcludedCapsules(id, patterns);
+}
+
+std::vector<std::string> Controller::obstacleExcludedCapsules(const std::string& id) const {
+  return collision_.obstacleExcludedCapsules(id);
+}
+
 bool Controller::removeObstacle(const std::string& id) { return collision_.removeObstacle(id); }
 void Controller::clearObstacles() { collision_.clearObstacles(); }
 std::vector<std::string> Controller::obstacleIds() const { return collision_.obstacleIds(); }

@@ -351,3 +351,72 @@ TEST(Controller, PairPatterns) {
   EXPECT_TRUE(expandPairPatterns(caps, {{"left_*", "right_*"}}, {{"right_*", "left_*"}}).empty());
   EXPECT_THROW(expandPairPatterns(caps, {{"nothing", "*"}}, {}), std::invalid_argument);
 }
+
+// A per-obstacle capsule filter (the bystander layer: an unnamed object the gripper may touch):
+// the obstacle has no pair with an excluded capsule, so it neither holds that capsule back nor
+// counts in its distances, and it still holds back every other capsule.
+TEST(Controller, ObstacleExcludedCapsules) {
+  ControllerParams params = tinyParams();
+  Controller ctl(kTwoArmUrdf, params, tinyCapsules(), {{"left_forearm", "right_forearm"}});
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(ctl.dof());
+  q[3] = 0.1;
+  q[4] = 0.3;
+  q[6] = -0.3;
+  Eigen::VectorXd q_goal = q;
+  q_goal[5] += 0.3;  // the left elbow turned by 0.3 rad: the forearm sweeps down
+  std::vector<Eigen::Vector3d> V;
+  std::vector<Eigen::Vector3i> F;
+  // A 4 cm box where the left forearm's middle will be at q_goal (inside it then), 10 cm
+  // below the forearm at q: the goal is only reachable through the box.
+  const auto goal_caps = ctl.capsulesAt(q_goal);
+  const Eigen::Vector3d goal_mid = 0.5 * (goal_caps[0].a + goal_caps[0].b);
+  boxMesh(goal_mid, Eigen::Vector3d(0.04, 0.04, 0.04), V, F);
+  ArmReference ref;
+  ref.T_world_ee = ctl.linkPose(q_goal, "l_ee");
+  ref.engaged = true;
+  const Eigen::Vector3d target = ref.T_world_ee.translation();
+  auto run = [&](Controller& c, Eigen::VectorXd x) {
+    c.setReference("left", ref);
+    for (int k = 0; k < 500; ++k) {
+      StepResult r = c.step(x, 0.01);
+      EXPECT_EQ(r.status, "ok") << r.message;
+      x += r.qdot * 0.01;
+    }
+    return x;
+  };
+  // Applied to every capsule (the default): the forearm is held at d_s, short of the goal.
+  ctl.setObstacle("crate", V, F, 0.01);
+  EXPECT_TRUE(ctl.obstacleExcludedCapsules("crate").empty());
+  Eigen::VectorXd held = run(ctl, q);
+  EXPECT_GT((ctl.linkPose(held, "l_ee").translation() - target).norm(), 0.01);
+  StepResult r = ctl.step(held, 0.01);
+  EXPECT_GT(r.min_obstacle_distance_m, 0.01 - 2e-3);
+  // The left forearm excluded: it goes through the box to the goal; no pair names it.
+  Controller free_ctl(kTwoArmUrdf, params, tinyCapsules(), {{"left_forearm", "right_forearm"}});
+  free_ctl.setObstacle("crate", V, F, 0.01);
+  free_ctl.setObstacleExcludedCapsules("crate", {"left_*"});
+  EXPECT_EQ(free_ctl.obstacleExcludedCapsules("crate"), std::vector<std::string>{"left_forearm"});
+  Eigen::VectorXd through = run(free_ctl, q);
+  EXPECT_LT((free_ctl.linkPose(through, "l_ee").translation() - target).norm(), 1e-3);
+  r = free_ctl.step(through, 0.01);
+  for (const PairInfo& p : r.pairs) {
+    if (p.obstacle) EXPECT_NE(p.a.str(), "left_forearm") << p.b.str();
+  }
+  // The right forearm (not excluded) is 0.4 m away in y: the only obstacle distance left.
+  EXPECT_GT(r.min_obstacle_distance_m, 0.2);
+  // The filter is per obstacle: a second box at the same place holds the forearm back again.
+  free_ctl.setObstacle("named", V, F);
+  r = free_ctl.step(through, 0.01);
+  EXPECT_LT(r.min_obstacle_distance_m, 0.0);
+  // set_obstacle of the id clears its filter; bad ids and patterns throw.
+  free_ctl.setObstacle("crate", V, F, 0.01);
+  EXPECT_TRUE(free_ctl.obstacleExcludedCapsules("crate").empty());
+  EXPECT_THROW(free_ctl.setObstacleExcludedCapsules("nope", {"left_*"}), std::invalid_argument);
+  EXPECT_THROW(free_ctl.setObstacleExcludedCapsules("crate", {"gripper_*"}),
+               std::invalid_argument);
+  free_ctl.setObstacleExcludedCapsules("crate", {"left_*"});
+  free_ctl.setObstacleExcludedCapsules("crate", {});
+  EXPECT_TRUE(free_ctl.obstacleExcludedCapsules("crate").empty());
+  EXPECT_TRUE(free_ctl.removeObstacle("crate"));
+  EXPECT_THROW(free_ctl.obstacleExcludedCapsules("crate"), std::invalid_argument);
+}

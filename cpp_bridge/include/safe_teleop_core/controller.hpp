@@ -121,6 +121,14 @@ class Controller {
                    double d_safety_m = std::numeric_limits<double>::quiet_NaN());
   // The safety distance used for an obstacle (m): its own, or the global d_s.
   double obstacleSafetyDistance(const std::string& id) const;
+  // Capsules an obstacle does not apply to: every capsule whose name matches one of the
+  // fnmatch(3) patterns has no pair with it (no damping row, no distance, not certified), e.g.
+  // the gripper for an object it may touch. Empty: every capsule (the default). setObstacle of
+  // the id clears it (call this after). Throws std::invalid_argument on an unknown obstacle or
+  // a pattern that matches no capsule.
+  void setObstacleExcludedCapsules(const std::string& id,
+                                   const std::vector<std::string>& patterns);
+  std::vector<std::string> obstacleExcludedCapsules(const std::string& id) const;
   bool removeObstacle(const std::string& id);
   void clearObstacles();
   std::vector<std::string> obstacleIds() const;

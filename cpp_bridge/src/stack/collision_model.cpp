@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fnmatch.h>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -80,6 +81,7 @@ void CollisionModel::setObstacle(const std::string& id, std::unique_ptr<ConvexOb
     throw std::invalid_argument("obstacle " + id + ": d_safety_m must be in [0, d_influence_m)");
   }
   obstacles_[id] = std::move(ob);
+  obstacle_skip_.erase(id);  // a (re)set obstacle applies to every capsule until filtered again
   obstacle_label_[id] = PairName(internName("obstacle:" + id));
   last_exact_[id].assign(caps_.size(), Exact());
   std::vector<std::string>& labels = obstacle_pair_label_[id];
@@ -98,7 +100,43 @@ double CollisionModel::obstacleSafetyDistance(const std::string& id, double d_sa
   return it == obstacle_d_safety_.end() ? d_safety_default : it->second;
 }
 
+void CollisionModel::setObstacleExcludedCapsules(const std::string& id,
+                                                 const std::vector<std::string>& patterns) {
+  if (!obstacles_.count(id)) throw std::invalid_argument("no obstacle " + id);
+  std::vector<char> skip(caps_.size(), 0);
+  for (const auto& pattern : patterns) {
+    bool any = false;
+    for (size_t ci = 0; ci < caps_.size(); ++ci) {
+      if (fnmatch(pattern.c_str(), caps_[ci].spec.name.c_str(), 0) == 0) {
+        skip[ci] = 1;
+        any = true;
+      }
+    }
+    if (!any) {
+      throw std::invalid_argument("obstacle " + id + ": capsule pattern '" + pattern +
+                                  "' matches no capsule");
+    }
+  }
+  if (patterns.empty()) {
+    obstacle_skip_.erase(id);
+  } else {
+    obstacle_skip_[id] = skip;
+  }
+}
+
+std::vector<std::string> CollisionModel::obstacleExcludedCapsules(const std::string& id) const {
+  if (!obstacles_.count(id)) throw std::invalid_argument("no obstacle " + id);
+  std::vector<std::string> names;
+  auto it = obstacle_skip_.find(id);
+  if (it == obstacle_skip_.end()) return names;
+  for (size_t ci = 0; ci < caps_.size(); ++ci) {
+    if (it->second[ci]) names.push_back(caps_[ci].spec.name);
+  }
+  return names;
+}
+
 bool CollisionModel::removeObstacle(const std::string& id) {
+  obstacle_skip_.erase(id);
   obstacle_d_safety_.erase(id);
   obstacle_label_.erase(id);
   last_exact_.erase(id);
@@ -108,6 +146,7 @@ bool CollisionModel::removeObstacle(const std::string& id) {
 
 void CollisionModel::clearObstacles() {
   obstacles_.clear();
+  obstacle_skip_.clear();
   obstacle_d_safety_.clear();
   obstacle_label_.clear();
   last_exact_.clear();
@@ -202,7 +241,10 @@ void CollisionModel::computeDistances(const ControllerParams& params, bool self_
     const PairName label = obstacle_label_.at(kv.first);
     std::vector<Exact>& exact = last_exact_[kv.first];
     const std::vector<std::string>& labels = obstacle_pair_label_[kv.first];
+    const auto skip_it = obstacle_skip_.find(kv.first);
+    const std::vector<char>* skip = skip_it == obstacle_skip_.end() ? nullptr : &skip_it->second;
     for (int ci = 0; ci < static_cast<int>(caps_.size()); ++ci) {
+      if (skip && (*skip)[ci]) continue;  // the obstacle does not apply to this capsule
       const Capsule& c = caps_[ci];
       Exact& last = exact[ci];
       // Far: the bounding spheres or temporal coherence (the last exact distance minus the
@@ -442,7 +484,10 @@ double CollisionModel::commandMargin(const KinematicModel& model, const Controll
     const ConvexObstacle& ob = *kv.second;
     const auto own = obstacle_d_safety_.find(kv.first);
     const double d_s = own == obstacle_d_safety_.end() ? params.d_safety_m : own->second;
+    const auto skip_it = obstacle_skip_.find(kv.first);
+    const std::vector<char>* skip = skip_it == obstacle_skip_.end() ? nullptr : &skip_it->second;
     for (size_t ci = 0; ci < caps_.size(); ++ci) {
+      if (skip && (*skip)[ci]) continue;  // not a pair of this obstacle
       const Capsule& c = caps_[ci];
       const double now = obstacle_now_[k][ci];
       const double required = std::min(d_s, now) - tol;

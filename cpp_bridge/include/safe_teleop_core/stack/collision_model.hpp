@@ -131,6 +131,10 @@ class CollisionModel {
   void setObstacle(const std::string& id, std::unique_ptr<ConvexObstacle> obstacle,
                    double d_safety_m, double d_influence_m);
   double obstacleSafetyDistance(const std::string& id, double d_safety_default) const;
+  // The capsules an obstacle does not apply to (see Controller::setObstacleExcludedCapsules).
+  void setObstacleExcludedCapsules(const std::string& id,
+                                   const std::vector<std::string>& patterns);
+  std::vector<std::string> obstacleExcludedCapsules(const std::string& id) const;
   bool removeObstacle(const std::string& id);
   void clearObstacles();
   std::vector<std::string> obstacleIds() const;
@@ -167,6 +171,8 @@ class CollisionModel {
   std::vector<std::pair<int, int>> self_pairs_;
   std::map<std::string, std::unique_ptr<ConvexObstacle>> obstacles_;
   std::map<std::string, double> obstacle_d_safety_;  // own d_s of an obstacle (m), if any
+  // per obstacle with a capsule filter, per capsule: 1 = the obstacle does not apply to it
+  std::map<std::string, std::vector<char>> obstacle_skip_;
   std::map<std::string, PairName> obstacle_label_;  // "obstacle:<id>" (interned)
   std::vector<PairInfo> pairs_;
   std::vector<Candidate> candidates_, kept_;
