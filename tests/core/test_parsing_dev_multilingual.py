@@ -8,6 +8,8 @@ from pathlib import Path
 
 import pytest
 
+import numpy as np
+
 from safe_teleop.parsing import parse, semantic, suite
 from safe_teleop.parsing.parser import ParserConfig
 
@@ -79,3 +81,47 @@ def test_dev_s4_floor():
     full = suite.evaluate(suite.load(DEV_S4), config=ParserConfig(resolver="semantic"))
     # 26/39 before the fused-preposition rule (session 4)
     assert full["correct"] >= 28, full["failures"]
+
+
+DEV_S5 = DEV.with_name("dev_multilingual_s5.yaml")
+UNKNOWN_S5 = DEV.with_name("dev_unknown_s5.yaml")
+
+
+def test_dev_s5_floor():
+    """Session 5's dev set (new objects; collision frames for both intents, "everything
+    except", clitic pronouns, names only, split words): 24/64 lexicon, 46/64 semantic before
+    the session's rules."""
+    data = suite.load(DEV_S5)
+    lex = suite.evaluate(data, config=LEX)
+    assert lex["correct"] >= 28, lex["failures"]
+    if semantic.available("use_m3"):
+        full = suite.evaluate(data, config=ParserConfig(resolver="semantic"))
+        assert full["correct"] >= 55, full["failures"]
+        negatives = suite.evaluate(suite.load(UNKNOWN_S5),
+                                   config=ParserConfig(resolver="semantic"))
+        assert negatives["correct"] == negatives["cases"], negatives["failures"]
+
+
+class _Vectors:
+    """A stand-in embedding model: fixed unit vectors (the cosine of two texts is chosen)."""
+
+    TABLE = {"teiera": 0.0, "teiera bianca": 0.0, "teapot": 0.80, "stapler": 0.99}
+
+    def encode(self, texts):
+        out = []
+        for text in texts:
+            angle = self.TABLE.get(text, 1.5)
+            out.append([np.cos(angle), np.sin(angle)])
+        return np.asarray(out)
+
+
+def test_the_oov_margin_applies_only_when_no_word_is_known():
+    """PLUMBING (a stand-in model): cos(teiera, teapot) = 0.70, cos(teiera, stapler) = 0.55,
+    so the margin 0.15 passes the out-of-vocabulary margin (0.10) and not the margin (0.30).
+    "teiera" has no word the lexicon knows; "teiera bianca" has a colour."""
+    res = semantic.SemanticResolver(_Vectors(), threshold=0.4, margin=0.3, oov_margin=0.1)
+    objects = ["teapot", "stapler"]
+    assert parse("evita la teiera", objects, resolver=res).enable == ["teapot"]
+    assert parse("evita la teiera bianca", objects, resolver=res).enable == ["teiera bianca"]
+    strict = res.with_limits(0.4, 0.3, 0.3)
+    assert parse("evita la teiera", objects, resolver=strict).enable == ["teiera"]

@@ -33,27 +33,31 @@ FRAMES: Dict[str, List[Tuple[str, str]]] = {
            ("no more collisions for {x}", "-"), ("you can touch {x} now", "-"),
            ("you may touch {x}", "-"), ("it's okay to touch {x}", "-"),
            ("feel free to bump into {x}", "-"), ("{x} is not an obstacle anymore", "-"),
-           ("remove {x} as an obstacle", "-")],
+           ("remove {x} as an obstacle", "-"), ("no collision for {x}", "-"),
+           ("without collision avoidance for {x}", "-")],
     "es": [("añade colisión para {x}", "+"), ("activa la evitación de colisiones para {x}", "+"),
            ("añade {x} como obstáculo", "+"), ("no choques con {x}", "+"),
            ("no golpees {x}", "+"), ("no toques {x}", "+"), ("mantente alejado de {x}", "+"),
            ("aléjate de {x}", "+"), ("desactiva la colisión para {x}", "-"),
            ("no más colisión para {x}", "-"), ("ya puedes tocar {x}", "-"),
-           ("puedes tocar {x} ahora", "-"), ("quita {x} como obstáculo", "-")],
+           ("puedes tocar {x} ahora", "-"), ("quita {x} como obstáculo", "-"),
+           ("sin colisión para {x}", "-"), ("sin colisiones con {x}", "-"),
+           ("no evites más {x}", "-")],
     "fr": [("ajoute une collision pour {x}", "+"),
            ("active l'évitement de collision pour {x}", "+"), ("ajoute {x} comme obstacle", "+"),
            ("ne heurte pas {x}", "+"), ("ne touche pas {x}", "+"), ("ne cogne pas {x}", "+"),
            ("reste loin de {x}", "+"), ("éloigne-toi de {x}", "+"),
            ("désactive la collision pour {x}", "-"), ("plus de collision pour {x}", "-"),
            ("tu peux toucher {x} maintenant", "-"), ("vous pouvez toucher {x}", "-"),
-           ("enlève {x} comme obstacle", "-")],
+           ("enlève {x} comme obstacle", "-"), ("sans collision pour {x}", "-"),
+           ("pas de collision avec {x}", "-")],
     "it": [("aggiungi la collisione per {x}", "+"),
            ("attiva l'evitamento delle collisioni per {x}", "+"),
            ("aggiungi {x} come ostacolo", "+"), ("non colpire {x}", "+"), ("non urtare {x}", "+"),
            ("non toccare {x}", "+"), ("stai lontano da {x}", "+"), ("tieniti lontano da {x}", "+"),
            ("disattiva la collisione per {x}", "-"), ("niente più collisioni per {x}", "-"),
            ("ora puoi toccare {x}", "-"), ("puoi toccare {x}", "-"),
-           ("togli {x} come ostacolo", "-")],
+           ("togli {x} come ostacolo", "-"), ("senza collisioni per {x}", "-")],
 }
 
 #: language -> object name -> spoken phrases (with and without an article)
@@ -170,3 +174,61 @@ def test_a_closing_preposition_fused_with_the_article(lang, frame, fused, polari
         r = parse(text, OBJECTS, ["ketchup"] if polarity == "-" else [])
         want = ([], ["ketchup"]) if polarity == "-" else (["ketchup"], [])
         assert (r.enable, r.disable) == want, (lang, text, r.enable, r.disable)
+
+
+#: A negated verb with its object pronoun before it (es/fr/it word order: "no lo toques",
+#: "ne la touche pas", "non lo toccare") or, in es/it, glued to an infinitive ("non
+#: toccarlo"): language -> (frame with {c} for the pronoun, polarity), and the pronouns.
+CLITIC_FRAMES: Dict[str, List[Tuple[str, str]]] = {
+    "es": [("no {c} toques", "+"), ("no {c} golpees", "+"), ("no {c} evites", "-"),
+           ("ya no {c} evites", "-"), ("no {c} evites más", "-")],
+    "fr": [("ne {c} touche pas", "+"), ("ne {c} heurte pas", "+"), ("ne {c} évite plus", "-"),
+           ("ne {c} évite pas", "-")],
+    "it": [("non {c} toccare", "+"), ("non {c} urtare", "+"), ("non {c} evitare più", "-"),
+           ("non {c} evitare", "-")],
+}
+CLITICS = {"es": ["lo", "la", "los", "las"], "fr": ["le", "la", "les", "l'"],
+           "it": ["lo", "la", "li", "le"]}
+GLUED_CLITICS = {"es": [("no tocar{c}", "+"), ("no golpear{c}", "+"), ("puedes tocar{c}", "-"),
+                        ("ya puedes tocar{c}", "-")],
+                 "it": [("non toccar{c}", "+"), ("non urtar{c}", "+"), ("puoi toccar{c}", "-"),
+                        ("smetti di evitar{c}", "-")]}
+
+
+def _clitic_cases():
+    for lang, frames in CLITIC_FRAMES.items():
+        for (frame, pol), c in itertools.product(frames, CLITICS[lang]):
+            if c == "l'" and "{c} é" not in frame:
+                continue                            # l' only before a vowel
+            yield lang, frame.format(c=c).replace("' ", "'"), pol
+    for lang, frames in GLUED_CLITICS.items():
+        for (frame, pol), c in itertools.product(frames, CLITICS[lang]):
+            yield lang, frame.format(c=c), pol
+
+
+CLITIC_CASES = list(_clitic_cases())
+
+
+def test_generated_object_pronouns_before_and_after_the_verb():
+    """Every negated frame x object pronoun x language refers to what the last command named
+    (``last``), with the objects active when the frame stops avoiding them."""
+    failures = []
+    for lang, text, pol in CLITIC_CASES:
+        for last in (["mug"], ["ketchup", "drill"]):
+            r = parse(text, OBJECTS, last if pol == "-" else [], last=last)
+            want = (set(last), set()) if pol == "+" else (set(), set(last))
+            if (set(r.enable), set(r.disable)) != want:
+                failures.append((lang, text, last, r.enable, r.disable))
+    assert len(CLITIC_CASES) > 60
+    assert not failures, "%d/%d failed, e.g. %s" % (len(failures), 2 * len(CLITIC_CASES),
+                                                    failures[:10])
+
+
+def test_a_without_word_excludes_unless_a_collision_phrase_follows():
+    """"sin"/"sans"/"senza" + a collision phrase ceases avoiding; elsewhere "sin" still
+    excludes ("evita todo sin el ketchup")."""
+    names = [o["name"] for o in OBJECTS]
+    r = parse("evita todo sin el ketchup", OBJECTS)
+    assert set(r.enable) == set(names) - {"ketchup"} and r.disable == []
+    r = parse("sin colisión para el ketchup", OBJECTS, ["ketchup", "mug"])
+    assert (r.enable, r.disable) == ([], ["ketchup"])

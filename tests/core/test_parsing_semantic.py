@@ -62,3 +62,22 @@ def test_frozen_evaluation_set():
           {t: tags[t] for t in ("en", "es", "fr", "it", "names")})
     assert result["accuracy"] >= 0.9
     assert tags["en"]["correct"] >= 0.9 * tags["en"]["cases"]
+
+
+def test_oov_calibration_on_the_development_sets_gives_the_shipped_margin():
+    """The out-of-vocabulary margin from every development file (foreign nouns of the dev
+    sets as positives, dev_unknown_s5.yaml's unknown objects as negatives)."""
+    result = semantic.calibrate_oov(suite.merge(suite.development_paths()))
+    print("oov calibration", result)
+    assert result["oov_margin"] == semantic.OOV_MARGIN
+
+
+def test_a_word_matched_only_by_sound_gives_way_to_meaning():
+    """"portátil" shares the consonants of "board" (the phonetic key), but it means laptop:
+    a match by sound alone is taken only when the resolver finds no meaning."""
+    objects = ["cutting board=wooden cutting board", "laptop=silver laptop computer",
+               "teapot=white porcelain teapot"]
+    r = parse("aléjate del portátil", objects)
+    assert r.enable == ["laptop"] and r.extra["grounding"][0]["how"] == "semantic"
+    # a real mishearing with no meaning of its own still goes by sound
+    assert parse("avoid the monster", ["mustard", "mug", "drill"]).enable == ["mustard"]

@@ -5,6 +5,7 @@ A command clause is one of these frames (en, es, fr, it; the lexicon's verbs cov
     [PERMIT] [NEG] VERB [COLLISION [PREP]] NP          "you can touch X", "don't hit X"
     SWITCH COLLISION [PREP] NP                          "enable collision avoidance for X"
     CEASE COLLISION [PREP] NP                           "no more collision for X"
+    WITHOUT COLLISION [PREP] NP                         "sin colisión para X"
     [OBSTACLE_VERB] NP AS_OBSTACLE                      "add/treat X as an obstacle"
     NP COPULA [NEG] OBSTACLE                            "X is (not) an obstacle"
 
@@ -13,7 +14,9 @@ with verb classes whose polarity is fixed by meaning: ``distance`` verbs (keep a
 bump into) and ``switch_off`` verbs (disable, deactivate) stop avoiding (disable), and a
 negation flips the polarity ("don't hit X" = enable). ``COLLISION`` phrases ("collision
 avoidance for", "la colisión para") carry no object and are dropped from the noun phrase;
-``PERMIT`` phrases ("you may", "puedes") are dropped too. ``build()`` expands the parts into
+``PERMIT`` phrases ("you may", "puedes") are dropped too. ``WITHOUT`` words ("no", "sin",
+"sans", "senza") cease only right before a collision phrase, so they are rows of their own
+(elsewhere "sin" still excludes: "todo sin el ketchup"). ``build()`` expands the parts into
 (phrase, kind, value) rows for the lexicon's phrase table; nothing here lists whole sentences.
 """
 
@@ -37,6 +40,7 @@ PARTS: Dict[str, Dict[str, List[str]]] = {
         "collision_det": ["", "a", "the"],
         "prep": ["", "for", "with", "on", "around", "of", "to", "against"],
         "cease": ["no more", "no longer any"],
+        "without": ["no", "without"],
         "contact": ["touch", "hit", "bump into", "bump", "crash into", "collide with",
                     "run into", "knock over", "knock", "brush against"],
         "distance": ["keep away from", "stay away from", "keep clear of", "stay clear of",
@@ -68,6 +72,7 @@ PARTS: Dict[str, Dict[str, List[str]]] = {
         "collision_det": ["", "la", "las", "una"],
         "prep": ["", "para", "con", "de", "en", "sobre", "contra"],
         "cease": ["no más", "ya no hay", "no hay más", "nada de"],
+        "without": ["sin", "ninguna"],
         "contact": ["toques", "tocar", "toca", "toque", "choques con", "chocar con",
                     "choca con", "choques contra", "te choques con", "golpees", "golpear",
                     "golpea", "tropieces con", "tropezar con", "te acerques a",
@@ -96,6 +101,7 @@ PARTS: Dict[str, Dict[str, List[str]]] = {
         "collision_det": ["", "la", "les", "une", "l", "des"],
         "prep": ["", "pour", "avec", "sur", "de", "du", "des", "autour de", "à", "contre"],
         "cease": ["plus de", "plus d", "plus aucune", "fini les", "fini la"],
+        "without": ["sans", "pas de", "aucune"],
         "contact": ["touche", "toucher", "touchez", "heurte", "heurter", "heurtez",
                     "cogne", "cogner", "cognez", "percute",
                     "percuter", "bouscule", "bousculer", "rentre dans", "rentrer dans",
@@ -130,6 +136,7 @@ PARTS: Dict[str, Dict[str, List[str]]] = {
         "collision_det": ["", "la", "le", "una", "l", "il"],
         "prep": ["", "per", "con", "su", "del", "della", "di", "intorno a", "contro"],
         "cease": ["niente più", "basta con"],
+        "without": ["senza", "nessuna", "niente"],
         "contact": ["toccare", "tocca", "toccate", "tocchi", "colpire", "colpisci",
                     "urtare", "urta", "urti", "sbattere contro", "sbattere su", "sbattere",
                     "scontrarti con", "andare addosso a", "avvicinarti a", "spingere"],
@@ -167,6 +174,8 @@ def rows(lang: str) -> Iterator[Tuple[str, str, str]]:
         yield verb, "verb", STOP
     for det, noun, prep in product(p["collision_det"], p["collision"], p["prep"]):
         yield _join(det, noun, prep), FRAME, ""
+        for word in p["without"]:
+            yield _join(word, det, noun, prep), "verb", STOP
     for phrase in p["permit"]:
         yield phrase, FRAME, ""
     for as_, det, noun in product(p["as"], p["obstacle_det"], p["obstacle"]):

@@ -122,14 +122,30 @@ CLITICS = ("los", "las", "lo", "la", "li", "le", "les")
 
 
 def _split_clitic(token: Token) -> List[Token]:
-    """Spanish/Italian imperative + object pronoun: "quítalo" -> "quita" "lo"."""
+    """Spanish/Italian imperative or infinitive + object pronoun: "quítalo" -> "quita" "lo",
+    "tocarlo" -> "tocar" "lo"; an Italian infinitive drops its final -e before the pronoun
+    ("toccarlo" -> "toccare" "lo")."""
     if token.norm in VOCAB:
         return [token]
     for clitic in CLITICS:
         stem = token.norm[:-len(clitic)]
-        if token.norm.endswith(clitic) and len(stem) >= 3 and VERB in TABLE.get((stem,), {}):
-            return [Token(stem, token.spoken[:-len(clitic)]), Token(clitic, clitic)]
+        if not token.norm.endswith(clitic) or len(stem) < 3:
+            continue
+        for verb in (stem, stem + "e" if stem.endswith("r") else ""):
+            if verb and VERB in TABLE.get((verb,), {}):
+                return [Token(verb, token.spoken[:-len(clitic)]), Token(clitic, clitic)]
     return [token]
+
+
+#: Object pronouns that stand before the verb after a negation ("no lo toques", "ne la touche
+#: pas", "non lo toccare"): the verb's object, not an article.
+PREVERBAL_CLITICS = {fold(w) for w in CLITICS + ("l",)}
+
+
+def _preverbal_clitic(items: List["Item"], k: int) -> bool:
+    """True when item k is an object pronoun between a negation and a verb."""
+    return (0 < k < len(items) - 1 and items[k].norm in PREVERBAL_CLITICS
+            and NEG in items[k - 1].kinds and VERB in items[k + 1].kinds)
 
 
 def _key(tokens: List[Token], i: int, n: int) -> Tuple[str, ...]:
@@ -184,10 +200,13 @@ def lex(text: str) -> List[Item]:
     items = _obstacle_verbs(items)
     items = _misheard_verbs(items)
     # "the clear bottle": a one-word verb right after an article is an adjective.
+    # Not after a negation: "no lo toques" is a pronoun and a verb.
     for k in range(1, len(items)):
         it = items[k]
         if VERB in it.kinds and len(it.tokens) == 1 and items[k - 1].norm in DETERMINERS \
-                and FUNC in items[k - 1].kinds:
+                and FUNC in items[k - 1].kinds and not (
+                    k >= 2 and NEG in items[k - 2].kinds
+                    and items[k - 1].norm in PREVERBAL_CLITICS):
             items[k] = Item({WORD: ""}, it.tokens)
     return items
 
@@ -305,7 +324,13 @@ def segment(items: List[Item]) -> List[Segment]:
         it = items[k]
         kinds = it.kinds
         if VERB in kinds:
+            # "no lo toques": a pronoun between the negation and the verb is its object
+            carried = list(np) if (len(np) == 1 and k >= 2 and np[0] is items[k - 1]
+                                   and _preverbal_clitic(items, k - 1)) else []
+            if carried:
+                del np[:]
             close()
+            np.extend(Item(dict(c.kinds, **{PRON: ""}), c.tokens) for c in carried)
             intent = kinds[VERB]
             cur = segments[-1]
             if intent == L.ENABLE and cur.intent == L.STOP and not cur.targets \
@@ -475,10 +500,11 @@ class Context:
     active: List[str]
     last: List[str]
     profiles: List[Profile] = field(default_factory=list)
-    #: Optional semantic resolver: (phrase, objects) -> a Match (semantic.py) whose ``name``
-    #: is None when nothing is similar enough; asked only for phrases the lexicon cannot
-    #: resolve. Its matches are logged in ``semantic_log``.
-    semantic: Optional[Callable[[str, List[KnownObject]], Any]] = None
+    #: Optional semantic resolver: (phrase, objects, unknown=bool) -> a Match (semantic.py)
+    #: whose ``name`` is None when nothing is similar enough; asked only for phrases the
+    #: lexicon cannot resolve (``unknown``: no word of the phrase is one the lexicon knows).
+    #: Its matches are logged in ``semantic_log``.
+    semantic: Optional[Callable[..., Any]] = None
     semantic_log: List[Any] = field(default_factory=list)
     #: How each noun phrase was grounded (see Grounding), in the order resolved.
     grounding: List["Grounding"] = field(default_factory=list)
@@ -577,8 +603,14 @@ def _resolve_content(np: List[Item], content: List[Item], quant: bool, intent: s
     if not candidates:
         phrase = spoken
         if ctx.semantic is not None and ctx.objects:
-            match = ctx.semantic(phrase, ctx.objects)
+            unknown = not any(_vocabulary_word(w, ctx) for w in words)
+            match = ctx.semantic(phrase, ctx.objects, unknown=unknown)
             ctx.semantic_log.append(match)
+            glued_words = "".join(words)
+            if match.name is None and unknown and len(words) >= 2 and glued_words.isalpha():
+                # an ASR may split one word it does not know in two ("tourne vis")
+                match = ctx.semantic(glued_words, ctx.objects, unknown=True)
+                ctx.semantic_log.append(match)
             if match.name is not None:
                 ctx.grounding.append(Grounding(phrase, [match.name], "semantic",
                                                float(match.score)))
@@ -597,13 +629,20 @@ def _resolve_content(np: List[Item], content: List[Item], quant: bool, intent: s
     if how == "glued":
         best = max(candidates)
         least = best[0] / (3.0 * max(1, len(ctx.profiles[best[1]].name_words)))
-        ctx.grounding.append(Grounding(spoken, chosen, "fuzzy", round(least, 3),
-                                       ambiguous=not plural and len(chosen) > 1))
     else:
         least = min([_fuzziness(words, heard, n, ctx) for n in chosen] or [1.0])
-        ctx.grounding.append(Grounding(spoken, chosen, "exact" if least >= 1.0 else "fuzzy",
-                                       round(least, 3),
-                                       ambiguous=not plural and len(chosen) > 1))
+    if least < 1.0 and ctx.semantic is not None:
+        # A match by spelling or sound only is a guess at a mishearing; a phrase whose meaning
+        # the semantic resolver finds (above its threshold and margin) is not misheard
+        # ("portátil" is the laptop, not "board" by its consonants).
+        match = ctx.semantic(spoken, ctx.objects, unknown=False)
+        ctx.semantic_log.append(match)
+        if match.name is not None and match.name not in chosen:
+            ctx.grounding.append(Grounding(spoken, [match.name], "semantic",
+                                           float(match.score)))
+            return [match.name]
+    ctx.grounding.append(Grounding(spoken, chosen, "exact" if least >= 1.0 else "fuzzy",
+                                   round(least, 3), ambiguous=not plural and len(chosen) > 1))
     return chosen
 
 
@@ -612,6 +651,20 @@ def _known_word(word: str, ctx: Context) -> bool:
     category word) or it is a colour."""
     return word in COLORS or any(word in p.strong or word in p.medium or word in p.categories
                                  for p in ctx.profiles)
+
+
+#: English words the lexicon knows beyond the objects' own: glossary targets, containers,
+#: modifiers, categories and synonym words.
+LEXICON_WORDS = (OBJECT_NOUNS | {singular(w) for w in CONTAINERS | MODIFIERS}
+                 | set(L.CATEGORIES) | {singular(w) for p in L.SYNONYMS for w in p.split()}
+                 | set(L.SYNONYMS.values()))
+
+
+def _vocabulary_word(word: str, ctx: Context) -> bool:
+    """True when the lexicon knows ``word`` (singular, glossed): an object's word, a colour,
+    or one of LEXICON_WORDS. A phrase of none of these ("teiera") is for the semantic
+    resolver alone, so it gets the resolver's out-of-vocabulary margin."""
+    return _known_word(word, ctx) or word in LEXICON_WORDS
 
 
 def _partial_match(words: List[str], heard: Sequence[str],

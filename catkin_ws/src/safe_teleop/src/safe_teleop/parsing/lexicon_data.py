@@ -69,7 +69,7 @@ CONTRACTIONS: Dict[str, Dict[str, List[str]]] = {
 #: Negation before a verb ("don't avoid", "ne ... pas", "non evitare", "لا تتجنب").
 NEGATION_BEFORE = ["not", "never", "no", "no longer", "non", "ne", "n", "ya no", "لا", "لن"]
 #: Particles right after a verb that complete a negation ("n'évite pas", "non evitare più").
-NEGATION_AFTER = ["pas", "jamais", "plus", "più", "anymore", "any more"]
+NEGATION_AFTER = ["pas", "jamais", "plus", "più", "más", "anymore", "any more"]
 #: Of those, the ones that negate on their own ("évite pas la moutarde").
 NEGATION_AFTER_ALONE = ["pas", "jamais"]
 #: Inside an object list: what follows is excluded ("everything except the mustard").

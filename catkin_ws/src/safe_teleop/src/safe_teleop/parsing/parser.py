@@ -33,7 +33,8 @@ class ParserConfig:
     openai: Dict[str, Any] = field(default_factory=dict)
     llama: Dict[str, Any] = field(default_factory=dict)
     resolver: str = "auto"
-    #: semantic resolver settings: threshold, margin (cosine similarity), model (use_m3)
+    #: semantic resolver settings: threshold, margin, oov_margin (cosine similarity), model
+    #: (use_m3)
     semantic: Dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -43,7 +44,7 @@ class ParserConfig:
         if self.resolver not in RESOLVERS:
             raise BadInput("unknown object resolver %r; available: %s"
                            % (self.resolver, ", ".join(RESOLVERS)))
-        unknown = set(self.semantic) - {"threshold", "margin", "model"}
+        unknown = set(self.semantic) - {"threshold", "margin", "oov_margin", "model"}
         if unknown:
             raise BadInput("unknown semantic resolver settings: %s" % ", ".join(sorted(unknown)))
         if self.resolver == "semantic" and not semantic.available(
@@ -82,7 +83,7 @@ def _llm_answer(backend: str, config: ParserConfig, text: str, objects: List[Kno
     return llama_backend.complete(config.llama_config, msgs)
 
 
-_RESOLVERS: Dict[Tuple[float, float, str], "semantic.SemanticResolver"] = {}
+_RESOLVERS: Dict[Tuple[float, float, float, str], "semantic.SemanticResolver"] = {}
 
 
 def semantic_resolver(config: ParserConfig) -> Optional["semantic.SemanticResolver"]:
@@ -93,10 +94,11 @@ def semantic_resolver(config: ParserConfig) -> Optional["semantic.SemanticResolv
     if config.resolver == "auto" and not semantic.available(model):
         return None
     key = (float(config.semantic.get("threshold", semantic.THRESHOLD)),
-           float(config.semantic.get("margin", semantic.MARGIN)), model)
+           float(config.semantic.get("margin", semantic.MARGIN)),
+           float(config.semantic.get("oov_margin", semantic.OOV_MARGIN)), model)
     if key not in _RESOLVERS:
         _RESOLVERS[key] = semantic.SemanticResolver(
-            semantic.load_model(model), threshold=key[0], margin=key[1])
+            semantic.load_model(model), threshold=key[0], margin=key[1], oov_margin=key[2])
     return _RESOLVERS[key]
 
 

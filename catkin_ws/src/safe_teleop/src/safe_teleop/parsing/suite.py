@@ -20,6 +20,29 @@ def eval_path() -> Path:
     return default_path().with_name("eval.yaml")
 
 
+def development_paths() -> List[Path]:
+    """Every development file: suite.yaml and tests/data/commands/dev*.yaml (never eval.yaml)."""
+    here = default_path()
+    return [here] + sorted(p for p in here.parent.glob("dev*.yaml"))
+
+
+def merge(paths: List[Path]) -> Dict[str, Any]:
+    """Several suites as one: each file's objects (and object sets) become object sets of the
+    merged suite, and each case names its own file's set."""
+    out: Dict[str, Any] = {"objects": [], "object_sets": {}, "cases": []}
+    for i, path in enumerate(paths):
+        data = load(path)
+        out["object_sets"]["f%d" % i] = list(data.get("objects", []))
+        for key, value in (data.get("object_sets") or {}).items():
+            out["object_sets"]["f%d:%s" % (i, key)] = list(value)
+        for case in data["cases"]:
+            case = dict(case)
+            own = case.get("objects")
+            case["objects"] = "f%d:%s" % (i, own) if own else "f%d" % i
+            out["cases"].append(case)
+    return out
+
+
 def case_objects(data: Dict[str, Any], case: Dict[str, Any]) -> List[Any]:
     """The known objects of one case: ``objects`` names an entry of ``object_sets`` (default:
     the file's ``objects``). BadInput for an unknown set name."""
