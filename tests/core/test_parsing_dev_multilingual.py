@@ -6,9 +6,8 @@ unknown word next to a known name noun ("la lattina di zuppa")."""
 
 from pathlib import Path
 
-import pytest
-
 import numpy as np
+import pytest
 
 from safe_teleop.parsing import parse, semantic, suite
 from safe_teleop.parsing.parser import ParserConfig
