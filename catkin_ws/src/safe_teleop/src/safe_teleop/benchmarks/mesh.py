@@ -55,6 +55,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="object points per view for --set eval/dev/mv/mvdev (default 100000)")
     parser.add_argument("--pipelines", default="",
                         help="comma-separated pipelines to run for the case sets (default: all)")
+    parser.add_argument("--scene", action="store_true",
+                        help="--set eval/dev/dev2: render each view's whole window too (the same "
+                             "clouds) and hand it to the pipeline complete (occluder-aware "
+                             "completion; --set occluded/occdev always do)")
     parser.add_argument("--cases", default="",
                         help="only cases whose name contains this text (e.g. sphere/side)")
 
@@ -179,7 +183,8 @@ def _single_runners(cloud) -> Dict[str, Any]:
             "paper": lambda: mesh_object(cloud.points_camera, cloud.T_world_camera,
                                          pipeline="paper"),
             "complete": lambda: mesh_object(cloud.points_camera, cloud.T_world_camera,
-                                            pipeline="complete")}
+                                            pipeline="complete",
+                                            scene_camera=cloud.scene_camera)}
 
 
 def _multi_runners(clouds) -> Dict[str, Any]:
@@ -241,7 +246,8 @@ def run_cases(args: argparse.Namespace) -> Dict[str, Any]:
         if isinstance(case, occludedset.OccludedCase):
             rc = occludedset.render_occluded(case, n_points=args.points)
         else:
-            rc = evalset.render_case(case, n_points=args.points)
+            rc = evalset.render_case(case, n_points=args.points,
+                                     **({"scene": True} if getattr(args, "scene", False) else {}))
         runners = _multi_runners(rc.clouds) if multi else _single_runners(rc.clouds[0])
         wanted = [p for p in args.pipelines.split(",") if p] or list(runners)
         unknown = [p for p in wanted if p not in runners]
@@ -268,11 +274,16 @@ def run_cases(args: argparse.Namespace) -> Dict[str, Any]:
                         result.stats["visible_union_volume_m3"] / rc.true_hull_volume_m3, 3)
                 if name == "complete" and "completion" in result.stats:
                     row[name]["contains_fast_hull"] = _contains_fast(result, runners["fast"]())
+                    if "occlusion_points" in result.stats["counts"]:  # a scene was given
+                        row[name]["occlusion_points"] = result.stats["counts"]["occlusion_points"]
+                        row[name]["occlusion_seed_cells"] = result.stats["completion"].get(
+                            "occlusion_seed_cells", 0)
             except BadInput as exc:  # a case that cannot run counts as failed
                 row[name] = {"error": str(exc), "visible_containment": 0.0,
                              "whole_containment": 0.0, "volume_ratio": float("inf")}
         rows[case.name] = row
     return {"set": args.case_set, "points_per_view": args.points, "cases": rows,
+            "scene": bool(getattr(args, "scene", False)) or args.case_set in ("occluded", "occdev"),
             "summary": summarize(rows), "goal": goals(rows, multi),
             "machine": {"cpus": os.cpu_count(), "loadavg_1min": os.getloadavg()[0]}}
 

@@ -19,7 +19,8 @@ DEFAULT_PIPELINE = "fast"
 
 def mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
                 params: Optional[MesherParams] = None,
-                pipeline: str = DEFAULT_PIPELINE) -> MeshResult:
+                pipeline: str = DEFAULT_PIPELINE,
+                scene_camera: Optional[np.ndarray] = None) -> MeshResult:
     """Turn the points of one object into a closed convex mesh that contains them.
 
     points_camera: (N, 3) points in the camera frame (m); NaN/inf rows are dropped.
@@ -30,6 +31,10 @@ def mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
     "complete" (the fast hull plus the occluded space behind it along the camera rays: the
     whole object from one view; T_world_camera must be the real camera pose, since the rays
     start at its origin).
+    scene_camera: optional, the whole depth image of the same view as camera-frame points,
+    organized (H, W, 3) or flat (M, 3), NaN where nothing was measured. With "complete", the
+    part of the object that may hide behind a nearer pixel (an occluder) or beyond the image
+    is added too (``occlusion``); the other pipelines ignore it.
 
     Returns a MeshResult in the world frame. Fewer than params.min_points finite points, a
     planar or collinear set, or a failing reconstruction (any exception inside a pipeline
@@ -39,11 +44,12 @@ def mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
     wider than max_extent_m, or nothing but isolated points (noise).
     """
     with single_threaded():
-        return _mesh_object(points_camera, T_world_camera, params, pipeline)
+        return _mesh_object(points_camera, T_world_camera, params, pipeline, scene_camera)
 
 
 def _mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
-                 params: Optional[MesherParams], pipeline: str) -> MeshResult:
+                 params: Optional[MesherParams], pipeline: str,
+                 scene_camera: Optional[np.ndarray] = None) -> MeshResult:
     t_start = time.perf_counter()
     cpu_start = time.process_time()
     if pipeline not in PIPELINES:
@@ -76,7 +82,16 @@ def _mesh_object(points_camera: np.ndarray, T_world_camera: np.ndarray,
             if pipeline == "fast":
                 result = pipeline_fast.run(P_world, params, stats, T[:3, 3])
             elif pipeline == "complete":
-                result = pipeline_complete.run(P_world, params, stats, T[:3, 3])
+                scene = None
+                if scene_camera is not None:
+                    from safe_teleop.meshing.occlusion import scene_points
+
+                    try:
+                        scene = scene_points(scene_camera, params.occlusion_scene_points)
+                    except ValueError as exc:
+                        raise BadInput(str(exc)) from None
+                result = pipeline_complete.run(P_world, params, stats, T[:3, 3],
+                                               T_world_camera=T, scene_camera=scene)
             else:
                 result = pipeline_paper.run(P_cam, P_world, T, params, stats)
         except BadInput:

@@ -83,6 +83,20 @@ class MesherParams:
     #                                       behind its front shows the depth (a top face)
     complete_top_factor: float = 1.2     # ... the object reaches this x that behind it
     complete_min_cells: int = 32         # ... both only on chords of this many grid cells or more
+    # occluder-aware completion (``occlusion``; only with a scene cloud of the view)
+    occlusion_margin_m: float = 0.02     # a scene cell this much nearer than the object occludes
+    occlusion_ring_cells: int = 2        # ... compared with the silhouette within these cells
+    occlusion_support_m: float = 0.015   # scene points this close to the support plane: table
+    occlusion_extend_m: float = 0.15     # size prior: hidden part at most this beyond the
+    #                                      silhouette (m, at the object's median range)
+    occlusion_depth_m: float = 0.25      # far bound behind the median visible range (m)
+    occlusion_near_m: float = 0.1        # hidden part no nearer than the median visible - this
+    occlusion_min_seed_cells: int = 8    # an occluder borders the silhouette along this many
+    occlusion_band_m: float = 0.03       # ... within the silhouette's rows / columns + this (m;
+    #                                      < 0: anywhere within the size prior)
+    occlusion_scene_points: int = 100000  # the scene cloud is thinned to this many (count)
+    occlusion_max_cells: int = 250000    # grid cells at most (coarser cells beyond; count)
+    occlusion_max_rays: int = 4000       # outline cells whose rays are added at most (count)
     fuse_max_views: int = 8              # views of one object kept for fusion (count)
     fuse_min_overlap: float = 0.9        # a new view joins when this share of its visible
     #                                      hull's vertices lies inside the held hull grown by
@@ -112,13 +126,14 @@ class MesherParams:
                     "paper_voxel2_m", "paper_normal_radius_dense_m",
                     "paper_normal_radius_sparse_m", "min_thickness_m", "complete_depth_factor",
                     "complete_min_depth_m", "complete_max_depth_m", "complete_cell_px",
-                    "complete_top_factor")
+                    "complete_top_factor", "occlusion_extend_m", "occlusion_depth_m")
         non_negative = ("filter_min_points_per_voxel", "rim_margin_px", "pixel_angle_rad",
                         "cluster_join_depth_m",
                         "cluster_join_m", "support_extend_below_m", "margin_m",
                         "fallback_margin_m", "density_rel", "fuse_overlap_margin_m",
                         "complete_sym_min_ratio", "complete_sym_margin", "complete_sym_pad_m",
-                        "complete_top_min_ratio")
+                        "complete_top_min_ratio", "occlusion_margin_m", "occlusion_support_m",
+                        "occlusion_near_m")
         fractions = ("min_kept_frac", "cluster_keep_frac", "cluster_join_min_frac",
                      "support_min_frac", "support_max_frac",
                      "support_max_below_ratio", "paper_prune_quantile_dense",
@@ -161,6 +176,12 @@ class MesherParams:
                 or self.complete_grid_points < 100):
             raise BadInput("complete_ray_samples and fuse_max_views must be >= 1, "
                            "complete_grid_points >= 100")
+        if (self.occlusion_ring_cells < 0 or self.occlusion_scene_points < 100
+                or self.occlusion_min_seed_cells < 1
+                or self.occlusion_max_cells < 100 or self.occlusion_max_rays < 4):
+            raise BadInput("occlusion_ring_cells must be >= 0, occlusion_min_seed_cells >= 1, "
+                           "occlusion_scene_points and occlusion_max_cells >= 100, "
+                           "occlusion_max_rays >= 4")
         if self.support_ransac_iters < 1:
             raise BadInput("support_ransac_iters must be >= 1")
         return self

@@ -8,7 +8,7 @@ on it, join the fast hull's vertices in one convex hull. The result contains the
 own hull, so the obstacle is never smaller than the fast path's.
 """
 
-from typing import Any, Dict
+from typing import Any, Dict, Optional
 
 import numpy as np
 
@@ -26,10 +26,14 @@ from safe_teleop.meshing.result import MeshResult, StageClock, mesh_volume
 
 
 def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any],
-        camera_world: np.ndarray) -> MeshResult:
+        camera_world: np.ndarray, T_world_camera: Optional[np.ndarray] = None,
+        scene_camera: Optional[np.ndarray] = None) -> MeshResult:
     """Mesh finite world-frame (N, 3) points seen from ``camera_world`` (m, world frame).
     ``stats`` gets stages, counts, fallback and ``completion`` (the prior's figures,
-    fast_volume_m3)."""
+    fast_volume_m3). With ``scene_camera`` ((M, 3) finite camera-frame points of the whole
+    view, ``occlusion.scene_points``) and ``T_world_camera``, the rays of the scene cells that
+    may hide a part of the object behind an occluder join the back points
+    (``occlusion.extension_points``; counts["occlusion_points"])."""
     filt, kept, cand = filtered_candidates(points_world, params, stats, camera_world)
     counts = stats["counts"]
     clock = StageClock(stats)
@@ -47,6 +51,14 @@ def run(points_world: np.ndarray, params: MesherParams, stats: Dict[str, Any],
     back = completion.completion_points(kept, V_fast, camera_world, filt.support, params, info)
     counts["back_points"] = int(len(back))
     clock.lap("back_points")
+    if scene_camera is not None and T_world_camera is not None:
+        from safe_teleop.meshing.occlusion import extension_points
+
+        ext = extension_points(kept, T_world_camera, scene_camera, filt.support, params, info)
+        counts["occlusion_points"] = int(len(ext))
+        if len(ext):
+            back = np.vstack([back, ext])
+        clock.lap("occlusion")
     # the visible part keeps the fast path's scale and margin; the occluded part is the
     # prior's (not scaled again), extended down to the support plane like the fast hull
     back, _ = extend_to_support(back, filt.support, params)
