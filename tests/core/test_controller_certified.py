@@ -169,8 +169,12 @@ def test_replay_published_points_keep_each_obstacles_safety_distance(monkeypatch
             return out
         ctl = self.controller
         assert np.allclose(r.q_command, self.q() + np.asarray(r.qdot) * r.command_horizon_s)
-        caps = [coal_capsule(c["a"], c["b"], c["radius"]) for c in ctl.capsules_at(r.q_command)]
+        at = ctl.capsules_at(r.q_command)
         for oid in ctl.obstacle_ids():
+            # an obstacle applies to the capsules it does not exclude (the bystander layer)
+            excluded = set(ctl.obstacle_excluded_capsules(oid))
+            caps = [coal_capsule(c["a"], c["b"], c["radius"]) for c in at
+                    if c["name"] not in excluded]
             shape = coal_convex(*ctl.obstacle_mesh(oid))
             d = min(_distance(s, t, shape, coal.Transform3s()) for s, t in caps)
             seen["worst"] = min(seen["worst"], d - (ctl.obstacle_d_safety(oid) - 1 * MM))

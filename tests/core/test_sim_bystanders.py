@@ -112,7 +112,7 @@ def test_covered_by_and_grasp_drop():
         ctl.set_obstacle(key, Vb, Fb, 0.01)
         adapter.bystanders[key] = Vb
         adapter.bystander_excluded[key] = []
-    # the left reference 2 cm outside bystander_0's box: the left hand is freed from it
+    # the left reference 2 cm outside bystander_0's box (< 8 cm): the left hand is freed from it
     ref = Reference(position=np.array([0.6, 0.3 - 0.025 - 0.02, 0.8]),
                     quaternion=np.array([0.0, 0.0, 0.0, 1.0]), engaged=True, gripper="open",
                     linear_velocity=np.zeros(3))
@@ -120,7 +120,7 @@ def test_covered_by_and_grasp_drop():
     assert ctl.obstacle_excluded_capsules("bystander_0") == ["hand_left_safety_box"]
     assert ctl.obstacle_excluded_capsules("bystander_1") == []
     adapter.reach("left", ref, 1.1)  # once
-    ref.position = np.array([0.6, 0.3, 0.8 + 0.025 + 0.04])  # 4 cm over it: not reaching for it
+    ref.position = np.array([0.6, 0.3, 0.8 + 0.025 + 0.10])  # 10 cm over it: not reaching for it
     adapter.reach("right", ref, 1.2)
     assert ctl.obstacle_excluded_capsules("bystander_0") == ["hand_left_safety_box"]
     adapter.grasp("left", np.array([0.6, 0.5, 0.8]), 3.0)  # 5 cm from bystander_1

@@ -20,6 +20,9 @@ replay:
   record_every: 5                # measure clearance/contacts every n-th control step (-): 100 Hz
   support_surface: true          # with avoidance, the table plane from the head cloud is an obstacle (bool)
   furniture: true                # ... and a shelf's board / back panel over and behind it (support_board, support_back; bool)
+  bystanders: true               # with avoidance, every segmented object (named or not) is an obstacle bystander_<k> (bool)
+  bystander_d_safety_m: 0.01     # ... with this own safety distance, m
+  bystander_exclude: []          # ... for every capsule but these (fnmatch); the object a hand reaches for is released for it (docs/sim.md)
   away_settle_s: 1.0             # bench pilot "away from obstacles": time since the last tight
                                  # velocity-damping constraint, s (5 / K_C, K_C = 5 1/s)
 node:

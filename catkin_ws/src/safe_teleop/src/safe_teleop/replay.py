@@ -22,7 +22,7 @@ Controllers:
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Tuple
 
@@ -53,6 +53,14 @@ class ReplayParams:
     # ... and a shelf's board and back panel over and behind it ("support_board",
     # "support_back"), support-like, switched with it
     furniture: bool = True
+    # with avoidance: the bystander layer (docs/sim.md "The bystander layer"): every object the
+    # grounding backend segments at the start, named or not, is an obstacle "bystander_<k>"
+    # with its own small safety distance (m), for every capsule but bystander_exclude (fnmatch
+    # on capsule names; default none); the one a hand's reference reaches for is released for
+    # that hand's capsule, the one it closes on is dropped, a named one when its hull arrives
+    bystanders: bool = True
+    bystander_d_safety_m: float = 0.01
+    bystander_exclude: List[str] = field(default_factory=list)
     # "away from obstacles" (bench pilot): time after the last tight velocity-damping
     # constraint before an instant counts, s
     away_settle_s: float = 1.0
@@ -65,7 +73,15 @@ class ReplayParams:
             raise BadInput("replay settle_s must be >= 0, got %r" % self.settle_s)
         if not (isinstance(self.away_settle_s, (int, float)) and self.away_settle_s >= 0):
             raise BadInput("replay away_settle_s must be >= 0, got %r" % (self.away_settle_s,))
-        for key in ("support_surface", "furniture"):
+        if not (isinstance(self.bystander_d_safety_m, (int, float))
+                and math.isfinite(self.bystander_d_safety_m) and self.bystander_d_safety_m >= 0):
+            raise BadInput("replay bystander_d_safety_m must be a number >= 0, got %r"
+                           % (self.bystander_d_safety_m,))
+        if not (isinstance(self.bystander_exclude, list)
+                and all(isinstance(x, str) and x for x in self.bystander_exclude)):
+            raise BadInput("replay bystander_exclude must be a list of capsule name patterns, "
+                           "got %r" % (self.bystander_exclude,))
+        for key in ("support_surface", "furniture", "bystanders"):
             if not isinstance(getattr(self, key), bool):
                 raise BadInput("replay %s must be true or false, got %r"
                                % (key, getattr(self, key)))
@@ -261,6 +277,12 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
         support: Optional[Dict[str, Any]] = None
         if avoidance and prm.support_surface and hasattr(adapter, "controller"):
             support = add_support_surface(adapter, twin, prm.furniture)
+        bystanders: Optional[Dict[str, Any]] = None
+        if avoidance and prm.bystanders and hasattr(adapter, "add_bystanders"):
+            from safe_teleop.sim.layout import FURNITURE
+
+            bystanders = adapter.add_bystanders(prm.bystander_d_safety_m,
+                                                prm.bystander_exclude, FURNITURE)
 
         d_i = adapter.d_influence_m() if hasattr(adapter, "d_influence_m") else None
         metrics = RunMetrics(obstacles=obstacle_names(scene), named=blockers(scene),
@@ -300,6 +322,12 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
                 if ref is not None and ref.gripper != gripper_state[side]:
                     twin.set_gripper(side, 1.0 if ref.gripper == "closed" else 0.0)
                     gripper_state[side] = ref.gripper
+                    if ref.gripper == "closed" and getattr(adapter, "bystanders", None):
+                        adapter.grasp(side, twin.link_pose("hand_%s_grasping_frame" % side)[0],
+                                      t)
+                if (ref is not None and ref.engaged and ref.gripper != "closed"
+                        and getattr(adapter, "bystanders", None)):
+                    adapter.reach(side, ref, t)
             last = source.finished(t) or k == max_steps
             if k % prm.record_every == 0 or last:
                 sample = metrics.record(twin, t, source.frames,
@@ -364,6 +392,9 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
     if avoidance:
         result["pipeline"] = pipeline_info
         result["support_surface"] = support
+        if bystanders is not None:
+            bystanders["events"] = list(getattr(adapter, "bystander_events", []))
+        result["bystanders"] = bystanders
     result["wall_s"] = round(time.perf_counter() - started, 2)
     return result, metrics, images
 

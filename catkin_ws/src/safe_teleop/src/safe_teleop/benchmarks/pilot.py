@@ -130,6 +130,16 @@ def _collided(result: Dict[str, Any]) -> bool:
     return bool(result["collided"] or result["self_collided"])
 
 
+def _bystanders(result: Dict[str, Any]) -> Optional[Dict[str, Any]]:
+    """The bystander layer of a run with avoidance, short: backend, ids, events."""
+    b = result.get("bystanders")
+    if not b:
+        return None
+    return {"grounding": b.get("grounding"), "ids": b.get("ids"), "d_safety_m": b.get("d_safety_m"),
+            "excluded_capsules": b.get("excluded_capsules"), "events": b.get("events"),
+            "mesh_errors": b.get("mesh_errors")}
+
+
 def _run_keys(result: Dict[str, Any], prefix: str) -> Dict[str, Any]:
     keys = ("collided", "objects_hit", "self_collided", "self_contacts", "self_collided_hull",
             "self_contacts_hull_only",
@@ -208,6 +218,8 @@ def run_scene(path: Path, seed: int, controller: str,
                       for m in u.get("meshes", [])],
         "not_found": [x for u in reactive.get("pipeline", []) for x in u.get("not_found", [])],
         "support_surface": reactive.get("support_surface"),
+        # the bystander layer of the reactive run (ids, backend, what was dropped / released)
+        "bystanders": _bystanders(reactive), "careless_bystanders": _bystanders(careless),
         "solve_us_p50": reactive["solve_us_p50"], "solve_us_p99": reactive["solve_us_p99"],
         # the careless (scripted) path, both ways: the second table
         "careless_collided_with_avoidance": _collided(careless),

@@ -9,7 +9,7 @@ the speech is not processed.
 
 from collections import Counter
 from functools import lru_cache
-from typing import Any, Dict, Optional
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -92,6 +92,14 @@ def own_d_safety(table: Dict[str, float], key: str) -> Optional[float]:
     return None
 
 
+def covered_by(centre: np.ndarray, vertices: np.ndarray, margin_m: float = 0.01) -> bool:
+    """Whether point ``centre`` (m, world) lies in the axis-aligned box of ``vertices`` grown by
+    ``margin_m`` (a named hull covering a bystander's centre: the same object)."""
+    lo = vertices.min(axis=0) - margin_m
+    hi = vertices.max(axis=0) + margin_m
+    return bool(np.all(centre >= lo) and np.all(centre <= hi))
+
+
 class CoreAdapter:
     """Replay adapter around ``safe_teleop.controller.make_controller()``."""
 
@@ -118,6 +126,11 @@ class CoreAdapter:
         self.pipeline = ObstaclePipeline(scene, twin) if avoidance else None
         #: own safety distances (object id -> m), as the node's ~node/obstacle_d_safety_m
         self.obstacle_d_safety: Dict[str, float] = ctl.obstacle_d_safety()
+        #: the bystander layer: obstacle id -> its hull's vertices (m, world), the capsule
+        #: patterns each one excludes, and what was dropped / released (events)
+        self.bystanders: Dict[str, np.ndarray] = {}
+        self.bystander_excluded: Dict[str, List[str]] = {}
+        self.bystander_events: List[Dict[str, Any]] = []
         self.statuses: Counter = Counter()
         self.last_solve_us: Optional[float] = None
         self.min_obstacle_distance_m = float("inf")
@@ -139,8 +152,67 @@ class CoreAdapter:
             self.controller.remove_obstacle(name)
         for name, (vertices, triangles) in add.items():
             self.controller.set_obstacle(name, vertices, triangles, self.d_safety_of(name))
+            # a named object is no bystander: its bystander hull (centre inside) is dropped
+            for key in [k for k, v in self.bystanders.items()
+                        if covered_by(v.mean(axis=0), vertices)]:
+                self.drop_bystander(key, "named: %s" % name, entry.t)
         report["obstacles"] = list(self.controller.obstacle_ids())
         return report
+
+    def add_bystanders(self, d_safety_m: float, exclude: Sequence[str],
+                       furniture: Tuple[str, ...] = ()) -> Dict[str, Any]:
+        """The bystander layer: every object the grounding backend segments now (named or not)
+        becomes an obstacle ``bystander_<k>`` with its own safety distance ``d_safety_m`` (m),
+        applied to every capsule but those matching ``exclude`` (fnmatch, e.g. the hands, which
+        must touch what they grasp). A report (ids, what they were meshed from, the backend)."""
+        if self.pipeline is None:
+            return {"skipped": "avoidance off"}
+        report, meshes = self.pipeline.bystanders(furniture)
+        for key, (vertices, triangles) in meshes.items():
+            self.controller.set_obstacle(key, vertices, triangles, float(d_safety_m))
+            self.controller.set_obstacle_excluded_capsules(key, list(exclude))
+            self.bystanders[key] = vertices
+            self.bystander_excluded[key] = list(exclude)
+        report.update({"d_safety_m": float(d_safety_m), "excluded_capsules": list(exclude),
+                       "ids": sorted(meshes)})
+        return report
+
+    def drop_bystander(self, key: str, why: str, t: float) -> None:
+        """Take bystander ``key`` out of the layer (it is named, or a hand closes on it)."""
+        if self.bystanders.pop(key, None) is not None:
+            self.bystander_excluded.pop(key, None)
+            self.controller.remove_obstacle(key)
+            self.bystander_events.append({"t": round(float(t), 3), "dropped": key, "why": why})
+
+    def grasp(self, side: str, position: np.ndarray, t: float, reach_m: float = 0.15) -> None:
+        """A hand closes at ``position`` (its grasp frame, m, world): the bystander it closes on
+        (the nearest hull centre within ``reach_m``) leaves the layer, as the object it holds."""
+        near = [(float(np.linalg.norm(v.mean(axis=0) - position)), k)
+                for k, v in self.bystanders.items()]
+        near = [x for x in near if x[0] <= reach_m]
+        if near:
+            self.drop_bystander(min(near)[1], "%s hand closes on it" % side, t)
+
+    def reach(self, side: str, ref: Reference, t: float, margin_m: float = 0.08) -> None:
+        """The operator reaches for a bystander: the open hand's REFERENCE grasp point (``ref``
+        mapped to the controller's end effector, m, world) is within ``margin_m`` of its hull's
+        box. That object is the one this hand is about to grasp, so its hand capsule
+        (``hand_<side>_*``) is freed from it (the arm links stay held); the hull stays until
+        the hand closes on it (``grasp``)."""
+        reference = np.asarray(ref.position, float)
+        if side in self.T_frame_ee:
+            reference = quat_to_matrix(ref.quaternion) @ self.T_frame_ee[side][:3, 3] + reference
+        pattern = "hand_%s_*" % side
+        for key, vertices in self.bystanders.items():
+            excluded = self.bystander_excluded.get(key, [])
+            if pattern in excluded or "hand_*" in excluded:
+                continue
+            if covered_by(reference, vertices, margin_m):
+                excluded = excluded + [pattern]
+                self.controller.set_obstacle_excluded_capsules(key, excluded)
+                self.bystander_excluded[key] = excluded
+                self.bystander_events.append({"t": round(float(t), 3), "released": key,
+                                              "why": "%s hand reaches for it" % side})
 
     def d_safety_of(self, key: str) -> Optional[float]:
         """The own safety distance (m) of obstacle ``key`` (``own_d_safety``)."""

@@ -173,3 +173,49 @@ class ObstaclePipeline:
                                          "volume_m3": round(float(mesh.volume_m3), 6)})
         report["seconds"] = round(time.perf_counter() - t0, 4)
         return report, add, remove
+
+    def bystanders(self, furniture: Tuple[str, ...] = ()) -> Tuple[Dict[str, Any], Dict[str, Mesh]]:
+        """Every object the grounding backend segments in the head camera now, named or not,
+        meshed by the same mesher: (report, meshes by id ``bystander_<k>``).
+
+        pixels (default): every segment of the backend's view (support plane, segments; panels
+        and segments beyond the plane's far edge left out, as for grounding); oracle
+        (diagnosis): every scene object but ``furniture``, from the simulator's segmentation.
+        A segment the mesher rejects is reported in ``mesh_errors`` and left out."""
+        from safe_teleop.meshing.api import mesh_object
+
+        t0 = time.perf_counter()
+        frame = self.camera.render()
+        report: Dict[str, Any] = {"grounding": self.grounding}
+        clouds: List[Tuple[str, np.ndarray]] = []
+        if self.grounding == "oracle":
+            from safe_teleop.grounding import ground
+
+            names = [o["name"] for o in self.oracle_objects if o["name"] not in furniture]
+            grounded = ground(frame.rgb, frame.cloud, names, backend="oracle",
+                              segmentation=frame.segmentation, objects=self.oracle_objects)
+            clouds = [(det.key, det.points) for det in grounded.detections]
+        else:
+            if self.grounder is None:
+                from safe_teleop.grounding import GroundingParams, make_backend
+
+                self.grounder = make_backend(GroundingParams(backend="pixels"))
+            view = self.grounder.view(frame.rgb, frame.cloud)
+            report["notes"] = list(view.notes)
+            clouds = [("segment %d" % seg.index, seg.points) for seg in view.segments]
+        meshes: Dict[str, Mesh] = {}
+        report["meshes"] = []
+        for label, points in clouds:
+            try:
+                mesh = mesh_object(points, frame.T_world_camera, self.mesh_params,
+                                   pipeline=self.mesh_pipeline)
+            except BadInput as exc:
+                report.setdefault("mesh_errors", []).append("%s: %s" % (label, exc))
+                continue
+            key = "bystander_%d" % len(meshes)
+            meshes[key] = (np.asarray(mesh.vertices_world, float),
+                           np.asarray(mesh.triangles, np.int64))
+            report["meshes"].append({"id": key, "from": label, "points": int(len(points)),
+                                     "fallback": mesh.fallback})
+        report["seconds"] = round(time.perf_counter() - t0, 4)
+        return report, meshes
