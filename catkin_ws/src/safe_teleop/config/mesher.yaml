@@ -70,7 +70,7 @@ mesher:                     # safe_teleop.meshing.MesherParams
   occlusion_depth_m: 0.25   # ... and at most this far behind the median visible range (m)
   occlusion_near_m: 0.1     # ... and no nearer than the median visible range less this (m)
   occlusion_min_seed_cells: 8  # an occluder borders the silhouette along at least this many cells (count)
-  occlusion_band_m: 0.03    # ... the hidden part within the silhouette's rows or columns + this (m; < 0: no band)
+  occlusion_band_m: 0.06    # ... the hidden part within the silhouette's rows or columns + this (m; < 0: no band)
   occlusion_scene_points: 100000  # the scene cloud is thinned to at most this many points (count)
   occlusion_max_cells: 250000  # grid cells at most (coarser cells beyond) (count)
   occlusion_max_rays: 4000  # outline cells whose rays join the hull at most (count)

@@ -45,6 +45,16 @@ from safe_teleop.meshing.filters import SupportPlane
 from safe_teleop.meshing.params import MesherParams
 
 
+def idx0_full(shape):
+    """(n0, n1) int array of each cell's first grid index."""
+    return np.broadcast_to(np.arange(shape[0])[:, None], shape)
+
+
+def idx1_full(shape):
+    """(n0, n1) int array of each cell's second grid index."""
+    return np.broadcast_to(np.arange(shape[1])[None, :], shape)
+
+
 def scene_points(scene_camera: Optional[np.ndarray], max_points: int) -> Optional[np.ndarray]:
     """(M, 3) finite camera-frame points in front of the camera (z > 0) of an organized
     (H, W, 3) or flat (M, 3) scene cloud, evenly thinned to at most ``max_points``; None when
@@ -163,24 +173,47 @@ def extension_points(kept_world: np.ndarray, T_world_camera: np.ndarray,
         info["occlusion_cells"] = 0
         return np.zeros((0, 3))
     can_hide = ~sil & ~on_support & ((measured & (near_s < r_far)) | unmeasured)
+    # behind an occluder the hidden part grows through measured cells only; through the
+    # unmeasured ones (beyond the image) only from where the silhouette itself meets them
+    grow_mask = (can_hide & measured) | (can_hide & unmeasured & ndimage.binary_dilation(
+        seeds & unmeasured, mask=can_hide, iterations=max(1, n_grow)))
     if params.occlusion_band_m >= 0.0:
-        # the hidden part continues the silhouette across the occluder's edge: it stays
-        # within the image rows or the columns the silhouette spans, widened by
-        # occlusion_band_m on each side (not sideways along the whole occluder)
+        # the hidden part continues the silhouette across the occluder's edge: from an edge
+        # above or below it, within the image columns the silhouette spans; from an edge
+        # beside it, within its rows; either widened by occlusion_band_m on each side (not
+        # sideways along the whole occluder)
         wb = int(np.ceil(params.occlusion_band_m / max(z_med, 1e-3) / cell))
         rows_any = np.flatnonzero(sil.any(axis=0))
         cols_any = np.flatnonzero(sil.any(axis=1))
-        band = np.zeros(shape_t, dtype=bool)
-        band[max(0, cols_any[0] - wb):cols_any[-1] + wb + 1, :] = True
-        band[:, max(0, rows_any[0] - wb):rows_any[-1] + wb + 1] = True
-        can_hide &= band
-    # behind an occluder the hidden part grows through measured cells only; through the
-    # unmeasured ones (beyond the image) only from where the silhouette itself meets them
-    region = ndimage.binary_dilation(seeds & measured, mask=can_hide & measured,
-                                     iterations=max(1, n_grow))
-    if (seeds & unmeasured).any():
-        region |= ndimage.binary_dilation(seeds & unmeasured, mask=can_hide,
-                                          iterations=max(1, n_grow))
+        in_cols = np.zeros(shape_t, dtype=bool)
+        in_cols[cols_any[0]:cols_any[-1] + 1, :] = True
+        in_rows = np.zeros(shape_t, dtype=bool)
+        in_rows[:, rows_any[0]:rows_any[-1] + 1] = True
+        col_band = ndimage.binary_dilation(in_cols, structure=np.ones((3, 1), dtype=bool),
+                                           iterations=wb) if wb > 0 else in_cols
+        row_band = ndimage.binary_dilation(in_rows, structure=np.ones((1, 3), dtype=bool),
+                                           iterations=wb) if wb > 0 else in_rows
+        # which way each seed lies from its nearest silhouette cell
+        _, (near_i, near_j) = ndimage.distance_transform_edt(~sil, return_indices=True)
+        di = np.abs(idx0_full(shape_t) - near_i)
+        dj = np.abs(idx1_full(shape_t) - near_j)
+        # a seed beside the silhouette opens a sideways growth only away from its top and
+        # bottom rows (ring + 1 cells: there the occluder's edge runs along the silhouette's
+        # end: a shelf board above a bottle is no reason to widen it), and one above or
+        # below only away from its first and last columns
+        ii, jj = idx0_full(shape_t), idx1_full(shape_t)
+        end = ring + 1  # cells of the silhouette's ends
+        mid_rows = (jj >= rows_any[0] + end) & (jj <= rows_any[-1] - end)
+        mid_cols = (ii >= cols_any[0] + end) & (ii <= cols_any[-1] - end)
+        region = np.zeros(shape_t, dtype=bool)
+        for start, band in ((seeds & (dj >= di) & mid_cols, col_band),  # above / below
+                            (seeds & (di >= dj) & mid_rows, row_band),  # beside
+                            (seeds, col_band & row_band)):  # any: within the silhouette's box
+            if start.any():
+                region |= ndimage.binary_dilation(start, mask=grow_mask & band,
+                                                  iterations=max(1, n_grow))
+    else:
+        region = ndimage.binary_dilation(seeds, mask=grow_mask, iterations=max(1, n_grow))
     # only the region's outline can give hull vertices (its rays' ends vary a little inside)
     outline = region & ~ndimage.binary_erosion(region)
     ci, cj = np.nonzero(outline)

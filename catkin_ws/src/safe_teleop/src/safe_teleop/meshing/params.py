@@ -92,7 +92,7 @@ class MesherParams:
     occlusion_depth_m: float = 0.25      # far bound behind the median visible range (m)
     occlusion_near_m: float = 0.1        # hidden part no nearer than the median visible - this
     occlusion_min_seed_cells: int = 8    # an occluder borders the silhouette along this many
-    occlusion_band_m: float = 0.03       # ... within the silhouette's rows / columns + this (m;
+    occlusion_band_m: float = 0.06       # ... within the silhouette's rows / columns + this (m;
     #                                      < 0: anywhere within the size prior)
     occlusion_scene_points: int = 100000  # the scene cloud is thinned to this many (count)
     occlusion_max_cells: int = 250000    # grid cells at most (coarser cells beyond; count)
