@@ -352,12 +352,15 @@ PYBIND11_MODULE(safe_teleop_core, m) {
         "Signed distance between two capsules (world): {distance, point_a, point_b, normal}.");
   m.def("capsule_convex_distance",
         [](const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, double r, const RowMatrixXd& V,
-           const RowMatrixXi& F) {
+           const RowMatrixXi& F, bool libccd) {
           ConvexObstacle ob(toVertices(V), toTriangles(F));
-          return resultDict(ob.distanceToCapsule(a0, a1, r));
+          return resultDict(libccd ? ob.distanceToCapsuleLibccd(a0, a1, r)
+                                   : ob.distanceToCapsule(a0, a1, r));
         },
         py::arg("a0"), py::arg("a1"), py::arg("radius"), py::arg("vertices"), py::arg("triangles"),
-        "Signed distance capsule - convex polytope (FCL, libccd): {distance, point_a, point_b, normal}.");
+        py::arg("libccd") = false,
+        "Signed distance capsule - convex polytope: {distance, point_a, point_b, normal}. "
+        "libccd=True: libccd's GJK (FCL) where the controller uses its own (the reference).");
   m.def("solve_qp",
         [](const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eigen::MatrixXd& G,
            const Eigen::VectorXd& h) {

@@ -1,7 +1,9 @@
 // Distances between capsules (robot links) and convex obstacles. No ROS headers.
 //
 // Capsule-capsule: exact segment-segment closest points (closed form), signed.
-// Capsule-convex: FCL 0.7 (libccd GJK/EPA, signed distance), both nearest points in world.
+// Capsule-convex: the axis clipped against the faces (penetration), else GJK between the axis
+// segment and the polytope (the project's own, libccd's where it does not converge), both
+// nearest points in world.
 #pragma once
 
 #include <Eigen/Dense>
@@ -58,6 +60,11 @@ class ConvexObstacle {
   DistanceResult distanceToCapsule(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
                                    double radius) const;
 
+  // The same distance with libccd's GJK (FCL) for the separated case instead of the project's
+  // own: the reference the tests compare distanceToCapsule with.
+  DistanceResult distanceToCapsuleLibccd(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
+                                         double radius) const;
+
   // A lower bound on the capsule's distance (m): the gap along the axis from this obstacle's
   // centre to the capsule's midpoint (a separating-plane bound; negative: no information).
   double separationLowerBound(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
@@ -71,6 +78,10 @@ class ConvexObstacle {
   const std::vector<Eigen::Vector3i>& triangles() const { return triangles_; }
 
  private:
+  // libccd's GJK between the segment [a0, a1] (length > 0) and the polytope: true when
+  // separated, with the distance (m) and the nearest points (world).
+  bool libccdSegmentDistance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, double& dist,
+                             Eigen::Vector3d& pa, Eigen::Vector3d& pb) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::vector<Eigen::Vector3d> vertices_;
