@@ -20,7 +20,6 @@ struct DenseQpSolver::Impl {
   Eigen::MatrixXd CE;
   Eigen::VectorXd ce0;
   Eigen::MatrixXd CI;
-  Eigen::VectorXd ci0;
   long n = -1, m = -1;
 };
 
@@ -50,10 +49,9 @@ QpStatus DenseQpSolver::solve(const Eigen::MatrixXd& H, const Eigen::VectorXd& g
   }
   // eiquadprog: CI x + ci0 >= 0.
   impl_->CI = -G;
-  impl_->ci0 = h;
   impl_->solver.setMaxIter(1000);
   const auto status =
-      impl_->solver.solve_quadprog(H, g, impl_->CE, impl_->ce0, impl_->CI, impl_->ci0, x);
+      impl_->solver.solve_quadprog(H, g, impl_->CE, impl_->ce0, impl_->CI, h, x);  // ci0 = h
   iterations_ = impl_->solver.getIteratios();
   active_ = static_cast<int>(impl_->solver.getActiveSetSize());
   QpStatus out = QpStatus::kOptimal;
