@@ -118,7 +118,9 @@ def _time_bridge(k: int, steps: int, capsules_path: Any = None,
         queries.append(r.distance_queries)
         statuses[r.status] = statuses.get(r.status, 0) + 1
         min_obstacle = min(min_obstacle, r.min_obstacle_distance_m)
+    after_set = _steps_after_set_obstacle(ctl, q, T0, steps + 50, rng)
     out = {"obstacles": placed, "self_pairs": len(ctl.self_pairs()), "steps": steps,
+           "after_set_obstacle": after_set,
            "statuses": statuses, "constraint_rows_mean": float(np.mean(rows)),
            "constraint_rows_max": int(np.max(rows)),
            "obstacle_distance_queries_mean": float(np.mean(queries)),
@@ -130,6 +132,44 @@ def _time_bridge(k: int, steps: int, capsules_path: Any = None,
         out["%s_p50_us" % name] = stats["p50_us"]
         out["%s_p99_us" % name] = stats["p99_us"]
     return out
+
+
+def _steps_after_set_obstacle(ctl, q, T0, i0: int, rng, rounds: int = 10) -> Dict[str, Any]:
+    """CPU time (us) of the first step after an obstacle arrives, beside the next step's.
+
+    After the timed steps: ``rounds`` times, a new obstacle (a random 20-point hull, then a
+    2000-point sphere-like hull, 12 cm, 15-25 cm from a hand) is set, the controller steps
+    twice and the obstacle is removed again. Not part of the p50/p99 above."""
+    from scipy.spatial import ConvexHull
+
+    hands = [ctl.link_pose(q, link)[:3, 3] for link in EE]
+    rows: Dict[str, Any] = {}
+    for kind, n_points in (("hull20", 20), ("hull2000", 2000)):
+        first: List[float] = []
+        second: List[float] = []
+        for j in range(rounds):
+            direction = rng.normal(size=3)
+            direction /= np.linalg.norm(direction)
+            centre = hands[j % 2] + direction * rng.uniform(0.15, 0.25)
+            points = rng.normal(size=(n_points, 3))
+            points = centre + 0.06 * points / np.linalg.norm(points, axis=1)[:, None]
+            hull = ConvexHull(points)
+            used = np.unique(hull.simplices)
+            remap = {old: new for new, old in enumerate(used)}
+            triangles = np.array([[remap[i] for i in tri] for tri in hull.simplices])
+            ctl.set_obstacle("late", points[used], triangles)
+            for sample in (first, second):
+                t = (i0 + j * 2 + len(sample)) * DT
+                for arm, T, sign in (("left", T0[0], 1.0), ("right", T0[1], -1.0)):
+                    pose, twist = _references(T, t, sign)
+                    ctl.set_reference(arm, pose, twist, True)
+                r = ctl.step(q, DT)
+                sample.append(r.step_cpu_us)
+            ctl.remove_obstacle("late")
+        rows[kind] = {"first_step_cpu_median_us": float(np.median(first)),
+                      "first_step_cpu_max_us": float(np.max(first)),
+                      "next_step_cpu_median_us": float(np.median(second))}
+    return rows
 
 
 def _pink_model(ctl):
