@@ -1,4 +1,5 @@
-// Micro-benchmark: capsule vs convex polytope distance, the bridge's ConvexObstacle vs plain FCL.
+// Micro-benchmark: capsule vs convex polytope distance, the bridge's ConvexObstacle (its own GJK,
+// and libccd's through distanceToCapsuleLibccd) vs plain FCL.
 #include "safe_teleop_core/collision.hpp"
 
 #include <fcl/geometry/shape/capsule.h>
@@ -46,6 +47,10 @@ int main() {
   auto t0 = Clock::now();
   for (int i = 0; i < n; ++i) sum += ob.distanceToCapsule(a0[i], a1[i], 0.05).distance;
   const double ours = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / n;
+  double sum_ccd = 0;
+  t0 = Clock::now();
+  for (int i = 0; i < n; ++i) sum_ccd += ob.distanceToCapsuleLibccd(a0[i], a1[i], 0.05).distance;
+  const double ccd = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / n;
   for (double tol : {1e-6, 1e-12}) {
     for (bool sign : {false}) {  // signed (EPA) can abort on an assert in FCL 0.7
       t0 = Clock::now();
@@ -69,5 +74,7 @@ int main() {
     }
   }
   std::printf("ConvexObstacle::distanceToCapsule: %.3f us/call (checksum %g)\n", ours, sum);
+  std::printf("ConvexObstacle::distanceToCapsuleLibccd (libccd's GJK): %.3f us/call (checksum %g)\n",
+              ccd, sum_ccd);
   return 0;
 }
