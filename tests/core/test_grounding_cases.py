@@ -4,7 +4,7 @@ import hashlib
 
 import pytest
 
-from safe_teleop.benchmarks import ground_cases
+from safe_teleop_eval.grounding import ground_cases
 
 EVAL_SHA256 = "571c753707e28c7d3ca16e7678ae2ce072b07e6457b600842e51eab0416ddcb3"
 KINDS = {"description", "name", "colour", "colour_shape", "position", "absent"}

@@ -8,7 +8,7 @@ from PIL import Image
 
 from safe_teleop.cli import main
 from safe_teleop.grounding.cloud_io import load_cloud, load_pcd, save_pcd
-from safe_teleop.grounding.synthetic_scene import render_scene
+from safe_teleop_eval.grounding.synthetic_scene import render_scene
 
 
 @pytest.fixture(scope="module")

@@ -6,7 +6,7 @@ import pytest
 from safe_teleop.errors import BadInput
 from safe_teleop.grounding import GroundingParams, ground, make_backend, objects_from_config
 from safe_teleop.grounding.phrases import match_score
-from safe_teleop.grounding.synthetic_scene import render_scene
+from safe_teleop_eval.grounding.synthetic_scene import render_scene
 
 
 @pytest.fixture(scope="module")

@@ -8,7 +8,7 @@ from safe_teleop.grounding.pixels import colors
 from safe_teleop.grounding.pixels.match import MatchParams, decide, parse_query
 from safe_teleop.grounding.pixels.plane import fit_plane
 from safe_teleop.grounding.pixels.segments import SegmentParams, segment_objects
-from safe_teleop.grounding.synthetic_scene import render_scene
+from safe_teleop_eval.grounding.synthetic_scene import render_scene
 
 
 @pytest.fixture(scope="module")
@@ -253,7 +253,7 @@ def test_sizes_compare_only_when_known():
 @pytest.fixture(scope="module")
 def dev2_frames():
     """Scenes of the second development set (never the evaluation set) rendered once."""
-    from safe_teleop.benchmarks import ground_cases
+    from safe_teleop_eval.grounding import ground_cases
 
     data = ground_cases.load_set("dev2")
     names = ("clutter_8011", "clutter_8005", "clutter_8018", "clutter_8036")

@@ -156,8 +156,8 @@ def test_matrices_agree_with_pybullets_own():
     """from_vertical_fov + opengl_projection_matrix == pybullet.computeProjectionMatrixFOV, and
     opengl_view_matrix(look_at) == pybullet.computeViewMatrix: clouds made with these
     intrinsics from a twin that uses pybullet's helpers land where they should."""
-    from safe_teleop.grounding.synthetic_scene import look_at
     from safe_teleop.native_output import import_quietly
+    from safe_teleop_eval.grounding.synthetic_scene import look_at
 
     p = import_quietly("pybullet")
     K = CameraIntrinsics.from_vertical_fov(320, 240, 50.0)

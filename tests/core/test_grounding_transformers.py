@@ -17,14 +17,14 @@ pytest.importorskip("transformers")
 from safe_teleop.errors import BadInput  # noqa: E402
 from safe_teleop.grounding import GroundingParams, ground, make_backend  # noqa: E402
 from safe_teleop.grounding.projection import valid_mask  # noqa: E402
-from safe_teleop.grounding.synthetic_scene import render_scene  # noqa: E402
-from safe_teleop.grounding.tiny_models import save_tiny_models  # noqa: E402
 from safe_teleop.grounding.transformers_backend import (  # noqa: E402
     WeightsMissing,
     _box_mask,
     phrase_token_spans,
     threshold_kwargs,
 )
+from safe_teleop_eval.grounding.synthetic_scene import render_scene  # noqa: E402
+from safe_teleop_eval.grounding.tiny_models import save_tiny_models  # noqa: E402
 
 PHRASES = ["red cylinder", "yellow box", "blue ball"]
 

@@ -8,10 +8,11 @@ import numpy as np
 import pytest
 
 from safe_teleop.errors import BadInput
-from safe_teleop.meshing import MesherParams, evalset, hull, mesh_object, mesh_views, synthetic
+from safe_teleop.meshing import MesherParams, hull, mesh_object, mesh_views
 from safe_teleop.meshing.completion import back_points_per_ray
 from safe_teleop.meshing.filters import SupportPlane
 from safe_teleop.meshing.fusion import ViewHulls, fuse, overlap
+from safe_teleop_eval.meshing import evalset, synthetic
 
 
 def _figures(result, rc, clouds=None):

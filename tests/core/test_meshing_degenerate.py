@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 from safe_teleop.errors import BadInput
-from safe_teleop.meshing import MesherParams, hull, mesh_object, synthetic
+from safe_teleop.meshing import MesherParams, hull, mesh_object
 from safe_teleop.meshing.result import mesh_volume
+from safe_teleop_eval.meshing import synthetic
 
 PIPELINES = ("fast", "paper", "complete")
 EYE = np.eye(4)

@@ -1,7 +1,7 @@
 """The second development set of the whole-object completion (``meshing.devcases``): a fixed
 list, apart from the evaluation set and from the first development set."""
 
-from safe_teleop.meshing import devcases, evalset
+from safe_teleop_eval.meshing import devcases, evalset
 
 
 def test_dev2_cases_are_fixed_and_apart():

@@ -7,7 +7,8 @@ samples lie on the object's surface and cover all of it, the visible samples are
 import numpy as np
 import pytest
 
-from safe_teleop.meshing import evalset, hull
+from safe_teleop.meshing import hull
+from safe_teleop_eval.meshing import evalset
 
 
 def test_case_lists_are_fixed_and_apart():

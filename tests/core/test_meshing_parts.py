@@ -8,11 +8,12 @@ import numpy as np
 import pytest
 
 from safe_teleop.cli import main as cli_main
-from safe_teleop.meshing import MeshResult, hull, synthetic
+from safe_teleop.meshing import MeshResult, hull
 from safe_teleop.meshing.fallback import oriented_box
 from safe_teleop.meshing.registry import Registry
 from safe_teleop.meshing.result import mesh_volume
 from safe_teleop.meshing.voxels import VoxelGrid
+from safe_teleop_eval.meshing import synthetic
 
 
 def _cube(n=2000, seed=0):

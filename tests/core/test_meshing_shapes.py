@@ -5,7 +5,8 @@ its volume is below 3x the true object's convex hull, at most 5000 triangles."""
 import numpy as np
 import pytest
 
-from safe_teleop.meshing import MesherParams, hull, mesh_object, synthetic
+from safe_teleop.meshing import MesherParams, hull, mesh_object
+from safe_teleop_eval.meshing import synthetic
 
 VIEWS = [  # (noise_m, azimuth_deg, elevation_deg, yaw_deg, seed)
     (0.002, 25.0, 35.0, 20.0, 1),

@@ -9,8 +9,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from safe_teleop.parsing import parse, semantic, suite
+from safe_teleop.parsing import parse, semantic
 from safe_teleop.parsing.parser import ParserConfig
+from safe_teleop_eval.parsing import suite
 
 DEV = Path(__file__).resolve().parents[1] / "data" / "commands" / "dev_multilingual.yaml"
 OBJECTS = ["hammer=steel hammer with a wooden handle", "apple=green apple",

@@ -1,6 +1,6 @@
 """The >= 100-command suite through the embedded lexicon parser: accuracy >= 95 %."""
 
-from safe_teleop.parsing import suite
+from safe_teleop_eval.parsing import suite
 
 
 def test_suite_accuracy_at_least_95_percent():

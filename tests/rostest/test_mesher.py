@@ -16,9 +16,10 @@ from moveit_msgs.msg import CollisionObject
 from std_msgs.msg import Header, String
 from visualization_msgs.msg import MarkerArray
 
-from safe_teleop.meshing import hull, synthetic
+from safe_teleop.meshing import hull
 from safe_teleop.meshing.ros_codec import collision_object_to_mesh
 from safe_teleop.ros_codecs.pointcloud2 import xyz_to_cloud
+from safe_teleop_eval.meshing import synthetic
 from safe_teleop_msgs.msg import ObstacleCommand, SegmentedObject, SegmentedObjectArray
 from safe_teleop_msgs.srv import GetCollisionObjects
 

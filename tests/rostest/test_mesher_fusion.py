@@ -15,9 +15,10 @@ import tf2_ros
 from geometry_msgs.msg import TransformStamped
 from std_msgs.msg import Header, String
 
-from safe_teleop.meshing import hull, mesh_object, synthetic
+from safe_teleop.meshing import hull, mesh_object
 from safe_teleop.meshing.ros_codec import collision_object_to_mesh
 from safe_teleop.ros_codecs.pointcloud2 import xyz_to_cloud
+from safe_teleop_eval.meshing import synthetic
 from safe_teleop_msgs.msg import SegmentedObject, SegmentedObjectArray
 from safe_teleop_msgs.srv import GetCollisionObjects
 

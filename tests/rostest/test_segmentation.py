@@ -19,8 +19,8 @@ from sensor_msgs.msg import CameraInfo, Image, PointCloud2
 from std_msgs.msg import Header, String
 
 from safe_teleop.grounding import ros_codec
-from safe_teleop.grounding.synthetic_scene import render_scene
 from safe_teleop.ros_codecs.pointcloud2 import xyz_to_cloud
+from safe_teleop_eval.grounding.synthetic_scene import render_scene
 from safe_teleop_msgs.msg import ObstacleCommand, SegmentedObjectArray
 
 FRAME = "xtion_rgb_optical_frame"

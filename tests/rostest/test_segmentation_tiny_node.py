@@ -11,8 +11,8 @@ import tempfile
 
 import rospy
 
-from safe_teleop.grounding.tiny_models import save_tiny_models
 from safe_teleop.nodes.segmentation_node import SegmentationNode
+from safe_teleop_eval.grounding.tiny_models import save_tiny_models
 
 
 def main() -> None:

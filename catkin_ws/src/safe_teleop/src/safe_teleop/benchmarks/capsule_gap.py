@@ -22,7 +22,7 @@ import yaml
 from safe_teleop import capsules as K
 from safe_teleop import controller as C
 from safe_teleop import pair_clearance as PC
-from safe_teleop import robot_model
+from safe_teleop import resources, robot_model
 
 NAME = "capsule-gap"
 HELP = "capsule-minus-mesh distance near a link (torso core), committed vs single capsule"
@@ -110,7 +110,7 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
                                    for r in cases)),
             "violations": int(np.sum(gap < -1e-6)),
         }
-    scene = yaml.safe_load((C.CONFIG_DIR.parent / "scenes" / "pick_place_000.yaml").read_text())
+    scene = yaml.safe_load((resources.scenes_dir() / "pick_place_000.yaml").read_text())
     names = list(ctl.joint_names())
     start = C.nominal_q(ctl).copy()
     for name, value in scene["robot"]["joints"].items():

@@ -19,8 +19,8 @@ from typing import Any, Dict, List, Optional
 
 import numpy as np
 
-from safe_teleop.benchmarks import ground_cases
 from safe_teleop.benchmarks.stats import percentiles
+from safe_teleop_eval.grounding import ground_cases
 
 PERSON_KINDS = ("colour", "colour_shape", "position")
 

@@ -2,7 +2,7 @@
 
 ``--set sizes`` (default): the size sweep below. ``--set eval|dev`` (single views) and
 ``--set mv|mvdev`` (several views of one object): the whole-object evaluation set of
-``safe_teleop.meshing.evalset``; for every case and pipeline, side by side in one run:
+``safe_teleop_eval.meshing.evalset``; for every case and pipeline, side by side in one run:
 containment of the true visible surface AND of the object's whole true surface, hull volume /
 true convex hull volume, wall and CPU time (p50). Single views: ``fast``, ``paper`` and
 ``complete`` (occlusion-aware completion). Several views: ``fused`` (``mesh_views``) against
@@ -13,7 +13,7 @@ fast hulls: it may be smaller than a view's fast hull, so it is not what the nod
 ``--set occluded|occdev``: single views of an object partly hidden behind an occluder
 (``safe_teleop.meshing.occludedset``), the same figures and goals as ``--set eval``.
 
-Clouds come from the virtual depth camera (``safe_teleop.meshing.synthetic``): one object on
+Clouds come from the virtual depth camera (``safe_teleop_eval.meshing.synthetic``): one object on
 a table, single view, with sensor noise, flying pixels and a leaked band of table, at
 20k / 100k / 300k object points. For each size and pipeline (fast, complete, paper): p50/p90
 time (ms), containment (fraction of the true visible surface points inside the hull),
@@ -96,7 +96,7 @@ def _cpu_stages_ms(result) -> Dict[str, float]:
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
-    from safe_teleop.meshing import synthetic
+    from safe_teleop_eval.meshing import synthetic
 
     if args.case_set != "sizes":
         return run_cases(args)
@@ -230,7 +230,9 @@ def run_cases(args: argparse.Namespace) -> Dict[str, Any]:
     angle; the goals of issue 16 checked on the pipelines that claim them."""
     import numpy as np
 
-    from safe_teleop.meshing import devcases, evalset, occludedset
+    from safe_teleop.meshing import occludedset
+    from safe_teleop_eval.meshing import devcases
+    from safe_teleop_eval.meshing import evalset
 
     lists = {"eval": evalset.eval_cases, "dev": evalset.dev_cases, "dev2": devcases.dev2_cases,
              "mv": evalset.multiview_cases, "mvdev": evalset.dev_multiview_cases,

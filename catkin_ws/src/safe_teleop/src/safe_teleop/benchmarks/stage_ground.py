@@ -90,7 +90,7 @@ def _time_backend(backend: Any, frame: Any, repeats: int) -> Dict[str, Any]:
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
     from safe_teleop.grounding import GroundingParams, make_backend
-    from safe_teleop.grounding.synthetic_scene import render_scene
+    from safe_teleop_eval.grounding.synthetic_scene import render_scene
 
     repeats = int(getattr(args, "ground_repeats", 30))
     if repeats < 1:
@@ -114,7 +114,7 @@ def run(args: argparse.Namespace) -> Dict[str, Any]:
                 "skipped": "%s not installed (pip install -r requirements/grounding.txt)"
                            % ", ".join(missing)}
         else:
-            from safe_teleop.grounding.tiny_models import save_tiny_models
+            from safe_teleop_eval.grounding.tiny_models import save_tiny_models
 
             with tempfile.TemporaryDirectory() as tmp:
                 paths = save_tiny_models(tmp)
@@ -178,8 +178,8 @@ def side_by_side(args: argparse.Namespace) -> Dict[str, Any]:
 
     import numpy as np
 
-    from safe_teleop.benchmarks import ground_cases
     from safe_teleop.benchmarks.ground_eval import _known
+    from safe_teleop_eval.grounding import ground_cases
 
     backend = args.ground_backend
     split = str(getattr(args, "ground_time_set", "eval"))

@@ -35,7 +35,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def score(data: Dict[str, Any], backend: str, config: Any) -> Dict[str, Any]:
     """One suite: accuracy of the requested backend's own answers, fallbacks, latency."""
-    from safe_teleop.parsing import suite
+    from safe_teleop_eval.parsing import suite
 
     result = suite.evaluate(data, backend, config)
     seconds = result.pop("seconds")
@@ -51,7 +51,8 @@ def score(data: Dict[str, Any], backend: str, config: Any) -> Dict[str, Any]:
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
-    from safe_teleop.parsing import ParserConfig, suite
+    from safe_teleop.parsing import ParserConfig
+    from safe_teleop_eval.parsing import suite
 
     backend = getattr(args, "parse_backend", "lexicon")
     openai: Dict[str, Any] = {}

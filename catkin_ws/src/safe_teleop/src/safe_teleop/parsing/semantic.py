@@ -6,7 +6,8 @@ phrase that no name, description, synonym, category or misheard spelling explain
 resolver. It picks the most similar object when the cosine similarity is at least
 ``threshold`` and beats the second best object by at least ``margin``; otherwise the phrase goes
 on to grounding as free text, as before. Both numbers are calibrated on the development set
-only (``calibrate()``, tests/data/commands/suite.yaml), never on the evaluation set.
+only (``safe_teleop_eval.parsing.calibration``, tests/data/commands/suite.yaml), never on the
+evaluation set.
 
 Models (optional, imported only when used):
 
@@ -25,19 +26,19 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from safe_teleop.parsing.types import KnownObject, known_objects
+from safe_teleop.parsing.types import KnownObject
 
 LOG = logging.getLogger("safe_teleop.parsing")
 
-#: Calibrated on the development set (see ``calibrate``; test_parsing_semantic.py checks that a
-#: fresh calibration gives the same values).
+#: Calibrated on the development set (see ``safe_teleop_eval.parsing.calibration.calibrate``;
+#: test_parsing_semantic.py checks that a fresh calibration gives the same values).
 THRESHOLD = 0.42
 MARGIN = 0.24
 #: The margin for a phrase none of whose words the lexicon knows (a foreign noun, "teiera"):
 #: across languages every similarity is lower and closer together, so the absolute margin of
 #: a phrase with known words is too strict for it. Calibrated on the development sets
-#: (``calibrate_oov``, every tests/data/commands/dev*.yaml and suite.yaml), THRESHOLD and
-#: MARGIN held.
+#: (``safe_teleop_eval.parsing.calibration.calibrate_oov``, every
+#: tests/data/commands/dev*.yaml and suite.yaml), THRESHOLD and MARGIN held.
 OOV_MARGIN = 0.18
 MODELS = ("use_m3",)
 
@@ -194,83 +195,3 @@ class SemanticResolver:
         margin = self.oov_margin if unknown else self.margin
         ok = top >= self.threshold and top - second >= margin
         return Match(phrase, name if ok else None, top, second)
-
-
-def _names_only(data: Dict[str, Any]) -> Dict[str, Any]:
-    out = dict(data)
-    out["objects"] = [o.name for o in known_objects(data.get("objects", []))]
-    if data.get("object_sets"):
-        out["object_sets"] = {k: [o.name for o in known_objects(v)]
-                              for k, v in data["object_sets"].items()}
-    return out
-
-
-def calibrate(data: Dict[str, Any], resolver: Optional["SemanticResolver"] = None,
-              thresholds: Sequence[float] = tuple(np.round(np.arange(0.30, 0.905, 0.02), 2)),
-              margins: Sequence[float] = tuple(np.round(np.arange(0.0, 0.405, 0.02), 2))
-              ) -> Dict[str, Any]:
-    """Choose (threshold, margin) by the whole parser's exact-match accuracy on a suite (the
-    development set), run twice: with the objects as given and with the objects by name only
-    (so that description-level phrases need the resolver). Of the best values, the middle
-    ones (the median threshold, then the median margin at it), not the edge of the region.
-    Returns {threshold, margin, accuracy, cases, cases_with_semantic}."""
-    from safe_teleop.parsing import suite
-    from safe_teleop.parsing.parser import parse
-    base = resolver or SemanticResolver()
-    fixed_good = 0
-    probe_cases = []
-    variants = [data, _names_only(data)]
-    never = base.with_limits(2.0, 2.0)
-    for variant in variants:
-        for case in variant["cases"]:
-            objs = suite.case_objects(variant, case)
-            r = parse(case["text"], objs, case.get("active", []), last=case.get("last", []),
-                      resolver=never)
-            if r.extra.get("semantic"):
-                probe_cases.append((variant, case, objs))
-            else:
-                fixed_good += int(suite.correct(case, r))
-    total = sum(len(v["cases"]) for v in variants)
-    grid: List[Tuple[float, float, float]] = []
-    for t in thresholds:
-        for m in margins:
-            res = base.with_limits(float(t), float(m))
-            good = fixed_good
-            for _variant, case, objs in probe_cases:
-                r = parse(case["text"], objs, case.get("active", []),
-                          last=case.get("last", []), resolver=res)
-                good += int(suite.correct(case, r))
-            grid.append((good / float(total), float(t), float(m)))
-    best = max(g[0] for g in grid)
-    ts = sorted({g[1] for g in grid if g[0] >= best - 1e-9})
-    t_mid = ts[len(ts) // 2]
-    ms = sorted(g[2] for g in grid if g[0] >= best - 1e-9 and g[1] == t_mid)
-    return {"threshold": round(t_mid, 2), "margin": round(ms[len(ms) // 2], 2),
-            "accuracy": best, "cases": total, "cases_with_semantic": len(probe_cases),
-            "best_thresholds": [ts[0], ts[-1]]}
-
-
-def calibrate_oov(data: Dict[str, Any], resolver: Optional["SemanticResolver"] = None,
-                  margins: Sequence[float] = tuple(np.round(np.arange(0.0, 0.305, 0.02), 2))
-                  ) -> Dict[str, Any]:
-    """Choose the out-of-vocabulary margin by the whole parser's exact-match accuracy on
-    development data (``suite.merge(suite.development_paths())``: the foreign nouns of the
-    multilingual dev sets are its positives, dev_unknown_s5.yaml's unknown objects its
-    negatives), with the objects as given and by name only, the threshold and margin held.
-    Of the best margins, the median. Returns {oov_margin, accuracy, cases, best_margins}."""
-    from safe_teleop.parsing import suite
-    from safe_teleop.parsing.parser import parse
-    base = resolver or SemanticResolver()
-    variants = [data, _names_only(data)]
-    runs = [(case, suite.case_objects(v, case)) for v in variants for case in v["cases"]]
-    scores: List[Tuple[float, float]] = []
-    for m in margins:
-        res = base.with_limits(base.threshold, base.margin, float(m))
-        good = sum(int(suite.correct(case, parse(case["text"], objs, case.get("active", []),
-                                                 last=case.get("last", []), resolver=res)))
-                   for case, objs in runs)
-        scores.append((good / float(len(runs)), float(m)))
-    best = max(a for a, _ in scores)
-    ms = sorted(m for a, m in scores if a >= best - 1e-9)
-    return {"oov_margin": round(ms[len(ms) // 2], 2), "accuracy": best, "cases": len(runs),
-            "best_margins": [ms[0], ms[-1]]}

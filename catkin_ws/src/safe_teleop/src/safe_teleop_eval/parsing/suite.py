@@ -8,11 +8,12 @@ import yaml
 
 from safe_teleop.errors import BadInput
 from safe_teleop.parsing.parser import ParserConfig, parse
+from safe_teleop_eval import data_dir
 
 
 def default_path() -> Path:
-    """tests/data/commands/suite.yaml of the source tree this package lives in."""
-    return Path(__file__).resolve().parents[6] / "tests" / "data" / "commands" / "suite.yaml"
+    """tests/data/commands/suite.yaml of the source checkout (``safe_teleop_eval.data_dir``)."""
+    return data_dir() / "commands" / "suite.yaml"
 
 
 def eval_path() -> Path:

@@ -9,7 +9,7 @@ it was committed.
 
 from typing import List
 
-from safe_teleop.meshing.evalset import Case, _single
+from safe_teleop_eval.meshing.evalset import Case, _single
 
 
 def dev2_cases() -> List[Case]:

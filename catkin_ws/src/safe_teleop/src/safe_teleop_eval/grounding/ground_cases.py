@@ -1,6 +1,6 @@
 """The grounding evaluation and development sets: rendered twin scenes + phrases + expected object.
 
-Each set is one JSON file (``benchmarks/data/ground_{eval,dev}.json``) written once by
+Each set is one JSON file (``grounding/data/ground_{eval,dev}.json`` here) written once by
 ``write_set`` and then frozen: the evaluation file is never regenerated or edited to make a
 backend pass. A set holds scenes and cases:
 
@@ -333,7 +333,7 @@ def load_set(split: str) -> Dict[str, Any]:
     return data
 
 
-if __name__ == "__main__":  # python -m safe_teleop.benchmarks.ground_cases eval|dev
+if __name__ == "__main__":  # python -m safe_teleop_eval.grounding.ground_cases eval|dev
     import sys
 
     for name in sys.argv[1:] or ["dev"]:

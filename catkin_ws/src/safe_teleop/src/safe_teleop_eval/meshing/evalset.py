@@ -1,7 +1,7 @@
 """The whole-object evaluation set of the mesher: single and multi-view clouds with truth.
 
 Issue 16: the obstacle is the whole object, not the side the camera sees. Each case is one
-object standing on the table of the virtual depth camera (``safe_teleop.meshing.synthetic``:
+object standing on the table of the virtual depth camera (``safe_teleop_eval.meshing.synthetic``:
 Gaussian depth noise, flying pixels, a mask dilated into the table and the wall), seen from
 one or several views, with two truths:
 
@@ -26,7 +26,7 @@ from typing import List, Optional, Sequence, Tuple
 import numpy as np
 import trimesh
 
-from safe_teleop.meshing import synthetic
+from safe_teleop_eval.meshing import synthetic
 
 EVAL_SHAPES = ("box", "cylinder", "sphere", "capsule", "drill", "polytope",
                "nonconvex_polytope")
