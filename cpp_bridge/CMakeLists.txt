@@ -81,8 +81,12 @@ if(CATKIN_DEVEL_PREFIX)
   target_include_directories(safe_teleop_bridge_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(safe_teleop_bridge_node safe_teleop_core ${catkin_LIBRARIES})
   add_dependencies(safe_teleop_bridge_node ${catkin_EXPORTED_TARGETS})
+  # The install space carries libeiquadprog.so in <prefix>/lib and the installed node finds it
+  # there ($ORIGIN/.. from lib/safe_teleop_bridge/), so it runs without this build folder.
+  set_target_properties(safe_teleop_bridge_node PROPERTIES INSTALL_RPATH "$ORIGIN/..")
   install(TARGETS safe_teleop_bridge_node
     RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(FILES "${_eiq_lib}/${_eiq_name}" DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 else()
   # --- standalone: tests, benchmark, Python module --------------------------------------
   enable_testing()

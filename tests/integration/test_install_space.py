@@ -1,26 +1,32 @@
-"""The catkin install space: built into a temp folder, then the CLI runs from it alone.
+"""The catkin install space: built into a temp folder, then the CLI and the nodes run from it alone.
 
 ``catkin_make install`` of catkin_ws/ with its own build folder, CATKIN_DEVEL_PREFIX and
 CMAKE_INSTALL_PREFIX under pytest's tmp_path (the shared catkin_ws/build and catkin_ws/devel are
-never touched: a second catkin_make into the same devel space would rewrite its scripts). The
-C++ bridge package (safe_teleop_bridge) is left out of this build (CATKIN_BLACKLIST_PACKAGES):
-its node is built by setup.sh and the pybind module ``safe_teleop_core`` by the top-level CMake
-(build/python), which the install space does not carry yet; the replay takes the module from
-build/python.
+never touched: a second catkin_make into the same devel space would rewrite its scripts). Every
+package is built, the C++ bridge (safe_teleop_bridge) included, at ``-O1`` to keep the build
+short (the optimisation level changes nothing the install target installs); the temp build
+folder is deleted before anything runs, so nothing can come from it. The pybind module
+``safe_teleop_core`` is built by the top-level CMake (build/python), which the install space does
+not carry yet; the replay takes the module from build/python.
 
 What is checked, from what the install target promises (CMakeLists.txt):
-  * every node script, the launch files, the config (the rviz config included), the committed
-    scenes, the package data and the ``safe-teleop`` CLI are in the install space;
+  * every node script, the bridge node and its libeiquadprog.so, the launch files, the config
+    (the rviz config included), the committed scenes, the package data, the message
+    definitions and the ``safe-teleop`` CLI are in the install space;
   * in a shell with only ROS, the .venv and ``<install>/setup.bash`` (no devel space, no
     scripts/env.sh): ``safe_teleop``, ``safe_teleop_msgs`` and the package's share folder come
     from the install space; ``rospack find safe_teleop`` names it;
   * ``safe-teleop doctor --json`` exits 0 with every check ok;
   * ``safe-teleop replay <install>/share/safe_teleop/scenes/pick_place_000.yaml --json`` (a
-    reach around the thermos the speech names) runs the C++ controller without a collision.
+    reach around the thermos the speech names) runs the C++ controller without a collision;
+  * one rostest (tests/integration/install_space.test) on a real roscore: sim.launch and
+    bridge.launch of the install space, the twin's /joint_states and the bridge's
+    /safe_teleop/controller_status checked by rostest's hztest.
 """
 
 import json
 import os
+import shutil
 import subprocess
 from pathlib import Path
 
@@ -54,11 +60,14 @@ def install(tmp_path_factory) -> Path:
     result = _bash(
         "cd '%s'\ncatkin_make --build '%s/build' -DCATKIN_DEVEL_PREFIX='%s/devel' "
         "-DCMAKE_INSTALL_PREFIX='%s/install' -DPYTHON_EXECUTABLE='%s/bin/python' "
-        "-DCATKIN_BLACKLIST_PACKAGES=safe_teleop_bridge -DCATKIN_ENABLE_TESTING=OFF "
-        "-DCMAKE_BUILD_TYPE=Release install\n" % (WS, top, top, top, VENV), timeout=900)
+        "-DCATKIN_ENABLE_TESTING=OFF -DCMAKE_BUILD_TYPE=Release "
+        "-DCMAKE_CXX_FLAGS_RELEASE='-O1 -DNDEBUG' install -j2\n" % (WS, top, top, top, VENV),
+        timeout=900)
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     after = devel_setup.stat().st_mtime if devel_setup.exists() else None
     assert before == after, "the shared devel space was rewritten"
+    shutil.rmtree(str(top / "build"))  # nothing may come from the build folder
+    shutil.rmtree(str(top / "devel"))
     return top / "install"
 
 
@@ -72,9 +81,18 @@ def test_install_space_holds_what_the_nodes_and_cli_need(install):
         assert wanted and sorted(p.name for p in (share / folder).glob(pattern)) == wanted, folder
     assert (share / "config" / "safe_teleop.rviz").is_file()
     assert (share / "package.xml").is_file()
-    data = install / "lib" / "python3" / "dist-packages" / "safe_teleop" / "benchmarks" / "data"
+    assert sorted(p.name for p in (share / "scenes" / "v2").glob("*.yaml")) == sorted(
+        p.name for p in (PKG / "scenes" / "v2").glob("*.yaml"))
+    assert os.access(install / "lib" / "safe_teleop_bridge" / "safe_teleop_bridge_node", os.X_OK)
+    assert (install / "lib" / "libeiquadprog.so").is_file()
+    msgs = WS / "src" / "safe_teleop_msgs"
+    for folder in ("msg", "srv"):
+        wanted = sorted(p.name for p in (msgs / folder).iterdir())
+        assert sorted(p.name for p in (install / "share" / "safe_teleop_msgs" / folder).iterdir()
+                      ) == wanted, folder
+    data = install / "lib" / "python3" / "dist-packages" / "safe_teleop_eval" / "grounding" / "data"
     assert sorted(p.name for p in data.glob("*.json")) == sorted(
-        p.name for p in (PKG / "src" / "safe_teleop" / "benchmarks" / "data").glob("*.json"))
+        p.name for p in (PKG / "src" / "safe_teleop_eval" / "grounding" / "data").glob("*.json"))
 
 
 def _json(text: str) -> dict:
@@ -120,3 +138,22 @@ def test_replay_from_the_install_space(install):
     assert out["controller"] == "core", out.get("controller")
     assert out["collided"] is False, out.get("contact_events")
     assert out["steps"] > 0
+
+
+def test_rostest_from_the_install_space(install):
+    """sim.launch + bridge.launch of the install space on a real roscore (rostest), the
+    bridge node's libraries resolved without the build folder."""
+    test_file = Path(__file__).resolve().parent / "install_space.test"
+    ldd = _from_install(install, "ldd '%s/lib/safe_teleop_bridge/safe_teleop_bridge_node'"
+                        % install, timeout=60)
+    assert ldd.returncode == 0 and "not found" not in ldd.stdout, ldd.stdout
+    assert "libeiquadprog.so => %s/lib/libeiquadprog.so" % install in ldd.stdout, ldd.stdout
+    result = _from_install(install, "export ROS_HOME='%s/ros_home'\n"
+                           "xvfb-run -a rostest --text --pkgdir='%s' --package=safe_teleop '%s'"
+                           % (install.parent, install / "share" / "safe_teleop", test_file),
+                           timeout=300)
+    out = result.stdout + result.stderr
+    assert result.returncode == 0, out[-4000:]
+    # rostest starts the graph afresh for each <test> and prints a summary for each
+    assert out.count("* RESULT: SUCCESS") == 2, out[-4000:]
+    assert "* RESULT: FAIL" not in out, out[-4000:]
