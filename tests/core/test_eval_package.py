@@ -63,10 +63,10 @@ def test_no_source_tree_paths_from_file():
 def test_the_fixtures_left_the_runtime_package():
     for rel in ("parsing/suite.py", "grounding/tiny_models.py", "grounding/synthetic_scene.py",
                 "meshing/synthetic.py", "meshing/evalset.py", "meshing/devcases.py",
-                "benchmarks/ground_cases.py", "benchmarks/data"):
+                "meshing/occludedset.py", "benchmarks/ground_cases.py", "benchmarks/data"):
         assert not (RUNTIME / rel).exists(), rel
     for rel in ("parsing/suite.py", "parsing/calibration.py", "grounding/tiny_models.py",
                 "grounding/synthetic_scene.py", "grounding/ground_cases.py",
                 "grounding/data/ground_eval.json", "meshing/synthetic.py",
-                "meshing/evalset.py", "meshing/devcases.py"):
+                "meshing/evalset.py", "meshing/devcases.py", "meshing/occludedset.py"):
         assert (EVAL / rel).exists(), rel

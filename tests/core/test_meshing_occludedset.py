@@ -8,7 +8,8 @@ cloud holds it, and a view rendered without occluders is the one ``evalset`` ren
 import numpy as np
 import pytest
 
-from safe_teleop.meshing import evalset, hull, occludedset, synthetic
+from safe_teleop.meshing import hull
+from safe_teleop_eval.meshing import evalset, occludedset, synthetic
 
 
 def test_case_lists_are_fixed_and_apart():

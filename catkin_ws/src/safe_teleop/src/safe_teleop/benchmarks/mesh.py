@@ -11,7 +11,7 @@ single-view fast hull (``fast_best_view``, the obstacle a single-view mesher wou
 ``fused_points_only`` measures the carving alone (the views' kept points instead of their
 fast hulls: it may be smaller than a view's fast hull, so it is not what the node holds).
 ``--set occluded|occdev``: single views of an object partly hidden behind an occluder
-(``safe_teleop.meshing.occludedset``), the same figures and goals as ``--set eval``.
+(``safe_teleop_eval.meshing.occludedset``), the same figures and goals as ``--set eval``.
 
 Clouds come from the virtual depth camera (``safe_teleop_eval.meshing.synthetic``): one object on
 a table, single view, with sensor noise, flying pixels and a leaked band of table, at
@@ -230,9 +230,7 @@ def run_cases(args: argparse.Namespace) -> Dict[str, Any]:
     angle; the goals of issue 16 checked on the pipelines that claim them."""
     import numpy as np
 
-    from safe_teleop.meshing import occludedset
-    from safe_teleop_eval.meshing import devcases
-    from safe_teleop_eval.meshing import evalset
+    from safe_teleop_eval.meshing import devcases, evalset, occludedset
 
     lists = {"eval": evalset.eval_cases, "dev": evalset.dev_cases, "dev2": devcases.dev2_cases,
              "mv": evalset.multiview_cases, "mvdev": evalset.dev_multiview_cases,

@@ -39,8 +39,8 @@ from typing import List, Sequence
 import numpy as np
 import trimesh
 
-from safe_teleop.meshing import synthetic
-from safe_teleop.meshing.evalset import (
+from safe_teleop_eval.meshing import synthetic
+from safe_teleop_eval.meshing.evalset import (
     ELEVATIONS,
     EVAL_SHAPES,
     Case,
