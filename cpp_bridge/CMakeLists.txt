@@ -87,6 +87,26 @@ if(CATKIN_DEVEL_PREFIX)
   install(TARGETS safe_teleop_bridge_node
     RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   install(FILES "${_eiq_lib}/${_eiq_name}" DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  # The pybind11 module safe_teleop_core (replay, benchmarks) for the install space: built here
+  # outside the devel space (the top-level CMake's build/python serves the source tree) and
+  # installed beside the Python packages, finding libeiquadprog.so in <prefix>/lib.
+  option(SAFE_TELEOP_INSTALL_PYMODULE "build and install the pybind11 module safe_teleop_core" ON)
+  if(SAFE_TELEOP_INSTALL_PYMODULE)
+    file(GLOB _pybind11_candidates
+      "$ENV{VIRTUAL_ENV}/lib/python3*/site-packages/pybind11/share/cmake/pybind11"
+      "${_bridge_real_dir}/../.venv/lib/python3*/site-packages/pybind11/share/cmake/pybind11")
+    find_package(pybind11 2.12 CONFIG QUIET PATHS ${_pybind11_candidates} NO_DEFAULT_PATH)
+    if(NOT pybind11_FOUND)
+      find_package(pybind11 CONFIG REQUIRED)
+    endif()
+    pybind11_add_module(safe_teleop_core_py NO_EXTRAS python/safe_teleop_core_module.cpp)
+    set_target_properties(safe_teleop_core_py PROPERTIES
+      OUTPUT_NAME safe_teleop_core
+      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/python
+      INSTALL_RPATH "$ORIGIN/../..")
+    target_link_libraries(safe_teleop_core_py PRIVATE safe_teleop_core)
+    install(TARGETS safe_teleop_core_py LIBRARY DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
+  endif()
 else()
   # --- standalone: tests, benchmark, Python module --------------------------------------
   enable_testing()

@@ -6,16 +6,16 @@ never touched: a second catkin_make into the same devel space would rewrite its 
 package is built, the C++ bridge (safe_teleop_bridge) included, at ``-O1`` to keep the build
 short (the optimisation level changes nothing the install target installs); the temp build
 folder is deleted before anything runs, so nothing can come from it. The pybind module
-``safe_teleop_core`` is built by the top-level CMake (build/python), which the install space does
-not carry yet; the replay takes the module from build/python.
+``safe_teleop_core`` is built by the bridge package too and installed beside the Python packages.
 
 What is checked, from what the install target promises (CMakeLists.txt):
-  * every node script, the bridge node and its libeiquadprog.so, the launch files, the config
-    (the rviz config included), the committed scenes, the package data, the message
-    definitions and the ``safe-teleop`` CLI are in the install space;
+  * every node script, the bridge node and its libeiquadprog.so, the pybind module, the launch
+    files, the config (the rviz config included), the committed scenes, the package data, the
+    message definitions and the ``safe-teleop`` CLI are in the install space;
   * in a shell with only ROS, the .venv and ``<install>/setup.bash`` (no devel space, no
-    scripts/env.sh): ``safe_teleop``, ``safe_teleop_msgs`` and the package's share folder come
-    from the install space; ``rospack find safe_teleop`` names it;
+    scripts/env.sh): ``safe_teleop``, ``safe_teleop_eval``, ``safe_teleop_core``,
+    ``safe_teleop_msgs`` and the package's share folder come from the install space;
+    ``rospack find safe_teleop`` names it;
   * ``safe-teleop doctor --json`` exits 0 with every check ok;
   * ``safe-teleop replay <install>/share/safe_teleop/scenes/pick_place_000.yaml --json`` (a
     reach around the thermos the speech names) runs the C++ controller without a collision;
@@ -85,6 +85,7 @@ def test_install_space_holds_what_the_nodes_and_cli_need(install):
         p.name for p in (PKG / "scenes" / "v2").glob("*.yaml"))
     assert os.access(install / "lib" / "safe_teleop_bridge" / "safe_teleop_bridge_node", os.X_OK)
     assert (install / "lib" / "libeiquadprog.so").is_file()
+    assert list((install / "lib" / "python3" / "dist-packages").glob("safe_teleop_core*.so"))
     msgs = WS / "src" / "safe_teleop_msgs"
     for folder in ("msg", "srv"):
         wanted = sorted(p.name for p in (msgs / folder).iterdir())
@@ -102,21 +103,22 @@ def _json(text: str) -> dict:
 
 
 def _from_install(install: Path, command: str, timeout: float) -> subprocess.CompletedProcess:
-    return _bash("source '%s/setup.bash'\nexport PYTHONPATH=\"$PYTHONPATH:%s/build/python\"\n%s"
-                 % (install, ROOT, command), timeout=timeout)
+    return _bash("source '%s/setup.bash'\n%s" % (install, command), timeout=timeout)
 
 
 def test_python_and_resources_come_from_the_install_space(install):
     result = _from_install(install, "python -c 'import json, safe_teleop, safe_teleop_msgs.msg\n"
+                           "import safe_teleop_core, safe_teleop_eval\n"
                            "from safe_teleop import resources\n"
                            "print(json.dumps([safe_teleop.__file__, safe_teleop_msgs.msg.__file__,"
-                           " str(resources.share_dir())]))'\n"
+                           " str(resources.share_dir()), safe_teleop_core.__file__,"
+                           " safe_teleop_eval.__file__]))'\n"
                            "command -v rospack >/dev/null && rospack find safe_teleop || true",
                            timeout=120)
     assert result.returncode == 0, result.stderr
     lines = result.stdout.strip().splitlines()
-    module, msgs, share = json.loads(lines[0])
-    for path in (module, msgs, share):
+    module, msgs, share, core, fixtures = json.loads(lines[0])
+    for path in (module, msgs, share, core, fixtures):
         assert str(Path(path).resolve()).startswith(str(install.resolve()) + os.sep), path
     assert Path(share) == install / "share" / "safe_teleop"
     if len(lines) > 1:
@@ -144,10 +146,11 @@ def test_rostest_from_the_install_space(install):
     """sim.launch + bridge.launch of the install space on a real roscore (rostest), the
     bridge node's libraries resolved without the build folder."""
     test_file = Path(__file__).resolve().parent / "install_space.test"
-    ldd = _from_install(install, "ldd '%s/lib/safe_teleop_bridge/safe_teleop_bridge_node'"
-                        % install, timeout=60)
-    assert ldd.returncode == 0 and "not found" not in ldd.stdout, ldd.stdout
-    assert "libeiquadprog.so => %s/lib/libeiquadprog.so" % install in ldd.stdout, ldd.stdout
+    for binary in [install / "lib" / "safe_teleop_bridge" / "safe_teleop_bridge_node"] + list(
+            (install / "lib" / "python3" / "dist-packages").glob("safe_teleop_core*.so")):
+        ldd = _from_install(install, "ldd '%s'" % binary, timeout=60)
+        assert ldd.returncode == 0 and "not found" not in ldd.stdout, ldd.stdout
+        assert "libeiquadprog.so => %s/lib/libeiquadprog.so" % install in ldd.stdout, ldd.stdout
     result = _from_install(install, "export ROS_HOME='%s/ros_home'\n"
                            "xvfb-run -a rostest --text --pkgdir='%s' --package=safe_teleop '%s'"
                            % (install.parent, install / "share" / "safe_teleop", test_file),
