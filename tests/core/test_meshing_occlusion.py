@@ -10,8 +10,9 @@ import numpy as np
 import pytest
 
 from safe_teleop.errors import BadInput
-from safe_teleop.meshing import MesherParams, hull, mesh_object, occludedset, synthetic
+from safe_teleop.meshing import MesherParams, hull, mesh_object
 from safe_teleop.meshing.occlusion import scene_points
+from safe_teleop_eval.meshing import occludedset, synthetic
 
 POINTS = 20000
 
