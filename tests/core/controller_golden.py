@@ -35,7 +35,7 @@ import yaml
 from safe_teleop import controller as C
 from safe_teleop import robot_model
 from safe_teleop.rotations import to_matrix as quat_to_matrix
-from safe_teleop.sim.scene import load_scene, reference_at
+from safe_teleop.sim.scenes.scene import load_scene, reference_at
 
 DT = 0.002  # s: 500 Hz
 ROOT = Path(__file__).resolve().parents[2]

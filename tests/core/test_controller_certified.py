@@ -150,9 +150,9 @@ def test_replay_published_points_keep_each_obstacles_safety_distance(monkeypatch
     d_s - 1 mm from every obstacle the controller holds (coal on the controller's meshes)."""
     from pathlib import Path
 
-    from safe_teleop.replay import core_available, run_replay
-    from safe_teleop.sim import core_adapter
-    from safe_teleop.sim.scene import load_scene
+    from safe_teleop.sim.evaluation import core_adapter
+    from safe_teleop.sim.evaluation.replay import core_available, run_replay
+    from safe_teleop.sim.scenes.scene import load_scene
 
     if not core_available():
         pytest.skip("safe_teleop_core is not built")

@@ -389,9 +389,9 @@ def test_pilot_scene_009_grounds_the_thermos():
     pipeline the pilot runs (parser, pixels, mesher): the thermos is grounded and meshed, from
     the thermos' own pixels (the twin's true segmentation)."""
     from safe_teleop import resources
-    from safe_teleop.sim.pipeline import ObstaclePipeline
-    from safe_teleop.sim.scene import load_scene
-    from safe_teleop.sim.twin import Twin
+    from safe_teleop.sim.evaluation.pipeline import ObstaclePipeline
+    from safe_teleop.sim.scenes.scene import load_scene
+    from safe_teleop.sim.twin.robot import Twin
 
     scene = load_scene(resources.scenes_dir() / "pick_place_009.yaml")
     twin = Twin(scene)

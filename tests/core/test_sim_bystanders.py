@@ -93,8 +93,8 @@ def test_the_filter_is_checked_and_cleared(scene):
 
 
 def test_covered_by_and_grasp_drop():
-    from safe_teleop.sim.core_adapter import CoreAdapter, covered_by
-    from safe_teleop.sim.scene import Reference
+    from safe_teleop.sim.evaluation.core_adapter import CoreAdapter, covered_by
+    from safe_teleop.sim.scenes.scene import Reference
 
     V = np.array([[0.5, 0.0, 0.7], [0.6, 0.1, 0.9]])
     assert covered_by(np.array([0.55, 0.05, 0.8]), V)

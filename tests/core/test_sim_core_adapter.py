@@ -1,7 +1,8 @@
-"""sim/core_adapter.py: the own safety distance of an obstacle id, further candidates included."""
+"""sim/evaluation/core_adapter.py: the own safety distance of an obstacle id, further candidates
+included."""
 
 from safe_teleop import controller as ctl
-from safe_teleop.sim.core_adapter import own_d_safety
+from safe_teleop.sim.evaluation.core_adapter import own_d_safety
 
 
 def test_a_further_candidate_gets_its_objects_own_safety_distance():

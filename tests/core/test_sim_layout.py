@@ -4,8 +4,15 @@ from the geometry of hand-built layouts, not from the code's output."""
 import numpy as np
 import pytest
 
-from safe_teleop.sim import generator, layout, operator
-from safe_teleop.sim.scene import ObjectSpec, RobotSpec, Scene, SpeechEntry, TaskSpec, copy_scene
+from safe_teleop.sim.scenes import generator, layout, operator
+from safe_teleop.sim.scenes.scene import (
+    ObjectSpec,
+    RobotSpec,
+    Scene,
+    SpeechEntry,
+    TaskSpec,
+    copy_scene,
+)
 
 # a shelf whose top is at z = 0.72 m, board underside at 1.14 m (gap 0.42), 0.50 m deep from
 # x = 0.42 (centre 0.67): its back panel's front face at x = 0.92 m

@@ -1,8 +1,8 @@
-"""The one tracking metric (sim/metrics.py ``away_tracking``) on hand-made samples."""
+"""The one tracking metric (sim/evaluation/metrics.py ``away_tracking``) on hand-made samples."""
 
 import pytest
 
-from safe_teleop.sim.metrics import RunMetrics, Sample, away_tracking
+from safe_teleop.sim.evaluation.metrics import RunMetrics, Sample, away_tracking
 
 D_I = 0.15
 DT = 0.1

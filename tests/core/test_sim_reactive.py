@@ -6,9 +6,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from safe_teleop.sim.reactive import ReactiveOperator
-from safe_teleop.sim.scene import load_scene
-from safe_teleop.sim.twin import Twin
+from safe_teleop.sim.scenes.reactive import ReactiveOperator
+from safe_teleop.sim.scenes.scene import load_scene
+from safe_teleop.sim.twin.robot import Twin
 
 SCENES = Path(__file__).resolve().parents[2] / "catkin_ws/src/safe_teleop/scenes"
 SCENE = SCENES / "pick_place_000.yaml"  # one arm, one pick and place

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 import yaml
 
-from safe_teleop.replay import ReplayParams, core_available, replay_scene, run_replay
-from safe_teleop.sim.generator import blockers
-from safe_teleop.sim.scene import SpeechEntry, load_scene
+from safe_teleop.sim.evaluation.replay import ReplayParams, core_available, replay_scene, run_replay
+from safe_teleop.sim.scenes.generator import blockers
+from safe_teleop.sim.scenes.scene import SpeechEntry, load_scene
 
 SCENES_DIR = Path(__file__).resolve().parents[2] / "catkin_ws/src/safe_teleop/scenes"
 SCENE = SCENES_DIR / "pick_place_000.yaml"
@@ -51,7 +51,7 @@ def test_avoidance_prevents_the_collision_the_operator_would_cause(runs):
         scene.object("table").size[2], abs=0.006)
     assert with_av["solve_us_p50"] > 0 and with_av["solve_us_p99"] >= with_av["solve_us_p50"]
     # far from the obstacles the arm still tracks the operator (mm level)
-    from safe_teleop.sim.metrics import away_tracking
+    from safe_teleop.sim.evaluation.metrics import away_tracking
 
     track = away_tracking(runs[1][1], runs[2][1], 0.15)
     assert track["instants"] > 100 and track["rmse_m"] < 0.005
@@ -86,8 +86,8 @@ def test_replay_is_deterministic(runs):
 
 @needs_core
 def test_unusable_speech_changes_nothing(tmp_path):
-    from safe_teleop.replay import make_adapter
-    from safe_teleop.sim.twin import Twin
+    from safe_teleop.sim.evaluation.replay import make_adapter
+    from safe_teleop.sim.twin.robot import Twin
 
     scene = load_scene(SCENE)
     with Twin(scene) as twin:
@@ -198,7 +198,7 @@ def test_operator_poses_of_another_rigid_frame_are_converted():
     from safe_teleop.errors import BadInput
     from safe_teleop.rotations import from_matrix as matrix_to_quat
     from safe_teleop.rotations import pose_matrix
-    from safe_teleop.sim.core_adapter import rigid_offset
+    from safe_teleop.sim.evaluation.core_adapter import rigid_offset
 
     offsets = {s: rigid_offset("arm_%s_tool_link" % s, "hand_%s_grasping_frame" % s, "t")
                for s in ("left", "right")}
@@ -219,8 +219,8 @@ def test_operator_poses_of_another_rigid_frame_are_converted():
 @needs_core
 def test_you_may_touch_the_table_removes_the_support_surface():
     from safe_teleop.meshing.support_surface import SUPPORT_ID
-    from safe_teleop.replay import add_support_surface, make_adapter, support_command
-    from safe_teleop.sim.twin import Twin
+    from safe_teleop.sim.evaluation.replay import add_support_surface, make_adapter, support_command
+    from safe_teleop.sim.twin.robot import Twin
 
     scene = load_scene(SCENE)
     with Twin(scene) as twin:
@@ -245,7 +245,7 @@ def test_reactive_operator_goes_around_and_its_commands_collide_without_avoidanc
     """The paper's protocol on one scene: the reactive operator (closed loop, avoidance on) is
     held back, goes around and places the object; its recorded commands replayed without
     avoidance drive the arm into the named object."""
-    from safe_teleop.sim.reactive import ReactiveOperator
+    from safe_teleop.sim.scenes.reactive import ReactiveOperator
 
     scene = load_scene(SCENE)
     source = ReactiveOperator(scene, seed=scene.meta["seed"])
@@ -292,7 +292,7 @@ def test_bench_pilot_counts_a_seed_without_a_row_as_failed(tmp_path):
 def _lift_into_the_board(scene):
     """An operator block: the right hand rises from its home pose straight into the shelf's
     board (0.15 m above its under side), the left hand stays home."""
-    from safe_teleop.sim.scene import OperatorSpec, Waypoint
+    from safe_teleop.sim.scenes.scene import OperatorSpec, Waypoint
 
     left, right = scene.operator.left[0], scene.operator.right[0]
     board = scene.object("shelf_top")
@@ -337,7 +337,7 @@ def test_twin_meshes_with_the_mesher_nodes_configuration(tmp_path):
     """The twin's pipeline and parameters are config/mesher.yaml's (what mesher_node runs); an
     unknown pipeline or an unreadable file is a clear error."""
     from safe_teleop.errors import BadInput
-    from safe_teleop.sim.pipeline import mesher_config
+    from safe_teleop.sim.evaluation.pipeline import mesher_config
 
     shipped = yaml.safe_load((SCENES_DIR.parent / "config/mesher.yaml").read_text())
     pipeline, params = mesher_config()

@@ -9,11 +9,11 @@ import pytest
 from safe_teleop.benchmarks.pilot import SEED_RANGE
 from safe_teleop.errors import BadInput
 from safe_teleop.parsing.parser import parse
-from safe_teleop.replay import ReplayParams, replay_scene
-from safe_teleop.sim import generator, operator
 from safe_teleop.sim.config import config_from_dict, load_sim_config
-from safe_teleop.sim.ik_baseline import PinocchioKinematics, base_matrix
-from safe_teleop.sim.scene import load_scene, save_scene, scene_to_dict
+from safe_teleop.sim.evaluation.replay import ReplayParams, replay_scene
+from safe_teleop.sim.scenes import generator, operator
+from safe_teleop.sim.scenes.scene import load_scene, save_scene, scene_to_dict
+from safe_teleop.sim.twin.ik_baseline import PinocchioKinematics, base_matrix
 
 SCENES_DIR = Path(__file__).resolve().parents[2] / "catkin_ws/src/safe_teleop/scenes"
 SCENE_FILES = sorted(SCENES_DIR.glob("*.yaml"))
@@ -178,7 +178,7 @@ def test_generator_is_deterministic_seeded_and_never_replays(monkeypatch):
     assert a == b and a != c
     with pytest.raises(BadInput, match="seed"):
         generator.generate_scene(-1)
-    import safe_teleop.replay as replay
+    import safe_teleop.sim.evaluation.replay as replay
 
     def no_replay(*args, **kwargs):
         raise AssertionError("the generator replayed a path")

@@ -9,10 +9,16 @@ import pytest
 from safe_teleop.errors import BadInput
 from safe_teleop.rotations import pose_matrix
 from safe_teleop.rotations import to_matrix as quat_to_matrix
-from safe_teleop.sim.camera import Camera, CameraParams, depth_to_cloud
-from safe_teleop.sim.ik_baseline import DLSBaseline, PinocchioKinematics, base_matrix
-from safe_teleop.sim.scene import Reference, load_scene, parse_scene, reference_at, save_scene
-from safe_teleop.sim.twin import Twin
+from safe_teleop.sim.scenes.scene import (
+    Reference,
+    load_scene,
+    parse_scene,
+    reference_at,
+    save_scene,
+)
+from safe_teleop.sim.twin.camera import Camera, CameraParams, depth_to_cloud
+from safe_teleop.sim.twin.ik_baseline import DLSBaseline, PinocchioKinematics, base_matrix
+from safe_teleop.sim.twin.robot import Twin
 
 SCENES = Path(__file__).resolve().parents[2] / "catkin_ws/src/safe_teleop/scenes"
 
@@ -347,7 +353,7 @@ def test_hands_driven_together_report_a_self_contact():
         # the true meshes (not the hulls) of the two links: they meet too (within 2 mm)
         mesh = tw.mesh_distance(c.object, c.link)
         assert mesh is not None and mesh <= 0.002, mesh
-        from safe_teleop.sim.metrics import RunMetrics
+        from safe_teleop.sim.evaluation.metrics import RunMetrics
 
         metrics = RunMetrics(obstacles=[])
         metrics.record(tw, 0.0, frames, {"left": None, "right": None})
@@ -405,7 +411,7 @@ def test_support_surface_from_the_head_cloud(scene, twin):
 def test_scene_fields_of_the_generator_round_trip(scene, tmp_path):
     import copy
 
-    from safe_teleop.sim.scene import TaskSpec, scene_to_dict
+    from safe_teleop.sim.scenes.scene import TaskSpec, scene_to_dict
 
     s = copy.deepcopy(scene)
     s.meta = {"seed": 3, "kind": "both_arms", "named": ["ketchup"]}

@@ -13,7 +13,7 @@ import pytest
 
 from safe_teleop.errors import BadInput
 from safe_teleop.parsing.parser import parse
-from safe_teleop.sim.scene import load_scene
+from safe_teleop.sim.scenes.scene import load_scene
 from safe_teleop.speech import espeak, make_recognizer
 from safe_teleop_eval.parsing.suite import SCENE_VERBS, scene_intent
 

@@ -30,7 +30,7 @@ from safe_teleop.meshing.ros_codec import (
     collision_object_to_mesh,
 )
 from safe_teleop.ros_codecs.pointcloud2 import cloud_to_xyz, xyz_to_cloud
-from safe_teleop.sim.scene import load_scene
+from safe_teleop.sim.scenes.scene import load_scene
 from safe_teleop_msgs.msg import SegmentedObject, SegmentedObjectArray
 from safe_teleop_msgs.srv import GetCollisionObjects, LookAgain
 

@@ -23,8 +23,8 @@ from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import String
 
 from safe_teleop.grounding import ros_codec
-from safe_teleop.sim.generator import blockers
-from safe_teleop.sim.scene import load_scene
+from safe_teleop.sim.scenes.generator import blockers
+from safe_teleop.sim.scenes.scene import load_scene
 from safe_teleop_msgs.msg import ObstacleCommand, SegmentedObjectArray
 
 

@@ -13,7 +13,7 @@ import rospy
 import rostest
 from std_msgs.msg import String
 
-from safe_teleop.sim.scene import load_scene
+from safe_teleop.sim.scenes.scene import load_scene
 from safe_teleop_msgs.msg import ControllerStatus
 
 SCENE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "catkin_ws", "src",

@@ -12,7 +12,7 @@ import rospy
 import rostest
 from std_msgs.msg import Bool, String
 
-from safe_teleop.sim.scene import load_scene
+from safe_teleop.sim.scenes.scene import load_scene
 from safe_teleop_msgs.msg import CartesianReference
 
 

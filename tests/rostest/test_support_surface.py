@@ -13,7 +13,7 @@ import rostest
 from moveit_msgs.msg import CollisionObject
 
 from safe_teleop.meshing.support_surface import SUPPORT_IDS
-from safe_teleop.sim.scene import load_scene
+from safe_teleop.sim.scenes.scene import load_scene
 from safe_teleop_msgs.msg import ObstacleCommand
 
 

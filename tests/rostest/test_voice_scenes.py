@@ -16,7 +16,7 @@ import rospy
 import rostest
 from std_msgs.msg import Bool, Int16MultiArray, String
 
-from safe_teleop.sim.scene import load_scene
+from safe_teleop.sim.scenes.scene import load_scene
 from safe_teleop.speech import audio, espeak
 from safe_teleop_eval.parsing.suite import SCENE_VERBS, scene_intent
 from safe_teleop_msgs.msg import ObstacleCommand

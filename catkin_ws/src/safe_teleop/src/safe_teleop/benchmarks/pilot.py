@@ -7,7 +7,7 @@ version 2, ``scenes/v2/`` (a development set since session 5: traced); ``v3`` = 
 of generator version 2, ``scenes/v3/``, the evaluation set of session 5; a missing file or
 one the generator marked ``failed`` counts as a failed scene on every goal):
 
-1. **reactive, with avoidance**: the reactive operator (sim/reactive.py) drives the twin in
+1. **reactive, with avoidance**: the reactive operator (sim/scenes/reactive.py) drives the twin in
    closed loop with the C++ controller at 500 Hz, the speech through the real pipeline and the
    support surface as an obstacle; its commands are recorded;
 2. **reactive recording, without avoidance**: those commands replayed open loop, the
@@ -18,7 +18,8 @@ one the generator marked ``failed`` counts as a failed scene on every goal):
 Per scene: collisions (robot vs every object but the picked ones, the table included) and
 self-contacts (non-adjacent links, pybullet), min clearance, task success (every picked object
 within 3 cm of its place), time halted or infeasible (controller status), time to finish vs the
-careless path without avoidance, and THE tracking metric (sim/metrics.py ``away_tracking``):
+careless path without avoidance, and THE tracking metric (sim/evaluation/metrics.py
+``away_tracking``):
 per arm RMSE over the instants where no obstacle is within d_i of that arm's reference
 position, with avoidance / without. Summary: the declared goals (``GOALS``), met or not.
 """
@@ -156,11 +157,11 @@ def run_scene(path: Path, seed: int, controller: str,
     """The four runs of one scene and its row (a failed row when the scene cannot run, or
     when ``version`` is given and the scene is not of that generator version)."""
     from safe_teleop import controller as ctl
-    from safe_teleop.replay import run_replay
     from safe_teleop.sim.config import load_sim_config
-    from safe_teleop.sim.metrics import away_tracking
-    from safe_teleop.sim.reactive import ReactiveOperator
-    from safe_teleop.sim.scene import load_scene, save_scene
+    from safe_teleop.sim.evaluation.metrics import away_tracking
+    from safe_teleop.sim.evaluation.replay import run_replay
+    from safe_teleop.sim.scenes.reactive import ReactiveOperator
+    from safe_teleop.sim.scenes.scene import load_scene, save_scene
 
     name = "pick_place_%03d" % seed
     row: Dict[str, Any] = {"name": name, "seed": seed, "failed": None}
@@ -273,7 +274,7 @@ def by_kind(rows: List[Dict[str, Any]]) -> Dict[str, Dict[str, Any]]:
     """The goals' counts per scene kind (the kind of a row without one: the generator's
     ``KIND_CYCLE[seed % 8]``); a failed or not-run scene counts in ``scenes`` and ``failed``
     and fails every goal."""
-    from safe_teleop.sim.generator import KIND_CYCLE
+    from safe_teleop.sim.scenes.generator import KIND_CYCLE
 
     out: Dict[str, Dict[str, Any]] = {}
     for r in rows:
@@ -307,7 +308,7 @@ def by_kind(rows: List[Dict[str, Any]]) -> Dict[str, Dict[str, Any]]:
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
-    from safe_teleop.replay import core_available
+    from safe_teleop.sim.evaluation.replay import core_available
 
     set_name = getattr(args, "pilot_set", None) or "v1"
     if set_name not in EVALUATION_SETS:

@@ -27,8 +27,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
-    from safe_teleop.sim import generator, operator
-    from safe_teleop.sim.scene import save_scene
+    from safe_teleop.sim.scenes import generator, operator
+    from safe_teleop.sim.scenes.scene import save_scene
 
     if args.seed < 0:
         raise BadInput("--seed must be >= 0, got %d" % args.seed)

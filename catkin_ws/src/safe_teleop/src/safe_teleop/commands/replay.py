@@ -22,9 +22,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> Dict[str, Any]:
-    from safe_teleop import replay as core
     from safe_teleop.sim.config import load_sim_config
-    from safe_teleop.sim.scene import load_scene
+    from safe_teleop.sim.evaluation import replay as core
+    from safe_teleop.sim.scenes.scene import load_scene
 
     config = load_sim_config(args.config)
     scene = load_scene(args.scene)

@@ -89,10 +89,10 @@ class SimNode:
         from std_msgs.msg import Bool, String
         from trajectory_msgs.msg import JointTrajectory
 
-        from safe_teleop.sim.camera import Camera
         from safe_teleop.sim.config import load_sim_config
-        from safe_teleop.sim.scene import load_scene
-        from safe_teleop.sim.twin import Twin
+        from safe_teleop.sim.scenes.scene import load_scene
+        from safe_teleop.sim.twin.camera import Camera
+        from safe_teleop.sim.twin.robot import Twin
 
         self.rospy = rospy
         # The world frame the twin's tf and replayed references use (shared by every node).
@@ -349,7 +349,7 @@ class SimNode:
         """Publish the scene's operator references, grippers and speech in (ROS) time."""
         from std_msgs.msg import Int16MultiArray
 
-        from safe_teleop.sim.scene import reference_at
+        from safe_teleop.sim.scenes.scene import reference_at
         from safe_teleop.vr.ros_codec import cartesian_reference
         from safe_teleop_msgs.msg import CartesianReference
 
@@ -380,14 +380,14 @@ class SimNode:
         rospy.sleep(self.replay_delay_s)
         op = self.scene.operator
         speech = list(self.scene.speech)
-        from safe_teleop.replay import obstacle_names
-        from safe_teleop.sim.generator import blockers
-        from safe_teleop.sim.metrics import RunMetrics
+        from safe_teleop.sim.evaluation.metrics import RunMetrics
+        from safe_teleop.sim.evaluation.replay import obstacle_names
+        from safe_teleop.sim.scenes.generator import blockers
 
         metrics = RunMetrics(obstacles=obstacle_names(self.scene), named=blockers(self.scene))
         images: Dict[str, Any] = {}
         if self.report_dir:
-            from safe_teleop.sim.report import overview_image
+            from safe_teleop.sim.evaluation.report import overview_image
 
             with self.lock:
                 images["scene"] = overview_image(self.twin)
@@ -431,7 +431,7 @@ class SimNode:
         summary.update(metrics.summary())
         summary["speech"] = [s.text or s.wav for s in self.scene.speech]
         if self.report_dir:
-            from safe_teleop.sim.report import write_report
+            from safe_teleop.sim.evaluation.report import write_report
 
             summary["report"] = str(write_report(Path(self.report_dir), self.scene,
                                                  {"with avoidance": metrics},

@@ -6,9 +6,9 @@ from typing import Any, Dict, Optional
 
 from safe_teleop import resources
 from safe_teleop.errors import BadInput
-from safe_teleop.replay import ReplayParams
-from safe_teleop.sim.camera import CameraParams
-from safe_teleop.sim.twin import TwinParams
+from safe_teleop.sim.evaluation.replay import ReplayParams
+from safe_teleop.sim.twin.camera import CameraParams
+from safe_teleop.sim.twin.robot import TwinParams
 
 DEFAULT_PATH = resources.config_dir() / "sim.yaml"  # source tree or install space
 

@@ -106,8 +106,8 @@ def clutter_scene(seed: int) -> Any:
     """A random clutter scene: the generator's table/shelf and robot for ``seed``, then 1-8
     catalog objects (each at most once) anywhere on the visible part of the top, colours
     jittered by up to 0.04 per channel, about a third of them placed against another one."""
-    from safe_teleop.sim.generator import CATALOG, TABLE_FRONT_X_M, _quat_yaw, generate_scene
-    from safe_teleop.sim.scene import ObjectSpec
+    from safe_teleop.sim.scenes.generator import CATALOG, TABLE_FRONT_X_M, _quat_yaw, generate_scene
+    from safe_teleop.sim.scenes.scene import ObjectSpec
 
     base = generate_scene(seed)
     furniture = [o for o in base.objects if o.name in FURNITURE]
@@ -151,7 +151,7 @@ def clutter_scene(seed: int) -> Any:
 
 
 def _scene_entry(scene: Any, origin: str) -> Dict[str, Any]:
-    from safe_teleop.sim.scene import scene_to_dict
+    from safe_teleop.sim.scenes.scene import scene_to_dict
 
     d = scene_to_dict(scene)
     return {"name": scene.name, "origin": origin, "robot": d["robot"], "objects": d["objects"]}
@@ -159,7 +159,7 @@ def _scene_entry(scene: Any, origin: str) -> Dict[str, Any]:
 
 def scene_from_entry(entry: Dict[str, Any]) -> Any:
     """The Scene of one set entry (robot + objects; no operator, no speech)."""
-    from safe_teleop.sim.scene import parse_scene
+    from safe_teleop.sim.scenes.scene import parse_scene
 
     return parse_scene({"name": entry["name"], "robot": entry["robot"],
                         "objects": entry["objects"]}, source=entry["name"])
@@ -168,8 +168,8 @@ def scene_from_entry(entry: Dict[str, Any]) -> Any:
 def render_entry(entry: Dict[str, Any]) -> Dict[str, Any]:
     """Render one set scene on the twin's head camera (640x480): rgb, cloud, segmentation (body
     ids), T_world_camera, and the body id of every object name."""
-    from safe_teleop.sim.camera import Camera, CameraParams
-    from safe_teleop.sim.twin import Twin
+    from safe_teleop.sim.twin.camera import Camera, CameraParams
+    from safe_teleop.sim.twin.robot import Twin
 
     scene = scene_from_entry(entry)
     twin = Twin(scene)
@@ -207,7 +207,7 @@ RELATIONS = [  # phrase template (noun), key, largest first, margin, ratio
 def cases_for_scene(entry: Dict[str, Any], rendered: Dict[str, Any],
                     rng: np.random.Generator) -> Tuple[List[Dict[str, Any]], Dict[str, int]]:
     """The cases of one scene and the visible pixel count of each object (true segmentation)."""
-    from safe_teleop.sim.generator import CATALOG
+    from safe_teleop.sim.scenes.generator import CATALOG
 
     seg = rendered["segmentation"]
     cam = rendered["T_world_camera"][:3, 3]
@@ -278,8 +278,8 @@ def cases_for_scene(entry: Dict[str, Any], rendered: Dict[str, Any],
 
 def build_set(split: str) -> Dict[str, Any]:
     """Render every scene of ``split`` and write its cases (see the module docstring)."""
-    from safe_teleop.sim.generator import generate_scene
-    from safe_teleop.sim.scene import load_scene
+    from safe_teleop.sim.scenes.generator import generate_scene
+    from safe_teleop.sim.scenes.scene import load_scene
 
     spec = SPLITS[split]
     scenes = []

@@ -24,9 +24,8 @@ import numpy as np
 from safe_teleop.errors import BadInput
 from safe_teleop.rotations import from_matrix as matrix_to_quat
 from safe_teleop.rotations import to_matrix as quat_to_matrix
-from safe_teleop.sim import generator
-from safe_teleop.sim.ik_baseline import PinocchioKinematics, base_matrix, solve_ik
-from safe_teleop.sim.scene import (
+from safe_teleop.sim.scenes import generator
+from safe_teleop.sim.scenes.scene import (
     OperatorSpec,
     Reference,
     Scene,
@@ -34,6 +33,7 @@ from safe_teleop.sim.scene import (
     Waypoint,
     copy_scene,
 )
+from safe_teleop.sim.twin.ik_baseline import PinocchioKinematics, base_matrix, solve_ik
 
 GRASP_FRAMES = {"left": "hand_left_grasping_frame", "right": "hand_right_grasping_frame"}
 # a posture the arm starts its IK from (elbow out and down): arm joints 1..7, rad
@@ -279,7 +279,7 @@ def operator_style(scene: Scene, seed: int, params: Optional[OperatorParams] = N
 
 def failed_scene(seed: int, reason: str, version: int = 1) -> Scene:
     """A stub scene that records why ``seed`` could not be synthesized (counted as failed)."""
-    from safe_teleop.sim.scene import ObjectSpec, RobotSpec
+    from safe_teleop.sim.scenes.scene import ObjectSpec, RobotSpec
 
     return Scene(robot=RobotSpec(), objects=[ObjectSpec("table", "box",
                                                         (0.65, 0.0, 0.36, 0, 0, 0, 1),
@@ -296,11 +296,11 @@ V2_ATTEMPTS = 48  # version 2: layouts drawn per seed before the seed counts as 
 def generate_v2(seed: int, attempts: int = V2_ATTEMPTS, checks: Optional[Any] = None) -> Scene:
     """Generator version 2 + scripted operator for ``seed``: layouts ``attempt`` = 0, 1, ...
     are drawn until one passes every check (the generator's passages (c) and hull growth (d),
-    then sim/layout.py's start posture (a) and careless sweep (b)). The scene records the
+    then sim/scenes/layout.py's start posture (a) and careless sweep (b)). The scene records the
     attempt taken and why each earlier one was rejected (``meta.rejected``).
 
     Raises SynthesisError with every attempt's reason when none passes."""
-    from safe_teleop.sim import layout
+    from safe_teleop.sim.scenes import layout
 
     rejected: List[str] = []
     for attempt in range(attempts):
@@ -333,7 +333,7 @@ def generate_with_operator(seed: int, reactive: bool = False, version: int = 1) 
         else:
             scene = synthesize_operator(generator.generate_scene(seed), seed=seed)
         if reactive:
-            from safe_teleop.sim.reactive import record_reactive
+            from safe_teleop.sim.scenes.reactive import record_reactive
 
             scene = record_reactive(scene, seed=seed)
     except BadInput as exc:

@@ -40,8 +40,13 @@ from typing import Any, Dict, List, Optional, Tuple
 import numpy as np
 
 from safe_teleop.rotations import from_matrix as matrix_to_quat
-from safe_teleop.sim.generator import BACK_MARGIN_M, CEILING_MARGIN_M, DETOUR_TOP_M, REACH_X_MIN_M
-from safe_teleop.sim.operator import (
+from safe_teleop.sim.scenes.generator import (
+    BACK_MARGIN_M,
+    CEILING_MARGIN_M,
+    DETOUR_TOP_M,
+    REACH_X_MIN_M,
+)
+from safe_teleop.sim.scenes.operator import (
     GRASP_FRAMES,
     HAND_ORIENTATION,
     OperatorParams,
@@ -51,7 +56,14 @@ from safe_teleop.sim.operator import (
     minimum_jerk,
     task_style,
 )
-from safe_teleop.sim.scene import OperatorSpec, Reference, Scene, TaskSpec, Waypoint, reference_at
+from safe_teleop.sim.scenes.scene import (
+    OperatorSpec,
+    Reference,
+    Scene,
+    TaskSpec,
+    Waypoint,
+    reference_at,
+)
 
 SIDES = ("left", "right")
 REACH_X_M = (REACH_X_MIN_M, 0.85)  # detour points stay this far ahead of the base (x, m)
@@ -185,7 +197,7 @@ class ReactiveOperator:
         self.yields: List[Dict[str, Any]] = []
         self.cross_tight = False
         self.named = {}
-        from safe_teleop.sim.generator import blockers
+        from safe_teleop.sim.scenes.generator import blockers
 
         for name in blockers(scene):
             self.named[name] = np.array(scene.object(name).pose[:3])
@@ -485,7 +497,7 @@ def record_reactive(scene: Scene, seed: int = 0) -> Scene:
     (closed loop on the twin with avoidance, the C++ controller at the replay's rate)."""
     import copy
 
-    from safe_teleop.replay import ReplayParams, run_replay
+    from safe_teleop.sim.evaluation.replay import ReplayParams, run_replay
 
     source = ReactiveOperator(scene, seed=seed)
     result, _, _ = run_replay(scene, avoidance=True, params=ReplayParams(controller="core"),

@@ -28,9 +28,9 @@ from typing import Any, Dict, List, Optional, Tuple
 import numpy as np
 
 from safe_teleop.errors import BadInput
-from safe_teleop.sim.camera import Camera, CameraParams
-from safe_teleop.sim.scene import Scene, SpeechEntry
-from safe_teleop.sim.twin import Twin
+from safe_teleop.sim.scenes.scene import Scene, SpeechEntry
+from safe_teleop.sim.twin.camera import Camera, CameraParams
+from safe_teleop.sim.twin.robot import Twin
 
 Mesh = Tuple[np.ndarray, np.ndarray]  # vertices (N x 3, m, world), triangles (M x 3)
 

@@ -19,7 +19,7 @@ import numpy as np
 from safe_teleop import robot_model
 from safe_teleop.errors import BadInput
 from safe_teleop.rotations import to_matrix as quat_to_matrix
-from safe_teleop.sim.scene import Reference
+from safe_teleop.sim.scenes.scene import Reference
 
 ARM_JOINTS = {side: ["arm_%s_%d_joint" % (side, i) for i in range(1, 8)]
               for side in ("left", "right")}

@@ -25,7 +25,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from safe_teleop.sim.twin import Twin
+from safe_teleop.sim.twin.robot import Twin
 
 # a carried object "collides" when it sinks deeper than this into another one (m): it was
 # resting on the table when picked up, and the hand's tremor may graze the surface

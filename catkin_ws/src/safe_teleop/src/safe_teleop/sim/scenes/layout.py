@@ -23,8 +23,8 @@ from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 
-from safe_teleop.sim.scene import Scene
-from safe_teleop.sim.twin import Twin, TwinParams
+from safe_teleop.sim.scenes.scene import Scene
+from safe_teleop.sim.twin.robot import Twin, TwinParams
 
 FURNITURE = ("table", "shelf", "shelf_top", "shelf_back")
 
@@ -61,7 +61,7 @@ def sweep(scene: Scene, checks: Optional[LayoutChecks] = None,
     distance (m), the link and the time (s) along the scripted careless path tracked by the
     kinematic NO-AVOIDANCE BASELINE, and ``grasps``: per close of a gripper ("side@t"), the
     tracked grasp frame's distance to its reference (m), the side, the time (s)."""
-    from safe_teleop.replay import SIDES, BaselineAdapter, TrackSource
+    from safe_teleop.sim.evaluation.replay import SIDES, BaselineAdapter, TrackSource
 
     prm = checks or LayoutChecks()
     op = scene.scripted_operator or scene.operator

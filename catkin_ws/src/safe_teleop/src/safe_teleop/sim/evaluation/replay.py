@@ -4,19 +4,19 @@
 controller step by step at the bridge's rate (``ReplayParams.rate_hz``, 500 Hz; the operator's
 waypoints, recorded at ``operator.rate_hz``, are interpolated), applies the commanded joint
 positions to the twin and records clearance, contacts, self-contacts, the controller status,
-the task's outcome and tracking error (sim/metrics.py) every ``record_every`` steps. Everything
-runs in one process, in lockstep, so a replay is deterministic.
+the task's outcome and tracking error (sim/evaluation/metrics.py) every ``record_every``
+steps. Everything runs in one process, in lockstep, so a replay is deterministic.
 
 The references come from a *source*: ``TrackSource`` (a scene's recorded or scripted operator
-block, open loop) or the reactive operator (``sim/reactive.py``, closed loop on the twin).
+block, open loop) or the reactive operator (``sim/scenes/reactive.py``, closed loop on the twin).
 
 Controllers:
 
 * ``core``: the project's whole-body QP (C++, ``safe_teleop_core.Controller``) with the
-  obstacles from the real pipeline (``sim/pipeline.py``: speech text (or wav -> ASR) ->
+  obstacles from the real pipeline (``sim/evaluation/pipeline.py``: speech text (or wav -> ASR) ->
   parser -> oracle grounding on the twin's camera -> mesher -> ``Controller.set_obstacle``),
   or none with ``avoidance=False`` (the controller's avoidance switched off);
-* ``ik_baseline``: NO-AVOIDANCE BASELINE, straight pinocchio DLS tracking (sim/ik_baseline.py);
+* ``ik_baseline``: NO-AVOIDANCE BASELINE, straight pinocchio DLS tracking (sim/twin/ik_baseline.py);
   used when the C++ module is not built, and by the tests.
 """
 
@@ -29,10 +29,10 @@ from typing import Any, Dict, List, Optional, Tuple
 import numpy as np
 
 from safe_teleop.errors import BadInput
-from safe_teleop.sim.ik_baseline import DLSBaseline, PinocchioKinematics
-from safe_teleop.sim.metrics import RunMetrics, note_constraints
-from safe_teleop.sim.scene import OperatorSpec, Reference, Scene, reference_at
-from safe_teleop.sim.twin import Twin, TwinParams
+from safe_teleop.sim.evaluation.metrics import RunMetrics, note_constraints
+from safe_teleop.sim.scenes.scene import OperatorSpec, Reference, Scene, reference_at
+from safe_teleop.sim.twin.ik_baseline import DLSBaseline, PinocchioKinematics
+from safe_teleop.sim.twin.robot import Twin, TwinParams
 
 CONTROLLERS = ("auto", "core", "ik_baseline")
 SIDES = ("left", "right")
@@ -157,7 +157,7 @@ def make_adapter(name: str, scene: Scene, twin: Twin, avoidance: bool) -> Any:
         return BaselineAdapter(scene, twin)
     if not core_available():
         raise BadInput("safe_teleop_core (the C++ controller) is not built: run scripts/setup.sh")
-    from safe_teleop.sim.core_adapter import CoreAdapter
+    from safe_teleop.sim.evaluation.core_adapter import CoreAdapter
 
     return CoreAdapter(scene, twin, avoidance)
 
@@ -184,7 +184,7 @@ def add_support_surface(adapter: Any, twin: Twin, furniture: bool = True) -> Dic
         detect_support,
         support_mesh,
     )
-    from safe_teleop.sim.camera import Camera
+    from safe_teleop.sim.twin.camera import Camera
 
     controller = getattr(adapter, "controller", None)
     if controller is None:
@@ -261,25 +261,25 @@ def run_replay(scene: Scene, avoidance: bool = True, params: Optional[ReplayPara
     tw_params = twin_params or TwinParams(rate_hz=prm.rate_hz)
     started = time.perf_counter()
     images: Dict[str, np.ndarray] = {}
-    from safe_teleop.sim.report import overview_image
+    from safe_teleop.sim.evaluation.report import overview_image
 
     with Twin(scene, tw_params) as twin:
         adapter = make_adapter(prm.controller, scene, twin, avoidance)
         if capture_images:
-            from safe_teleop.sim.camera import Camera
+            from safe_teleop.sim.twin.camera import Camera
 
             images["scene"] = overview_image(twin)
             images["head_camera"] = Camera(twin).render().rgb
         pipeline_info: List[Dict[str, Any]] = []
         speech = list(scene.speech)
-        from safe_teleop.sim.generator import blockers
+        from safe_teleop.sim.scenes.generator import blockers
 
         support: Optional[Dict[str, Any]] = None
         if avoidance and prm.support_surface and hasattr(adapter, "controller"):
             support = add_support_surface(adapter, twin, prm.furniture)
         bystanders: Optional[Dict[str, Any]] = None
         if avoidance and prm.bystanders and hasattr(adapter, "add_bystanders"):
-            from safe_teleop.sim.layout import FURNITURE
+            from safe_teleop.sim.scenes.layout import FURNITURE
 
             bystanders = adapter.add_bystanders(prm.bystander_d_safety_m,
                                                 prm.bystander_exclude, FURNITURE)
@@ -411,7 +411,7 @@ def replay_scene(scene: Scene, avoidance: bool = True, params: Optional[ReplayPa
                                          capture_images=report_dir is not None)
     if report_dir is None:
         return result
-    from safe_teleop.sim.report import write_report
+    from safe_teleop.sim.evaluation.report import write_report
 
     label = "with avoidance" if avoidance else "without avoidance"
     runs = {label: metrics}

@@ -27,7 +27,7 @@ from safe_teleop.native_output import import_quietly, stdout_silenced
 from safe_teleop.rotations import from_matrix as matrix_to_quat
 from safe_teleop.rotations import from_yaw
 from safe_teleop.rotations import to_matrix as quat_to_matrix
-from safe_teleop.sim.scene import ObjectSpec, Scene
+from safe_teleop.sim.scenes.scene import ObjectSpec, Scene
 
 # Hey5 hand joints driven by the gripper command (fraction closed in [0, 1] times their upper
 # limit). The hand has no <mimic> tags, so the twin moves the finger flex joints itself.

@@ -31,7 +31,14 @@ import numpy as np
 
 from safe_teleop.errors import BadInput
 from safe_teleop.rotations import from_yaw
-from safe_teleop.sim.scene import ObjectSpec, OperatorSpec, RobotSpec, Scene, SpeechEntry, TaskSpec
+from safe_teleop.sim.scenes.scene import (
+    ObjectSpec,
+    OperatorSpec,
+    RobotSpec,
+    Scene,
+    SpeechEntry,
+    TaskSpec,
+)
 
 # name, shape, description, rgba, size ranges (box: sx sy sz; cylinder: r h; sphere: r)
 CATALOG: List[Tuple[str, str, str, Tuple[float, ...], List[Tuple[float, float]]]] = [
@@ -393,7 +400,7 @@ class LayoutRejected(SynthesisError):
     """Version 2: this layout of the seed violates a check (the next attempt is drawn)."""
 
 
-# the reactive operator's bounds, defined here (sim/reactive.py's ReactiveParams defaults and
+# the reactive operator's bounds, defined here (sim/scenes/reactive.py's ReactiveParams defaults and
 # REACH_X_M read them) so that the passage check and the operator share one set of numbers
 DETOUR_TOP_M = 0.45  # detours stay this far above the table top at most, m
 CEILING_MARGIN_M = 0.12  # ... this far under a shelf board, m

@@ -2,7 +2,7 @@
 
 q = [base_x, base_y, base_yaw, controlled joints...] (the controller's ``joint_names()``), read
 from the twin each step (closed loop); the commanded q + qdot * dt goes back to the twin.
-With avoidance, each utterance goes through sim/pipeline.py and its meshes become the
+With avoidance, each utterance goes through sim/evaluation/pipeline.py and its meshes become the
 controller's obstacles; without, the controller's avoidance is off (self-collision too) and
 the speech is not processed.
 """
@@ -15,16 +15,16 @@ import numpy as np
 
 from safe_teleop.errors import BadInput
 from safe_teleop.rotations import to_matrix as quat_to_matrix
-from safe_teleop.sim.pipeline import ObstaclePipeline
-from safe_teleop.sim.scene import Reference, Scene, SpeechEntry
-from safe_teleop.sim.twin import Twin
+from safe_teleop.sim.evaluation.pipeline import ObstaclePipeline
+from safe_teleop.sim.scenes.scene import Reference, Scene, SpeechEntry
+from safe_teleop.sim.twin.robot import Twin
 
 BASE_DOFS = 3
 
 
 def rigid_offset(frame: str, ee: str, scene_name: str) -> np.ndarray:
     """T_frame_ee (4x4) when ``ee`` is rigidly attached to ``frame`` (BadInput otherwise)."""
-    from safe_teleop.sim.ik_baseline import PinocchioKinematics
+    from safe_teleop.sim.twin.ik_baseline import PinocchioKinematics
 
     kin = PinocchioKinematics()
     offsets = []

@@ -27,7 +27,7 @@ import numpy as np
 
 from safe_teleop.errors import BadInput
 from safe_teleop.rotations import to_matrix as quat_to_matrix
-from safe_teleop.sim.twin import Twin
+from safe_teleop.sim.twin.robot import Twin
 
 OPTICAL_FRAME = "xtion_rgb_optical_frame"
 

@@ -27,8 +27,8 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from safe_teleop.sim.metrics import SIDES, RunMetrics
-from safe_teleop.sim.scene import Scene
+from safe_teleop.sim.evaluation.metrics import SIDES, RunMetrics
+from safe_teleop.sim.scenes.scene import Scene
 
 COLORS = {"with avoidance": "#1f77b4", "without avoidance": "#d62728"}
 OTHER_COLORS = ("#2ca02c", "#9467bd", "#8c564b", "#e377c2")
