@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""rostest (e2e.test): voice -> parser -> oracle grounding -> mesher -> bridge -> twin.
+"""rostest (e2e.test): voice -> parser -> pixels grounding -> mesher -> bridge -> twin.
 
 The test says exactly what the scene's speech says (scene pick_place_000: its ``speech``
 entries, which name the objects the generator placed on the operator's path, ``meta.named``),
