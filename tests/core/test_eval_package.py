@@ -10,13 +10,26 @@ runtime package.
 
 import ast
 from pathlib import Path
+from types import ModuleType
 from typing import Iterator, Tuple
 
 import safe_teleop
 import safe_teleop_eval
 
-RUNTIME = Path(safe_teleop.__file__).resolve().parent
-EVAL = Path(safe_teleop_eval.__file__).resolve().parent
+
+def _source_dir(package: ModuleType, marker: str) -> Path:
+    """The folder of ``package`` that holds its modules: in a catkin devel space
+    ``package.__file__`` is a generated shim beside no module, so the scan would read nothing
+    and every test below would pass on an empty list; ``__path__`` also names the sources."""
+    for entry in package.__path__:
+        if (Path(entry) / marker).is_dir():
+            return Path(entry).resolve()
+    raise AssertionError("%s: no folder with %s/ in %s" % (package.__name__, marker,
+                                                           list(package.__path__)))
+
+
+RUNTIME = _source_dir(safe_teleop, "benchmarks")
+EVAL = _source_dir(safe_teleop_eval, "meshing")
 
 
 def _imports(path: Path) -> Iterator[Tuple[int, str]]:
